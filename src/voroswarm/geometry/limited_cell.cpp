@@ -1,0 +1,54 @@
+#include "voroswarm/geometry/limited_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace voroswarm {
+
+double geometric_tolerance(const ConvexPolygon& domain, const Vec2& p_W) {
+  return 1e-12 * (domain.extent() + (p_W - domain.vertex(0)).norm());
+}
+
+void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p_W,
+                std::span<const NeighbourPosition> neighbours, double range_m, CellWorkspace& workspace,
+                Cell& cell) {
+  cell.clear();
+  cell.center_W = p_W;
+  cell.radius_m = range_m;
+  const bool limited = std::isfinite(range_m);
+  const double reach_sq = limited ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
+
+  auto& order = workspace.by_distance;
+  order.clear();
+  for (std::uint32_t k = 0; k < neighbours.size(); ++k) {
+    if (neighbours[k].id == self_id) continue;
+    const double d_sq = (neighbours[k].p_W - p_W).squaredNorm();
+    if (d_sq < reach_sq) order.emplace_back(d_sq, k);
+  }
+  std::sort(order.begin(), order.end());
+
+  auto& polygon = workspace.polygon;
+  polygon.reset(domain, geometric_tolerance(domain, p_W));
+  double cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p_W));
+  for (const auto& [d_sq, k] : order) {
+    if (d_sq >= cut_sq) break;  // security radius: no farther bisector reaches the polygon
+    if (!polygon.clip_bisector(self_id, p_W, neighbours[k].id, neighbours[k].p_W)) return;
+    cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p_W));
+  }
+  if (polygon.empty()) return;
+  if (limited) {
+    polygon.emit_intersection_with_disk(p_W, range_m, cell);
+  } else {
+    polygon.emit(cell);
+  }
+}
+
+double arc_sweep(const Cell& cell, std::size_t k) {
+  const Vec2 from = cell.piece_start(k) - cell.center_W;
+  const Vec2 to = cell.piece_end(k) - cell.center_W;
+  const double angle = std::atan2(cross(from, to), from.dot(to));
+  return angle >= 0.0 ? angle : angle + 2.0 * std::numbers::pi;
+}
+
+}  // namespace voroswarm

@@ -1,0 +1,37 @@
+#pragma once
+// One agent's cell from local information only (thesis 2.1, eq. 4.23): V_i ∩ Q ∩ B(p_i, r),
+// built by clipping Q against the bisectors of the neighbours the agent knows about. A neighbour
+// farther than 2r cannot touch B(p_i, r), and one farther than twice the farthest vertex of the
+// current polygon cannot cut it, so neighbours are visited nearest first and the rest skipped.
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "voroswarm/geometry/cell.hpp"
+#include "voroswarm/geometry/convex_polygon.hpp"
+#include "voroswarm/geometry/internal/clip_polygon.hpp"
+
+namespace voroswarm {
+
+struct NeighbourPosition {
+  std::int32_t id = 0;       ///< the neighbour's agent id (labels the bisector edge)
+  Vec2 p_W = Vec2::Zero();   ///< its position as the agent knows it [m]
+};
+
+/// Buffers reused from call to call, so that a steady-state call does not allocate.
+struct CellWorkspace {
+  internal::ClipPolygon polygon;
+  std::vector<std::pair<double, std::uint32_t>> by_distance;
+};
+
+/// Length below which two points are the same point, for a problem of this size [m].
+double geometric_tolerance(const ConvexPolygon& domain, const Vec2& p_W);
+
+/// Agent self_id at p_W; range_m > 0, or kUnlimitedRange for V_i ∩ Q. An agent outside Q gets
+/// V_i ∩ Q ∩ B (possibly empty); coincident neighbours are split deterministically by id.
+void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p_W,
+                std::span<const NeighbourPosition> neighbours, double range_m, CellWorkspace& workspace,
+                Cell& cell);
+
+}  // namespace voroswarm

@@ -1,0 +1,66 @@
+#include "voroswarm/geometry/spatial_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace voroswarm {
+namespace {
+
+struct Box {
+  Vec2 lo, hi;
+};
+
+Box bounds(std::span<const Vec2> points_W) {
+  Box box{Vec2::Zero(), Vec2::Zero()};
+  if (points_W.empty()) return box;
+  box.lo = box.hi = points_W[0];
+  for (const Vec2& p : points_W) {
+    box.lo = box.lo.cwiseMin(p);
+    box.hi = box.hi.cwiseMax(p);
+  }
+  return box;
+}
+
+}  // namespace
+
+double SpatialGrid::default_bucket_size(std::span<const Vec2> points_W) {
+  const Box box = bounds(points_W);
+  const Vec2 size = (box.hi - box.lo).cwiseMax(1e-9);
+  const double n = static_cast<double>(std::max<std::size_t>(points_W.size(), 1));
+  return std::sqrt(2.0 * size.x() * size.y() / n);
+}
+
+SpatialGrid::SpatialGrid(std::span<const Vec2> points_W, double bucket_size_m) {
+  const Box box = bounds(points_W);
+  origin_W_ = box.lo;
+  const Vec2 size = box.hi - box.lo;
+  // Never more than ~4n buckets, whatever the caller asks for.
+  const double n = static_cast<double>(std::max<std::size_t>(points_W.size(), 1));
+  const double floor_m = std::sqrt(size.x() * size.y() / (4.0 * n));
+  bucket_m_ = std::max({bucket_size_m, floor_m, size.maxCoeff() / (4.0 * n), 1e-9});
+  columns_ = static_cast<std::int64_t>(size.x() / bucket_m_) + 1;
+  rows_ = static_cast<std::int64_t>(size.y() / bucket_m_) + 1;
+
+  start_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
+  std::vector<std::uint32_t> bucket(points_W.size());
+  for (std::size_t k = 0; k < points_W.size(); ++k) {
+    bucket[k] = static_cast<std::uint32_t>(row_of(points_W[k]) * columns_ + column_of(points_W[k]));
+    ++start_[bucket[k] + 1];
+  }
+  for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+  index_.resize(points_W.size());
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t k = 0; k < points_W.size(); ++k) index_[fill[bucket[k]]++] = static_cast<std::uint32_t>(k);
+}
+
+std::int64_t SpatialGrid::column_of(const Vec2& q_W) const {
+  const auto c = static_cast<std::int64_t>(std::floor((q_W.x() - origin_W_.x()) / bucket_m_));
+  return std::clamp<std::int64_t>(c, 0, columns_ - 1);
+}
+
+std::int64_t SpatialGrid::row_of(const Vec2& q_W) const {
+  const auto r = static_cast<std::int64_t>(std::floor((q_W.y() - origin_W_.y()) / bucket_m_));
+  return std::clamp<std::int64_t>(r, 0, rows_ - 1);
+}
+
+}  // namespace voroswarm

@@ -1,0 +1,56 @@
+#pragma once
+// Uniform bucket grid over a point set (flat CSR arrays), for neighbour queries in rings of
+// buckets around a point. Building is O(n); a ring query touches only the buckets of that ring.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "voroswarm/geometry/vec2.hpp"
+
+namespace voroswarm {
+
+class SpatialGrid {
+ public:
+  /// Buckets of side about bucket_size_m, at most ~4n buckets in all.
+  SpatialGrid(std::span<const Vec2> points_W, double bucket_size_m);
+
+  /// Bucket side chosen for about two points per bucket.
+  static double default_bucket_size(std::span<const Vec2> points_W);
+
+  double bucket_size() const { return bucket_m_; }
+  std::int64_t columns() const { return columns_; }
+  std::int64_t rows() const { return rows_; }
+  std::int64_t column_of(const Vec2& q_W) const;
+  std::int64_t row_of(const Vec2& q_W) const;
+
+  /// Calls visit(index) for every point in the buckets at Chebyshev distance exactly `ring` from
+  /// bucket (column, row). Every point in ring k lies at least (k − 1)·bucket_size() away from any
+  /// point of the centre bucket.
+  template <class Visit>
+  void for_each_in_ring(std::int64_t column, std::int64_t row, std::int64_t ring, Visit&& visit) const {
+    for (std::int64_t r = row - ring; r <= row + ring; ++r) {
+      if (r < 0 || r >= rows_) continue;
+      const bool edge_row = r == row - ring || r == row + ring;
+      const std::int64_t step = edge_row || ring == 0 ? 1 : 2 * ring;
+      for (std::int64_t c = column - ring; c <= column + ring; c += step) {
+        if (c < 0 || c >= columns_) continue;
+        const auto bucket = static_cast<std::size_t>(r * columns_ + c);
+        for (std::uint32_t k = start_[bucket]; k < start_[bucket + 1]; ++k) visit(index_[k]);
+      }
+    }
+  }
+
+  /// True when ring `ring` around (column, row) lies wholly outside the grid.
+  bool ring_outside(std::int64_t column, std::int64_t row, std::int64_t ring) const {
+    return column - ring < 0 && column + ring >= columns_ && row - ring < 0 && row + ring >= rows_;
+  }
+
+ private:
+  Vec2 origin_W_ = Vec2::Zero();
+  double bucket_m_ = 1.0;
+  std::int64_t columns_ = 1, rows_ = 1;
+  std::vector<std::uint32_t> start_;  // bucket b holds index_[start_[b] .. start_[b+1])
+  std::vector<std::uint32_t> index_;
+};
+
+}  // namespace voroswarm

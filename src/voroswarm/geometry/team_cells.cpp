@@ -1,0 +1,61 @@
+#include "voroswarm/geometry/team_cells.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "voroswarm/geometry/internal/clip_polygon.hpp"
+#include "voroswarm/geometry/limited_cell.hpp"
+#include "voroswarm/geometry/spatial_grid.hpp"
+
+namespace voroswarm {
+
+void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                      std::vector<Cell>& cells) {
+  cells.resize(positions_W.size());
+  if (positions_W.empty()) return;
+  const bool limited = std::isfinite(range_m);
+  const double reach_sq = limited ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
+  const SpatialGrid grid(positions_W, SpatialGrid::default_bucket_size(positions_W));
+  const double h = grid.bucket_size();
+
+  internal::ClipPolygon polygon;
+  std::vector<std::pair<double, std::uint32_t>> ring_points;
+  for (std::size_t i = 0; i < positions_W.size(); ++i) {
+    const Vec2& p = positions_W[i];
+    const auto self = static_cast<std::int32_t>(i);
+    Cell& cell = cells[i];
+    cell.clear();
+    cell.center_W = p;
+    cell.radius_m = range_m;
+    polygon.reset(domain, geometric_tolerance(domain, p));
+    double cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p));
+    const std::int64_t column = grid.column_of(p), row = grid.row_of(p);
+    // Rings 0 and 1 together, then one ring at a time until the next ring is out of reach.
+    for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
+      ring_points.clear();
+      auto collect = [&](std::uint32_t j) {
+        if (j == i) return;
+        const double d_sq = (positions_W[j] - p).squaredNorm();
+        if (d_sq < cut_sq) ring_points.emplace_back(d_sq, j);
+      };
+      grid.for_each_in_ring(column, row, ring, collect);
+      if (ring == 0) grid.for_each_in_ring(column, row, ++ring, collect);
+      std::sort(ring_points.begin(), ring_points.end());
+      for (const auto& [d_sq, j] : ring_points) {
+        if (d_sq >= cut_sq) break;
+        if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(j), positions_W[j])) break;
+        cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p));
+      }
+      const double next_ring_distance = static_cast<double>(ring) * h;
+      if (next_ring_distance * next_ring_distance >= cut_sq || grid.ring_outside(column, row, ring + 1)) break;
+    }
+    if (polygon.empty()) continue;
+    if (limited) {
+      polygon.emit_intersection_with_disk(p, range_m, cell);
+    } else {
+      polygon.emit(cell);
+    }
+  }
+}
+
+}  // namespace voroswarm

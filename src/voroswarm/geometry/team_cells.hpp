@@ -1,0 +1,17 @@
+#pragma once
+// The observer's view and the simulator's fast path: every agent's cell from the true positions
+// of the whole team, in near-linear time. Each cell is exactly what build_cell() gives an agent
+// that knows every other agent; the grid only decides which of them can matter.
+#include <span>
+#include <vector>
+
+#include "voroswarm/geometry/cell.hpp"
+#include "voroswarm/geometry/convex_polygon.hpp"
+
+namespace voroswarm {
+
+/// cells[i] = V_i ∩ Q ∩ B(p_i, r) with agent ids equal to indices; range_m may be kUnlimitedRange.
+void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                      std::vector<Cell>& cells);
+
+}  // namespace voroswarm

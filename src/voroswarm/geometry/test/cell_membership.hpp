@@ -1,0 +1,50 @@
+#pragma once
+// Test oracles: is q in the cell as stored, and is q in V_i ∩ Q ∩ B(p_i, r) by the definition.
+#include <cmath>
+#include <optional>
+#include <span>
+
+#include "voroswarm/geometry/cell.hpp"
+#include "voroswarm/geometry/convex_polygon.hpp"
+
+namespace voroswarm::testing {
+
+/// Membership in the stored boundary: left of every straight piece, inside the circle if arcs.
+inline bool inside_stored(const Cell& cell, const Vec2& q) {
+  if (cell.full_disk) return (q - cell.center_W).norm() <= cell.radius_m;
+  if (cell.empty()) return false;
+  bool has_arc = false;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    if (cell.is_arc(k)) {
+      has_arc = true;
+      continue;
+    }
+    const Vec2 edge = cell.piece_end(k) - cell.piece_start(k);
+    if (edge.norm() < 1e-12) continue;
+    if (cross(edge, q - cell.piece_start(k)) < 0.0) return false;
+  }
+  return !has_arc || (q - cell.center_W).norm() <= cell.radius_m;
+}
+
+/// Membership by definition (2.1 with the range); nullopt when q is within `margin` of a
+/// boundary, where the two answers may honestly differ.
+inline std::optional<bool> inside_by_definition(const ConvexPolygon& domain, std::span<const Vec2> team, std::size_t i,
+                                                double range, const Vec2& q, double margin) {
+  const double to_domain = domain.signed_distance(q);
+  if (std::abs(to_domain) < margin) return std::nullopt;
+  bool inside = to_domain > 0.0;
+  const double own = (q - team[i]).norm();
+  if (std::isfinite(range)) {
+    if (std::abs(own - range) < margin) return std::nullopt;
+    inside = inside && own < range;
+  }
+  for (std::size_t j = 0; j < team.size(); ++j) {
+    if (j == i) continue;
+    const double other = (q - team[j]).norm();
+    if (std::abs(other - own) < margin) return std::nullopt;
+    inside = inside && own < other;
+  }
+  return inside;
+}
+
+}  // namespace voroswarm::testing

@@ -1,0 +1,165 @@
+#include "voroswarm/geometry/limited_cell.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "voroswarm/geometry/test/cell_membership.hpp"
+
+namespace voroswarm {
+namespace {
+
+std::vector<NeighbourPosition> everyone_but(std::span<const Vec2> team, std::size_t self) {
+  std::vector<NeighbourPosition> out;
+  for (std::size_t j = 0; j < team.size(); ++j)
+    if (j != self) out.push_back({static_cast<std::int32_t>(j), team[j]});
+  return out;
+}
+
+Cell cell_of(const ConvexPolygon& q, std::span<const Vec2> team, std::size_t i, double r) {
+  CellWorkspace ws;
+  Cell cell;
+  const auto others = everyone_but(team, i);
+  build_cell(q, static_cast<std::int32_t>(i), team[i], others, r, ws, cell);
+  return cell;
+}
+
+void expect_finite(const Cell& cell) {
+  for (const Vec2& v : cell.vertices_W) ASSERT_TRUE(v.allFinite());
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    if (cell.is_arc(k)) {
+      ASSERT_TRUE(std::isfinite(arc_sweep(cell, k)));
+    }
+  }
+}
+
+TEST(LimitedCell, SingleAgentWithoutRangeIsTheDomain) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
+  const std::vector<Vec2> team = {{10, 10}};
+  const Cell cell = cell_of(q, team, 0, kUnlimitedRange);
+  ASSERT_EQ(cell.piece_count(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(cell.vertices_W[k], q.vertex(k));
+    EXPECT_EQ(cell.labels[k], kDomainEdge);
+  }
+}
+
+TEST(LimitedCell, RangeBelowEveryNeighbourDistanceGivesTheFullDisk) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
+  const std::vector<Vec2> team = {{25, 25}, {40, 25}, {25, 5}};
+  const Cell cell = cell_of(q, team, 0, 5.0);
+  EXPECT_TRUE(cell.full_disk);
+  EXPECT_EQ(cell.piece_count(), 0u);
+}
+
+TEST(LimitedCell, RangeContainingTheDomainGivesThePolygon) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const std::vector<Vec2> team = {{2, 5}, {8, 5}};
+  const Cell cell = cell_of(q, team, 0, 1e6);
+  ASSERT_EQ(cell.piece_count(), 4u);
+  int bisector_pieces = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_FALSE(cell.is_arc(k));
+    if (cell.labels[k] == 1) {
+      ++bisector_pieces;
+      EXPECT_DOUBLE_EQ(cell.piece_start(k).x(), 5.0);
+      EXPECT_DOUBLE_EQ(cell.piece_end(k).x(), 5.0);
+    }
+  }
+  EXPECT_EQ(bisector_pieces, 1);
+}
+
+TEST(LimitedCell, VertexExactlyOnTheCircleGivesAQuarterDisk) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 1, 1);
+  const std::vector<Vec2> team = {{0, 0}};
+  const Cell cell = cell_of(q, team, 0, 1.0);
+  ASSERT_EQ(cell.piece_count(), 3u);
+  int arcs = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!cell.is_arc(k)) continue;
+    ++arcs;
+    EXPECT_NEAR(arc_sweep(cell, k), std::numbers::pi / 2, 1e-12);
+  }
+  EXPECT_EQ(arcs, 1);
+}
+
+TEST(LimitedCell, SingleChordCutsTheDiskOnce) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const std::vector<Vec2> team = {{5, 1}};
+  const Cell cell = cell_of(q, team, 0, 2.0);  // only the bottom edge y = 0 cuts the disk
+  ASSERT_EQ(cell.piece_count(), 2u);
+  const std::size_t arc = cell.is_arc(0) ? 0 : 1;
+  EXPECT_NEAR(arc_sweep(cell, arc), 2 * std::numbers::pi - 2 * std::acos(0.5), 1e-12);
+}
+
+TEST(LimitedCell, CoincidentAgentsSplitTheirCellIntoComplementaryHalves) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const std::vector<Vec2> team = {{4, 4}, {4, 4}};
+  const Cell a = cell_of(q, team, 0, kUnlimitedRange);
+  const Cell b = cell_of(q, team, 1, kUnlimitedRange);
+  ASSERT_FALSE(a.empty());
+  ASSERT_FALSE(b.empty());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 10);
+  int in_a = 0, in_b = 0;
+  for (int s = 0; s < 2000; ++s) {
+    const Vec2 x(u(rng), u(rng));
+    const bool ia = testing::inside_stored(a, x), ib = testing::inside_stored(b, x);
+    EXPECT_NE(ia, ib) << "point " << x.transpose() << " in both or neither";
+    in_a += ia;
+    in_b += ib;
+  }
+  EXPECT_GT(in_a, 100);
+  EXPECT_GT(in_b, 100);
+}
+
+TEST(LimitedCell, AgentFarOutsideTheDomainWithANeighbourInsideHasAnEmptyCell) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const std::vector<Vec2> team = {{100, 5}, {9, 5}};
+  EXPECT_TRUE(cell_of(q, team, 0, kUnlimitedRange).empty());
+  EXPECT_TRUE(cell_of(q, team, 0, 20.0).empty());
+}
+
+// Property test: for random teams (some agents outside Q, clustered, collinear, coincident), the
+// stored cell and the definition agree at random sample points away from boundaries.
+class RandomTeams : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomTeams, StoredCellMatchesTheDefinition) {
+  const int family = GetParam();
+  std::mt19937_64 rng(1234 + family);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::vector<Vec2> hexagon = {{0, 0}, {40, -5}, {60, 15}, {50, 45}, {15, 50}, {-5, 25}};
+  const auto q = ConvexPolygon::from_vertices(hexagon);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + static_cast<int>(unit(rng) * 25);
+    std::vector<Vec2> team;
+    for (int k = 0; k < n; ++k) {
+      switch (family) {
+        case 0: team.emplace_back(-10 + 80 * unit(rng), -15 + 75 * unit(rng)); break;     // some outside
+        case 1: team.emplace_back(25 + 3 * unit(rng), 20 + 3 * unit(rng)); break;          // clustered
+        case 2: team.emplace_back(5 + 2.0 * k, 5 + 1.5 * k); break;                         // collinear
+        default: team.emplace_back(std::round(10 + 30 * unit(rng)), std::round(10 + 30 * unit(rng)));  // ties
+      }
+    }
+    const double ranges[] = {kUnlimitedRange, 0.5, 3.0, 12.0, 35.0, 1e4};
+    const double r = ranges[trial % 6];
+    for (std::size_t i = 0; i < team.size(); ++i) {
+      const Cell cell = cell_of(q, team, i, r);
+      expect_finite(cell);
+      for (int s = 0; s < 150; ++s) {
+        const Vec2 x(-10 + 80 * unit(rng), -15 + 75 * unit(rng));
+        const auto truth = testing::inside_by_definition(q, team, i, r, x, 1e-7);
+        if (!truth) continue;
+        ASSERT_EQ(testing::inside_stored(cell, x), *truth)
+            << "family " << family << " trial " << trial << " agent " << i << " r " << r << " at " << x.transpose();
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, RandomTeams, ::testing::Values(0, 1, 2, 3));
+
+}  // namespace
+}  // namespace voroswarm

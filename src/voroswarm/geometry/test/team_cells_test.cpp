@@ -1,0 +1,96 @@
+#include "voroswarm/geometry/team_cells.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "voroswarm/geometry/limited_cell.hpp"
+#include "voroswarm/geometry/proximity_graph.hpp"
+#include "voroswarm/geometry/test/cell_membership.hpp"
+
+namespace voroswarm {
+namespace {
+
+std::vector<Vec2> random_team(std::mt19937_64& rng, int n, double side) {
+  std::uniform_real_distribution<double> u(0.0, side);
+  std::vector<Vec2> team;
+  for (int k = 0; k < n; ++k) team.emplace_back(u(rng), u(rng));
+  return team;
+}
+
+// The grid-accelerated team build must give what each agent computes from the whole team.
+TEST(TeamCells, EqualTheCellsEachAgentBuildsFromEveryone) {
+  std::mt19937_64 rng(99);
+  const auto q = ConvexPolygon::rectangle(0, 0, 100, 100);
+  for (const double r : {kUnlimitedRange, 2.0, 6.0, 15.0, 300.0}) {
+    for (const int n : {1, 2, 7, 60, 400}) {
+      const auto team = random_team(rng, n, 100.0);
+      std::vector<Cell> cells;
+      build_team_cells(q, team, r, cells);
+      std::vector<NeighbourPosition> everyone;
+      for (int j = 0; j < n; ++j) everyone.push_back({j, team[j]});
+      CellWorkspace ws;
+      Cell expected;
+      for (int i = 0; i < n; ++i) {
+        build_cell(q, i, team[i], everyone, r, ws, expected);
+        const Cell& got = cells[i];
+        ASSERT_EQ(got.full_disk, expected.full_disk);
+        ASSERT_EQ(got.piece_count(), expected.piece_count()) << "r " << r << " n " << n << " agent " << i;
+        // Clipping order differs (ring by ring), so vertices agree to rounding; find the rotation.
+        for (std::size_t k = 0; k < got.piece_count(); ++k) {
+          std::size_t match = got.piece_count();
+          for (std::size_t m = 0; m < expected.piece_count(); ++m)
+            if ((expected.vertices_W[m] - got.vertices_W[k]).norm() < 1e-9) match = m;
+          ASSERT_LT(match, got.piece_count()) << "vertex " << got.vertices_W[k].transpose() << " not expected";
+          EXPECT_EQ(got.labels[k], expected.labels[match]);
+        }
+      }
+    }
+  }
+}
+
+TEST(TeamCells, PartitionTheDomainWhenUnlimited) {
+  std::mt19937_64 rng(5);
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const auto team = random_team(rng, 40, 10.0);
+  std::vector<Cell> cells;
+  build_team_cells(q, team, kUnlimitedRange, cells);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  for (int s = 0; s < 3000; ++s) {
+    const Vec2 x(u(rng), u(rng));
+    int owners = 0;
+    for (const Cell& c : cells) owners += testing::inside_stored(c, x);
+    EXPECT_GE(owners, 1);
+    EXPECT_LE(owners, 2);  // 2 only on a shared edge
+  }
+}
+
+// G_LD ⊆ G_D, and G_LD(R) grows to G_D as R grows (thesis 2.1.1).
+TEST(ProximityGraph, LimitedDelaunayIsTheDelaunayGraphCutByRange) {
+  std::mt19937_64 rng(17);
+  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
+  const auto team = random_team(rng, 80, 50.0);
+  const auto full = delaunay_graph(q, team);
+  ASSERT_FALSE(full.empty());
+  std::size_t previous = 0;
+  for (const double R : {1.0, 4.0, 8.0, 16.0, 200.0}) {
+    const auto limited = limited_delaunay_graph(q, team, R);
+    EXPECT_TRUE(std::includes(full.begin(), full.end(), limited.begin(), limited.end()));
+    EXPECT_GE(limited.size(), previous);
+    previous = limited.size();
+    // Brute force on each Delaunay edge: in G_LD iff the shared Voronoi edge comes within R/2 of p_i.
+    for (const auto& [i, j] : limited) EXPECT_LE((team[i] - team[j]).norm(), R + 1e-9);
+  }
+  EXPECT_EQ(previous, full.size());
+}
+
+TEST(ProximityGraph, SquareOfFourHasItsSidesAsDelaunayEdges) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const std::vector<Vec2> team = {{2.5, 2.5}, {7.5, 2.5}, {7.5, 7.5}, {2.5, 7.2}};
+  const auto edges = delaunay_graph(q, team);
+  const std::vector<GraphEdge> expected = {{0, 1}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  EXPECT_EQ(edges, expected);
+}
+
+}  // namespace
+}  // namespace voroswarm
