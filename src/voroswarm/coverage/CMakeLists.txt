@@ -1,0 +1,4 @@
+voroswarm_module(coverage
+  SOURCES control_law.cpp agent_step.cpp metrics.cpp
+  DEPS voroswarm::density voroswarm::geometry
+  TESTS test/control_law_test.cpp test/metrics_test.cpp)

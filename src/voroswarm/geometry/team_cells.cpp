@@ -9,9 +9,12 @@
 
 namespace voroswarm {
 
-void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
-                      std::vector<Cell>& cells) {
-  cells.resize(positions_W.size());
+namespace {
+
+// Builds each agent's cell into cell_for(i) and then calls done(i).
+template <class CellFor, class Done>
+void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m, CellFor&& cell_for,
+                Done&& done) {
   if (positions_W.empty()) return;
   const bool limited = std::isfinite(range_m);
   const double reach_sq = limited ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
@@ -23,7 +26,7 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
   for (std::size_t i = 0; i < positions_W.size(); ++i) {
     const Vec2& p = positions_W[i];
     const auto self = static_cast<std::int32_t>(i);
-    Cell& cell = cells[i];
+    Cell& cell = cell_for(i);
     cell.clear();
     cell.center_W = p;
     cell.radius_m = range_m;
@@ -49,13 +52,30 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
       const double next_ring_distance = static_cast<double>(ring) * h;
       if (next_ring_distance * next_ring_distance >= cut_sq || grid.ring_outside(column, row, ring + 1)) break;
     }
-    if (polygon.empty()) continue;
-    if (limited) {
-      polygon.emit_intersection_with_disk(p, range_m, cell);
-    } else {
-      polygon.emit(cell);
+    if (!polygon.empty()) {
+      if (limited) {
+        polygon.emit_intersection_with_disk(p, range_m, cell);
+      } else {
+        polygon.emit(cell);
+      }
     }
+    done(i);
   }
+}
+
+}  // namespace
+
+void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                      std::vector<Cell>& cells) {
+  cells.resize(positions_W.size());
+  team_cells(domain, positions_W, range_m, [&](std::size_t i) -> Cell& { return cells[i]; }, [](std::size_t) {});
+}
+
+void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                        const std::function<void(std::size_t, const Cell&)>& visit) {
+  Cell buffer;
+  team_cells(domain, positions_W, range_m, [&](std::size_t) -> Cell& { return buffer; },
+             [&](std::size_t i) { visit(i, buffer); });
 }
 
 }  // namespace voroswarm

@@ -2,6 +2,7 @@
 // The observer's view and the simulator's fast path: every agent's cell from the true positions
 // of the whole team, in near-linear time. Each cell is exactly what build_cell() gives an agent
 // that knows every other agent; the grid only decides which of them can matter.
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -13,5 +14,9 @@ namespace voroswarm {
 /// cells[i] = V_i ∩ Q ∩ B(p_i, r) with agent ids equal to indices; range_m may be kUnlimitedRange.
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                       std::vector<Cell>& cells);
+
+/// The same cells one at a time, visit(i, cell), reusing one buffer: no per-agent storage.
+void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                        const std::function<void(std::size_t, const Cell&)>& visit);
 
 }  // namespace voroswarm

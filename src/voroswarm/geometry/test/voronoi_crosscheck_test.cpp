@@ -94,8 +94,8 @@ void cross_check(const ConvexPolygon& q, const std::vector<Vec2>& sites) {
       const Segment piece{cells[i].piece_start(k), cells[i].piece_end(k)};
       if ((piece.second - piece.first).norm() < 1e3 * tol) continue;
       ++ours;
-      const auto key = std::minmax(static_cast<int>(i), j);
-      const auto it = reference.find({key.first, key.second});
+      const std::pair<int, int> key{std::min(static_cast<int>(i), j), std::max(static_cast<int>(i), j)};
+      const auto it = reference.find(key);
       ASSERT_NE(it, reference.end()) << "our edge " << i << "-" << j << " is not in Boost's diagram";
       EXPECT_TRUE(same_segment(piece, it->second, tol)) << "edge " << i << "-" << j;
     }

@@ -1,0 +1,10 @@
+#pragma once
+// The built-in default: the 7-drone, 50 × 50 m field test of thesis 3.2.2 with r = 50 m.
+#include <string_view>
+
+namespace voroswarm::apps {
+
+extern const std::string_view kDefaultScenarioYaml;
+extern const std::string_view kDefaultPositionsCsv;
+
+}  // namespace voroswarm::apps

@@ -1,0 +1,84 @@
+// `voroswarm eval`: the observer's metrics and per-agent cells of one team configuration.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "apps/commands.hpp"
+#include "apps/default_scenario.hpp"
+#include "voroswarm/coverage/metrics.hpp"
+#include "voroswarm/sim/scenario.hpp"
+
+namespace voroswarm::apps {
+namespace {
+
+struct EvalOptions {
+  std::string scenario_path;
+  std::string positions_path;
+  int indent = 2;
+};
+
+nlohmann::json number_or_null(std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+nlohmann::json evaluate(const CoverageScenario& scenario, const std::vector<AgentPosition>& agents) {
+  std::vector<Vec2> positions;
+  for (const AgentPosition& a : agents) positions.push_back(a.p_W);
+  CoverageObserver observer(scenario.domain, scenario.density, scenario.range_m);
+  const CoverageMetrics& m = observer.evaluate(positions);
+  nlohmann::json out;
+  out["n"] = agents.size();
+  out["range"] = std::isfinite(scenario.range_m) ? nlohmann::json(scenario.range_m) : nlohmann::json(nullptr);
+  out["H"] = m.H;
+  out["A"] = m.A;
+  out["E"] = number_or_null(m.E);
+  out["cvt_error"] = m.cvt_error_m;
+  nlohmann::json& list = out["agents"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const AgentCellSummary& cell = m.agents[i];
+    list.push_back({{"id", agents[i].id},
+                    {"area", cell.area_m2},
+                    {"mass", cell.mass},
+                    {"centroid", {cell.centroid_W.x(), cell.centroid_W.y()}}});
+  }
+  return out;
+}
+
+int run_eval(const EvalOptions& options) {
+  try {
+    const bool builtin = options.scenario_path.empty();
+    if (builtin != options.positions_path.empty())
+      throw ScenarioError("eval: give both --scenario and --positions, or neither for the built-in default");
+    const CoverageScenario scenario = builtin ? parse_coverage_scenario(kDefaultScenarioYaml, "(built-in default scenario)")
+                                              : load_coverage_scenario(options.scenario_path);
+    const std::vector<AgentPosition> agents = builtin ? parse_positions_csv(kDefaultPositionsCsv, "(built-in default positions)")
+                                                      : read_positions_csv(options.positions_path);
+    nlohmann::json out = evaluate(scenario, agents);
+    out["scenario"] = builtin ? "(built-in default: thesis 3.2.2 field test, 7 drones, r = 50 m)" : options.scenario_path;
+    std::cout << out.dump(options.indent) << "\n";
+    return 0;
+  } catch (const ScenarioError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+void register_eval(CLI::App& app) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* eval = app.add_subcommand("eval", "Coverage metrics H, A, E, CVT error and per-agent cells of a configuration");
+  eval->add_option("--scenario", options->scenario_path, "Scenario YAML (domain, density, sensing range)");
+  eval->add_option("--positions", options->positions_path, "CSV with header id,x,y");
+  eval->add_option("--indent", options->indent, "JSON indentation (-1: one line)")->capture_default_str();
+  eval->callback([options]() {
+    const int status = run_eval(*options);
+    if (status != 0) throw CLI::RuntimeError(status);
+  });
+}
+
+}  // namespace voroswarm::apps

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+find_package(CGAL REQUIRED)
+add_executable(coverage_bench coverage_bench.cpp)
+target_link_libraries(coverage_bench PRIVATE voroswarm::coverage benchmark::benchmark CGAL::CGAL)
+voroswarm_warnings(coverage_bench)
+# CGAL's headers do not build warning-free under -Wconversion -Wshadow.
+target_compile_options(coverage_bench PRIVATE -Wno-conversion -Wno-shadow)

@@ -1,0 +1,102 @@
+// Coverage kernels against CGAL's plain 2-D Delaunay triangulation of the same points.
+//   BM_AgentCell      one agent: limited cell from its neighbours + 4-Gaussian mass and centroid
+//   BM_TeamStep       every agent: own limited cell, centroid and command (the observer-side fast
+//                     path; each cell is what the agent would compute from its neighbours)
+//   BM_CgalDelaunay   CGAL Delaunay_triangulation_2 (Epick), range insert with spatial sort
+// n random agents in a square of side 10·√n m (one per 100 m²), r = 8 m: about 8 agents within
+// 2r, 6 Voronoi neighbours. Run: build/release/bench/coverage_bench --benchmark_filter=...
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+#include "voroswarm/coverage/agent_step.hpp"
+#include "voroswarm/geometry/spatial_grid.hpp"
+#include "voroswarm/geometry/team_cells.hpp"
+
+namespace voroswarm {
+namespace {
+
+constexpr double kRange_m = 8.0;
+
+struct World {
+  ConvexPolygon domain;
+  Density density;
+  std::vector<Vec2> positions;
+  CoverageProblem problem() const { return {&domain, &density, kRange_m, {}}; }
+};
+
+World make_world(std::size_t n) {
+  const double side = 10.0 * std::sqrt(static_cast<double>(n));
+  World w{ConvexPolygon::rectangle(0, 0, side, side), {}, {}};
+  w.density.uniform_weight = 0.0;
+  const double sigma = side / 8.0;
+  for (const Vec2& mean : {Vec2(0.25, 0.25), Vec2(0.75, 0.3), Vec2(0.5, 0.75), Vec2(0.2, 0.7)})
+    w.density.gaussians.push_back(Gaussian::isotropic(side * mean, sigma, 1.0));
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(0.0, side);
+  w.positions.resize(n);
+  for (Vec2& p : w.positions) p = {u(rng), u(rng)};
+  return w;
+}
+
+void BM_AgentCell(benchmark::State& state) {
+  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+  const CoverageProblem problem = w.problem();
+  const SpatialGrid grid(w.positions, 2.0 * kRange_m);
+  // Each agent's LocalView: every agent within 2r, as a perfect radio of that range would deliver.
+  std::vector<LocalView> views(std::min<std::size_t>(w.positions.size(), 4096));
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    views[i].self_id = static_cast<std::int32_t>(i);
+    views[i].p_W = w.positions[i];
+    for (std::int64_t ring = 0; ring <= 1; ++ring)
+      grid.for_each_in_ring(grid.column_of(w.positions[i]), grid.row_of(w.positions[i]), ring, [&](std::uint32_t j) {
+        if (j != i && (w.positions[j] - w.positions[i]).norm() < 2 * kRange_m)
+          views[i].neighbours.push_back({static_cast<std::int32_t>(j), w.positions[j]});
+      });
+  }
+  CellWorkspace workspace;
+  Cell cell;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(agent_step(problem, views[k], workspace, cell));
+    k = k + 1 == views.size() ? 0 : k + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_TeamStep(benchmark::State& state) {
+  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+  const CoverageProblem problem = w.problem();
+  std::vector<Vec2> velocity(w.positions.size());
+  for (auto _ : state) {
+    for_each_team_cell(w.domain, w.positions, kRange_m, [&](std::size_t i, const Cell& cell) {
+      velocity[i] = command_for_cell(problem, w.positions[i], cell).velocity_W;
+    });
+    benchmark::DoNotOptimize(velocity.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_CgalDelaunay(benchmark::State& state) {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+  std::vector<Kernel::Point_2> points;
+  for (const Vec2& p : w.positions) points.emplace_back(p.x(), p.y());
+  for (auto _ : state) {
+    CGAL::Delaunay_triangulation_2<Kernel> dt(points.begin(), points.end());
+    benchmark::DoNotOptimize(dt.number_of_faces());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+BENCHMARK(BM_AgentCell)->Arg(100)->Arg(10'000)->Arg(1'000'000);
+BENCHMARK(BM_TeamStep)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalDelaunay)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace voroswarm
+
+BENCHMARK_MAIN();

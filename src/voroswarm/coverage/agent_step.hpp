@@ -1,0 +1,52 @@
+#pragma once
+// What one agent does each control tick, from its LocalView only (DESIGN.md, "the one rule"):
+// build its limited cell, integrate the density over it, steer to the centroid.
+#include <cstdint>
+#include <vector>
+
+#include "voroswarm/coverage/control_law.hpp"
+#include "voroswarm/density/moments.hpp"
+#include "voroswarm/geometry/limited_cell.hpp"
+
+namespace voroswarm {
+
+/// Everything agent i knows at a tick: its own position estimate and the neighbours it heard.
+struct LocalView {
+  std::int32_t self_id = 0;
+  Vec2 p_W = Vec2::Zero();                     ///< own position estimate [m]
+  std::vector<NeighbourPosition> neighbours;   ///< last known neighbour positions [m]
+};
+
+enum class TargetKind : std::uint8_t {
+  density_centroid,  ///< C of eq. (2.7)
+  area_centroid,     ///< the cell carries no density mass: spread out geometrically instead
+  none,              ///< the cell is empty (agent outside Q, behind its neighbours): hold still
+};
+
+struct CoverageCommand {
+  Vec2 velocity_W = Vec2::Zero();  ///< u [m/s]
+  Vec2 target_W = Vec2::Zero();    ///< the point steered to [m]
+  TargetKind target = TargetKind::none;
+  double mass = 0.0;               ///< M of the cell
+  double area_m2 = 0.0;
+};
+
+/// The coverage mission as every agent knows it.
+struct CoverageProblem {
+  const ConvexPolygon* domain = nullptr;
+  const Density* density = nullptr;
+  double range_m = kUnlimitedRange;
+  ControlLawParams law;
+};
+
+/// Target point of a cell: its density centroid when the density mass is a normal positive
+/// number, else its area centroid (so agents where φ vanishes still spread out), else none.
+TargetKind choose_target(const CellMoments& density_moments, const CellMoments& area_moments, Vec2& target_W);
+
+/// One agent's tick. `cell` and `workspace` are the agent's reusable buffers.
+CoverageCommand agent_step(const CoverageProblem& problem, const LocalView& view, CellWorkspace& workspace, Cell& cell);
+
+/// The same from a cell already built (the simulator's fast path builds all cells at once).
+CoverageCommand command_for_cell(const CoverageProblem& problem, const Vec2& p_W, const Cell& cell);
+
+}  // namespace voroswarm

@@ -1,0 +1,64 @@
+#include "voroswarm/coverage/metrics.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "voroswarm/coverage/agent_step.hpp"
+#include "voroswarm/density/moments.hpp"
+#include "voroswarm/geometry/team_cells.hpp"
+
+namespace voroswarm {
+namespace {
+
+Cell domain_as_cell(const ConvexPolygon& domain) {
+  Cell cell;
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& v : domain.vertices()) mean += v;
+  cell.center_W = mean / static_cast<double>(domain.size());
+  cell.radius_m = kUnlimitedRange;
+  cell.vertices_W = domain.vertices();
+  cell.labels.assign(domain.size(), kDomainEdge);
+  return cell;
+}
+
+}  // namespace
+
+CoverageObserver::CoverageObserver(const ConvexPolygon& domain, const Density& density, double range_m)
+    : domain_(domain), density_(density), range_m_(range_m) {
+  domain_mass_ = cell_moments(domain_as_cell(domain), density, false).mass;
+}
+
+const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> positions_W) {
+  const std::size_t n = positions_W.size();
+  CoverageMetrics& m = metrics_;
+  m = CoverageMetrics{};
+  m.agents.resize(n);
+  build_team_cells(domain_, positions_W, kUnlimitedRange, unlimited_);
+  const bool limited = std::isfinite(range_m_);
+  if (limited) build_team_cells(domain_, positions_W, range_m_, limited_);
+  const std::vector<Cell>& covered = limited ? limited_ : unlimited_;
+
+  double covered_mass = 0.0, covered_area = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    // eq. (3.1): polar moment of the unlimited cell about the agent.
+    if (!unlimited_[i].empty()) m.H -= cell_moments(unlimited_[i], density_).polar_moment_about(positions_W[i]);
+    const Cell& cell = covered[i];
+    AgentCellSummary& agent = m.agents[i];
+    agent.empty = cell.empty();
+    agent.centroid_W = positions_W[i];
+    if (agent.empty) continue;
+    const CellMoments area = uniform_moments(cell);
+    const CellMoments mass = cell_moments(cell, density_, false);
+    agent.area_m2 = area.mass;
+    agent.mass = mass.mass;
+    choose_target(mass, area, agent.centroid_W);
+    covered_mass += mass.mass;
+    covered_area += area.mass;
+    m.cvt_error_m += (positions_W[i] - agent.centroid_W).norm();
+  }
+  m.A = domain_mass_ > 0.0 ? covered_mass / domain_mass_ : 0.0;
+  if (limited && n > 0) m.E = covered_area / (static_cast<double>(n) * std::numbers::pi * range_m_ * range_m_);
+  return m;
+}
+
+}  // namespace voroswarm

@@ -1,0 +1,50 @@
+#pragma once
+// The observer's metrics of a team configuration P (thesis 3.3 and 5.3.2.3). Only the observer,
+// which sees every true position, computes these; no agent does.
+//   H (3.1)      = −Σ_i ∫_{V̄_i} ‖q − p_i‖² φ    over range-unlimited cells V̄_i in Q
+//   A (3.2)      = Σ_i ∫_{V_i} φ / ∫_Q φ       over limited cells V_i = V̄_i ∩ B(p_i, r)
+//   E (3.3)      = Σ_i |V_i| / (n π r²)        (undefined for unlimited range)
+//   E_CVT (5.14) = Σ_i ‖p_i − C_i‖             with C_i the centroid of the limited cell
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "voroswarm/density/density.hpp"
+#include "voroswarm/geometry/cell.hpp"
+#include "voroswarm/geometry/convex_polygon.hpp"
+
+namespace voroswarm {
+
+struct AgentCellSummary {
+  double area_m2 = 0.0;
+  double mass = 0.0;
+  Vec2 centroid_W = Vec2::Zero();  ///< density centroid, or area centroid if the mass is 0 [m]
+  bool empty = false;              ///< the cell is empty (agent outside Q, behind its neighbours)
+};
+
+struct CoverageMetrics {
+  double H = 0.0;
+  double A = 0.0;
+  std::optional<double> E;  ///< nullopt when the range is unlimited
+  double cvt_error_m = 0.0;
+  std::vector<AgentCellSummary> agents;  ///< limited cells, in input order
+};
+
+/// Reusable observer: keeps its cell buffers between calls, and ∫_Q φ, which does not change.
+class CoverageObserver {
+ public:
+  CoverageObserver(const ConvexPolygon& domain, const Density& density, double range_m);
+
+  const CoverageMetrics& evaluate(std::span<const Vec2> positions_W);
+  double domain_mass() const { return domain_mass_; }
+
+ private:
+  ConvexPolygon domain_;
+  Density density_;
+  double range_m_;
+  double domain_mass_ = 0.0;
+  std::vector<Cell> unlimited_, limited_;
+  CoverageMetrics metrics_;
+};
+
+}  // namespace voroswarm

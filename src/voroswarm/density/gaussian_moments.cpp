@@ -1,0 +1,321 @@
+// Exact moments of one Gaussian over a cell, by Green's theorem in whitened coordinates
+// u = L⁻¹(q − μ), where φ = w·g(u), g = exp(−|u|²/2) and dq = det L du. Needed in u-space:
+//   m0 = ∫g,  m1 = ∫u g,  m2 = ∫u uᵀ g.
+// With A = ∮u_x g du_y, B = ∮u_y g du_x, C = ∮u_y g du_y (each a divergence-theorem identity):
+//   m1 = (−∮g du_y, ∮g du_x),  m2 = [[m0 − A, −C], [−C, m0 + B]].
+// Along a straight piece u = h n + s t (unit tangent t, outward normal n, offset h), so
+// g = e^{−h²/2} e^{−s²/2} and every term above is an error function or an exponential.
+// m0 is the flux of a radial field F with div F = g:
+//   near form  F = (1 − e^{−ρ²/2}) u/ρ²  (smooth; per edge [atan x − 2π T(|h|, x)], x = s/|h|),
+//   far form   F = −e^{−ρ²/2} u/ρ²       (singular at 0; per edge −2π sign(h) [T(|h|, x)]),
+// with T Owen's T function. The far form is used when the Gaussian centre lies outside the cell and
+// at least one standard deviation from its boundary: there it avoids summing O(1) angles that
+// cancel to a tiny mass, so the relative accuracy holds far into the tails. Arcs (ellipses in
+// u-space) are integrated with adaptive Gauss–Kronrod on the same integrands.
+#include <boost/math/special_functions/owens_t.hpp>
+#include <boost/math/quadrature/gauss.hpp>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "voroswarm/density/internal/gauss_kronrod.hpp"
+#include "voroswarm/density/moments.hpp"
+
+namespace voroswarm {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;  // m0, m1x, m1y, A, B, C
+using NoPromotion = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kSqrtHalfPi = 1.2533141373155002512;  // √(π/2)
+constexpr double kInvSqrt2 = 0.70710678118654752440;
+constexpr double kFarBoundary = 1.0;   // [σ] boundary clearance that selects the far form
+constexpr double kUnderflow = 38.7;    // [σ] beyond this exp(−ρ²/2) is 0 in double
+constexpr double kArcRelTol = 1e-13;
+
+double owens_t(double h, double a) { return boost::math::owens_t(h, a, NoPromotion()); }
+
+// ∫_{sa}^{sb} e^{−s²/2} ds (sa <= sb), with erfc on a one-sided tail interval so it keeps its digits.
+double gauss_line(double sa, double sb) {
+  if (sa >= 1.0) return kSqrtHalfPi * (std::erfc(sa * kInvSqrt2) - std::erfc(sb * kInvSqrt2));
+  if (sb <= -1.0) return kSqrtHalfPi * (std::erfc(-sb * kInvSqrt2) - std::erfc(-sa * kInvSqrt2));
+  return kSqrtHalfPi * (std::erf(sb * kInvSqrt2) - std::erf(sa * kInvSqrt2));
+}
+
+// ∫_0^{τ_end} e^{−τ} / ((h² + s²) s) dτ with s = √(lo² + 2τ), lo > 2: the far-form edge integral
+// after factoring out e^{−(h² + lo²)/2}. Smooth (nearest singularity at τ <= −2), so fixed
+// Gauss–Legendre panels graded along the exponential give full precision; e^{−40} ends it.
+double far_edge_tail(double h_sq, double lo, double hi) {
+  static const auto& x = boost::math::quadrature::gauss<double, 10>::abscissa();
+  static const auto& w = boost::math::quadrature::gauss<double, 10>::weights();
+  constexpr double kPanels[] = {0.0, 0.5, 1.5, 3.0, 5.0, 8.0, 12.0, 18.0, 26.0, 40.0};
+  const double tau_end = 0.5 * (hi - lo) * (hi + lo);
+  auto f = [&](double tau) {
+    const double s_sq = lo * lo + 2.0 * tau;
+    return std::exp(-tau) / ((h_sq + s_sq) * std::sqrt(s_sq));
+  };
+  double sum = 0.0;
+  for (std::size_t p = 0; p + 1 < std::size(kPanels) && kPanels[p] < tau_end; ++p) {
+    const double a = kPanels[p], b = std::min(kPanels[p + 1], tau_end);
+    const double c = 0.5 * (a + b), half = 0.5 * (b - a);
+    double panel = 0.0;
+    for (std::size_t j = 0; j < x.size(); ++j) panel += w[j] * (f(c - half * x[j]) + f(c + half * x[j]));
+    sum += half * panel;
+  }
+  return sum;
+}
+
+// Flux of the near form (h ψ(h² + s²), ψ(z) = (1 − e^{−z/2})/z, entire) or the far form
+// (−h e^{−z/2}/z, z >= 1 on far edges) through a short edge, by Gauss–Legendre in s. "Short" means
+// len · max(1, ρ_max) <= 1: the integrand then varies by at most e-fold along the edge and is
+// analytic well beyond it, so 10 nodes are exact to rounding. Unlike a difference of Owen's T
+// values, this keeps every digit of the tiny flux through a tiny edge.
+double short_edge_m0(double h, double sa, double sb, bool far) {
+  static const auto& x = boost::math::quadrature::gauss<double, 10>::abscissa();
+  static const auto& w = boost::math::quadrature::gauss<double, 10>::weights();
+  auto flux = [h, far](double s) {
+    const double z = h * h + s * s;
+    if (far) return -std::exp(-0.5 * z) / z;
+    return z > 1e-30 ? -std::expm1(-0.5 * z) / z : 0.5;
+  };
+  const double c = 0.5 * (sa + sb), half = 0.5 * (sb - sa);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < x.size(); ++j) sum += w[j] * (flux(c - half * x[j]) + flux(c + half * x[j]));
+  return h * half * sum;
+}
+
+// Near-form flux through a long edge, closed form: [atan x − 2π T(|h|, x)], x = s/|h|.
+double near_edge_m0(double h, double sa, double sb) {
+  const double ah = std::abs(h);
+  if (ah <= 1e-14 * std::max(std::abs(sa), std::abs(sb))) return 0.0;  // edge through the centre
+  const double xa = sa / ah, xb = sb / ah;
+  return std::copysign((std::atan(xb) - std::atan(xa)) - kTwoPi * (owens_t(ah, xb) - owens_t(ah, xa)), h);
+}
+
+// Far-form flux through a long edge: −h ∫ e^{−(h² + s²)/2} / (h² + s²) ds.
+double far_edge_m0(double h, double sa, double sb) {
+  if (h == 0.0) return 0.0;
+  const double ah = std::abs(h);
+  const bool straddles = sa < 0.0 && sb > 0.0;
+  const double lo = sa >= 0.0 ? sa : -sb, hi = sa >= 0.0 ? sb : -sa;
+  if (straddles || lo <= 2.0) return -std::copysign(kTwoPi * (owens_t(ah, sb / ah) - owens_t(ah, sa / ah)), h);
+  // Both ends beyond s = 2 on one side of the foot point: T(h, ·) is flat there and its
+  // difference would cancel; integrate the tail directly instead.
+  return -h * std::exp(-0.5 * (h * h + lo * lo)) * far_edge_tail(h * h, lo, hi);
+}
+
+double edge_m0(double h, double sa, double sb, bool far) {
+  const double rho_max = std::sqrt(h * h + std::max(sa * sa, sb * sb));
+  if ((sb - sa) * std::max(1.0, rho_max) <= 1.0) return short_edge_m0(h, sa, sb, far);
+  return far ? far_edge_m0(h, sa, sb) : near_edge_m0(h, sa, sb);
+}
+
+void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  if (len == 0.0) return;
+  const Vec2 t = d / len;
+  const Vec2 n(t.y(), -t.x());  // outward for a counter-clockwise boundary
+  const double h = a.dot(n), sa = a.dot(t), sb = sa + len;
+  const double eh = std::exp(-0.5 * h * h);
+  const double e0 = eh * gauss_line(sa, sb);                                          // ∫ g ds
+  // ∫ s g ds = e^{−h²/2} (e^{−sa²/2} − e^{−sb²/2}), factored on the end nearer the foot so the
+  // exponent handed to expm1 is never positive (no overflow, no lost digits).
+  const double spread = 0.5 * len * (sa + sb);  // (sb² − sa²) / 2
+  const double e1 = spread >= 0.0 ? -eh * std::exp(-0.5 * sa * sa) * std::expm1(-spread)
+                                  : eh * std::exp(-0.5 * sb * sb) * std::expm1(spread);
+  const Vec2 ug = h * e0 * n + e1 * t;                                                 // ∫ u g ds
+  acc(0) += edge_m0(h, sa, sb, far);
+  acc(1) -= t.y() * e0;
+  acc(2) += t.x() * e0;
+  acc(3) += t.y() * ug.x();
+  acc(4) += t.x() * ug.y();
+  acc(5) += t.y() * ug.y();
+}
+
+// Arc of the circle (c, r) from angle θ0 over sweep, in u-space u(θ) = u_c + e0 cos θ + e1 sin θ.
+void add_arc(const Vec2& u_centre, const Vec2& e0, const Vec2& e1, double theta0, double sweep, bool far, Vec6& acc) {
+  auto integrand = [&](double theta) {
+    const double c = std::cos(theta), s = std::sin(theta);
+    const Vec2 u = u_centre + c * e0 + s * e1;
+    const Vec2 du = -s * e0 + c * e1;
+    const double rho_sq = u.squaredNorm();
+    const double g = std::exp(-0.5 * rho_sq);
+    double radial;  // F(u)·n ds / dθ divided by u×du
+    if (far) {
+      radial = -g / rho_sq;
+    } else {
+      radial = rho_sq > 1e-20 ? -std::expm1(-0.5 * rho_sq) / rho_sq : 0.5;
+    }
+    Vec6 v;
+    v << radial * cross(u, du), -g * du.y(), g * du.x(), u.x() * g * du.y(), u.y() * g * du.x(), u.y() * g * du.y();
+    return v;
+  };
+  acc += internal::integrate_gauss_kronrod<6>(integrand, theta0, theta0 + sweep, kArcRelTol);
+}
+
+// Distance from q to the arc of circle (c, r) from `from` sweeping counter-clockwise by `sweep`.
+double distance_to_arc(const Vec2& q, const Vec2& c, double r, const Vec2& from, double sweep) {
+  const Vec2 dq = q - c;
+  const Vec2 df = from - c;
+  double along = std::atan2(cross(df, dq), df.dot(dq));
+  if (along < 0.0) along += kTwoPi;
+  if (along <= sweep) return std::abs(dq.norm() - r);
+  const Vec2 to = c + Eigen::Rotation2Dd(sweep) * df;
+  return std::min((q - from).norm(), (q - to).norm());
+}
+
+double distance_to_segment(const Vec2& q, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len_sq = d.squaredNorm();
+  const double t = len_sq > 0.0 ? std::clamp((q - a).dot(d) / len_sq, 0.0, 1.0) : 0.0;
+  return (a + t * d - q).norm();
+}
+
+bool contains(const Cell& cell, const Vec2& q) {
+  if (cell.full_disk) return (q - cell.center_W).norm() <= cell.radius_m;
+  bool arcs = false;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    if (cell.is_arc(k)) {
+      arcs = true;
+    } else if (cross(cell.piece_end(k) - cell.piece_start(k), q - cell.piece_start(k)) < 0.0) {
+      return false;
+    }
+  }
+  return !arcs || (q - cell.center_W).norm() <= cell.radius_m;
+}
+
+// Lower bound on the distance, in standard deviations, from the Gaussian centre to the boundary.
+double boundary_clearance_sigmas(const Cell& cell, const Gaussian& gaussian) {
+  const Eigen::Matrix2d& L_inv = gaussian.cholesky_inverse();
+  const Vec2& mu = gaussian.mean_W();
+  if (cell.full_disk) return std::abs((mu - cell.center_W).norm() - cell.radius_m) / gaussian.sigma_max();
+  double clearance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    if (cell.is_arc(k)) {
+      const double d = distance_to_arc(mu, cell.center_W, cell.radius_m, cell.piece_start(k), arc_sweep(cell, k));
+      clearance = std::min(clearance, d / gaussian.sigma_max());
+    } else {
+      const Vec2 ua = L_inv * (cell.piece_start(k) - mu), ub = L_inv * (cell.piece_end(k) - mu);
+      clearance = std::min(clearance, distance_to_segment(Vec2::Zero(), ua, ub));
+    }
+  }
+  return clearance;
+}
+
+// ∫‖q − o‖² g over the cell by tensor Gauss–Legendre on the fan from o: triangles (o, a, b) by
+// the Duffy map q = s((1 − t) a + t b), sectors in polar coordinates, each split into
+// panels of 8 × 8 nodes. Used for the polar moment when the Green's-theorem
+// route would subtract terms of size (1 + ‖u_o‖²)·m0 to leave one of size diam_u²·m0; with
+// panels >= diam_u · max(1, ρ_max) the integrand varies by at most e-fold across a panel and the
+// rule is exact to rounding.
+double fan_polar_moment(const Cell& cell, const Vec2& w, const Eigen::Matrix2d& L_inv, const Eigen::Matrix2d& LtL,
+                        int panels) {
+  static const auto& x = boost::math::quadrature::gauss<double, 8>::abscissa();
+  static const auto& wt = boost::math::quadrature::gauss<double, 8>::weights();
+  std::array<double, 8> node, weight;  // on [0, 1]
+  for (std::size_t j = 0; j < 4; ++j) {
+    node[j] = 0.5 * (1.0 - x[j]);
+    node[7 - j] = 0.5 * (1.0 + x[j]);
+    weight[j] = weight[7 - j] = 0.5 * wt[j];
+  }
+  // ∫∫ over [0,1]² of f(a, b) on na × nb panels.
+  auto square = [&](int na, int nb, auto&& f) {
+    double sum = 0.0;
+    for (int pa = 0; pa < na; ++pa)
+      for (int pb = 0; pb < nb; ++pb)
+        for (std::size_t i = 0; i < 8; ++i)
+          for (std::size_t j = 0; j < 8; ++j)
+            sum += weight[i] * weight[j] * f((pa + node[i]) / na, (pb + node[j]) / nb);
+    return sum / (na * nb);
+  };
+  auto integrand = [&](const Vec2& q) {
+    const Vec2 v = L_inv * q;
+    return v.dot(LtL * v) * std::exp(-0.5 * (w + v).squaredNorm());
+  };
+  auto sector = [&](double theta0, double sweep) {
+    const double r = cell.radius_m;
+    // At most π/8 of angle per panel: over a long sweep θ ↦ cos θ is far from a polynomial.
+    const int angular = std::max(panels, static_cast<int>(std::ceil(sweep / (std::numbers::pi / 8))));
+    return sweep * r * r * square(angular, panels, [&](double a, double b) {
+             const double theta = theta0 + sweep * a;
+             return b * integrand(r * b * Vec2(std::cos(theta), std::sin(theta)));
+           });
+  };
+  if (cell.full_disk) return sector(0.0, 2.0 * std::numbers::pi);
+  double total = 0.0;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    const Vec2 a = cell.piece_start(k) - cell.center_W, b = cell.piece_end(k) - cell.center_W;
+    if (cell.is_arc(k)) {
+      total += sector(std::atan2(a.y(), a.x()), arc_sweep(cell, k));
+    } else {
+      total += cross(a, b) * square(panels, panels, [&](double s, double t) { return s * integrand(s * ((1.0 - t) * a + t * b)); });
+    }
+  }
+  return total;
+}
+
+}  // namespace
+
+CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool with_polar) {
+  CellMoments out;
+  out.origin_W = cell.center_W;
+  if (cell.empty() || gaussian.weight() == 0.0) return out;
+  const double clearance = boundary_clearance_sigmas(cell, gaussian);
+  const bool centre_inside = contains(cell, gaussian.mean_W());
+  if (!centre_inside && clearance > kUnderflow) return out;
+  const bool far = !centre_inside && clearance >= kFarBoundary;
+
+  const Eigen::Matrix2d& L = gaussian.cholesky();
+  const Eigen::Matrix2d& L_inv = gaussian.cholesky_inverse();
+  const Vec2& mu = gaussian.mean_W();
+  Vec6 acc = Vec6::Zero();
+  const Vec2 u_centre = L_inv * (cell.center_W - mu);
+  const Vec2 e0 = cell.radius_m * L_inv.col(0), e1 = cell.radius_m * L_inv.col(1);
+  if (cell.full_disk) {
+    add_arc(u_centre, e0, e1, 0.0, kTwoPi, far, acc);
+  } else {
+    for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+      if (cell.is_arc(k)) {
+        const Vec2 from = cell.piece_start(k) - cell.center_W;
+        add_arc(u_centre, e0, e1, std::atan2(from.y(), from.x()), arc_sweep(cell, k), far, acc);
+      } else {
+        // Vertices as u_centre + L⁻¹(q − o): every vertex shares the one rounding of u_centre
+        // (a rigid shift), so the cell's shape keeps its digits even far out in the tails.
+        add_segment(u_centre + L_inv * (cell.piece_start(k) - cell.center_W),
+                    u_centre + L_inv * (cell.piece_end(k) - cell.center_W), far, acc);
+      }
+    }
+  }
+  // With the far form the flux misses the 2π of a centre inside; far implies outside, so nothing.
+  const double m0 = acc(0);
+  const Vec2 m1(acc(1), acc(2));
+  Eigen::Matrix2d m2;
+  m2 << m0 - acc(3), -acc(5), -acc(5), m0 + acc(4);
+
+  const double jacobian = gaussian.weight() * gaussian.cholesky_determinant();
+  const Vec2 delta = mu - out.origin_W;
+  const Vec2 L_m1 = L * m1;
+  out.mass = jacobian * m0;
+  out.first = jacobian * (delta * m0 + L_m1);
+  if (!with_polar) return out;
+  // Green's route subtracts terms of size (1 + |u_o|²) m0 to leave one of size diam_u² m0; when
+  // that would cost more than a digit, integrate the polar moment directly on the fan instead.
+  double extent_u = 0.0;
+  for (const Vec2& v : cell.vertices_W) extent_u = std::max(extent_u, (L_inv * (v - cell.center_W)).norm());
+  if (cell.full_disk || std::any_of(cell.labels.begin(), cell.labels.end(), [](std::int32_t l) { return l == kArcPiece; }))
+    extent_u = std::max(extent_u, cell.radius_m / gaussian.sigma_min());
+  const double rho_max = u_centre.norm() + extent_u;
+  const double cancellation = (1.0 + u_centre.squaredNorm()) / std::max(extent_u * extent_u, 1e-300);
+  const double panels = std::ceil(extent_u * std::max(1.0, rho_max));
+  if (cancellation > 10.0 && panels <= 16.0) {
+    out.second = gaussian.weight() * fan_polar_moment(cell, u_centre, L_inv, L.transpose() * L, static_cast<int>(panels));
+  } else {
+    out.second = jacobian * (delta.squaredNorm() * m0 + 2.0 * delta.dot(L_m1) + (L * m2 * L.transpose()).trace());
+  }
+  return out;
+}
+
+}  // namespace voroswarm

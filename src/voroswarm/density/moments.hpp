@@ -1,0 +1,34 @@
+#pragma once
+// Mass, first moment and polar moment of a density over a cell (thesis eqs. 2.5, 2.7):
+//   M = ∫ φ,   C = (1/M) ∫ q φ,   J_z = ∫ ‖q − z‖² φ.
+// Uniform parts use closed forms for triangles and circular sectors; Gaussian parts reduce to line
+// integrals along the boundary by Green's theorem (see gaussian_moments.cpp).
+#include "voroswarm/density/density.hpp"
+#include "voroswarm/geometry/cell.hpp"
+
+namespace voroswarm {
+
+/// Moments taken about a reference point o (the cell's centre), which keeps them well conditioned.
+struct CellMoments {
+  Vec2 origin_W = Vec2::Zero();  ///< o [m]
+  double mass = 0.0;             ///< M = ∫ φ dq [φ·m²]
+  Vec2 first = Vec2::Zero();     ///< ∫ (q − o) φ dq [φ·m³]
+  double second = 0.0;           ///< ∫ ‖q − o‖² φ dq [φ·m⁴]
+
+  CellMoments& operator+=(const CellMoments& other);  ///< both about the same origin
+
+  /// C = o + first / M (eq. 2.7); meaningful only when mass > 0.
+  Vec2 centroid_W() const { return origin_W + first / mass; }
+  /// J_z = ∫ ‖q − z‖² φ (eq. 2.5), by the parallel-axis shift from o to z.
+  double polar_moment_about(const Vec2& z_W) const;
+};
+
+/// φ ≡ weight over the cell, in closed form.
+CellMoments uniform_moments(const Cell& cell, double weight = 1.0);
+/// One Gaussian component over the cell (edges exact with erf and Owen's T, arcs by adaptive
+/// Gauss–Kronrod). Without with_polar, `second` is left 0 (the control law needs only M and C).
+CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool with_polar = true);
+/// The whole density: uniform part plus every Gaussian.
+CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar = true);
+
+}  // namespace voroswarm
