@@ -67,25 +67,6 @@ double far_edge_tail(double h_sq, double lo, double hi) {
   return sum;
 }
 
-// Flux of the near form (h ψ(h² + s²), ψ(z) = (1 − e^{−z/2})/z, entire) or the far form
-// (−h e^{−z/2}/z, z >= 1 on far edges) through a short edge, by Gauss–Legendre in s. "Short" means
-// len · max(1, ρ_max) <= 1: the integrand then varies by at most e-fold along the edge and is
-// analytic well beyond it, so 10 nodes are exact to rounding. Unlike a difference of Owen's T
-// values, this keeps every digit of the tiny flux through a tiny edge.
-double short_edge_m0(double h, double sa, double sb, bool far) {
-  static const auto& x = boost::math::quadrature::gauss<double, 10>::abscissa();
-  static const auto& w = boost::math::quadrature::gauss<double, 10>::weights();
-  auto flux = [h, far](double s) {
-    const double z = h * h + s * s;
-    if (far) return -std::exp(-0.5 * z) / z;
-    return z > 1e-30 ? -std::expm1(-0.5 * z) / z : 0.5;
-  };
-  const double c = 0.5 * (sa + sb), half = 0.5 * (sb - sa);
-  double sum = 0.0;
-  for (std::size_t j = 0; j < x.size(); ++j) sum += w[j] * (flux(c - half * x[j]) + flux(c + half * x[j]));
-  return h * half * sum;
-}
-
 // Near-form flux through a long edge, closed form: [atan x − 2π T(|h|, x)], x = s/|h|.
 double near_edge_m0(double h, double sa, double sb) {
   const double ah = std::abs(h);
@@ -106,10 +87,51 @@ double far_edge_m0(double h, double sa, double sb) {
   return -h * std::exp(-0.5 * (h * h + lo * lo)) * far_edge_tail(h * h, lo, hi);
 }
 
-double edge_m0(double h, double sa, double sb, bool far) {
-  const double rho_max = std::sqrt(h * h + std::max(sa * sa, sb * sb));
-  if ((sb - sa) * std::max(1.0, rho_max) <= 1.0) return short_edge_m0(h, sa, sb, far);
-  return far ? far_edge_m0(h, sa, sb) : near_edge_m0(h, sa, sb);
+// Gauss–Legendre nodes on [−1, 1] (non-negative half of each symmetric rule) and weights.
+template <int N>
+struct Legendre {
+  static const auto& x() { return boost::math::quadrature::gauss<double, N>::abscissa(); }
+  static const auto& w() { return boost::math::quadrature::gauss<double, N>::weights(); }
+};
+
+// Terms of a short edge, all from one set of Gauss–Legendre nodes in s: the flux of the near form
+// h ψ(z), ψ(z) = (1 − e^{−z/2})/z (entire), or of the far form −h e^{−z/2}/z (z >= 1 there), with
+// z = h² + s², and ∫g ds, ∫s g ds. "Short" means p = len · max(1, ρ_max) <= 1: every integrand then
+// varies by at most e-fold along the edge and is analytic well beyond it, so 5 nodes (p <= 0.15)
+// or 10 nodes are exact to rounding — and, unlike a difference of Owen's T values, keep every digit
+// of the tiny flux through a tiny edge.
+template <int N>
+void short_edge(double h, double sa, double sb, bool far, double& m0, double& e0, double& e1) {
+  const auto& x = Legendre<N>::x();
+  const auto& w = Legendre<N>::w();
+  const double c = 0.5 * (sa + sb), half = 0.5 * (sb - sa);
+  double flux = 0.0, mass = 0.0, moment = 0.0;
+  auto node = [&](double s, double weight) {
+    const double z = h * h + s * s;
+    double g, f;
+    if (far) {
+      g = std::exp(-0.5 * z);
+      f = -g / z;
+    } else {
+      const double em1 = std::expm1(-0.5 * z);
+      g = 1.0 + em1;
+      f = z > 1e-30 ? -em1 / z : 0.5;
+    }
+    flux += weight * f;
+    mass += weight * g;
+    moment += weight * s * g;
+  };
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (x[j] == 0.0) {
+      node(c, w[j]);
+    } else {
+      node(c - half * x[j], w[j]);
+      node(c + half * x[j], w[j]);
+    }
+  }
+  m0 = h * half * flux;
+  e0 = half * mass;
+  e1 = half * moment;
 }
 
 void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
@@ -119,15 +141,24 @@ void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
   const Vec2 t = d / len;
   const Vec2 n(t.y(), -t.x());  // outward for a counter-clockwise boundary
   const double h = a.dot(n), sa = a.dot(t), sb = sa + len;
-  const double eh = std::exp(-0.5 * h * h);
-  const double e0 = eh * gauss_line(sa, sb);                                          // ∫ g ds
-  // ∫ s g ds = e^{−h²/2} (e^{−sa²/2} − e^{−sb²/2}), factored on the end nearer the foot so the
-  // exponent handed to expm1 is never positive (no overflow, no lost digits).
-  const double spread = 0.5 * len * (sa + sb);  // (sb² − sa²) / 2
-  const double e1 = spread >= 0.0 ? -eh * std::exp(-0.5 * sa * sa) * std::expm1(-spread)
-                                  : eh * std::exp(-0.5 * sb * sb) * std::expm1(spread);
-  const Vec2 ug = h * e0 * n + e1 * t;                                                 // ∫ u g ds
-  acc(0) += edge_m0(h, sa, sb, far);
+  const double p = len * std::max(1.0, std::sqrt(h * h + std::max(sa * sa, sb * sb)));
+  double m0, e0, e1;  // flux, ∫ g ds, ∫ s g ds
+  if (p <= 0.15) {
+    short_edge<5>(h, sa, sb, far, m0, e0, e1);
+  } else if (p <= 1.0) {
+    short_edge<10>(h, sa, sb, far, m0, e0, e1);
+  } else {
+    m0 = far ? far_edge_m0(h, sa, sb) : near_edge_m0(h, sa, sb);
+    const double eh = std::exp(-0.5 * h * h);
+    e0 = eh * gauss_line(sa, sb);
+    // e^{−h²/2} (e^{−sa²/2} − e^{−sb²/2}), factored on the end nearer the foot so the exponent
+    // handed to expm1 is never positive (no overflow, no lost digits).
+    const double spread = 0.5 * len * (sa + sb);  // (sb² − sa²) / 2
+    e1 = spread >= 0.0 ? -eh * std::exp(-0.5 * sa * sa) * std::expm1(-spread)
+                       : eh * std::exp(-0.5 * sb * sb) * std::expm1(spread);
+  }
+  const Vec2 ug = h * e0 * n + e1 * t;  // ∫ u g ds
+  acc(0) += m0;
   acc(1) -= t.y() * e0;
   acc(2) += t.x() * e0;
   acc(3) += t.y() * ug.x();
@@ -136,24 +167,42 @@ void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
 }
 
 // Arc of the circle (c, r) from angle θ0 over sweep, in u-space u(θ) = u_c + e0 cos θ + e1 sin θ.
-void add_arc(const Vec2& u_centre, const Vec2& e0, const Vec2& e1, double theta0, double sweep, bool far, Vec6& acc) {
+// A short arc (length_u · max(1, ρ_max) <= 1) takes fixed 8-point panels of at most π/4, on which
+// both the Gaussian and cos/sin are polynomial to rounding; a long one adaptive Gauss–Kronrod.
+void add_arc(const Vec2& u_centre, const Vec2& e0, const Vec2& e1, double theta0, double sweep, bool far,
+             double length_u, double rho_max, Vec6& acc) {
   auto integrand = [&](double theta) {
     const double c = std::cos(theta), s = std::sin(theta);
     const Vec2 u = u_centre + c * e0 + s * e1;
     const Vec2 du = -s * e0 + c * e1;
     const double rho_sq = u.squaredNorm();
-    const double g = std::exp(-0.5 * rho_sq);
-    double radial;  // F(u)·n ds / dθ divided by u×du
+    double g, radial;  // radial: F(u)·n ds / dθ divided by u×du
     if (far) {
+      g = std::exp(-0.5 * rho_sq);
       radial = -g / rho_sq;
     } else {
-      radial = rho_sq > 1e-20 ? -std::expm1(-0.5 * rho_sq) / rho_sq : 0.5;
+      const double em1 = std::expm1(-0.5 * rho_sq);
+      g = 1.0 + em1;
+      radial = rho_sq > 1e-30 ? -em1 / rho_sq : 0.5;
     }
     Vec6 v;
     v << radial * cross(u, du), -g * du.y(), g * du.x(), u.x() * g * du.y(), u.y() * g * du.x(), u.y() * g * du.y();
     return v;
   };
-  acc += internal::integrate_gauss_kronrod<6>(integrand, theta0, theta0 + sweep, kArcRelTol);
+  if (length_u * std::max(1.0, rho_max) > 1.0) {
+    acc += internal::integrate_gauss_kronrod<6>(integrand, theta0, theta0 + sweep, kArcRelTol);
+    return;
+  }
+  const auto& x = Legendre<8>::x();
+  const auto& w = Legendre<8>::w();
+  const int panels = std::max(1, static_cast<int>(std::ceil(sweep / (0.25 * std::numbers::pi))));
+  const double half = 0.5 * sweep / panels;
+  for (int k = 0; k < panels; ++k) {
+    const double mid = theta0 + (2 * k + 1) * half;
+    Vec6 panel = Vec6::Zero();
+    for (std::size_t j = 0; j < x.size(); ++j) panel += w[j] * (integrand(mid - half * x[j]) + integrand(mid + half * x[j]));
+    acc += half * panel;
+  }
 }
 
 // Distance from q to the arc of circle (c, r) from `from` sweeping counter-clockwise by `sweep`.
@@ -274,13 +323,16 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
   Vec6 acc = Vec6::Zero();
   const Vec2 u_centre = L_inv * (cell.center_W - mu);
   const Vec2 e0 = cell.radius_m * L_inv.col(0), e1 = cell.radius_m * L_inv.col(1);
+  const double radius_u = cell.radius_m / gaussian.sigma_min();  // bounds on the arcs in u-space
+  const double rho_max = u_centre.norm() + radius_u;
   if (cell.full_disk) {
-    add_arc(u_centre, e0, e1, 0.0, kTwoPi, far, acc);
+    add_arc(u_centre, e0, e1, 0.0, kTwoPi, far, radius_u * kTwoPi, rho_max, acc);
   } else {
     for (std::size_t k = 0; k < cell.piece_count(); ++k) {
       if (cell.is_arc(k)) {
         const Vec2 from = cell.piece_start(k) - cell.center_W;
-        add_arc(u_centre, e0, e1, std::atan2(from.y(), from.x()), arc_sweep(cell, k), far, acc);
+        const double sweep = arc_sweep(cell, k);
+        add_arc(u_centre, e0, e1, std::atan2(from.y(), from.x()), sweep, far, radius_u * sweep, rho_max, acc);
       } else {
         // Vertices as u_centre + L⁻¹(q − o): every vertex shares the one rounding of u_centre
         // (a rigid shift), so the cell's shape keeps its digits even far out in the tails.
@@ -307,9 +359,9 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
   for (const Vec2& v : cell.vertices_W) extent_u = std::max(extent_u, (L_inv * (v - cell.center_W)).norm());
   if (cell.full_disk || std::any_of(cell.labels.begin(), cell.labels.end(), [](std::int32_t l) { return l == kArcPiece; }))
     extent_u = std::max(extent_u, cell.radius_m / gaussian.sigma_min());
-  const double rho_max = u_centre.norm() + extent_u;
+  const double reach_u = u_centre.norm() + extent_u;
   const double cancellation = (1.0 + u_centre.squaredNorm()) / std::max(extent_u * extent_u, 1e-300);
-  const double panels = std::ceil(extent_u * std::max(1.0, rho_max));
+  const double panels = std::ceil(extent_u * std::max(1.0, reach_u));
   if (cancellation > 10.0 && panels <= 16.0) {
     out.second = gaussian.weight() * fan_polar_moment(cell, u_centre, L_inv, L.transpose() * L, static_cast<int>(panels));
   } else {

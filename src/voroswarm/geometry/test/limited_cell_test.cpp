@@ -122,6 +122,43 @@ TEST(LimitedCell, AgentFarOutsideTheDomainWithANeighbourInsideHasAnEmptyCell) {
   EXPECT_TRUE(cell_of(q, team, 0, 20.0).empty());
 }
 
+TEST(LimitedCell, NearlyCoincidentAgentsStillPartitionTheirCell) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const std::vector<Vec2> team = {{5, 5}, {5 + 1e-9, 5 + 1e-9}, {8, 2}};
+  for (const double r : {kUnlimitedRange, 3.0}) {
+    const Cell a = cell_of(q, team, 0, r), b = cell_of(q, team, 1, r);
+    expect_finite(a);
+    expect_finite(b);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0, 10);
+    for (int s = 0; s < 500; ++s) {
+      const Vec2 x(u(rng), u(rng));
+      if (std::abs((x - team[0]).norm() - (x - team[1]).norm()) < 1e-7) continue;
+      EXPECT_FALSE(testing::inside_stored(a, x) && testing::inside_stored(b, x)) << x.transpose();
+    }
+  }
+}
+
+TEST(LimitedCell, AgentsOnTheBoundaryAndAtCornersHaveValidCells) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
+  const std::vector<Vec2> team = {{0, 0}, {5, 0}, {10, 5}, {10, 10}, {0, 7}};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 10);
+  for (const double r : {kUnlimitedRange, 2.0, 6.0}) {
+    for (std::size_t i = 0; i < team.size(); ++i) {
+      const Cell cell = cell_of(q, team, i, r);
+      ASSERT_FALSE(cell.empty());
+      expect_finite(cell);
+      for (int s = 0; s < 300; ++s) {
+        const Vec2 x(u(rng), u(rng));
+        const auto truth = testing::inside_by_definition(q, team, i, r, x, 1e-7);
+        if (!truth) continue;
+        ASSERT_EQ(testing::inside_stored(cell, x), *truth) << "agent " << i << " r " << r;
+      }
+    }
+  }
+}
+
 // Property test: for random teams (some agents outside Q, clustered, collinear, coincident), the
 // stored cell and the definition agree at random sample points away from boundaries.
 class RandomTeams : public ::testing::TestWithParam<int> {};
