@@ -14,7 +14,6 @@
 // u-space) are integrated with adaptive Gauss–Kronrod on the same integrands.
 #include <boost/math/special_functions/owens_t.hpp>
 #include <boost/math/quadrature/gauss.hpp>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -171,8 +170,7 @@ void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
 // both the Gaussian and cos/sin are polynomial to rounding; a long one adaptive Gauss–Kronrod.
 void add_arc(const Vec2& u_centre, const Vec2& e0, const Vec2& e1, double theta0, double sweep, bool far,
              double length_u, double rho_max, Vec6& acc) {
-  auto integrand = [&](double theta) {
-    const double c = std::cos(theta), s = std::sin(theta);
+  auto integrand = [&](double c, double s) {  // at the angle with cosine c and sine s
     const Vec2 u = u_centre + c * e0 + s * e1;
     const Vec2 du = -s * e0 + c * e1;
     const double rho_sq = u.squaredNorm();
@@ -190,30 +188,30 @@ void add_arc(const Vec2& u_centre, const Vec2& e0, const Vec2& e1, double theta0
     return v;
   };
   if (length_u * std::max(1.0, rho_max) > 1.0) {
-    acc += internal::integrate_gauss_kronrod<6>(integrand, theta0, theta0 + sweep, kArcRelTol);
+    auto at_angle = [&](double theta) { return integrand(std::cos(theta), std::sin(theta)); };
+    acc += internal::integrate_gauss_kronrod<6>(at_angle, theta0, theta0 + sweep, kArcRelTol);
     return;
   }
+  // Node angles mid ± δ_j; cos/sin by rotating the panel midpoint, so one sincos per panel.
   const auto& x = Legendre<8>::x();
   const auto& w = Legendre<8>::w();
   const int panels = std::max(1, static_cast<int>(std::ceil(sweep / (0.25 * std::numbers::pi))));
   const double half = 0.5 * sweep / panels;
+  std::array<double, 4> cos_d, sin_d;
+  for (std::size_t j = 0; j < 4; ++j) {
+    cos_d[j] = std::cos(half * x[j]);
+    sin_d[j] = std::sin(half * x[j]);
+  }
   for (int k = 0; k < panels; ++k) {
     const double mid = theta0 + (2 * k + 1) * half;
+    const double cm = std::cos(mid), sm = std::sin(mid);
     Vec6 panel = Vec6::Zero();
-    for (std::size_t j = 0; j < x.size(); ++j) panel += w[j] * (integrand(mid - half * x[j]) + integrand(mid + half * x[j]));
+    for (std::size_t j = 0; j < 4; ++j) {
+      panel += w[j] * (integrand(cm * cos_d[j] + sm * sin_d[j], sm * cos_d[j] - cm * sin_d[j]) +
+                       integrand(cm * cos_d[j] - sm * sin_d[j], sm * cos_d[j] + cm * sin_d[j]));
+    }
     acc += half * panel;
   }
-}
-
-// Distance from q to the arc of circle (c, r) from `from` sweeping counter-clockwise by `sweep`.
-double distance_to_arc(const Vec2& q, const Vec2& c, double r, const Vec2& from, double sweep) {
-  const Vec2 dq = q - c;
-  const Vec2 df = from - c;
-  double along = std::atan2(cross(df, dq), df.dot(dq));
-  if (along < 0.0) along += kTwoPi;
-  if (along <= sweep) return std::abs(dq.norm() - r);
-  const Vec2 to = c + Eigen::Rotation2Dd(sweep) * df;
-  return std::min((q - from).norm(), (q - to).norm());
 }
 
 double distance_to_segment(const Vec2& q, const Vec2& a, const Vec2& b) {
@@ -244,7 +242,8 @@ double boundary_clearance_sigmas(const Cell& cell, const Gaussian& gaussian) {
   double clearance = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < cell.piece_count(); ++k) {
     if (cell.is_arc(k)) {
-      const double d = distance_to_arc(mu, cell.center_W, cell.radius_m, cell.piece_start(k), arc_sweep(cell, k));
+      // Distance to the whole circle: a lower bound for the arc, and free of trigonometry.
+      const double d = std::abs((mu - cell.center_W).norm() - cell.radius_m);
       clearance = std::min(clearance, d / gaussian.sigma_max());
     } else {
       const Vec2 ua = L_inv * (cell.piece_start(k) - mu), ub = L_inv * (cell.piece_end(k) - mu);
