@@ -321,8 +321,9 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
   const Vec2& mu = gaussian.mean_W();
   Vec6 acc = Vec6::Zero();
   const Vec2 u_centre = L_inv * (cell.center_W - mu);
-  const Vec2 e0 = cell.radius_m * L_inv.col(0), e1 = cell.radius_m * L_inv.col(1);
-  const double radius_u = cell.radius_m / gaussian.sigma_min();  // bounds on the arcs in u-space
+  const double arc_radius = std::isfinite(cell.radius_m) ? cell.radius_m : 0.0;  // unlimited: no arcs
+  const Vec2 e0 = arc_radius * L_inv.col(0), e1 = arc_radius * L_inv.col(1);
+  const double radius_u = arc_radius / gaussian.sigma_min();  // bounds on the arcs in u-space
   const double rho_max = u_centre.norm() + radius_u;
   if (cell.full_disk) {
     add_arc(u_centre, e0, e1, 0.0, kTwoPi, far, radius_u * kTwoPi, rho_max, acc);
