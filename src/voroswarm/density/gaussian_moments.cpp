@@ -96,8 +96,8 @@ struct Legendre {
 // Terms of a short edge, all from one set of Gauss–Legendre nodes in s: the flux of the near form
 // h ψ(z), ψ(z) = (1 − e^{−z/2})/z (entire), or of the far form −h e^{−z/2}/z (z >= 1 there), with
 // z = h² + s², and ∫g ds, ∫s g ds. "Short" means p = len · max(1, ρ_max) <= 1: every integrand then
-// varies by at most e-fold along the edge and is analytic well beyond it, so 5 nodes (p <= 0.15)
-// or 10 nodes are exact to rounding — and, unlike a difference of Owen's T values, keep every digit
+// varies by at most e-fold along the edge and is analytic well beyond it, so 5 nodes (p <= 0.3)
+// or 7 nodes are exact to rounding (Gauss–Legendre error for e^{cx}, |c| <= p/2: below 1e-17) — and, unlike a difference of Owen's T values, keep every digit
 // of the tiny flux through a tiny edge.
 template <int N>
 void short_edge(double h, double sa, double sb, bool far, double& m0, double& e0, double& e1) {
@@ -142,10 +142,10 @@ void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
   const double h = a.dot(n), sa = a.dot(t), sb = sa + len;
   const double p = len * std::max(1.0, std::sqrt(h * h + std::max(sa * sa, sb * sb)));
   double m0, e0, e1;  // flux, ∫ g ds, ∫ s g ds
-  if (p <= 0.15) {
+  if (p <= 0.3) {
     short_edge<5>(h, sa, sb, far, m0, e0, e1);
   } else if (p <= 1.0) {
-    short_edge<10>(h, sa, sb, far, m0, e0, e1);
+    short_edge<7>(h, sa, sb, far, m0, e0, e1);
   } else {
     m0 = far ? far_edge_m0(h, sa, sb) : near_edge_m0(h, sa, sb);
     const double eh = std::exp(-0.5 * h * h);
