@@ -311,10 +311,21 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
   CellMoments out;
   out.origin_W = cell.center_W;
   if (cell.empty() || gaussian.weight() == 0.0) return out;
-  const double clearance = boundary_clearance_sigmas(cell, gaussian);
-  const bool centre_inside = contains(cell, gaussian.mean_W());
-  if (!centre_inside && clearance > kUnderflow) return out;
-  const bool far = !centre_inside && clearance >= kFarBoundary;
+  // Near or far form: first a cheap bound from the cell's reach around its centre, the exact
+  // clearance only when that bound is not decisive.
+  double reach_sq = 0.0;
+  for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - cell.center_W).squaredNorm());
+  const bool has_arcs = cell.full_disk || std::any_of(cell.labels.begin(), cell.labels.end(), [](std::int32_t l) { return l == kArcPiece; });
+  const double reach_m = has_arcs ? cell.radius_m : std::sqrt(reach_sq);
+  const double coarse_clearance = ((gaussian.mean_W() - cell.center_W).norm() - reach_m) / gaussian.sigma_max();
+  bool far = coarse_clearance >= kFarBoundary;  // centre outside the reach, hence outside the cell
+  if (coarse_clearance > kUnderflow) return out;
+  if (!far) {
+    const double clearance = boundary_clearance_sigmas(cell, gaussian);
+    const bool centre_inside = contains(cell, gaussian.mean_W());
+    if (!centre_inside && clearance > kUnderflow) return out;
+    far = !centre_inside && clearance >= kFarBoundary;
+  }
 
   const Eigen::Matrix2d& L = gaussian.cholesky();
   const Eigen::Matrix2d& L_inv = gaussian.cholesky_inverse();
@@ -357,8 +368,7 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
   // that would cost more than a digit, integrate the polar moment directly on the fan instead.
   double extent_u = 0.0;
   for (const Vec2& v : cell.vertices_W) extent_u = std::max(extent_u, (L_inv * (v - cell.center_W)).norm());
-  if (cell.full_disk || std::any_of(cell.labels.begin(), cell.labels.end(), [](std::int32_t l) { return l == kArcPiece; }))
-    extent_u = std::max(extent_u, cell.radius_m / gaussian.sigma_min());
+  if (has_arcs) extent_u = std::max(extent_u, cell.radius_m / gaussian.sigma_min());
   const double reach_u = u_centre.norm() + extent_u;
   const double cancellation = (1.0 + u_centre.squaredNorm()) / std::max(extent_u * extent_u, 1e-300);
   const double panels = std::ceil(extent_u * std::max(1.0, reach_u));
