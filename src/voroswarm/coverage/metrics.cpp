@@ -41,14 +41,18 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
   double covered_mass = 0.0, covered_area = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     // eq. (3.1): polar moment of the unlimited cell about the agent.
-    if (!unlimited_[i].empty()) m.H -= cell_moments(unlimited_[i], density_).polar_moment_about(positions_W[i]);
+    CellMoments unlimited_moments;
+    if (!unlimited_[i].empty()) {
+      unlimited_moments = cell_moments(unlimited_[i], density_);
+      m.H -= unlimited_moments.polar_moment_about(positions_W[i]);
+    }
     const Cell& cell = covered[i];
     AgentCellSummary& agent = m.agents[i];
     agent.empty = cell.empty();
     agent.centroid_W = positions_W[i];
     if (agent.empty) continue;
     const CellMoments area = uniform_moments(cell);
-    const CellMoments mass = cell_moments(cell, density_, false);
+    const CellMoments mass = limited ? cell_moments(cell, density_, false) : unlimited_moments;
     agent.area_m2 = area.mass;
     agent.mass = mass.mass;
     choose_target(mass, area, agent.centroid_W);

@@ -86,6 +86,20 @@ double far_edge_m0(double h, double sa, double sb) {
   return -h * std::exp(-0.5 * (h * h + lo * lo)) * far_edge_tail(h * h, lo, hi);
 }
 
+// At squared radius z = ρ²: the Gaussian g = e^{−z/2}, and the radial flux density f with
+// F = f·u the near form (f = (1 − g)/z, smooth) or the far form (f = −g/z, z >= 1 there).
+struct RadialTerms {
+  double g, f;
+};
+inline RadialTerms radial_terms(double z, bool far) {
+  if (far) {
+    const double g = std::exp(-0.5 * z);
+    return {g, -g / z};
+  }
+  const double em1 = std::expm1(-0.5 * z);  // one call gives both terms to full precision
+  return {1.0 + em1, z > 1e-30 ? -em1 / z : 0.5};
+}
+
 // Gauss–Legendre nodes on [−1, 1] (non-negative half of each symmetric rule) and weights.
 template <int N>
 struct Legendre {
@@ -97,8 +111,8 @@ struct Legendre {
 // h ψ(z), ψ(z) = (1 − e^{−z/2})/z (entire), or of the far form −h e^{−z/2}/z (z >= 1 there), with
 // z = h² + s², and ∫g ds, ∫s g ds. "Short" means p = len · max(1, ρ_max) <= 1: every integrand then
 // varies by at most e-fold along the edge and is analytic well beyond it, so 5 nodes (p <= 0.3)
-// or 7 nodes are exact to rounding (Gauss–Legendre error for e^{cx}, |c| <= p/2: below 1e-17) — and, unlike a difference of Owen's T values, keep every digit
-// of the tiny flux through a tiny edge.
+// or 7 nodes are exact to rounding (Gauss–Legendre error for e^{cx}, |c| <= p/2: below 1e-17)
+// and, unlike a difference of Owen's T values, keep every digit of the tiny flux of a tiny edge.
 template <int N>
 void short_edge(double h, double sa, double sb, bool far, double& m0, double& e0, double& e1) {
   const auto& x = Legendre<N>::x();
@@ -106,19 +120,10 @@ void short_edge(double h, double sa, double sb, bool far, double& m0, double& e0
   const double c = 0.5 * (sa + sb), half = 0.5 * (sb - sa);
   double flux = 0.0, mass = 0.0, moment = 0.0;
   auto node = [&](double s, double weight) {
-    const double z = h * h + s * s;
-    double g, f;
-    if (far) {
-      g = std::exp(-0.5 * z);
-      f = -g / z;
-    } else {
-      const double em1 = std::expm1(-0.5 * z);
-      g = 1.0 + em1;
-      f = z > 1e-30 ? -em1 / z : 0.5;
-    }
-    flux += weight * f;
-    mass += weight * g;
-    moment += weight * s * g;
+    const RadialTerms r = radial_terms(h * h + s * s, far);
+    flux += weight * r.f;
+    mass += weight * r.g;
+    moment += weight * s * r.g;
   };
   for (std::size_t j = 0; j < x.size(); ++j) {
     if (x[j] == 0.0) {
@@ -173,18 +178,9 @@ void add_arc(const Vec2& u_centre, const Vec2& e0, const Vec2& e1, double theta0
   auto integrand = [&](double c, double s) {  // at the angle with cosine c and sine s
     const Vec2 u = u_centre + c * e0 + s * e1;
     const Vec2 du = -s * e0 + c * e1;
-    const double rho_sq = u.squaredNorm();
-    double g, radial;  // radial: F(u)·n ds / dθ divided by u×du
-    if (far) {
-      g = std::exp(-0.5 * rho_sq);
-      radial = -g / rho_sq;
-    } else {
-      const double em1 = std::expm1(-0.5 * rho_sq);
-      g = 1.0 + em1;
-      radial = rho_sq > 1e-30 ? -em1 / rho_sq : 0.5;
-    }
+    const auto [g, f] = radial_terms(u.squaredNorm(), far);  // F·n ds / dθ = f · u×du
     Vec6 v;
-    v << radial * cross(u, du), -g * du.y(), g * du.x(), u.x() * g * du.y(), u.y() * g * du.x(), u.y() * g * du.y();
+    v << f * cross(u, du), -g * du.y(), g * du.x(), u.x() * g * du.y(), u.y() * g * du.x(), u.y() * g * du.y();
     return v;
   };
   if (length_u * std::max(1.0, rho_max) > 1.0) {
@@ -219,19 +215,6 @@ double distance_to_segment(const Vec2& q, const Vec2& a, const Vec2& b) {
   const double len_sq = d.squaredNorm();
   const double t = len_sq > 0.0 ? std::clamp((q - a).dot(d) / len_sq, 0.0, 1.0) : 0.0;
   return (a + t * d - q).norm();
-}
-
-bool contains(const Cell& cell, const Vec2& q) {
-  if (cell.full_disk) return (q - cell.center_W).norm() <= cell.radius_m;
-  bool arcs = false;
-  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
-    if (cell.is_arc(k)) {
-      arcs = true;
-    } else if (cross(cell.piece_end(k) - cell.piece_start(k), q - cell.piece_start(k)) < 0.0) {
-      return false;
-    }
-  }
-  return !arcs || (q - cell.center_W).norm() <= cell.radius_m;
 }
 
 // Lower bound on the distance, in standard deviations, from the Gaussian centre to the boundary.
@@ -322,7 +305,7 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
   if (coarse_clearance > kUnderflow) return out;
   if (!far) {
     const double clearance = boundary_clearance_sigmas(cell, gaussian);
-    const bool centre_inside = contains(cell, gaussian.mean_W());
+    const bool centre_inside = cell_contains(cell, gaussian.mean_W());
     if (!centre_inside && clearance > kUnderflow) return out;
     far = !centre_inside && clearance >= kFarBoundary;
   }

@@ -51,4 +51,19 @@ double arc_sweep(const Cell& cell, std::size_t k) {
   return angle >= 0.0 ? angle : angle + 2.0 * std::numbers::pi;
 }
 
+
+bool cell_contains(const Cell& cell, const Vec2& q_W) {
+  if (cell.full_disk) return (q_W - cell.center_W).norm() <= cell.radius_m;
+  if (cell.empty()) return false;
+  bool arcs = false;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    if (cell.is_arc(k)) {
+      arcs = true;
+    } else if (cross(cell.piece_end(k) - cell.piece_start(k), q_W - cell.piece_start(k)) < 0.0) {
+      return false;
+    }
+  }
+  return !arcs || (q_W - cell.center_W).norm() <= cell.radius_m;
+}
+
 }  // namespace voroswarm

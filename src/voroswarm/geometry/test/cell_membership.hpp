@@ -1,5 +1,5 @@
 #pragma once
-// Test oracles: is q in the cell as stored, and is q in V_i ∩ Q ∩ B(p_i, r) by the definition.
+// Test oracle: is q in V_i ∩ Q ∩ B(p_i, r) by the definition (compared with cell_contains).
 #include <cmath>
 #include <optional>
 #include <span>
@@ -8,23 +8,6 @@
 #include "voroswarm/geometry/convex_polygon.hpp"
 
 namespace voroswarm::testing {
-
-/// Membership in the stored boundary: left of every straight piece, inside the circle if arcs.
-inline bool inside_stored(const Cell& cell, const Vec2& q) {
-  if (cell.full_disk) return (q - cell.center_W).norm() <= cell.radius_m;
-  if (cell.empty()) return false;
-  bool has_arc = false;
-  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
-    if (cell.is_arc(k)) {
-      has_arc = true;
-      continue;
-    }
-    const Vec2 edge = cell.piece_end(k) - cell.piece_start(k);
-    if (edge.norm() < 1e-12) continue;
-    if (cross(edge, q - cell.piece_start(k)) < 0.0) return false;
-  }
-  return !has_arc || (q - cell.center_W).norm() <= cell.radius_m;
-}
 
 /// Membership by definition (2.1 with the range); nullopt when q is within `margin` of a
 /// boundary, where the two answers may honestly differ.

@@ -106,7 +106,7 @@ TEST(LimitedCell, CoincidentAgentsSplitTheirCellIntoComplementaryHalves) {
   int in_a = 0, in_b = 0;
   for (int s = 0; s < 2000; ++s) {
     const Vec2 x(u(rng), u(rng));
-    const bool ia = testing::inside_stored(a, x), ib = testing::inside_stored(b, x);
+    const bool ia = cell_contains(a, x), ib = cell_contains(b, x);
     EXPECT_NE(ia, ib) << "point " << x.transpose() << " in both or neither";
     in_a += ia;
     in_b += ib;
@@ -134,7 +134,7 @@ TEST(LimitedCell, NearlyCoincidentAgentsStillPartitionTheirCell) {
     for (int s = 0; s < 500; ++s) {
       const Vec2 x(u(rng), u(rng));
       if (std::abs((x - team[0]).norm() - (x - team[1]).norm()) < 1e-7) continue;
-      EXPECT_FALSE(testing::inside_stored(a, x) && testing::inside_stored(b, x)) << x.transpose();
+      EXPECT_FALSE(cell_contains(a, x) && cell_contains(b, x)) << x.transpose();
     }
   }
 }
@@ -153,7 +153,7 @@ TEST(LimitedCell, AgentsOnTheBoundaryAndAtCornersHaveValidCells) {
         const Vec2 x(u(rng), u(rng));
         const auto truth = testing::inside_by_definition(q, team, i, r, x, 1e-7);
         if (!truth) continue;
-        ASSERT_EQ(testing::inside_stored(cell, x), *truth) << "agent " << i << " r " << r;
+        ASSERT_EQ(cell_contains(cell, x), *truth) << "agent " << i << " r " << r;
       }
     }
   }
@@ -189,7 +189,7 @@ TEST_P(RandomTeams, StoredCellMatchesTheDefinition) {
         const Vec2 x(-10 + 80 * unit(rng), -15 + 75 * unit(rng));
         const auto truth = testing::inside_by_definition(q, team, i, r, x, 1e-7);
         if (!truth) continue;
-        ASSERT_EQ(testing::inside_stored(cell, x), *truth)
+        ASSERT_EQ(cell_contains(cell, x), *truth)
             << "family " << family << " trial " << trial << " agent " << i << " r " << r << " at " << x.transpose();
       }
     }

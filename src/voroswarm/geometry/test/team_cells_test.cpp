@@ -59,7 +59,7 @@ TEST(TeamCells, PartitionTheDomainWhenUnlimited) {
   for (int s = 0; s < 3000; ++s) {
     const Vec2 x(u(rng), u(rng));
     int owners = 0;
-    for (const Cell& c : cells) owners += testing::inside_stored(c, x);
+    for (const Cell& c : cells) owners += cell_contains(c, x);
     EXPECT_GE(owners, 1);
     EXPECT_LE(owners, 2);  // 2 only on a shared edge
   }
