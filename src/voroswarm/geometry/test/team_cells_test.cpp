@@ -49,6 +49,22 @@ TEST(TeamCells, EqualTheCellsEachAgentBuildsFromEveryone) {
   }
 }
 
+TEST(TeamCells, VisitorSeesTheSameCellsAsTheStoredBuild) {
+  std::mt19937_64 rng(8);
+  const auto q = ConvexPolygon::rectangle(0, 0, 60, 60);
+  const auto team = random_team(rng, 150, 60.0);
+  std::vector<Cell> stored;
+  build_team_cells(q, team, 4.0, stored);
+  std::size_t visited = 0;
+  for_each_team_cell(q, team, 4.0, [&](std::size_t i, const Cell& cell) {
+    ++visited;
+    EXPECT_EQ(cell.vertices_W, stored[i].vertices_W);
+    EXPECT_EQ(cell.labels, stored[i].labels);
+    EXPECT_EQ(cell.full_disk, stored[i].full_disk);
+  });
+  EXPECT_EQ(visited, team.size());
+}
+
 TEST(TeamCells, PartitionTheDomainWhenUnlimited) {
   std::mt19937_64 rng(5);
   const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
