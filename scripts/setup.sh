@@ -2,8 +2,8 @@
 # Installs every build and test dependency of voroswarm from Debian's apt. Idempotent: packages
 # already present are left alone. This is the only place dependencies come from.
 #
-# Python note: the Python tests and plots use Debian's interpreter, /usr/bin/python3, which sees the
-# python3-* packages below; a `python3` earlier on the PATH may be a separate interpreter.
+# Python note: when bindings and plots arrive they must use Debian's interpreter, /usr/bin/python3,
+# with Debian's python3-* packages added here; a `python3` earlier on the PATH is a separate one.
 set -euo pipefail
 
 packages=(
@@ -11,7 +11,6 @@ packages=(
   libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-numpy python3-scipy python3-pytest
 )
 
 missing=()

@@ -31,8 +31,9 @@ CoverageObserver::CoverageObserver(const ConvexPolygon& domain, const Density& d
 const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> positions_W) {
   const std::size_t n = positions_W.size();
   CoverageMetrics& m = metrics_;
-  m = CoverageMetrics{};
-  m.agents.resize(n);
+  m.H = m.A = m.cvt_error_m = 0.0;
+  m.E.reset();
+  m.agents.assign(n, AgentCellSummary{});  // keeps its capacity between calls
   build_team_cells(domain_, positions_W, kUnlimitedRange, unlimited_);
   const bool limited = std::isfinite(range_m_);
   if (limited) build_team_cells(domain_, positions_W, range_m_, limited_);
@@ -52,7 +53,7 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
     agent.centroid_W = positions_W[i];
     if (agent.empty) continue;
     const CellMoments area = uniform_moments(cell);
-    const CellMoments mass = limited ? cell_moments(cell, density_, false) : unlimited_moments;
+    const CellMoments mass = limited ? cell_moments(cell, density_, false, area) : unlimited_moments;
     agent.area_m2 = area.mass;
     agent.mass = mass.mass;
     choose_target(mass, area, agent.centroid_W);

@@ -20,6 +20,7 @@
 #include <numbers>
 
 #include "voroswarm/density/internal/gauss_kronrod.hpp"
+#include "voroswarm/density/internal/gaussian_moments.hpp"
 #include "voroswarm/density/moments.hpp"
 
 namespace voroswarm {
@@ -43,12 +44,19 @@ double gauss_line(double sa, double sb) {
   return kSqrtHalfPi * (std::erf(sb * kInvSqrt2) - std::erf(sa * kInvSqrt2));
 }
 
+// Gauss–Legendre nodes on [−1, 1] (non-negative half of each symmetric rule) and weights.
+template <int N>
+struct Legendre {
+  static const auto& x() { return boost::math::quadrature::gauss<double, N>::abscissa(); }
+  static const auto& w() { return boost::math::quadrature::gauss<double, N>::weights(); }
+};
+
 // ∫_0^{τ_end} e^{−τ} / ((h² + s²) s) dτ with s = √(lo² + 2τ), lo > 2: the far-form edge integral
 // after factoring out e^{−(h² + lo²)/2}. Smooth (nearest singularity at τ <= −2), so fixed
 // Gauss–Legendre panels graded along the exponential give full precision; e^{−40} ends it.
 double far_edge_tail(double h_sq, double lo, double hi) {
-  static const auto& x = boost::math::quadrature::gauss<double, 10>::abscissa();
-  static const auto& w = boost::math::quadrature::gauss<double, 10>::weights();
+  const auto& x = Legendre<10>::x();
+  const auto& w = Legendre<10>::w();
   constexpr double kPanels[] = {0.0, 0.5, 1.5, 3.0, 5.0, 8.0, 12.0, 18.0, 26.0, 40.0};
   const double tau_end = 0.5 * (hi - lo) * (hi + lo);
   auto f = [&](double tau) {
@@ -99,13 +107,6 @@ inline RadialTerms radial_terms(double z, bool far) {
   const double em1 = std::expm1(-0.5 * z);  // one call gives both terms to full precision
   return {1.0 + em1, z > 1e-30 ? -em1 / z : 0.5};
 }
-
-// Gauss–Legendre nodes on [−1, 1] (non-negative half of each symmetric rule) and weights.
-template <int N>
-struct Legendre {
-  static const auto& x() { return boost::math::quadrature::gauss<double, N>::abscissa(); }
-  static const auto& w() { return boost::math::quadrature::gauss<double, N>::weights(); }
-};
 
 // Terms of a short edge, all from one set of Gauss–Legendre nodes in s: the flux of the near form
 // h ψ(z), ψ(z) = (1 − e^{−z/2})/z (entire), or of the far form −h e^{−z/2}/z (z >= 1 there), with
@@ -244,8 +245,8 @@ double boundary_clearance_sigmas(const Cell& cell, const Gaussian& gaussian) {
 // rule is exact to rounding.
 double fan_polar_moment(const Cell& cell, const Vec2& w, const Eigen::Matrix2d& L_inv, const Eigen::Matrix2d& LtL,
                         int panels) {
-  static const auto& x = boost::math::quadrature::gauss<double, 8>::abscissa();
-  static const auto& wt = boost::math::quadrature::gauss<double, 8>::weights();
+  const auto& x = Legendre<8>::x();
+  const auto& wt = Legendre<8>::w();
   std::array<double, 8> node, weight;  // on [0, 1]
   for (std::size_t j = 0; j < 4; ++j) {
     node[j] = 0.5 * (1.0 - x[j]);
@@ -290,16 +291,21 @@ double fan_polar_moment(const Cell& cell, const Vec2& w, const Eigen::Matrix2d& 
 
 }  // namespace
 
-CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool with_polar) {
+namespace internal {
+
+double cell_reach(const Cell& cell) {
+  if (cell.has_arcs()) return cell.radius_m;
+  double reach_sq = 0.0;
+  for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - cell.center_W).squaredNorm());
+  return std::sqrt(reach_sq);
+}
+
+CellMoments gaussian_moments(const Cell& cell, double reach_m, const Gaussian& gaussian, bool with_polar) {
   CellMoments out;
   out.origin_W = cell.center_W;
   if (cell.empty() || gaussian.weight() == 0.0) return out;
   // Near or far form: first a cheap bound from the cell's reach around its centre, the exact
   // clearance only when that bound is not decisive.
-  double reach_sq = 0.0;
-  for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - cell.center_W).squaredNorm());
-  const bool has_arcs = cell.full_disk || std::any_of(cell.labels.begin(), cell.labels.end(), [](std::int32_t l) { return l == kArcPiece; });
-  const double reach_m = has_arcs ? cell.radius_m : std::sqrt(reach_sq);
   const double coarse_clearance = ((gaussian.mean_W() - cell.center_W).norm() - reach_m) / gaussian.sigma_max();
   bool far = coarse_clearance >= kFarBoundary;  // centre outside the reach, hence outside the cell
   if (coarse_clearance > kUnderflow) return out;
@@ -351,7 +357,7 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
   // that would cost more than a digit, integrate the polar moment directly on the fan instead.
   double extent_u = 0.0;
   for (const Vec2& v : cell.vertices_W) extent_u = std::max(extent_u, (L_inv * (v - cell.center_W)).norm());
-  if (has_arcs) extent_u = std::max(extent_u, cell.radius_m / gaussian.sigma_min());
+  if (cell.has_arcs()) extent_u = std::max(extent_u, cell.radius_m / gaussian.sigma_min());
   const double reach_u = u_centre.norm() + extent_u;
   const double cancellation = (1.0 + u_centre.squaredNorm()) / std::max(extent_u * extent_u, 1e-300);
   const double panels = std::ceil(extent_u * std::max(1.0, reach_u));
@@ -361,6 +367,12 @@ CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool wi
     out.second = jacobian * (delta.squaredNorm() * m0 + 2.0 * delta.dot(L_m1) + (L * m2 * L.transpose()).trace());
   }
   return out;
+}
+
+}  // namespace internal
+
+CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool with_polar) {
+  return internal::gaussian_moments(cell, internal::cell_reach(cell), gaussian, with_polar);
 }
 
 }  // namespace voroswarm

@@ -30,5 +30,7 @@ CellMoments uniform_moments(const Cell& cell, double weight = 1.0);
 CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool with_polar = true);
 /// The whole density: uniform part plus every Gaussian.
 CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar = true);
+/// The same when the caller already has area = uniform_moments(cell) (weight 1).
+CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar, const CellMoments& area);
 
 }  // namespace voroswarm

@@ -8,18 +8,6 @@
 
 namespace voroswarm {
 
-CellMoments& CellMoments::operator+=(const CellMoments& other) {
-  mass += other.mass;
-  first += other.first;
-  second += other.second;
-  return *this;
-}
-
-double CellMoments::polar_moment_about(const Vec2& z_W) const {
-  const Vec2 shift = z_W - origin_W;
-  return second - 2.0 * shift.dot(first) + shift.squaredNorm() * mass;
-}
-
 CellMoments uniform_moments(const Cell& cell, double weight) {
   CellMoments m;
   m.origin_W = cell.center_W;
@@ -50,12 +38,6 @@ CellMoments uniform_moments(const Cell& cell, double weight) {
   m.first *= weight;
   m.second *= weight;
   return m;
-}
-
-CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar) {
-  CellMoments total = uniform_moments(cell, density.uniform_weight);
-  for (const Gaussian& g : density.gaussians) total += gaussian_moments(cell, g, with_polar);
-  return total;
 }
 
 }  // namespace voroswarm

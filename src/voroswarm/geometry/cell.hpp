@@ -4,6 +4,7 @@
 // the boundary runs counter-clockwise through vertices_W, and piece k goes from vertex k to vertex
 // k + 1 (cyclically). Its label says what it lies on: a neighbour's bisector (the neighbour id),
 // the domain boundary, or the sensing circle (then it is the counter-clockwise arc).
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -26,6 +27,10 @@ struct Cell {
   bool empty() const { return !full_disk && vertices_W.size() < 2; }
   std::size_t piece_count() const { return vertices_W.size(); }
   bool is_arc(std::size_t k) const { return labels[k] == kArcPiece; }
+  /// Some of the boundary lies on the sensing circle (the cell is not just a polygon).
+  bool has_arcs() const {
+    return full_disk || std::find(labels.begin(), labels.end(), kArcPiece) != labels.end();
+  }
   const Vec2& piece_start(std::size_t k) const { return vertices_W[k]; }
   const Vec2& piece_end(std::size_t k) const { return vertices_W[k + 1 == vertices_W.size() ? 0 : k + 1]; }
 

@@ -13,11 +13,7 @@ double geometric_tolerance(const ConvexPolygon& domain, const Vec2& p_W) {
 void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p_W,
                 std::span<const NeighbourPosition> neighbours, double range_m, CellWorkspace& workspace,
                 Cell& cell) {
-  cell.clear();
-  cell.center_W = p_W;
-  cell.radius_m = range_m;
-  const bool limited = std::isfinite(range_m);
-  const double reach_sq = limited ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
+  const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
 
   auto& order = workspace.by_distance;
   order.clear();
@@ -30,18 +26,13 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
 
   auto& polygon = workspace.polygon;
   polygon.reset(domain, geometric_tolerance(domain, p_W));
-  double cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p_W));
+  double cut_sq = polygon.cut_radius_sq(p_W, reach_sq);
   for (const auto& [d_sq, k] : order) {
     if (d_sq >= cut_sq) break;  // security radius: no farther bisector reaches the polygon
-    if (!polygon.clip_bisector(self_id, p_W, neighbours[k].id, neighbours[k].p_W)) return;
-    cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p_W));
+    if (!polygon.clip_bisector(self_id, p_W, neighbours[k].id, neighbours[k].p_W)) break;
+    cut_sq = polygon.cut_radius_sq(p_W, reach_sq);
   }
-  if (polygon.empty()) return;
-  if (limited) {
-    polygon.emit_intersection_with_disk(p_W, range_m, cell);
-  } else {
-    polygon.emit(cell);
-  }
+  polygon.write_cell(p_W, range_m, cell);
 }
 
 double arc_sweep(const Cell& cell, std::size_t k) {

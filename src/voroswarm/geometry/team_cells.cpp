@@ -16,8 +16,7 @@ template <class CellFor, class Done>
 void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m, CellFor&& cell_for,
                 Done&& done) {
   if (positions_W.empty()) return;
-  const bool limited = std::isfinite(range_m);
-  const double reach_sq = limited ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
+  const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
   const SpatialGrid grid(positions_W, SpatialGrid::default_bucket_size(positions_W));
   const double h = grid.bucket_size();
 
@@ -26,12 +25,8 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   for (std::size_t i = 0; i < positions_W.size(); ++i) {
     const Vec2& p = positions_W[i];
     const auto self = static_cast<std::int32_t>(i);
-    Cell& cell = cell_for(i);
-    cell.clear();
-    cell.center_W = p;
-    cell.radius_m = range_m;
     polygon.reset(domain, geometric_tolerance(domain, p));
-    double cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p));
+    double cut_sq = polygon.cut_radius_sq(p, reach_sq);
     const std::int64_t column = grid.column_of(p), row = grid.row_of(p);
     // Rings 0 and 1 together, then one ring at a time until the next ring is out of reach.
     for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
@@ -47,18 +42,12 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
       for (const auto& [d_sq, j] : ring_points) {
         if (d_sq >= cut_sq) break;
         if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(j), positions_W[j])) break;
-        cut_sq = std::min(reach_sq, 4.0 * polygon.max_distance_sq(p));
+        cut_sq = polygon.cut_radius_sq(p, reach_sq);
       }
       const double next_ring_distance = static_cast<double>(ring) * h;
       if (next_ring_distance * next_ring_distance >= cut_sq || grid.ring_outside(column, row, ring + 1)) break;
     }
-    if (!polygon.empty()) {
-      if (limited) {
-        polygon.emit_intersection_with_disk(p, range_m, cell);
-      } else {
-        polygon.emit(cell);
-      }
-    }
+    polygon.write_cell(p, range_m, cell_for(i));
     done(i);
   }
 }

@@ -19,8 +19,7 @@ namespace voroswarm::testing {
 // when it has arcs, the disk of radius r.
 inline double boundary_distance(const Cell& cell, double theta) {
   const Vec2 e(std::cos(theta), std::sin(theta));
-  const bool disk = cell.full_disk || std::any_of(cell.labels.begin(), cell.labels.end(), [](int l) { return l == kArcPiece; });
-  double reach = disk ? cell.radius_m : 1e300;
+  double reach = cell.has_arcs() ? cell.radius_m : 1e300;
   for (std::size_t k = 0; k < cell.piece_count(); ++k) {
     if (cell.is_arc(k)) continue;
     const Vec2 a = cell.piece_start(k), d = (cell.piece_end(k) - a).normalized();

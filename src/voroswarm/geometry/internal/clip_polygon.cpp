@@ -67,15 +67,24 @@ double ClipPolygon::max_distance_sq(const Vec2& c) const {
   return farthest;
 }
 
+void ClipPolygon::write_cell(const Vec2& c, double r, Cell& cell) const {
+  cell.clear();
+  cell.center_W = c;
+  cell.radius_m = r;
+  if (empty()) return;
+  if (std::isfinite(r)) {
+    emit_intersection_with_disk(c, r, cell);
+  } else {
+    emit(cell);
+  }
+}
+
 void ClipPolygon::emit(Cell& cell) const {
-  cell.full_disk = false;
   cell.vertices_W.assign(vertices_.begin(), vertices_.end());
   cell.labels.assign(labels_.begin(), labels_.end());
 }
 
 void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cell) const {
-  cell.clear();
-  if (vertices_.empty()) return;
   const std::size_t n = vertices_.size();
   const double r_sq = r * r;
   const double min_chord = 1e-9 * r;  // shorter chords are tangencies: no area, ill-posed arcs

@@ -1,6 +1,7 @@
 #pragma once
 // The working polygon of cell construction: Q clipped by bisector half-planes, one at a time
 // (Sutherland–Hodgman on a convex polygon), then intersected with the sensing disk.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,15 +26,23 @@ class ClipPolygon {
   /// Largest squared distance from c to a vertex [m²].
   double max_distance_sq(const Vec2& c) const;
 
+  /// Squared distance beyond which no neighbour of an agent at c can cut the polygon: twice the
+  /// farthest vertex, capped by cap_sq (4r² for range r) [m²].
+  double cut_radius_sq(const Vec2& c, double cap_sq) const { return std::min(cap_sq, 4.0 * max_distance_sq(c)); }
+
+  /// Writes the agent's cell: centre c, range r, and polygon ∩ B(c, r) (the polygon itself when r
+  /// is infinite; empty when the polygon is).
+  void write_cell(const Vec2& c, double r, Cell& cell) const;
+
   bool empty() const { return vertices_.size() < 3; }
 
-  /// Writes the polygon into cell (no disk).
+ private:
+  // The two halves of write_cell. Writes the polygon into cell (no disk).
   void emit(Cell& cell) const;
 
-  /// Writes polygon ∩ B(c, r) into cell: straight pieces keep their labels, arcs get kArcPiece.
+  // Writes polygon ∩ B(c, r) into cell: straight pieces keep their labels, arcs get kArcPiece.
   void emit_intersection_with_disk(const Vec2& c, double r, Cell& cell) const;
 
- private:
   void drop_repeated_vertices(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const;
 
   std::vector<Vec2> vertices_, next_vertices_;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "voroswarm/geometry/limited_cell.hpp"
@@ -88,14 +90,29 @@ TEST(ProximityGraph, LimitedDelaunayIsTheDelaunayGraphCutByRange) {
   const auto team = random_team(rng, 80, 50.0);
   const auto full = delaunay_graph(q, team);
   ASSERT_FALSE(full.empty());
+  std::vector<Cell> unlimited;
+  build_team_cells(q, team, kUnlimitedRange, unlimited);
   std::size_t previous = 0;
   for (const double R : {1.0, 4.0, 8.0, 16.0, 200.0}) {
     const auto limited = limited_delaunay_graph(q, team, R);
     EXPECT_TRUE(std::includes(full.begin(), full.end(), limited.begin(), limited.end()));
     EXPECT_GE(limited.size(), previous);
     previous = limited.size();
-    // Brute force on each Delaunay edge: in G_LD iff the shared Voronoi edge comes within R/2 of p_i.
-    for (const auto& [i, j] : limited) EXPECT_LE((team[i] - team[j]).norm(), R + 1e-9);
+    // Definition on each Delaunay edge: in G_LD iff the shared Voronoi edge (read off the
+    // unlimited cells, which the Boost cross-check validates) comes within R/2 of p_i.
+    for (const auto& [i, j] : full) {
+      const Cell& cell = unlimited[i];
+      double closest = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+        if (cell.labels[k] != j) continue;
+        const Vec2 a = cell.piece_start(k), d = cell.piece_end(k) - a;
+        const double t = std::clamp((team[i] - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        closest = std::min(closest, (a + t * d - team[i]).norm());
+      }
+      if (std::abs(closest - R / 2) < 1e-9) continue;  // tangent: either answer is right
+      const bool in_limited = std::binary_search(limited.begin(), limited.end(), GraphEdge{i, j});
+      EXPECT_EQ(in_limited, closest < R / 2) << "edge " << i << "-" << j << " R " << R;
+    }
   }
   EXPECT_EQ(previous, full.size());
 }

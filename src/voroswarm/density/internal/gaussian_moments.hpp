@@ -1,0 +1,14 @@
+#pragma once
+// The Gaussian-moment kernel with the cell's Gaussian-independent part hoisted out, so a mixture
+// computes it once per cell instead of once per component.
+#include "voroswarm/density/moments.hpp"
+
+namespace voroswarm::internal {
+
+/// Radius about the cell centre that contains the cell [m].
+double cell_reach(const Cell& cell);
+
+/// gaussian_moments() with reach_m = cell_reach(cell) given.
+CellMoments gaussian_moments(const Cell& cell, double reach_m, const Gaussian& gaussian, bool with_polar);
+
+}  // namespace voroswarm::internal
