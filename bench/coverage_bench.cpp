@@ -52,9 +52,9 @@ void BM_AgentCell(benchmark::State& state) {
     views[i].self_id = static_cast<std::int32_t>(i);
     views[i].p_W = w.positions[i];
     for (std::int64_t ring = 0; ring <= 1; ++ring)
-      grid.for_each_in_ring(grid.column_of(w.positions[i]), grid.row_of(w.positions[i]), ring, [&](std::uint32_t j) {
-        if (j != i && (w.positions[j] - w.positions[i]).norm() < 2 * kRange_m)
-          views[i].neighbours.push_back({static_cast<std::int32_t>(j), w.positions[j]});
+      grid.for_each_in_ring(grid.column_of(w.positions[i]), grid.row_of(w.positions[i]), ring, [&](std::uint32_t j, const Vec2& q) {
+        if (j != i && (q - w.positions[i]).norm() < 2 * kRange_m)
+          views[i].neighbours.push_back({static_cast<std::int32_t>(j), q});
       });
   }
   CellWorkspace workspace;

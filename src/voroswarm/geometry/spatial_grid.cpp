@@ -49,8 +49,13 @@ SpatialGrid::SpatialGrid(std::span<const Vec2> points_W, double bucket_size_m) {
   }
   for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
   index_.resize(points_W.size());
+  points_W_.resize(points_W.size());
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t k = 0; k < points_W.size(); ++k) index_[fill[bucket[k]]++] = static_cast<std::uint32_t>(k);
+  for (std::size_t k = 0; k < points_W.size(); ++k) {
+    const std::uint32_t slot = fill[bucket[k]]++;
+    index_[slot] = static_cast<std::uint32_t>(k);
+    points_W_[slot] = points_W[k];
+  }
 }
 
 std::int64_t SpatialGrid::column_of(const Vec2& q_W) const {

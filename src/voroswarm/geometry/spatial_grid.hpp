@@ -1,6 +1,8 @@
 #pragma once
 // Uniform bucket grid over a point set (flat CSR arrays), for neighbour queries in rings of
 // buckets around a point. Building is O(n); a ring query touches only the buckets of that ring.
+// The grid keeps its own copy of the points in bucket order, so a query reads contiguous memory
+// instead of chasing indices into the caller's array (at 10⁶ points that was 40 % of a team step).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -23,9 +25,9 @@ class SpatialGrid {
   std::int64_t column_of(const Vec2& q_W) const;
   std::int64_t row_of(const Vec2& q_W) const;
 
-  /// Calls visit(index) for every point in the buckets at Chebyshev distance exactly `ring` from
-  /// bucket (column, row). Every point in ring k lies at least (k − 1)·bucket_size() away from any
-  /// point of the centre bucket.
+  /// Calls visit(index, point) for every point in the buckets at Chebyshev distance exactly `ring`
+  /// from bucket (column, row). Every point in ring k lies at least (k − 1)·bucket_size() away from
+  /// any point of the centre bucket.
   template <class Visit>
   void for_each_in_ring(std::int64_t column, std::int64_t row, std::int64_t ring, Visit&& visit) const {
     for (std::int64_t r = row - ring; r <= row + ring; ++r) {
@@ -35,9 +37,20 @@ class SpatialGrid {
       for (std::int64_t c = column - ring; c <= column + ring; c += step) {
         if (c < 0 || c >= columns_) continue;
         const auto bucket = static_cast<std::size_t>(r * columns_ + c);
-        for (std::uint32_t k = start_[bucket]; k < start_[bucket + 1]; ++k) visit(index_[k]);
+        for (std::uint32_t k = start_[bucket]; k < start_[bucket + 1]; ++k) visit(index_[k], points_W_[k]);
       }
     }
+  }
+
+  /// Calls visit(index, point, column, row) for every point, bucket by bucket in row-major order:
+  /// consecutive points are neighbours in space, so per-point ring queries stay in cache.
+  template <class Visit>
+  void for_each_in_bucket_order(Visit&& visit) const {
+    for (std::int64_t r = 0; r < rows_; ++r)
+      for (std::int64_t c = 0; c < columns_; ++c) {
+        const auto bucket = static_cast<std::size_t>(r * columns_ + c);
+        for (std::uint32_t k = start_[bucket]; k < start_[bucket + 1]; ++k) visit(index_[k], points_W_[k], c, r);
+      }
   }
 
   /// True when ring `ring` around (column, row) lies wholly outside the grid.
@@ -51,6 +64,7 @@ class SpatialGrid {
   std::int64_t columns_ = 1, rows_ = 1;
   std::vector<std::uint32_t> start_;  // bucket b holds index_[start_[b] .. start_[b+1])
   std::vector<std::uint32_t> index_;
+  std::vector<Vec2> points_W_;  // points_W_[k] = the caller's point index_[k]
 };
 
 }  // namespace voroswarm

@@ -21,27 +21,34 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   const double h = grid.bucket_size();
 
   internal::ClipPolygon polygon;
-  std::vector<std::pair<double, std::uint32_t>> ring_points;
-  for (std::size_t i = 0; i < positions_W.size(); ++i) {
-    const Vec2& p = positions_W[i];
+  struct Candidate {
+    double d_sq;
+    std::uint32_t id;
+    Vec2 p_W;
+    // Nearest first; ties broken by agent index.
+    bool operator<(const Candidate& o) const { return d_sq < o.d_sq || (d_sq == o.d_sq && id < o.id); }
+  };
+  std::vector<Candidate> ring_points;
+  // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
+  grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
     const auto self = static_cast<std::int32_t>(i);
     polygon.reset(domain, geometric_tolerance(domain, p));
     double cut_sq = polygon.cut_radius_sq(p, reach_sq);
-    const std::int64_t column = grid.column_of(p), row = grid.row_of(p);
     // Rings 0 and 1 together, then one ring at a time until the next ring is out of reach.
     for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
       ring_points.clear();
-      auto collect = [&](std::uint32_t j) {
+      auto collect = [&](std::uint32_t j, const Vec2& q) {
         if (j == i) return;
-        const double d_sq = (positions_W[j] - p).squaredNorm();
-        if (d_sq < cut_sq) ring_points.emplace_back(d_sq, j);
+        const double d_sq = (q - p).squaredNorm();
+        if (d_sq >= cut_sq) return;
+        ring_points.push_back({d_sq, j, q});
       };
       grid.for_each_in_ring(column, row, ring, collect);
       if (ring == 0) grid.for_each_in_ring(column, row, ++ring, collect);
       std::sort(ring_points.begin(), ring_points.end());
-      for (const auto& [d_sq, j] : ring_points) {
-        if (d_sq >= cut_sq) break;
-        if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(j), positions_W[j])) break;
+      for (const Candidate& c : ring_points) {
+        if (c.d_sq >= cut_sq) break;
+        if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(c.id), c.p_W)) break;
         cut_sq = polygon.cut_radius_sq(p, reach_sq);
       }
       const double next_ring_distance = static_cast<double>(ring) * h;
@@ -49,7 +56,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
     }
     polygon.write_cell(p, range_m, cell_for(i));
     done(i);
-  }
+  });
 }
 
 }  // namespace

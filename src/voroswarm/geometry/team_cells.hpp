@@ -15,7 +15,8 @@ namespace voroswarm {
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                       std::vector<Cell>& cells);
 
-/// The same cells one at a time, visit(i, cell), reusing one buffer: no per-agent storage.
+/// The same cells one at a time, visit(i, cell), reusing one buffer: no per-agent storage. Agents
+/// come in spatial (grid bucket) order, not index order.
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         const std::function<void(std::size_t, const Cell&)>& visit);
 

@@ -68,8 +68,8 @@ void Radio::broadcast(std::span<const Beacon> beacons, std::span<const Vec2> p_t
     const std::int64_t column = grid.column_of(p), row = grid.row_of(p);
     // Grid order is fine: loss draws are keyed by the link, and Inbox::refresh() sorts arrivals.
     for (std::int64_t ring = 0; ring <= rings; ++ring)
-      grid.for_each_in_ring(column, row, ring, [&](std::uint32_t r) {
-        if (r != sender && alive[r] && (p_true_W[r] - p).squaredNorm() < range_sq) hand_over(r, b, inboxes);
+      grid.for_each_in_ring(column, row, ring, [&](std::uint32_t r, const Vec2& q) {
+        if (r != sender && alive[r] && (q - p).squaredNorm() < range_sq) hand_over(r, b, inboxes);
       });
   }
 }
