@@ -41,6 +41,8 @@ Gaussian::Gaussian(const Vec2& mean_W, const Eigen::Matrix2d& covariance_m2, dou
   L_ << l00, 0.0, l10, l11;
   L_inv_ << 1.0 / l00, 0.0, -l10 / (l00 * l11), 1.0 / l11;
   det_L_ = l00 * l11;
+  precision_ = L_inv_.transpose() * L_inv_;
+  log_weight_ = std::log(weight);  // −∞ for a zero weight
   const Eigen::Vector2d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(covariance_m2_).eigenvalues();
   sigma_min_m_ = std::sqrt(eig(0));
   sigma_max_m_ = std::sqrt(eig(1));

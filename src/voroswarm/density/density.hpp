@@ -22,6 +22,9 @@ class Gaussian {
   const Vec2& mean_W() const { return mean_W_; }
   const Eigen::Matrix2d& covariance() const { return covariance_m2_; }
   double weight() const { return weight_; }
+  double log_weight() const { return log_weight_; }  ///< log w, −∞ for w = 0
+  /// Σ⁻¹ [1/m²].
+  const Eigen::Matrix2d& precision() const { return precision_; }
   /// Lower Cholesky factor L (Σ = L Lᵀ) and its inverse: u = L⁻¹ (q − μ) whitens the Gaussian.
   const Eigen::Matrix2d& cholesky() const { return L_; }
   const Eigen::Matrix2d& cholesky_inverse() const { return L_inv_; }
@@ -34,8 +37,8 @@ class Gaussian {
   Gaussian(const Vec2& mean_W, const Eigen::Matrix2d& covariance_m2, double weight);
 
   Vec2 mean_W_;
-  Eigen::Matrix2d covariance_m2_, L_, L_inv_;
-  double weight_ = 1.0, det_L_ = 1.0, sigma_max_m_ = 1.0, sigma_min_m_ = 1.0;
+  Eigen::Matrix2d covariance_m2_, L_, L_inv_, precision_;
+  double weight_ = 1.0, log_weight_ = 0.0, det_L_ = 1.0, sigma_max_m_ = 1.0, sigma_min_m_ = 1.0;
 };
 
 struct Density {

@@ -1,6 +1,7 @@
 #include "voroswarm/density/moments.hpp"
 
 #include "voroswarm/density/internal/gaussian_moments.hpp"
+#include "voroswarm/density/internal/taylor_moments.hpp"
 
 namespace voroswarm {
 
@@ -27,7 +28,11 @@ CellMoments cell_moments(const Cell& cell, const Density& density, bool with_pol
   total.second *= density.uniform_weight;
   if (density.gaussians.empty() || cell.empty()) return total;
   const double reach_m = internal::cell_reach(cell);
-  for (const Gaussian& g : density.gaussians) total += internal::gaussian_moments(cell, reach_m, g, with_polar);
+  // Components smooth across the cell by one shared expansion, the rest by the exact kernel.
+  const internal::TaylorMixture taylor(cell, reach_m, area.mass, density, with_polar);
+  total += taylor.moments();
+  for (std::size_t k = 0; k < density.gaussians.size(); ++k)
+    if (!taylor.covers(k)) total += internal::gaussian_moments(cell, reach_m, density.gaussians[k], with_polar);
   return total;
 }
 

@@ -1,0 +1,29 @@
+#pragma once
+// Monomial moments of a cell about its centre c:  M_ij = ∫_cell (q − c)_x^i (q − c)_y^j dq.
+// Pure geometry, exact for every degree (no Gaussian in sight), so a cell computes them once and
+// every density component that is a polynomial near c reuses them (see taylor_moments.hpp).
+// Fan from c: a straight piece a→b adds the triangle (c, a, b), an arc the sector it subtends
+// (arcs are centred on c). With a, b relative to c and h homogeneous of degree m,
+//   ∫_triangle h = (a × b) / (m + 2) · ∫_0^1 h(a + t (b − a)) dt        (Euler: div(q h) = (m + 2) h)
+// and the t-integral of a degree-m polynomial is exact with ⌊m/2⌋ + 1 Gauss–Legendre nodes;
+//   ∫_sector x^i y^j = r^{m+2} / (m + 2) · ∫_θ0^θ1 cos^i θ sin^j θ dθ,
+// whose angular integrals follow from the classical reduction formulas in closed form.
+#include <array>
+
+#include "voroswarm/geometry/cell.hpp"
+
+namespace voroswarm::internal {
+
+inline constexpr int kMaxMonomialDegree = 10;
+
+/// Index of x^(m − j) y^j in a table ordered by total degree m, then by the power j of y.
+constexpr int monomial_index(int m, int j) { return m * (m + 1) / 2 + j; }
+constexpr int monomial_count(int degree) { return monomial_index(degree + 1, 0); }
+
+/// Coefficients or moments of bivariate monomials up to kMaxMonomialDegree, in monomial_index order.
+using MonomialTable = std::array<double, monomial_count(kMaxMonomialDegree)>;
+
+/// M_ij for every i + j <= degree (<= kMaxMonomialDegree); entries above degree are left unset.
+void monomial_moments(const Cell& cell, int degree, MonomialTable& moments);
+
+}  // namespace voroswarm::internal

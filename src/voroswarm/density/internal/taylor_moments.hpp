@@ -1,0 +1,47 @@
+#pragma once
+// Mixture moments over a cell that is small against the Gaussians, by Taylor expansion about the
+// cell centre c. With u_c = L⁻¹(c − μ), b = Σ⁻¹(c − μ) and δ = q − c, each component is
+//   φ_k(c + δ) = a_k exp(Q(δ)),   a_k = w_k e^{−|u_c|²/2},   Q(δ) = −bᵀδ − ½ δᵀΣ⁻¹δ,
+// and exp(Q) is replaced by its Taylor polynomial of total degree d_k in δ. The polynomials of all
+// components add into one, whose integrals are sums of the cell's monomial moments: geometry only,
+// computed once per cell (monomial_moments.hpp). No exponential is evaluated inside the cell.
+//
+// Error bound (majorant series). On the cell |δ| <= R, so |bᵀδ| <= ℓ = |u_c| R / σ_min and
+// ½ δᵀΣ⁻¹δ <= s = ½ (R / σ_min)². The degree-m part of exp(Q) is then at most f_m, the t^m
+// coefficient of exp(ℓ t + s t²), so truncating after degree d errs by at most τ_d = Σ_{m>d} f_m
+// pointwise, while every component is at least a_k e^{−ℓ−s} there. A component is expanded to the
+// lowest d_k with a_k τ_{d_k} <= tol / K · e^{L*} (K components, L* = the largest log lower bound),
+// so the mass is within tol of exact relative to the whole mixture; the first moment within R·tol
+// (centroid error below tol of the cell's reach) and the polar moment, whose lower bound is
+// A²/2π for area A, within tol after the factor 2πR²/A. Components that need more than
+// kMaxTaylorDegree (cells not small against σ) are left to the exact kernel.
+#include <cstdint>
+
+#include "voroswarm/density/internal/monomial_moments.hpp"
+#include "voroswarm/density/moments.hpp"
+
+namespace voroswarm::internal {
+
+inline constexpr int kMaxTaylorDegree = kMaxMonomialDegree - 2;
+inline constexpr double kTaylorTolerance = 1e-12;  ///< bound on the relative error it introduces
+
+class TaylorMixture {
+ public:
+  /// Expands what it can of density's Gaussians over the cell (reach_m = cell_reach(cell), area_m2
+  /// its area); the uniform part is not included.
+  TaylorMixture(const Cell& cell, double reach_m, double area_m2, const Density& density, bool with_polar);
+
+  /// Gaussian k is accounted for in moments() (expanded, or negligible against the rest).
+  bool covers(std::size_t k) const { return k < 64 && (covered_ >> k & 1u) != 0; }
+  /// Moments of the covered Gaussians, about the cell centre.
+  const CellMoments& moments() const { return moments_; }
+  /// Total degree of the expansion used, or −1 when no Gaussian is expanded.
+  int degree() const { return degree_; }
+
+ private:
+  std::uint64_t covered_ = 0;
+  int degree_ = -1;
+  CellMoments moments_;
+};
+
+}  // namespace voroswarm::internal

@@ -1,0 +1,170 @@
+#include "voroswarm/density/internal/monomial_moments.hpp"
+
+#include <Eigen/Core>
+#include <boost/math/quadrature/gauss.hpp>
+#include <numbers>
+#include <utility>
+
+namespace voroswarm::internal {
+namespace {
+
+constexpr int kMaxNodes = kMaxMonomialDegree / 2 + 1;
+constexpr int kMaxPairs = (kMaxNodes + 1) / 2;
+using Pair = Eigen::Array2d;  // two quadrature nodes at once (one SSE2 register)
+using PairTable = std::array<Pair, monomial_count(kMaxMonomialDegree)>;
+
+// Gauss–Legendre rules on [0, 1] with 1 … kMaxNodes nodes (exact to degree 2n − 1), stored as
+// pairs of nodes; an odd rule is padded with a node of weight 0.
+struct UnitRule {
+  int pairs = 0;
+  std::array<Pair, kMaxPairs> t, w;
+};
+
+template <int N>
+UnitRule unit_rule() {
+  const auto& x = boost::math::quadrature::gauss<double, N>::abscissa();  // non-negative half
+  const auto& w = boost::math::quadrature::gauss<double, N>::weights();
+  std::array<double, 2 * kMaxPairs> t{}, weight{};
+  int size = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    t[size] = 0.5 * (1.0 + x[k]);
+    weight[size++] = 0.5 * w[k];
+    if (x[k] != 0.0) {
+      t[size] = 0.5 * (1.0 - x[k]);
+      weight[size++] = 0.5 * w[k];
+    }
+  }
+  UnitRule rule;
+  rule.pairs = (size + 1) / 2;
+  for (int p = 0; p < rule.pairs; ++p) {
+    rule.t[p] = Pair(t[2 * p], t[2 * p + 1]);
+    rule.w[p] = Pair(weight[2 * p], weight[2 * p + 1]);
+  }
+  return rule;
+}
+
+const UnitRule& rule_exact_to(int degree) {
+  static const std::array<UnitRule, kMaxNodes> rules = {unit_rule<1>(), unit_rule<2>(), unit_rule<3>(),
+                                                         unit_rule<4>(), unit_rule<5>(), unit_rule<6>()};
+  static_assert(kMaxNodes == 6);
+  return rules[static_cast<std::size_t>(degree / 2)];
+}
+
+// 1 / m for m = 1 … kMaxMonomialDegree + 1 (index m).
+constexpr auto kReciprocal = [] {
+  std::array<double, kMaxMonomialDegree + 2> r{};
+  for (std::size_t m = 1; m < r.size(); ++m) r[m] = 1.0 / static_cast<double>(m);
+  return r;
+}();
+
+// 1 / (m + 2) for the degree m of each monomial_index.
+constexpr auto kInverseDegreePlusTwo = [] {
+  MonomialTable inv{};
+  for (int m = 0; m <= kMaxMonomialDegree; ++m)
+    for (int j = 0; j <= m; ++j) inv[monomial_index(m, j)] = 1.0 / (m + 2);
+  return inv;
+}();
+
+// Triangle (c, a, b), a and b relative to c, times (m + 2): (a × b) ∫_0^1 δ^{(i,j)} dt, added
+// into two lanes (one per node of a pair) that the caller sums. The degree is a template
+// parameter so that the compiler unrolls the whole table (this is the hot loop of the moments).
+template <int Degree>
+void add_triangle(const Vec2& a, const Vec2& b, PairTable& lanes) {
+  const double twice_area = cross(a, b);
+  if (twice_area == 0.0) return;
+  const UnitRule& rule = rule_exact_to(Degree);
+  for (int p = 0; p < rule.pairs; ++p) {
+    const Pair x = a.x() + rule.t[p] * (b.x() - a.x()), y = a.y() + rule.t[p] * (b.y() - a.y());
+    // Powers of x (with the weight folded in) and of y, then every product: no chain through
+    // memory, and with the loops unrolled every table index is a constant.
+    std::array<Pair, Degree + 1> xw, yp;
+    xw[0] = twice_area * rule.w[p];
+    yp[0] = Pair::Ones();
+#pragma GCC unroll 16
+    for (int k = 1; k <= Degree; ++k) {
+      xw[k] = xw[k - 1] * x;
+      yp[k] = yp[k - 1] * y;
+    }
+#pragma GCC unroll 16
+    for (int i = 0; i <= Degree; ++i)
+#pragma GCC unroll 16
+      for (int j = 0; j <= Degree - i; ++j) lanes[monomial_index(i + j, j)] += xw[i] * yp[j];
+  }
+}
+
+template <int... Degrees>
+void add_triangle_of_degree(int degree, const Vec2& a, const Vec2& b, PairTable& lanes,
+                            std::integer_sequence<int, Degrees...>) {
+  ((degree == Degrees ? add_triangle<Degrees>(a, b, lanes) : void()), ...);
+}
+
+// Sector of radius r from direction (c0, s0) counter-clockwise over `sweep` to (c1, s1), times
+// (m + 2): r^{m+2} J_ij. J_ij = ∫ cos^i sin^j dθ by the reduction formulas, with E_pq = [cos^p sin^q]
+// between the ends:
+//   J_1j = E_{0,j+1} / (j + 1),
+//   J_0j = (−E_{1,j−1} + (j − 1) J_{0,j−2}) / j,
+//   J_ij = ( E_{i−1,j+1} + (i − 1) J_{i−2,j}) / (i + j)   (i >= 2).
+template <int Degree>
+void add_sector(double r, double c0, double s0, double c1, double s1, double sweep, MonomialTable& out) {
+  std::array<double, Degree + 2> cp0, sp0, cp1, sp1;
+  cp0[0] = sp0[0] = cp1[0] = sp1[0] = 1.0;
+#pragma GCC unroll 16
+  for (int k = 1; k <= Degree; ++k) {
+    cp0[k] = cp0[k - 1] * c0;
+    sp0[k] = sp0[k - 1] * s0;
+    cp1[k] = cp1[k - 1] * c1;
+    sp1[k] = sp1[k - 1] * s1;
+  }
+  auto E = [&](int p, int q) { return cp1[p] * sp1[q] - cp0[p] * sp0[q]; };
+  MonomialTable J;
+  double r_power = r * r;  // r^{m+2}
+#pragma GCC unroll 16
+  for (int m = 0; m <= Degree; ++m, r_power *= r) {
+#pragma GCC unroll 16
+    for (int j = 0; j <= m; ++j) {
+      const int i = m - j;
+      double value;
+      if (m == 0) {
+        value = sweep;
+      } else if (i == 1) {
+        value = E(0, j + 1) * kReciprocal[j + 1];
+      } else if (i == 0) {
+        value = m == 1 ? -E(1, 0) : (-E(1, j - 1) + (j - 1) * J[monomial_index(m - 2, j - 2)]) * kReciprocal[j];
+      } else {
+        value = (E(i - 1, j + 1) + (i - 1) * J[monomial_index(m - 2, j)]) * kReciprocal[m];
+      }
+      J[monomial_index(m, j)] = value;
+      out[monomial_index(m, j)] += r_power * value;
+    }
+  }
+}
+
+template <int... Degrees>
+void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to, double sweep, MonomialTable& out,
+                          std::integer_sequence<int, Degrees...>) {
+  const double c0 = from.x() / r, s0 = from.y() / r, c1 = to.x() / r, s1 = to.y() / r;
+  ((degree == Degrees ? add_sector<Degrees>(r, c0, s0, c1, s1, sweep, out) : void()), ...);
+}
+
+}  // namespace
+
+void monomial_moments(const Cell& cell, int degree, MonomialTable& moments) {
+  const int count = monomial_count(degree);
+  std::fill(moments.begin(), moments.begin() + count, 0.0);
+  PairTable lanes;
+  std::fill(lanes.begin(), lanes.begin() + count, Pair::Zero());
+  constexpr auto kDegrees = std::make_integer_sequence<int, kMaxMonomialDegree + 1>();
+  const double r = cell.radius_m;
+  if (cell.full_disk) add_sector_of_degree(degree, r, {r, 0.0}, {r, 0.0}, 2.0 * std::numbers::pi, moments, kDegrees);
+  for (std::size_t k = 0; !cell.empty() && k < cell.piece_count(); ++k) {
+    const Vec2 a = cell.piece_start(k) - cell.center_W, b = cell.piece_end(k) - cell.center_W;
+    if (cell.is_arc(k)) {
+      add_sector_of_degree(degree, r, a, b, arc_sweep(cell, k), moments, kDegrees);
+    } else {
+      add_triangle_of_degree(degree, a, b, lanes, kDegrees);
+    }
+  }
+  for (int k = 0; k < count; ++k) moments[k] = (moments[k] + lanes[k].sum()) * kInverseDegreePlusTwo[k];
+}
+
+}  // namespace voroswarm::internal
