@@ -89,6 +89,14 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
   const double r_sq = r * r;
   const double min_chord = 1e-9 * r;  // shorter chords are tangencies: no area, ill-posed arcs
   auto inside = [&](const Vec2& v) { return (v - c).squaredNorm() <= r_sq; };
+  // A crossing found from the quadratic is off the circle by up to √ε·r when the edge is nearly
+  // tangent. Moved radially onto it, the arc's ends are the vertices the edges end at, so the
+  // boundary closes to rounding (Green's-theorem moments integrate around it).
+  auto on_circle = [&](const Vec2& v) {
+    const Vec2 radial = v - c;
+    const double length = radial.norm();
+    return length > 0.0 ? Vec2(c + (r / length) * radial) : v;
+  };
 
   bool in_here = inside(vertices_[0]);
   for (std::size_t k = 0; k < n; ++k) {
@@ -113,15 +121,15 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
       double t1 = root / qa;
       if (t0 > t1) std::swap(t0, t1);
       if (in_here) {  // exit
-        cell.vertices_W.push_back(a + std::clamp(t1, 0.0, 1.0) * d);
+        cell.vertices_W.push_back(on_circle(a + std::clamp(t1, 0.0, 1.0) * d));
         cell.labels.push_back(kArcPiece);
       } else if (in_next) {  // entry
-        cell.vertices_W.push_back(a + std::clamp(t0, 0.0, 1.0) * d);
+        cell.vertices_W.push_back(on_circle(a + std::clamp(t0, 0.0, 1.0) * d));
         cell.labels.push_back(labels_[k]);
       } else if (raw_disc > 0.0 && t0 > 0.0 && t1 < 1.0 && (t1 - t0) * std::sqrt(qa) > min_chord) {  // chord
-        cell.vertices_W.push_back(a + t0 * d);
+        cell.vertices_W.push_back(on_circle(a + t0 * d));
         cell.labels.push_back(labels_[k]);
-        cell.vertices_W.push_back(a + t1 * d);
+        cell.vertices_W.push_back(on_circle(a + t1 * d));
         cell.labels.push_back(kArcPiece);
       }
     }

@@ -35,6 +35,28 @@ void expect_finite(const Cell& cell) {
   }
 }
 
+// Arc ends are the vertices the straight pieces end at; they must lie on the circle to rounding,
+// or a boundary integral around the cell would not close (a near-tangent crossing from the
+// quadratic alone is off by up to √ε·r).
+void expect_arcs_end_on_the_circle(const Cell& cell) {
+  const double tolerance = 4e-16 * (cell.center_W.norm() + cell.radius_m);
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    if (!cell.is_arc(k)) continue;
+    EXPECT_NEAR((cell.piece_start(k) - cell.center_W).norm(), cell.radius_m, tolerance);
+    EXPECT_NEAR((cell.piece_end(k) - cell.center_W).norm(), cell.radius_m, tolerance);
+  }
+}
+
+TEST(LimitedCell, NearTangentCrossingsLandOnTheCircle) {
+  // An edge grazing the circle from outside, at depths down to 1e-14 r.
+  const auto q = ConvexPolygon::rectangle(-10, -10, 10, 10);
+  for (double depth = 1e-2; depth > 1e-14; depth *= 0.1) {
+    const std::vector<Vec2> team = {{0.3, 0.1}, {0.3, 0.1 + 2.0 * (1.0 - depth)}};  // bisector at y = 0.1 + r − depth r
+    const Cell cell = cell_of(q, team, 0, 1.0);
+    expect_arcs_end_on_the_circle(cell);
+  }
+}
+
 TEST(LimitedCell, SingleAgentWithoutRangeIsTheDomain) {
   const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
   const std::vector<Vec2> team = {{10, 10}};
@@ -185,6 +207,7 @@ TEST_P(RandomTeams, StoredCellMatchesTheDefinition) {
     for (std::size_t i = 0; i < team.size(); ++i) {
       const Cell cell = cell_of(q, team, i, r);
       expect_finite(cell);
+      expect_arcs_end_on_the_circle(cell);
       for (int s = 0; s < 150; ++s) {
         const Vec2 x(-10 + 80 * unit(rng), -15 + 75 * unit(rng));
         const auto truth = testing::inside_by_definition(q, team, i, r, x, 1e-7);

@@ -1,0 +1,206 @@
+// The small-cell path of the mixture moments: the cell's monomial moments against closed forms and
+// brute force, and the Taylor expansion against the exact Green's-theorem kernel and brute force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "voroswarm/density/internal/gaussian_moments.hpp"
+#include "voroswarm/density/internal/monomial_moments.hpp"
+#include "voroswarm/density/internal/taylor_moments.hpp"
+#include "voroswarm/density/test/brute_force.hpp"
+#include "voroswarm/geometry/limited_cell.hpp"
+
+namespace voroswarm {
+namespace {
+
+using internal::kMaxMonomialDegree;
+using internal::monomial_index;
+constexpr double kPi = std::numbers::pi;
+
+Cell cell_of(const std::vector<Vec2>& domain, const std::vector<Vec2>& team, double range) {
+  std::vector<NeighbourPosition> others;
+  for (std::size_t j = 1; j < team.size(); ++j) others.push_back({static_cast<std::int32_t>(j), team[j]});
+  CellWorkspace ws;
+  Cell cell;
+  build_cell(ConvexPolygon::from_vertices(domain), 0, team[0], others, range, ws, cell);
+  return cell;
+}
+
+std::vector<Vec2> square(double half, const Vec2& centre = Vec2::Zero()) {
+  return {centre + Vec2(-half, -half), centre + Vec2(half, -half), centre + Vec2(half, half),
+          centre + Vec2(-half, half)};
+}
+
+internal::MonomialTable moments_of(const Cell& cell, int degree = kMaxMonomialDegree) {
+  internal::MonomialTable m;
+  internal::monomial_moments(cell, degree, m);
+  return m;
+}
+
+// ∫_lo^hi t^n dt
+double power_integral(double lo, double hi, int n) { return (std::pow(hi, n + 1) - std::pow(lo, n + 1)) / (n + 1); }
+
+TEST(MonomialMoments, RectangleAboutAnOffCentrePoint) {
+  const Vec2 c(0.3, -0.2);
+  const auto m = moments_of(cell_of(square(1.0), {c}, kUnlimitedRange));
+  for (int deg = 0; deg <= kMaxMonomialDegree; ++deg)
+    for (int j = 0; j <= deg; ++j) {
+      const int i = deg - j;
+      const double exact = power_integral(-1 - c.x(), 1 - c.x(), i) * power_integral(-1 - c.y(), 1 - c.y(), j);
+      EXPECT_NEAR(m[monomial_index(deg, j)], exact, 1e-13 * std::pow(1.3, deg) * 4) << i << "," << j;
+    }
+}
+
+// ∫ cos^i sin^j over a quarter turn, B((i + 1)/2, (j + 1)/2) / 2.
+double quarter_turn(int i, int j) {
+  return 0.5 * std::exp(std::lgamma(0.5 * (i + 1)) + std::lgamma(0.5 * (j + 1)) - std::lgamma(0.5 * (i + j) + 1));
+}
+
+TEST(MonomialMoments, FullDiskAndQuarterDiskInClosedForm) {
+  const double r = 1.7;
+  const Cell disk = cell_of(square(10.0), {{0, 0}}, r);
+  ASSERT_TRUE(disk.full_disk);
+  const Cell quarter = cell_of({{0, 0}, {5, 0}, {5, 5}, {0, 5}}, {{0, 0}}, r);  // arc from (r, 0) to (0, r)
+  const auto md = moments_of(disk), mq = moments_of(quarter);
+  for (int deg = 0; deg <= kMaxMonomialDegree; ++deg)
+    for (int j = 0; j <= deg; ++j) {
+      const int i = deg - j;
+      const double radial = std::pow(r, deg + 2) / (deg + 2);
+      // A full turn is four quarter turns with signs (−1)^i, (−1)^j on the others: 0 if i or j is odd.
+      const double full = (i % 2 == 0 && j % 2 == 0) ? 4.0 * quarter_turn(i, j) : 0.0;
+      EXPECT_NEAR(md[monomial_index(deg, j)], radial * full, 1e-13 * radial) << "disk " << i << "," << j;
+      EXPECT_NEAR(mq[monomial_index(deg, j)], radial * quarter_turn(i, j), 1e-13 * radial) << "quarter " << i << "," << j;
+    }
+}
+
+TEST(MonomialMoments, AgreeWithBruteForceOnCellsWithEdgesAndArcs) {
+  const std::vector<Vec2> domain = {{-0.6, -0.5}, {0.7, -0.6}, {0.8, 0.4}, {0.1, 0.8}, {-0.7, 0.5}};
+  const std::vector<Vec2> team = {{0, 0}, {0.9, 0.2}, {-0.3, 0.9}, {-0.8, -0.6}, {0.4, -0.8}};
+  for (const double range : {kUnlimitedRange, 0.5, 0.3}) {
+    const Cell cell = cell_of(domain, team, range);
+    const auto m = moments_of(cell);
+    const double reach = internal::cell_reach(cell);
+    for (int deg = 0; deg <= kMaxMonomialDegree; ++deg)
+      for (int j = 0; j <= deg; j += 3) {
+        const int i = deg - j;
+        const double ref = testing::integrate_over(cell, [&](const Vec2& q) {
+          return std::pow(q.x(), i) * std::pow(q.y(), j);
+        });
+        EXPECT_NEAR(m[monomial_index(deg, j)], ref, 1e-12 * std::pow(reach, deg + 2)) << range << ": " << i << "," << j;
+      }
+  }
+}
+
+// Small cells, 10^lo … 10^hi of σ across, at random places within 2σ of an isotropic and a skewed
+// Gaussian.
+struct SmallCell {
+  Cell cell;
+  Density density;
+};
+
+std::vector<SmallCell> small_cells(int count, double lo, double hi) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::Matrix2d skew;
+  skew << 2.0, 0.7, 0.7, 0.5;
+  std::vector<SmallCell> out;
+  for (int k = 0; k < count; ++k) {
+    const double size = std::pow(10.0, lo + (hi - lo) * unit(rng));  // cell across, in σ
+    const Vec2 c = 4.0 * Vec2(unit(rng) - 0.5, unit(rng) - 0.5);
+    std::vector<Vec2> team = {c};
+    for (int j = 0; j < 6; ++j) {
+      const double a = 2 * kPi * (j + unit(rng)) / 6;
+      team.push_back(c + size * (0.6 + 0.4 * unit(rng)) * Vec2(std::cos(a), std::sin(a)));
+    }
+    const double range = k % 3 == 0 ? kUnlimitedRange : size * (0.25 + 0.3 * unit(rng));
+    Density d;
+    d.uniform_weight = k % 2 == 0 ? 0.0 : 0.05;
+    d.gaussians = {Gaussian::isotropic({0, 0}, 1.0, 1.0), Gaussian::with_covariance({1.5, -0.5}, skew, 0.6),
+                   Gaussian::isotropic({40, 40}, 1.0, 1.0)};  // the last one is negligible everywhere
+    out.push_back({cell_of(square(10.0), team, range), d});
+  }
+  return out;
+}
+
+CellMoments exact_mixture(const Cell& cell, const Density& d, bool with_polar) {
+  CellMoments total = uniform_moments(cell, d.uniform_weight);
+  if (!with_polar) total.second = 0.0;
+  for (const Gaussian& g : d.gaussians) total += internal::gaussian_moments(cell, internal::cell_reach(cell), g, with_polar);
+  return total;
+}
+
+// Cells of 0.03 … 0.5 σ across (areas about 1e-3 … 0.2 σ², where the exact kernel meets 1e-10;
+// it is the less accurate of the two here, by up to 3e-11 in the centroid): the two algorithms
+// agree, and the smaller of these cells take the expansion.
+TEST(TaylorMoments, SmallCellsAgreeWithTheExactKernel) {
+  int expanded = 0;
+  const auto cells = small_cells(300, -1.5, -0.3);
+  for (const SmallCell& s : cells) {
+    const CellMoments area = uniform_moments(s.cell);
+    const internal::TaylorMixture taylor(s.cell, internal::cell_reach(s.cell), area.mass, s.density, true);
+    if (taylor.degree() >= 0 && taylor.covers(0) && taylor.covers(1) && taylor.covers(2)) ++expanded;
+    const CellMoments got = cell_moments(s.cell, s.density, true, area);
+    const CellMoments ref = exact_mixture(s.cell, s.density, true);
+    const double reach = internal::cell_reach(s.cell);
+    EXPECT_LE(std::abs(got.mass - ref.mass), 5e-11 * ref.mass);
+    EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), 5e-11 * reach);
+    EXPECT_LE(std::abs(got.second - ref.second), 5e-11 * ref.second);
+  }
+  EXPECT_GT(expanded, 60);
+}
+
+// Down to 1e-4 σ across, where the edge terms of the exact kernel cancel to about 1e-9: the
+// expansion keeps every digit against brute force.
+TEST(TaylorMoments, TinyCellsAgreeWithBruteForce) {
+  const auto cells = small_cells(10, -4.0, -1.0);
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const SmallCell& s = cells[k];
+    const CellMoments area = uniform_moments(s.cell);
+    EXPECT_GE(internal::TaylorMixture(s.cell, internal::cell_reach(s.cell), area.mass, s.density, true).degree(), 0);
+    const CellMoments got = cell_moments(s.cell, s.density, true, area);
+    const auto ref = testing::brute_force_moments(s.cell, [&](const Vec2& q) { return s.density(q); });
+    const double reach = internal::cell_reach(s.cell);
+    EXPECT_LE(std::abs(got.mass - ref.mass), 1e-12 * ref.mass) << k;
+    EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), 1e-11 * reach) << k;
+    EXPECT_LE(std::abs(got.second - ref.second), 1e-11 * ref.second) << k;
+  }
+}
+
+TEST(TaylorMoments, LargeCellsAndNarrowGaussiansGoToTheExactKernel) {
+  const Cell big = cell_of(square(3.0), {{0.2, 0.1}, {2.0, 0.5}}, kUnlimitedRange);  // several σ across
+  Density d;
+  d.uniform_weight = 0.0;
+  d.gaussians = {Gaussian::isotropic({0.5, 0.5}, 1.0, 1.0)};
+  const internal::TaylorMixture taylor(big, internal::cell_reach(big), uniform_moments(big).mass, d, false);
+  EXPECT_EQ(taylor.degree(), -1);
+  EXPECT_FALSE(taylor.covers(0));
+  const CellMoments got = cell_moments(big, d, false);
+  const CellMoments ref = exact_mixture(big, d, false);
+  EXPECT_EQ(got.mass, ref.mass);
+  EXPECT_EQ(got.first, ref.first);
+}
+
+TEST(TaylorMoments, ErrorBoundHoldsAsTheCellGrows) {
+  // One Gaussian, a square cell growing from 1e-3 σ to the size where the expansion gives up:
+  // whenever it is used, it is within its bound of the exact kernel.
+  Density d;
+  d.uniform_weight = 0.0;
+  d.gaussians = {Gaussian::isotropic({0.7, -0.4}, 1.0, 2.0)};
+  int used = 0;
+  for (double half = 1e-3; half < 2.0; half *= 1.25) {
+    const Cell cell = cell_of(square(half, {0.1, 0.2}), {{0.1 + 0.3 * half, 0.2}}, kUnlimitedRange);
+    const CellMoments area = uniform_moments(cell);
+    const internal::TaylorMixture taylor(cell, internal::cell_reach(cell), area.mass, d, false);
+    if (taylor.degree() < 0) continue;
+    ++used;
+    const CellMoments ref = exact_mixture(cell, d, false);
+    EXPECT_LE(std::abs(taylor.moments().mass - ref.mass), (internal::kTaylorTolerance + 1e-14) * ref.mass)
+        << "half " << half << " degree " << taylor.degree();
+  }
+  EXPECT_GT(used, 10);
+}
+
+}  // namespace
+}  // namespace voroswarm
