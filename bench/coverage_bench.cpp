@@ -72,8 +72,10 @@ void BM_TeamStep(benchmark::State& state) {
   const CoverageProblem problem = w.problem();
   std::vector<Vec2> velocity(w.positions.size());
   for (auto _ : state) {
+    // The cell carries p_i (its centre): agents come in spatial order, so reading w.positions[i]
+    // would be a cache miss per agent.
     for_each_team_cell(w.domain, w.positions, kRange_m, [&](std::size_t i, const Cell& cell) {
-      velocity[i] = command_for_cell(problem, w.positions[i], cell).velocity_W;
+      velocity[i] = command_for_cell(problem, cell.center_W, cell).velocity_W;
     });
     benchmark::DoNotOptimize(velocity.data());
   }

@@ -25,11 +25,11 @@ class SpatialGrid {
   std::int64_t column_of(const Vec2& q_W) const;
   std::int64_t row_of(const Vec2& q_W) const;
 
-  /// Calls visit(index, point) for every point in the buckets at Chebyshev distance exactly `ring`
-  /// from bucket (column, row). Every point in ring k lies at least (k − 1)·bucket_size() away from
-  /// any point of the centre bucket.
+  /// Calls visit(indices, points) with the contents of each bucket at Chebyshev distance exactly
+  /// `ring` from bucket (column, row): two spans of equal length. Every point in ring k lies at
+  /// least (k − 1)·bucket_size() away from any point of the centre bucket.
   template <class Visit>
-  void for_each_in_ring(std::int64_t column, std::int64_t row, std::int64_t ring, Visit&& visit) const {
+  void for_each_bucket_in_ring(std::int64_t column, std::int64_t row, std::int64_t ring, Visit&& visit) const {
     for (std::int64_t r = row - ring; r <= row + ring; ++r) {
       if (r < 0 || r >= rows_) continue;
       const bool edge_row = r == row - ring || r == row + ring;
@@ -37,9 +37,19 @@ class SpatialGrid {
       for (std::int64_t c = column - ring; c <= column + ring; c += step) {
         if (c < 0 || c >= columns_) continue;
         const auto bucket = static_cast<std::size_t>(r * columns_ + c);
-        for (std::uint32_t k = start_[bucket]; k < start_[bucket + 1]; ++k) visit(index_[k], points_W_[k]);
+        const std::size_t begin = start_[bucket], size = start_[bucket + 1] - begin;
+        visit(std::span<const std::uint32_t>(index_.data() + begin, size),
+              std::span<const Vec2>(points_W_.data() + begin, size));
       }
     }
+  }
+
+  /// The same, one point at a time: visit(index, point).
+  template <class Visit>
+  void for_each_in_ring(std::int64_t column, std::int64_t row, std::int64_t ring, Visit&& visit) const {
+    for_each_bucket_in_ring(column, row, ring, [&](std::span<const std::uint32_t> indices, std::span<const Vec2> points) {
+      for (std::size_t k = 0; k < indices.size(); ++k) visit(indices[k], points[k]);
+    });
   }
 
   /// Calls visit(index, point, column, row) for every point, bucket by bucket in row-major order:

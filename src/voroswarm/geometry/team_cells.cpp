@@ -17,7 +17,12 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
                 Done&& done) {
   if (positions_W.empty()) return;
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
-  const SpatialGrid grid(positions_W, SpatialGrid::default_bucket_size(positions_W));
+  // Rings 0 and 1 hold every neighbour that can matter when the bucket is at least the cut radius,
+  // at most 2r and typically about 1.5× the default bucket (twice a cell's reach): buckets of
+  // min(2r, 1.5 default), never below the default, spare most agents a second ring.
+  const double default_m = SpatialGrid::default_bucket_size(positions_W);
+  const double bucket_m = std::max(default_m, std::min(2.0 * range_m, 1.5 * default_m));
+  const SpatialGrid grid(positions_W, bucket_m);
   const double h = grid.bucket_size();
 
   internal::ClipPolygon polygon;
@@ -36,17 +41,21 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
     double cut_sq = polygon.cut_radius_sq(p, reach_sq);
     // Rings 0 and 1 together, then one ring at a time until the next ring is out of reach.
     for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
-      ring_points.clear();
-      auto collect = [&](std::uint32_t j, const Vec2& q) {
-        if (j == i) return;
-        const double d_sq = (q - p).squaredNorm();
-        if (d_sq >= cut_sq) return;
-        ring_points.push_back({d_sq, j, q});
+      // Branch-free gathering (about half the points of a ring are within the cut radius, the
+      // worst case for a branch predictor): write every point, keep those that qualify.
+      std::size_t kept = 0;
+      auto collect = [&](std::span<const std::uint32_t> indices, std::span<const Vec2> points) {
+        if (ring_points.size() < kept + indices.size()) ring_points.resize(2 * (kept + indices.size()));
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+          const double d_sq = (points[k] - p).squaredNorm();
+          ring_points[kept] = {d_sq, indices[k], points[k]};
+          kept += static_cast<std::size_t>((d_sq < cut_sq) & (indices[k] != i));
+        }
       };
-      grid.for_each_in_ring(column, row, ring, collect);
-      if (ring == 0) grid.for_each_in_ring(column, row, ++ring, collect);
-      std::sort(ring_points.begin(), ring_points.end());
-      for (const Candidate& c : ring_points) {
+      grid.for_each_bucket_in_ring(column, row, ring, collect);
+      if (ring == 0) grid.for_each_bucket_in_ring(column, row, ++ring, collect);
+      std::sort(ring_points.begin(), ring_points.begin() + static_cast<std::ptrdiff_t>(kept));
+      for (const Candidate& c : std::span(ring_points).first(kept)) {
         if (c.d_sq >= cut_sq) break;
         if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(c.id), c.p_W)) break;
         cut_sq = polygon.cut_radius_sq(p, reach_sq);

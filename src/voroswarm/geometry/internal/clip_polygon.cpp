@@ -10,6 +10,7 @@ void ClipPolygon::reset(const ConvexPolygon& domain, double length_tolerance_m) 
   vertices_.assign(domain.vertices().begin(), domain.vertices().end());
   labels_.assign(domain.size(), kDomainEdge);
   tolerance_m_ = length_tolerance_m;
+  farthest_valid_ = false;
 }
 
 bool ClipPolygon::clip_bisector(std::int32_t self_id, const Vec2& p_self, std::int32_t other_id,
@@ -32,38 +33,58 @@ bool ClipPolygon::clip_bisector(std::int32_t self_id, const Vec2& p_self, std::i
 
 bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_t label) {
   const std::size_t n = vertices_.size();
-  next_vertices_.clear();
-  next_labels_.clear();
   // Scale-aware inside test: a vertex within tolerance of the line counts as inside.
   const double slack = tolerance_m_ * normal.norm();
-  double value_here = normal.dot(vertices_[0]) - offset;
+  values_.resize(n);
+  bool cuts = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    values_[k] = normal.dot(vertices_[k]) - offset;
+    cuts |= values_[k] > slack;
+  }
+  if (!cuts) return n != 0;  // most half-planes of a team step miss the polygon: nothing to copy
+
+  // At most one vertex more than before; raw writes, merging a vertex that repeats the last one
+  // (of two coincident vertices the first starts a zero-length piece: drop it, keep the label of
+  // the piece that really leaves the point).
+  next_vertices_.resize(n + 1);
+  next_labels_.resize(n + 1);
+  Vec2* out_vertex = next_vertices_.data();
+  std::int32_t* out_label = next_labels_.data();
+  std::size_t count = 0;
+  const double tol_sq = tolerance_m_ * tolerance_m_;
+  auto push = [&](const Vec2& v, std::int32_t piece_label) {
+    if (count > 0 && (out_vertex[count - 1] - v).squaredNorm() <= tol_sq) --count;
+    out_vertex[count] = v;
+    out_label[count++] = piece_label;
+  };
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t k1 = k + 1 == n ? 0 : k + 1;
-    const double value_next = normal.dot(vertices_[k1]) - offset;
-    const bool in_here = value_here <= slack;
-    const bool in_next = value_next <= slack;
-    if (in_here) {
-      next_vertices_.push_back(vertices_[k]);
-      next_labels_.push_back(labels_[k]);
-    }
+    const bool in_here = values_[k] <= slack;
+    const bool in_next = values_[k1] <= slack;
+    if (in_here) push(vertices_[k], labels_[k]);
     if (in_here != in_next) {
       // Clamped: with the slack, the exact crossing can sit a rounding error outside the edge.
-      const double t = std::clamp(value_here / (value_here - value_next), 0.0, 1.0);
-      next_vertices_.push_back(vertices_[k] + t * (vertices_[k1] - vertices_[k]));
-      next_labels_.push_back(in_here ? label : labels_[k]);
+      const double t = std::clamp(values_[k] / (values_[k] - values_[k1]), 0.0, 1.0);
+      push(vertices_[k] + t * (vertices_[k1] - vertices_[k]), in_here ? label : labels_[k]);
     }
-    value_here = value_next;
   }
-  drop_repeated_vertices(next_vertices_, next_labels_);
+  next_vertices_.resize(count);
+  next_labels_.resize(count);
+  close_loop(next_vertices_, next_labels_);
   std::swap(vertices_, next_vertices_);
   std::swap(labels_, next_labels_);
   if (vertices_.size() < 3) vertices_.clear();
+  farthest_valid_ = false;
   return !vertices_.empty();
 }
 
 double ClipPolygon::max_distance_sq(const Vec2& c) const {
+  if (farthest_valid_ && c == farthest_from_) return farthest_sq_;
   double farthest = 0.0;
   for (const Vec2& v : vertices_) farthest = std::max(farthest, (v - c).squaredNorm());
+  farthest_valid_ = true;
+  farthest_from_ = c;
+  farthest_sq_ = farthest;
   return farthest;
 }
 
@@ -148,8 +169,7 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
 }
 
 void ClipPolygon::drop_repeated_vertices(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const {
-  // Of two coincident vertices the first starts a zero-length piece: drop it, keep the label of
-  // the piece that really leaves the point.
+  // As push_vertex(), for a whole boundary.
   const double tol_sq = tolerance_m_ * tolerance_m_;
   std::size_t out = 0;
   for (std::size_t k = 0; k < v.size(); ++k) {
@@ -161,6 +181,11 @@ void ClipPolygon::drop_repeated_vertices(std::vector<Vec2>& v, std::vector<std::
   }
   v.resize(out);
   labels.resize(out);
+  close_loop(v, labels);
+}
+
+void ClipPolygon::close_loop(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const {
+  const double tol_sq = tolerance_m_ * tolerance_m_;
   while (v.size() > 1 && (v.back() - v.front()).squaredNorm() <= tol_sq) {
     v.pop_back();
     labels.pop_back();

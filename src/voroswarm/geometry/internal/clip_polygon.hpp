@@ -23,7 +23,7 @@ class ClipPolygon {
   /// Keeps {q : normal · q <= offset}.
   bool clip_half_plane(const Vec2& normal, double offset, std::int32_t label);
 
-  /// Largest squared distance from c to a vertex [m²].
+  /// Largest squared distance from c to a vertex [m²] (cached until the polygon changes).
   double max_distance_sq(const Vec2& c) const;
 
   /// Squared distance beyond which no neighbour of an agent at c can cut the polygon: twice the
@@ -44,10 +44,16 @@ class ClipPolygon {
   void emit_intersection_with_disk(const Vec2& c, double r, Cell& cell) const;
 
   void drop_repeated_vertices(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const;
+  // Drops trailing vertices that repeat the first.
+  void close_loop(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const;
 
   std::vector<Vec2> vertices_, next_vertices_;
   std::vector<std::int32_t> labels_, next_labels_;
+  std::vector<double> values_;  // signed offsets of the vertices from the clipping line
   double tolerance_m_ = 0.0;
+  mutable bool farthest_valid_ = false;
+  mutable Vec2 farthest_from_ = Vec2::Zero();
+  mutable double farthest_sq_ = 0.0;
 };
 
 }  // namespace voroswarm::internal
