@@ -22,8 +22,7 @@ CoverageCommand command_for_cell(const CoverageProblem& problem, const Vec2& p_W
   CoverageCommand command;
   command.target_W = p_W;
   if (cell.empty()) return command;
-  const CellMoments area = uniform_moments(cell);
-  const CellMoments density = cell_moments(cell, *problem.density, false, area);
+  const auto [density, area] = density_and_area_moments(cell, *problem.density, false);
   command.mass = density.mass;
   command.area_m2 = area.mass;
   command.target = choose_target(density, area, command.target_W);

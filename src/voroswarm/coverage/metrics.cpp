@@ -52,8 +52,10 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
     agent.empty = cell.empty();
     agent.centroid_W = positions_W[i];
     if (agent.empty) continue;
-    const CellMoments area = uniform_moments(cell);
-    const CellMoments mass = limited ? cell_moments(cell, density_, false, area) : unlimited_moments;
+    const DensityAndArea moments =
+        limited ? density_and_area_moments(cell, density_, false) : DensityAndArea{unlimited_moments, uniform_moments(cell)};
+    const CellMoments& mass = moments.density;
+    const CellMoments& area = moments.area;
     agent.area_m2 = area.mass;
     agent.mass = mass.mass;
     choose_target(mass, area, agent.centroid_W);

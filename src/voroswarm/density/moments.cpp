@@ -18,22 +18,30 @@ double CellMoments::polar_moment_about(const Vec2& z_W) const {
 }
 
 CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar) {
-  return cell_moments(cell, density, with_polar, uniform_moments(cell));
+  return density_and_area_moments(cell, density, with_polar).density;
 }
 
-CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar, const CellMoments& area) {
-  CellMoments total = area;  // uniform part: w_0 times the area moments
-  total.mass *= density.uniform_weight;
-  total.first *= density.uniform_weight;
-  total.second *= density.uniform_weight;
-  if (density.gaussians.empty() || cell.empty()) return total;
+DensityAndArea density_and_area_moments(const Cell& cell, const Density& density, bool with_polar) {
+  if (density.gaussians.empty() || cell.empty()) {
+    DensityAndArea out{uniform_moments(cell), uniform_moments(cell)};
+    out.density.mass *= density.uniform_weight;
+    out.density.first *= density.uniform_weight;
+    out.density.second *= density.uniform_weight;
+    return out;
+  }
   const double reach_m = internal::cell_reach(cell);
   // Components smooth across the cell by one shared expansion, the rest by the exact kernel.
-  const internal::TaylorMixture taylor(cell, reach_m, area.mass, density, with_polar);
-  total += taylor.moments();
+  const internal::TaylorMixture taylor(cell, reach_m, density, with_polar);
+  DensityAndArea out;
+  out.area = taylor.degree() >= 0 ? taylor.area_moments() : uniform_moments(cell);
+  if (!with_polar) out.area.second = 0.0;
+  out.density = taylor.moments();
+  out.density.mass += density.uniform_weight * out.area.mass;
+  out.density.first += density.uniform_weight * out.area.first;
+  out.density.second += density.uniform_weight * out.area.second;
   for (std::size_t k = 0; k < density.gaussians.size(); ++k)
-    if (!taylor.covers(k)) total += internal::gaussian_moments(cell, reach_m, density.gaussians[k], with_polar);
-  return total;
+    if (!taylor.covers(k)) out.density += internal::gaussian_moments(cell, reach_m, density.gaussians[k], with_polar);
+  return out;
 }
 
 }  // namespace voroswarm

@@ -106,57 +106,25 @@ Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
 
 }  // namespace
 
-TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, double area_m2, const Density& density,
-                             bool with_polar) {
-  moments_.origin_W = cell.center_W;
-  const std::size_t count = std::min<std::size_t>(density.gaussians.size(), 64);
-  if (count == 0 || !(area_m2 > 0.0) || !(reach_m * reach_m <= kMaxReachSqPerArea * area_m2)) return;
-
-  // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
-  double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
-                                                  : -std::numeric_limits<double>::infinity();
-  std::array<Expansion, 64> expansions;
-  for (std::size_t k = 0; k < density.gaussians.size(); ++k) {
-    const Gaussian& g = density.gaussians[k];
-    if (g.weight() == 0.0) continue;
-    const Expansion e = expansion_about(cell.center_W, reach_m, g);
-    if (k < count) expansions[k] = e;
-    log_floor = std::max(log_floor, e.log_scale - e.spread);
-  }
-  if (log_floor < kMinLogMass) return;
-  const double factor = with_polar ? std::max(1.0, 2.0 * std::numbers::pi * reach_m * reach_m / area_m2) : 1.0;
-  const double log_budget = std::log(kTaylorTolerance / static_cast<double>(density.gaussians.size()) / factor) + log_floor;
-  const double budget = std::exp(log_budget);  // >= e^{−650}: no underflow
-
+TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& density, bool with_polar) {
+  moments_.origin_W = area_.origin_W = cell.center_W;
+  if (density.gaussians.empty() || cell.empty()) return;
+  // The polar bound needs the area before the degree is chosen; otherwise M_00 gives it after.
+  const double polar_factor =
+      with_polar ? std::max(1.0, 2.0 * std::numbers::pi * reach_m * reach_m / uniform_moments(cell).mass) : 1.0;
+  if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
   MonomialTable coefficients{};  // Σ_k a_k × Taylor polynomial of component k
-  for (std::size_t k = 0; k < count; ++k) {
-    const Gaussian& g = density.gaussians[k];
-    if (g.weight() == 0.0) {
-      covered_ |= std::uint64_t{1} << k;
-      continue;
-    }
-    const Expansion& e = expansions[k];
-    if (e.log_scale + e.spread <= log_budget) {  // at most a_k e^{ℓ+s}: negligible against the mixture
-      covered_ |= std::uint64_t{1} << k;
-      continue;
-    }
-    if (e.spread > kMaxLogSpread) continue;
-    const Tails tails = majorant_tails(e.l, e.s);
-    const double scale = std::exp(e.log_scale);  // a_k > 0: not negligible, so log a_k > −652
-    int d = 0;
-    while (d <= kMaxTaylorDegree && scale * tails[d] > budget) ++d;
-    if (d > kMaxTaylorDegree) continue;
-    const Vec2 b = g.precision() * (cell.center_W - g.mean_W());
-    add_exp_quadratic_of_degree(d, b, g.precision(), scale, coefficients,
-                                std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
-    degree_ = std::max(degree_, d);
-    covered_ |= std::uint64_t{1} << k;
-  }
+  expand(cell.center_W, reach_m, density, polar_factor, coefficients);
   if (degree_ < 0) return;
 
-  // ∫ δ^{(i,j)} p(δ) and its first and polar moments from the cell's monomial moments.
   MonomialTable M;
   monomial_moments(cell, degree_ + (with_polar ? 2 : 1), M);
+  if (!(reach_m * reach_m <= kMaxReachSqPerArea * M[0])) {  // a sliver: M_ij lose digits, go exact
+    covered_ = 0;
+    degree_ = -1;
+    return;
+  }
+  // ∫ p(δ), ∫ δ p(δ) and ∫ |δ|² p(δ) from the monomial moments, and the area moments besides.
   double mass = 0.0, first_x = 0.0, first_y = 0.0, second = 0.0;
   for (int m = 0; m <= degree_; ++m) {
     for (int j = 0; j <= m; ++j) {
@@ -170,6 +138,49 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, double area_m2, c
   moments_.mass = mass;
   moments_.first = {first_x, first_y};
   moments_.second = second;
+  area_.mass = M[0];
+  area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
+  area_.second = with_polar ? M[monomial_index(2, 0)] + M[monomial_index(2, 2)] : 0.0;
+}
+
+void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,
+                           MonomialTable& coefficients) {
+  const std::size_t count = std::min<std::size_t>(density.gaussians.size(), 64);
+  // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
+  double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
+                                                  : -std::numeric_limits<double>::infinity();
+  std::array<Expansion, 64> expansions;
+  for (std::size_t k = 0; k < density.gaussians.size(); ++k) {
+    const Gaussian& g = density.gaussians[k];
+    if (g.weight() == 0.0) continue;
+    const Expansion e = expansion_about(c, reach_m, g);
+    if (k < count) expansions[k] = e;
+    log_floor = std::max(log_floor, e.log_scale - e.spread);
+  }
+  if (log_floor < kMinLogMass) return;
+  const double tolerance = kTaylorTolerance / static_cast<double>(density.gaussians.size()) / polar_factor;
+  const double log_budget = std::log(tolerance) + log_floor;
+  const double budget = std::exp(log_budget);  // >= e^{−660}: no underflow
+
+  for (std::size_t k = 0; k < count; ++k) {
+    const Gaussian& g = density.gaussians[k];
+    const Expansion& e = expansions[k];
+    // Zero weight, or at most a_k e^{ℓ+s} on the cell: negligible against the mixture.
+    if (g.weight() == 0.0 || e.log_scale + e.spread <= log_budget) {
+      covered_ |= std::uint64_t{1} << k;
+      continue;
+    }
+    if (e.spread > kMaxLogSpread) continue;
+    const Tails tails = majorant_tails(e.l, e.s);
+    const double scale = std::exp(e.log_scale);  // not negligible, so log a_k > log_budget − 2
+    int d = 0;
+    while (d <= kMaxTaylorDegree && scale * tails[d] > budget) ++d;
+    if (d > kMaxTaylorDegree) continue;
+    add_exp_quadratic_of_degree(d, g.precision() * (c - g.mean_W()), g.precision(), scale, coefficients,
+                                std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+    degree_ = std::max(degree_, d);
+    covered_ |= std::uint64_t{1} << k;
+  }
 }
 
 }  // namespace voroswarm::internal

@@ -27,9 +27,9 @@ inline constexpr double kTaylorTolerance = 1e-12;  ///< bound on the relative er
 
 class TaylorMixture {
  public:
-  /// Expands what it can of density's Gaussians over the cell (reach_m = cell_reach(cell), area_m2
-  /// its area); the uniform part is not included.
-  TaylorMixture(const Cell& cell, double reach_m, double area_m2, const Density& density, bool with_polar);
+  /// Expands what it can of density's Gaussians over the cell (reach_m = cell_reach(cell)); the
+  /// uniform part is not included.
+  TaylorMixture(const Cell& cell, double reach_m, const Density& density, bool with_polar);
 
   /// Gaussian k is accounted for in moments() (expanded, or negligible against the rest).
   bool covers(std::size_t k) const { return k < 64 && (covered_ >> k & 1u) != 0; }
@@ -37,11 +37,16 @@ class TaylorMixture {
   const CellMoments& moments() const { return moments_; }
   /// Total degree of the expansion used, or −1 when no Gaussian is expanded.
   int degree() const { return degree_; }
+  /// uniform_moments(cell) to rounding, a by-product when degree() >= 0 (polar part only with_polar).
+  const CellMoments& area_moments() const { return area_; }
 
  private:
+  // Chooses each component's degree and adds its scaled Taylor polynomial to coefficients.
+  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, MonomialTable& coefficients);
+
   std::uint64_t covered_ = 0;
   int degree_ = -1;
-  CellMoments moments_;
+  CellMoments moments_, area_;
 };
 
 }  // namespace voroswarm::internal

@@ -138,12 +138,16 @@ TEST(TaylorMoments, SmallCellsAgreeWithTheExactKernel) {
   int expanded = 0;
   const auto cells = small_cells(300, -1.5, -0.3);
   for (const SmallCell& s : cells) {
-    const CellMoments area = uniform_moments(s.cell);
-    const internal::TaylorMixture taylor(s.cell, internal::cell_reach(s.cell), area.mass, s.density, true);
+    const internal::TaylorMixture taylor(s.cell, internal::cell_reach(s.cell), s.density, true);
     if (taylor.degree() >= 0 && taylor.covers(0) && taylor.covers(1) && taylor.covers(2)) ++expanded;
-    const CellMoments got = cell_moments(s.cell, s.density, true, area);
+    const auto [got, area] = density_and_area_moments(s.cell, s.density, true);
     const CellMoments ref = exact_mixture(s.cell, s.density, true);
     const double reach = internal::cell_reach(s.cell);
+    // The area moments, a by-product of the expansion, against the closed forms.
+    const CellMoments closed = uniform_moments(s.cell);
+    EXPECT_NEAR(area.mass, closed.mass, 1e-13 * closed.mass);
+    EXPECT_NEAR((area.first - closed.first).norm(), 0.0, 1e-13 * closed.mass * reach);
+    EXPECT_NEAR(area.second, closed.second, 1e-13 * closed.second);
     EXPECT_LE(std::abs(got.mass - ref.mass), 5e-11 * ref.mass);
     EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), 5e-11 * reach);
     EXPECT_LE(std::abs(got.second - ref.second), 5e-11 * ref.second);
@@ -157,9 +161,8 @@ TEST(TaylorMoments, TinyCellsAgreeWithBruteForce) {
   const auto cells = small_cells(10, -4.0, -1.0);
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const SmallCell& s = cells[k];
-    const CellMoments area = uniform_moments(s.cell);
-    EXPECT_GE(internal::TaylorMixture(s.cell, internal::cell_reach(s.cell), area.mass, s.density, true).degree(), 0);
-    const CellMoments got = cell_moments(s.cell, s.density, true, area);
+    EXPECT_GE(internal::TaylorMixture(s.cell, internal::cell_reach(s.cell), s.density, true).degree(), 0);
+    const CellMoments got = cell_moments(s.cell, s.density, true);
     const auto ref = testing::brute_force_moments(s.cell, [&](const Vec2& q) { return s.density(q); });
     const double reach = internal::cell_reach(s.cell);
     EXPECT_LE(std::abs(got.mass - ref.mass), 1e-12 * ref.mass) << k;
@@ -173,7 +176,7 @@ TEST(TaylorMoments, LargeCellsAndNarrowGaussiansGoToTheExactKernel) {
   Density d;
   d.uniform_weight = 0.0;
   d.gaussians = {Gaussian::isotropic({0.5, 0.5}, 1.0, 1.0)};
-  const internal::TaylorMixture taylor(big, internal::cell_reach(big), uniform_moments(big).mass, d, false);
+  const internal::TaylorMixture taylor(big, internal::cell_reach(big), d, false);
   EXPECT_EQ(taylor.degree(), -1);
   EXPECT_FALSE(taylor.covers(0));
   const CellMoments got = cell_moments(big, d, false);
@@ -191,8 +194,7 @@ TEST(TaylorMoments, ErrorBoundHoldsAsTheCellGrows) {
   int used = 0;
   for (double half = 1e-3; half < 2.0; half *= 1.25) {
     const Cell cell = cell_of(square(half, {0.1, 0.2}), {{0.1 + 0.3 * half, 0.2}}, kUnlimitedRange);
-    const CellMoments area = uniform_moments(cell);
-    const internal::TaylorMixture taylor(cell, internal::cell_reach(cell), area.mass, d, false);
+    const internal::TaylorMixture taylor(cell, internal::cell_reach(cell), d, false);
     if (taylor.degree() < 0) continue;
     ++used;
     const CellMoments ref = exact_mixture(cell, d, false);

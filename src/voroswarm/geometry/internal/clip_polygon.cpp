@@ -33,13 +33,15 @@ bool ClipPolygon::clip_bisector(std::int32_t self_id, const Vec2& p_self, std::i
 
 bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_t label) {
   const std::size_t n = vertices_.size();
-  // Scale-aware inside test: a vertex within tolerance of the line counts as inside.
-  const double slack = tolerance_m_ * normal.norm();
+  // Scale-aware inside test: a vertex within tolerance of the line counts as inside, i.e.
+  // outside means value > tolerance·|normal|, tested on squares (no square root per clip).
+  const double slack_sq = tolerance_m_ * tolerance_m_ * normal.squaredNorm();
+  auto outside = [slack_sq](double value) { return (value > 0.0) & (value * value > slack_sq); };
   values_.resize(n);
   bool cuts = false;
   for (std::size_t k = 0; k < n; ++k) {
     values_[k] = normal.dot(vertices_[k]) - offset;
-    cuts |= values_[k] > slack;
+    cuts |= outside(values_[k]);
   }
   if (!cuts) return n != 0;  // most half-planes of a team step miss the polygon: nothing to copy
 
@@ -59,8 +61,8 @@ bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_
   };
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t k1 = k + 1 == n ? 0 : k + 1;
-    const bool in_here = values_[k] <= slack;
-    const bool in_next = values_[k1] <= slack;
+    const bool in_here = !outside(values_[k]);
+    const bool in_next = !outside(values_[k1]);
     if (in_here) push(vertices_[k], labels_[k]);
     if (in_here != in_next) {
       // Clamped: with the slack, the exact crossing can sit a rounding error outside the edge.
