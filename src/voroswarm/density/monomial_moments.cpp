@@ -73,23 +73,30 @@ void add_triangle(const Vec2& a, const Vec2& b, PairTable& lanes) {
   const double twice_area = cross(a, b);
   if (twice_area == 0.0) return;
   const UnitRule& rule = rule_exact_to(Degree);
-  for (int p = 0; p < rule.pairs; ++p) {
+  constexpr int kPairs = (Degree / 2 + 2) / 2;  // ⌊Degree/2⌋ + 1 nodes, two per pair
+  // Powers of x (with the weight folded in) and of y at every node, then each product summed over
+  // the nodes before it touches the table: with the loops unrolled every index is a constant.
+  std::array<std::array<Pair, Degree + 1>, kPairs> xw, yp;
+#pragma GCC unroll 4
+  for (int p = 0; p < kPairs; ++p) {
     const Pair x = a.x() + rule.t[p] * (b.x() - a.x()), y = a.y() + rule.t[p] * (b.y() - a.y());
-    // Powers of x (with the weight folded in) and of y, then every product: no chain through
-    // memory, and with the loops unrolled every table index is a constant.
-    std::array<Pair, Degree + 1> xw, yp;
-    xw[0] = twice_area * rule.w[p];
-    yp[0] = Pair::Ones();
+    xw[p][0] = twice_area * rule.w[p];
+    yp[p][0] = Pair::Ones();
 #pragma GCC unroll 16
     for (int k = 1; k <= Degree; ++k) {
-      xw[k] = xw[k - 1] * x;
-      yp[k] = yp[k - 1] * y;
+      xw[p][k] = xw[p][k - 1] * x;
+      yp[p][k] = yp[p][k - 1] * y;
     }
-#pragma GCC unroll 16
-    for (int i = 0; i <= Degree; ++i)
-#pragma GCC unroll 16
-      for (int j = 0; j <= Degree - i; ++j) lanes[monomial_index(i + j, j)] += xw[i] * yp[j];
   }
+#pragma GCC unroll 16
+  for (int i = 0; i <= Degree; ++i)
+#pragma GCC unroll 16
+    for (int j = 0; j <= Degree - i; ++j) {
+      Pair sum = xw[0][i] * yp[0][j];
+#pragma GCC unroll 4
+      for (int p = 1; p < kPairs; ++p) sum += xw[p][i] * yp[p][j];
+      lanes[monomial_index(i + j, j)] += sum;
+    }
 }
 
 template <int... Degrees>
