@@ -36,12 +36,14 @@ bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_
   // Scale-aware inside test: a vertex within tolerance of the line counts as inside, i.e.
   // outside means value > tolerance·|normal|, tested on squares (no square root per clip).
   const double slack_sq = tolerance_m_ * tolerance_m_ * normal.squaredNorm();
-  auto outside = [slack_sq](double value) { return (value > 0.0) & (value * value > slack_sq); };
   values_.resize(n);
+  outside_.resize(n);
   bool cuts = false;
   for (std::size_t k = 0; k < n; ++k) {
-    values_[k] = normal.dot(vertices_[k]) - offset;
-    cuts |= outside(values_[k]);
+    const double value = normal.dot(vertices_[k]) - offset;
+    values_[k] = value;
+    outside_[k] = (value > 0.0) & (value * value > slack_sq);
+    cuts |= outside_[k] != 0;
   }
   if (!cuts) return n != 0;  // most half-planes of a team step miss the polygon: nothing to copy
 
@@ -61,8 +63,8 @@ bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_
   };
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t k1 = k + 1 == n ? 0 : k + 1;
-    const bool in_here = !outside(values_[k]);
-    const bool in_next = !outside(values_[k1]);
+    const bool in_here = outside_[k] == 0;
+    const bool in_next = outside_[k1] == 0;
     if (in_here) push(vertices_[k], labels_[k]);
     if (in_here != in_next) {
       // Clamped: with the slack, the exact crossing can sit a rounding error outside the edge.

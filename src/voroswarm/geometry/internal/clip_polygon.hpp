@@ -49,7 +49,8 @@ class ClipPolygon {
 
   std::vector<Vec2> vertices_, next_vertices_;
   std::vector<std::int32_t> labels_, next_labels_;
-  std::vector<double> values_;  // signed offsets of the vertices from the clipping line
+  std::vector<double> values_;         // signed offsets of the vertices from the clipping line
+  std::vector<std::uint8_t> outside_;  // 1 where that offset is beyond the tolerance
   double tolerance_m_ = 0.0;
   mutable bool farthest_valid_ = false;
   mutable Vec2 farthest_from_ = Vec2::Zero();
