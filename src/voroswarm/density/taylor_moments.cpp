@@ -171,8 +171,13 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
       continue;
     }
     if (e.spread > kMaxLogSpread) continue;
-    const Tails tails = majorant_tails(e.l, e.s);
     const double scale = std::exp(e.log_scale);  // not negligible, so log a_k > log_budget − 2
+    // Even degree 8 leaves τ_8 >= f_9 >= ℓ⁹/9!: a cell too large for the expansion is turned down
+    // before its tails are summed.
+    static_assert(kMaxTaylorDegree == 8);
+    const double l_pow4 = e.l * e.l * e.l * e.l;
+    if (scale * l_pow4 * l_pow4 * e.l * (1.0 / 362880.0) > budget) continue;
+    const Tails tails = majorant_tails(e.l, e.s);
     int d = 0;
     while (d <= kMaxTaylorDegree && scale * tails[d] > budget) ++d;
     if (d > kMaxTaylorDegree) continue;

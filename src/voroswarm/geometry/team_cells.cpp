@@ -17,9 +17,9 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
                 Done&& done) {
   if (positions_W.empty()) return;
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
-  // Rings 0 and 1 hold every neighbour that can matter when the bucket is at least the cut radius,
-  // at most 2r and typically about 1.5× the default bucket (twice a cell's reach): buckets of
-  // min(2r, 1.5 default), never below the default, spare most agents a second ring.
+  // Rings 0 and 1 hold every neighbour that can matter once the bucket is at least the cut radius
+  // (at most 2r; typically about 1.5× the default bucket, twice a cell's reach). Buckets of
+  // min(2r, 1.5× default), never below the default, so most agents need no second ring.
   const double default_m = SpatialGrid::default_bucket_size(positions_W);
   const double bucket_m = std::max(default_m, std::min(2.0 * range_m, 1.5 * default_m));
   const SpatialGrid grid(positions_W, bucket_m);
@@ -33,7 +33,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
     // Nearest first; ties broken by agent index.
     bool operator<(const Candidate& o) const { return d_sq < o.d_sq || (d_sq == o.d_sq && id < o.id); }
   };
-  std::vector<Candidate> ring_points;
+  std::vector<Candidate> candidates;
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
     const auto self = static_cast<std::int32_t>(i);
@@ -45,17 +45,17 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
       // worst case for a branch predictor): write every point, keep those that qualify.
       std::size_t kept = 0;
       auto collect = [&](std::span<const std::uint32_t> indices, std::span<const Vec2> points) {
-        if (ring_points.size() < kept + indices.size()) ring_points.resize(2 * (kept + indices.size()));
+        if (candidates.size() < kept + indices.size()) candidates.resize(2 * (kept + indices.size()));
         for (std::size_t k = 0; k < indices.size(); ++k) {
           const double d_sq = (points[k] - p).squaredNorm();
-          ring_points[kept] = {d_sq, indices[k], points[k]};
+          candidates[kept] = {d_sq, indices[k], points[k]};
           kept += static_cast<std::size_t>((d_sq < cut_sq) & (indices[k] != i));
         }
       };
       grid.for_each_bucket_in_ring(column, row, ring, collect);
       if (ring == 0) grid.for_each_bucket_in_ring(column, row, ++ring, collect);
-      std::sort(ring_points.begin(), ring_points.begin() + static_cast<std::ptrdiff_t>(kept));
-      for (const Candidate& c : std::span(ring_points).first(kept)) {
+      std::sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(kept));
+      for (const Candidate& c : std::span(candidates).first(kept)) {
         if (c.d_sq >= cut_sq) break;
         if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(c.id), c.p_W)) break;
         cut_sq = polygon.cut_radius_sq(p, reach_sq);
