@@ -13,8 +13,6 @@ constexpr double kMaxReachSqPerArea = 1e3;  // R² / A above this: slivers lose 
 constexpr double kMaxLogSpread = 2.0;       // ℓ + s above this: no degree <= 8 reaches tol
 constexpr double kMinLogMass = -600.0;      // below: deep tails, left to the exact kernel
 
-using Tails = std::array<double, kMaxTaylorDegree + 1>;
-
 // 1 / m for m = 1 … 16 (index m; division is the slow part of these recurrences).
 constexpr auto kReciprocal = [] {
   std::array<double, 17> r{};
@@ -22,26 +20,23 @@ constexpr auto kReciprocal = [] {
   return r;
 }();
 
-// τ_d >= Σ_{m>d} f_m for d = 0 … kMaxTaylorDegree, with f_m the t^m coefficients of
-// exp(ℓ t + s t²): f_0 = 1, f_1 = ℓ, (m + 1) f_{m+1} = ℓ f_m + 2s f_{m−1}, summed exactly to
-// m = N = kMaxTaylorDegree + 2. Beyond, with c = ℓ + 2s and g = max(f_{N−1}, f_N), each later pair
-// shrinks by c/(N + 1) at least, so the rest is at most 2g·ρ/(1 − ρ), ρ = c/(N + 1) <= 4/11
-// (ℓ + s <= kMaxLogSpread = 2).
-Tails majorant_tails(double l, double s) {
-  constexpr int N = kMaxTaylorDegree + 2;
-  std::array<double, N + 1> f;
-  f[0] = 1.0;
-  f[1] = l;
-  // The s-term is off the critical path of the chain: one multiply and one add per step.
-  for (int m = 1; m < N; ++m) f[m + 1] = (l * kReciprocal[m + 1]) * f[m] + (2.0 * s * kReciprocal[m + 1]) * f[m - 1];
-  const double rho = (l + 2.0 * s) / (N + 1);
-  Tails tails;
-  double sum = 2.0 * std::max(f[N - 1], f[N]) * rho / (1.0 - rho);
-  for (int m = N; m > 0; --m) {
-    sum += f[m];
-    if (m - 1 <= kMaxTaylorDegree) tails[m - 1] = sum;
+// The lowest degree d <= kMaxTaylorDegree with scale · τ_d <= budget, or −1. τ_d = Σ_{m>d} f_m,
+// with f_m the t^m coefficients of exp(ℓ t + s t²): f_0 = 1, f_1 = ℓ,
+// (m + 1) f_{m+1} = ℓ f_m + 2s f_{m−1}. Bounded going forward, without summing a tail: with
+// c = ℓ + 2s, each term beyond f_{d+2} is at most c/(d + 3) = q times the larger of the two before
+// it, so every later pair shrinks by q and, for q < ½,
+//   τ_d <= f_{d+1} + f_{d+2} + 2 max(f_{d+1}, f_{d+2}) q / (1 − q) <= f_{d+1} + f_{d+2} + 4 max(…) q.
+int lowest_degree(double l, double s, double scale, double budget) {
+  const double c = l + 2.0 * s;
+  double f1 = l, f2 = 0.5 * (l * l + 2.0 * s);  // f_{d+1}, f_{d+2} at d = 0
+  for (int d = 0; d <= kMaxTaylorDegree; ++d) {
+    const double q = c * kReciprocal[d + 3];
+    if (q < 0.5 && scale * (f1 + f2 + 4.0 * std::max(f1, f2) * q) <= budget) return d;
+    const double f3 = (l * f2 + 2.0 * s * f1) * kReciprocal[d + 3];
+    f1 = f2;
+    f2 = f3;
   }
-  return tails;
+  return -1;
 }
 
 // Adds scale × (Taylor coefficients of exp(−bᵀδ − ½ δᵀPδ) up to total degree D) to sum. From
@@ -172,15 +167,8 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     }
     if (e.spread > kMaxLogSpread) continue;
     const double scale = std::exp(e.log_scale);  // not negligible, so log a_k > log_budget − 2
-    // Even degree 8 leaves τ_8 >= f_9 >= ℓ⁹/9!: a cell too large for the expansion is turned down
-    // before its tails are summed.
-    static_assert(kMaxTaylorDegree == 8);
-    const double l_pow4 = e.l * e.l * e.l * e.l;
-    if (scale * l_pow4 * l_pow4 * e.l * (1.0 / 362880.0) > budget) continue;
-    const Tails tails = majorant_tails(e.l, e.s);
-    int d = 0;
-    while (d <= kMaxTaylorDegree && scale * tails[d] > budget) ++d;
-    if (d > kMaxTaylorDegree) continue;
+    const int d = lowest_degree(e.l, e.s, scale, budget);
+    if (d < 0) continue;
     add_exp_quadratic_of_degree(d, g.precision() * (c - g.mean_W()), g.precision(), scale, coefficients,
                                 std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
     degree_ = std::max(degree_, d);
