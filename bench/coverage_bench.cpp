@@ -1,5 +1,6 @@
 // Coverage kernels against CGAL's plain 2-D Delaunay triangulation of the same points.
 //   BM_AgentCell      one agent: limited cell from its neighbours + 4-Gaussian mass and centroid
+//   BM_CellMoments    the 4-Gaussian mass and centroid (and area moments) alone, on those cells
 //   BM_TeamStep       every agent: own limited cell, centroid and command (the observer-side fast
 //                     path; each cell is what the agent would compute from its neighbours)
 //   BM_CgalDelaunay   CGAL Delaunay_triangulation_2 (Epick), range insert with spatial sort
@@ -42,11 +43,10 @@ World make_world(std::size_t n) {
   return w;
 }
 
-void BM_AgentCell(benchmark::State& state) {
-  const World w = make_world(static_cast<std::size_t>(state.range(0)));
-  const CoverageProblem problem = w.problem();
+// Each agent's LocalView: every agent within 2r, as a perfect radio of that range would deliver
+// (for the first 4096 agents, spread over the whole square).
+std::vector<LocalView> local_views(const World& w) {
   const SpatialGrid grid(w.positions, 2.0 * kRange_m);
-  // Each agent's LocalView: every agent within 2r, as a perfect radio of that range would deliver.
   std::vector<LocalView> views(std::min<std::size_t>(w.positions.size(), 4096));
   for (std::size_t i = 0; i < views.size(); ++i) {
     views[i].self_id = static_cast<std::int32_t>(i);
@@ -57,12 +57,34 @@ void BM_AgentCell(benchmark::State& state) {
           views[i].neighbours.push_back({static_cast<std::int32_t>(j), q});
       });
   }
+  return views;
+}
+
+void BM_AgentCell(benchmark::State& state) {
+  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+  const CoverageProblem problem = w.problem();
+  const std::vector<LocalView> views = local_views(w);
   CellWorkspace workspace;
   Cell cell;
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(agent_step(problem, views[k], workspace, cell));
     k = k + 1 == views.size() ? 0 : k + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_CellMoments(benchmark::State& state) {
+  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+  const std::vector<LocalView> views = local_views(w);
+  std::vector<Cell> cells(views.size());
+  CellWorkspace workspace;
+  for (std::size_t k = 0; k < views.size(); ++k)
+    build_cell(w.domain, views[k].self_id, views[k].p_W, views[k].neighbours, kRange_m, workspace, cells[k]);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(density_and_area_moments(cells[k], w.density, false));
+    k = k + 1 == cells.size() ? 0 : k + 1;
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -95,6 +117,7 @@ void BM_CgalDelaunay(benchmark::State& state) {
 }
 
 BENCHMARK(BM_AgentCell)->Arg(100)->Arg(10'000)->Arg(1'000'000);
+BENCHMARK(BM_CellMoments)->Arg(100)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_TeamStep)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalDelaunay)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond);
 
