@@ -173,7 +173,8 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
 }
 
 void ClipPolygon::drop_repeated_vertices(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const {
-  // As push_vertex(), for a whole boundary.
+  // Of two coincident vertices the first starts a zero-length piece: drop it, keep the label of
+  // the piece that really leaves the point (as clip_half_plane does while it clips).
   const double tol_sq = tolerance_m_ * tolerance_m_;
   std::size_t out = 0;
   for (std::size_t k = 0; k < v.size(); ++k) {
