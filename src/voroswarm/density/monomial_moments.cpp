@@ -14,9 +14,8 @@ using Pair = Eigen::Array2d;  // two quadrature nodes at once (one SSE2 register
 using PairTable = std::array<Pair, monomial_count(kMaxMonomialDegree)>;
 
 // Gauss–Legendre rules on [0, 1] with 1 … kMaxNodes nodes (exact to degree 2n − 1), stored as
-// pairs of nodes; an odd rule is padded with a node of weight 0.
+// pairs of nodes and padded with nodes of weight 0.
 struct UnitRule {
-  int pairs = 0;
   std::array<Pair, kMaxPairs> t, w;
 };
 
@@ -35,8 +34,7 @@ UnitRule unit_rule() {
     }
   }
   UnitRule rule;
-  rule.pairs = (size + 1) / 2;
-  for (int p = 0; p < rule.pairs; ++p) {
+  for (int p = 0; p < kMaxPairs; ++p) {
     rule.t[p] = Pair(t[2 * p], t[2 * p + 1]);
     rule.w[p] = Pair(weight[2 * p], weight[2 * p + 1]);
   }
@@ -73,7 +71,7 @@ void add_triangle(const Vec2& a, const Vec2& b, PairTable& lanes) {
   const double twice_area = cross(a, b);
   if (twice_area == 0.0) return;
   const UnitRule& rule = rule_exact_to(Degree);
-  constexpr int kPairs = (Degree / 2 + 2) / 2;  // ⌊Degree/2⌋ + 1 nodes, two per pair
+  constexpr int kPairs = (Degree / 2 + 2) / 2;  // the rule's ⌊Degree/2⌋ + 1 nodes, two per pair
   // Powers of x (with the weight folded in) and of y at every node, then each product summed over
   // the nodes before it touches the table: with the loops unrolled every index is a constant.
   std::array<std::array<Pair, Degree + 1>, kPairs> xw, yp;
