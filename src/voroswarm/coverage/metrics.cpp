@@ -42,18 +42,17 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
   double covered_mass = 0.0, covered_area = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     // eq. (3.1): polar moment of the unlimited cell about the agent.
-    CellMoments unlimited_moments;
+    DensityAndArea unlimited_moments;
     if (!unlimited_[i].empty()) {
-      unlimited_moments = cell_moments(unlimited_[i], density_);
-      m.H -= unlimited_moments.polar_moment_about(positions_W[i]);
+      unlimited_moments = density_and_area_moments(unlimited_[i], density_, true);
+      m.H -= unlimited_moments.density.polar_moment_about(positions_W[i]);
     }
     const Cell& cell = covered[i];
     AgentCellSummary& agent = m.agents[i];
     agent.empty = cell.empty();
     agent.centroid_W = positions_W[i];
     if (agent.empty) continue;
-    const DensityAndArea moments =
-        limited ? density_and_area_moments(cell, density_, false) : DensityAndArea{unlimited_moments, uniform_moments(cell)};
+    const DensityAndArea moments = limited ? density_and_area_moments(cell, density_, false) : unlimited_moments;
     const CellMoments& mass = moments.density;
     const CellMoments& area = moments.area;
     agent.area_m2 = area.mass;

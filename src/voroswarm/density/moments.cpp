@@ -23,7 +23,8 @@ CellMoments cell_moments(const Cell& cell, const Density& density, bool with_pol
 
 DensityAndArea density_and_area_moments(const Cell& cell, const Density& density, bool with_polar) {
   if (density.gaussians.empty() || cell.empty()) {
-    DensityAndArea out{uniform_moments(cell), uniform_moments(cell)};
+    const CellMoments area = uniform_moments(cell);
+    DensityAndArea out{area, area};
     out.density.mass *= density.uniform_weight;
     out.density.first *= density.uniform_weight;
     out.density.second *= density.uniform_weight;
@@ -33,7 +34,7 @@ DensityAndArea density_and_area_moments(const Cell& cell, const Density& density
   // Components smooth across the cell by one shared expansion, the rest by the exact kernel.
   const internal::TaylorMixture taylor(cell, reach_m, density, with_polar);
   DensityAndArea out;
-  out.area = taylor.degree() >= 0 ? taylor.area_moments() : uniform_moments(cell);
+  out.area = taylor.area_known() ? taylor.area_moments() : uniform_moments(cell);
   if (!with_polar) out.area.second = 0.0;
   out.density = taylor.moments();
   out.density.mass += density.uniform_weight * out.area.mass;

@@ -105,8 +105,11 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& de
   moments_.origin_W = area_.origin_W = cell.center_W;
   if (density.gaussians.empty() || cell.empty()) return;
   // The polar bound needs the area before the degree is chosen; otherwise M_00 gives it after.
-  const double polar_factor =
-      with_polar ? std::max(1.0, 2.0 * std::numbers::pi * reach_m * reach_m / uniform_moments(cell).mass) : 1.0;
+  if (with_polar) {
+    area_ = uniform_moments(cell);
+    area_known_ = true;
+  }
+  const double polar_factor = with_polar ? std::max(1.0, 2.0 * std::numbers::pi * reach_m * reach_m / area_.mass) : 1.0;
   if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
   MonomialTable coefficients{};  // Σ_k a_k × Taylor polynomial of component k
   expand(cell.center_W, reach_m, density, polar_factor, coefficients);
@@ -133,9 +136,11 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& de
   moments_.mass = mass;
   moments_.first = {first_x, first_y};
   moments_.second = second;
-  area_.mass = M[0];
-  area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
-  area_.second = with_polar ? M[monomial_index(2, 0)] + M[monomial_index(2, 2)] : 0.0;
+  if (!area_known_) {
+    area_.mass = M[0];
+    area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
+    area_known_ = true;
+  }
 }
 
 void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,

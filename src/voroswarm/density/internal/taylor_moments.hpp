@@ -37,7 +37,9 @@ class TaylorMixture {
   const CellMoments& moments() const { return moments_; }
   /// Total degree of the expansion used, or −1 when no Gaussian is expanded.
   int degree() const { return degree_; }
-  /// uniform_moments(cell) to rounding, a by-product when degree() >= 0 (polar part only with_polar).
+  /// uniform_moments(cell), known when the polar bound needed it (with_polar) or, to rounding, as
+  /// a by-product of the expansion (degree() >= 0; polar part only with_polar).
+  bool area_known() const { return area_known_; }
   const CellMoments& area_moments() const { return area_; }
 
  private:
@@ -46,6 +48,7 @@ class TaylorMixture {
 
   std::uint64_t covered_ = 0;
   int degree_ = -1;
+  bool area_known_ = false;
   CellMoments moments_, area_;
 };
 

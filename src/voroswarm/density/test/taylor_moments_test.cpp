@@ -140,14 +140,15 @@ TEST(TaylorMoments, SmallCellsAgreeWithTheExactKernel) {
   for (const SmallCell& s : cells) {
     const internal::TaylorMixture taylor(s.cell, internal::cell_reach(s.cell), s.density, true);
     if (taylor.degree() >= 0 && taylor.covers(0) && taylor.covers(1) && taylor.covers(2)) ++expanded;
-    const auto [got, area] = density_and_area_moments(s.cell, s.density, true);
+    const CellMoments got = cell_moments(s.cell, s.density, true);
     const CellMoments ref = exact_mixture(s.cell, s.density, true);
     const double reach = internal::cell_reach(s.cell);
-    // The area moments, a by-product of the expansion, against the closed forms.
+    // Without the polar moment the area moments are a by-product of the expansion (its M_00, M_10,
+    // M_01): against the closed forms.
+    const CellMoments area = density_and_area_moments(s.cell, s.density, false).area;
     const CellMoments closed = uniform_moments(s.cell);
     EXPECT_NEAR(area.mass, closed.mass, 1e-13 * closed.mass);
     EXPECT_NEAR((area.first - closed.first).norm(), 0.0, 1e-13 * closed.mass * reach);
-    EXPECT_NEAR(area.second, closed.second, 1e-13 * closed.second);
     EXPECT_LE(std::abs(got.mass - ref.mass), 5e-11 * ref.mass);
     EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), 5e-11 * reach);
     EXPECT_LE(std::abs(got.second - ref.second), 5e-11 * ref.second);
