@@ -41,12 +41,12 @@ UnitRule unit_rule() {
   return rule;
 }
 
-const UnitRule& rule_exact_to(int degree) {
-  static const std::array<UnitRule, kMaxNodes> rules = {unit_rule<1>(), unit_rule<2>(), unit_rule<3>(),
-                                                         unit_rule<4>(), unit_rule<5>(), unit_rule<6>()};
-  static_assert(kMaxNodes == 6);
-  return rules[static_cast<std::size_t>(degree / 2)];
-}
+// Namespace scope rather than a function-local static: the hot loop reads it without a guard.
+const std::array<UnitRule, kMaxNodes> kRules = {unit_rule<1>(), unit_rule<2>(), unit_rule<3>(),
+                                                unit_rule<4>(), unit_rule<5>(), unit_rule<6>()};
+static_assert(kMaxNodes == 6);
+
+const UnitRule& rule_exact_to(int degree) { return kRules[static_cast<std::size_t>(degree / 2)]; }
 
 // 1 / m for m = 1 … kMaxMonomialDegree + 1 (index m).
 constexpr auto kReciprocal = [] {

@@ -30,14 +30,14 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
   std::make_heap(order.begin(), order.end(), farther);
 
   auto& polygon = workspace.polygon;
-  polygon.reset(domain, geometric_tolerance(domain, p_W));
-  double cut_sq = polygon.cut_radius_sq(p_W, reach_sq);
+  polygon.reset(domain, p_W, geometric_tolerance(domain, p_W));
+  double cut_sq = polygon.cut_radius_sq(reach_sq);
   for (auto end = order.end(); end != order.begin(); --end) {
     std::pop_heap(order.begin(), end, farther);
     const auto [d_sq, k] = *(end - 1);
     if (d_sq >= cut_sq) break;  // security radius: no farther bisector reaches the polygon
     if (!polygon.clip_bisector(self_id, p_W, neighbours[k].id, neighbours[k].p_W)) break;
-    cut_sq = polygon.cut_radius_sq(p_W, reach_sq);
+    cut_sq = polygon.cut_radius_sq(reach_sq);
   }
   polygon.write_cell(p_W, range_m, cell);
 }

@@ -37,8 +37,8 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
     const auto self = static_cast<std::int32_t>(i);
-    polygon.reset(domain, geometric_tolerance(domain, p));
-    double cut_sq = polygon.cut_radius_sq(p, reach_sq);
+    polygon.reset(domain, p, geometric_tolerance(domain, p));
+    double cut_sq = polygon.cut_radius_sq(reach_sq);
     // Rings 0 and 1 together, then one ring at a time until the next ring is out of reach.
     for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
       // Branch-free gathering (about half the points of a ring are within the cut radius, the
@@ -58,7 +58,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
       for (const Candidate& c : std::span(candidates).first(kept)) {
         if (c.d_sq >= cut_sq) break;
         if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(c.id), c.p_W)) break;
-        cut_sq = polygon.cut_radius_sq(p, reach_sq);
+        cut_sq = polygon.cut_radius_sq(reach_sq);
       }
       const double next_ring_distance = static_cast<double>(ring) * h;
       if (next_ring_distance * next_ring_distance >= cut_sq || grid.ring_outside(column, row, ring + 1)) break;

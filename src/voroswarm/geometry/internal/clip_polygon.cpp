@@ -5,12 +5,41 @@
 #include <numbers>
 
 namespace voroswarm::internal {
+namespace {
 
-void ClipPolygon::reset(const ConvexPolygon& domain, double length_tolerance_m) {
-  vertices_.assign(domain.vertices().begin(), domain.vertices().end());
-  labels_.assign(domain.size(), kDomainEdge);
+// Appends vertex v, which starts a piece labelled `label`, to vertices/labels[0, count). Of two
+// coincident vertices the first would start a zero-length piece: v replaces it, keeping the label
+// of the piece that really leaves the point.
+inline void append_merged(Vec2* vertices, std::int32_t* labels, std::size_t& count, const Vec2& v,
+                          std::int32_t label, double tol_sq) {
+  if (count > 0 && (vertices[count - 1] - v).squaredNorm() <= tol_sq) --count;
+  vertices[count] = v;
+  labels[count++] = label;
+}
+
+// The same rule across the closing piece: drops trailing vertices that repeat the first.
+std::size_t close_loop(const Vec2* vertices, std::size_t count, double tol_sq) {
+  while (count > 1 && (vertices[count - 1] - vertices[0]).squaredNorm() <= tol_sq) --count;
+  return count;
+}
+
+}  // namespace
+
+void ClipPolygon::grow(std::size_t capacity) {
+  for (auto* v : {&vertices_, &next_vertices_}) v->resize(2 * capacity);
+  for (auto* l : {&labels_, &next_labels_}) l->resize(2 * capacity);
+  values_.resize(2 * capacity);
+}
+
+void ClipPolygon::reset(const ConvexPolygon& domain, const Vec2& centre_W, double length_tolerance_m) {
+  size_ = domain.size();
+  reserve(size_ + 2);
+  std::copy(domain.vertices().begin(), domain.vertices().end(), vertices_.begin());
+  vertices_[size_] = vertices_[0];
+  std::fill_n(labels_.begin(), size_, kDomainEdge);
+  centre_W_ = centre_W;
   tolerance_m_ = length_tolerance_m;
-  farthest_valid_ = false;
+  measure_farthest();
 }
 
 bool ClipPolygon::clip_bisector(std::int32_t self_id, const Vec2& p_self, std::int32_t other_id,
@@ -32,64 +61,52 @@ bool ClipPolygon::clip_bisector(std::int32_t self_id, const Vec2& p_self, std::i
 }
 
 bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_t label) {
-  const std::size_t n = vertices_.size();
+  const std::size_t n = size_;
+  if (n == 0) return false;
+  reserve(n + 3);  // the clip adds at most one vertex, and the repeat of the first follows it
   // Scale-aware inside test: a vertex within tolerance of the line counts as inside, i.e.
   // outside means value > tolerance·|normal|, tested on squares (no square root per clip).
   const double slack_sq = tolerance_m_ * tolerance_m_ * normal.squaredNorm();
-  values_.resize(n);
-  outside_.resize(n);
+  auto outside = [slack_sq](double value) { return (value > 0.0) & (value * value > slack_sq); };
+  const Vec2* v = vertices_.data();
+  double* value = values_.data();
   bool cuts = false;
   for (std::size_t k = 0; k < n; ++k) {
-    const double value = normal.dot(vertices_[k]) - offset;
-    values_[k] = value;
-    outside_[k] = (value > 0.0) & (value * value > slack_sq);
-    cuts |= outside_[k] != 0;
+    value[k] = normal.dot(v[k]) - offset;
+    cuts |= outside(value[k]);
   }
-  if (!cuts) return n != 0;  // most half-planes of a team step miss the polygon: nothing to copy
+  if (!cuts) return true;  // most half-planes of a team step miss the polygon: nothing to copy
+  value[n] = value[0];
 
-  // At most one vertex more than before; raw writes, merging a vertex that repeats the last one
-  // (of two coincident vertices the first starts a zero-length piece: drop it, keep the label of
-  // the piece that really leaves the point).
-  next_vertices_.resize(n + 1);
-  next_labels_.resize(n + 1);
   Vec2* out_vertex = next_vertices_.data();
   std::int32_t* out_label = next_labels_.data();
-  std::size_t count = 0;
+  const std::int32_t* labels = labels_.data();
   const double tol_sq = tolerance_m_ * tolerance_m_;
-  auto push = [&](const Vec2& v, std::int32_t piece_label) {
-    if (count > 0 && (out_vertex[count - 1] - v).squaredNorm() <= tol_sq) --count;
-    out_vertex[count] = v;
-    out_label[count++] = piece_label;
-  };
+  std::size_t count = 0;
+  bool in_here = !outside(value[0]);
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t k1 = k + 1 == n ? 0 : k + 1;
-    const bool in_here = outside_[k] == 0;
-    const bool in_next = outside_[k1] == 0;
-    if (in_here) push(vertices_[k], labels_[k]);
+    const bool in_next = !outside(value[k + 1]);
+    if (in_here) append_merged(out_vertex, out_label, count, v[k], labels[k], tol_sq);
     if (in_here != in_next) {
       // Clamped: with the slack, the exact crossing can sit a rounding error outside the edge.
-      const double t = std::clamp(values_[k] / (values_[k] - values_[k1]), 0.0, 1.0);
-      push(vertices_[k] + t * (vertices_[k1] - vertices_[k]), in_here ? label : labels_[k]);
+      const double t = std::clamp(value[k] / (value[k] - value[k + 1]), 0.0, 1.0);
+      append_merged(out_vertex, out_label, count, v[k] + t * (v[k + 1] - v[k]), in_here ? label : labels[k], tol_sq);
     }
+    in_here = in_next;
   }
-  next_vertices_.resize(count);
-  next_labels_.resize(count);
-  close_loop(next_vertices_, next_labels_);
+  count = close_loop(out_vertex, count, tol_sq);
+  out_vertex[count] = out_vertex[0];
   std::swap(vertices_, next_vertices_);
   std::swap(labels_, next_labels_);
-  if (vertices_.size() < 3) vertices_.clear();
-  farthest_valid_ = false;
-  return !vertices_.empty();
+  size_ = count >= 3 ? count : 0;
+  measure_farthest();
+  return size_ != 0;
 }
 
-double ClipPolygon::max_distance_sq(const Vec2& c) const {
-  if (farthest_valid_ && c == farthest_from_) return farthest_sq_;
+void ClipPolygon::measure_farthest() {
   double farthest = 0.0;
-  for (const Vec2& v : vertices_) farthest = std::max(farthest, (v - c).squaredNorm());
-  farthest_valid_ = true;
-  farthest_from_ = c;
+  for (std::size_t k = 0; k < size_; ++k) farthest = std::max(farthest, (vertices_[k] - centre_W_).squaredNorm());
   farthest_sq_ = farthest;
-  return farthest;
 }
 
 void ClipPolygon::write_cell(const Vec2& c, double r, Cell& cell) const {
@@ -100,38 +117,39 @@ void ClipPolygon::write_cell(const Vec2& c, double r, Cell& cell) const {
   if (std::isfinite(r)) {
     emit_intersection_with_disk(c, r, cell);
   } else {
-    emit(cell);
+    cell.vertices_W.assign(vertices_.begin(), vertices_.begin() + static_cast<std::ptrdiff_t>(size_));
+    cell.labels.assign(labels_.begin(), labels_.begin() + static_cast<std::ptrdiff_t>(size_));
   }
 }
 
-void ClipPolygon::emit(Cell& cell) const {
-  cell.vertices_W.assign(vertices_.begin(), vertices_.end());
-  cell.labels.assign(labels_.begin(), labels_.end());
-}
-
 void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cell) const {
-  const std::size_t n = vertices_.size();
+  const std::size_t n = size_;
   const double r_sq = r * r;
   const double min_chord = 1e-9 * r;  // shorter chords are tangencies: no area, ill-posed arcs
-  auto inside = [&](const Vec2& v) { return (v - c).squaredNorm() <= r_sq; };
+  const double tol_sq = tolerance_m_ * tolerance_m_;
+  auto inside = [&](const Vec2& q) { return (q - c).squaredNorm() <= r_sq; };
   // A crossing found from the quadratic is off the circle by up to √ε·r when the edge is nearly
   // tangent. Moved radially onto it, the arc's ends are the vertices the edges end at, so the
   // boundary closes to rounding (Green's-theorem moments integrate around it).
-  auto on_circle = [&](const Vec2& v) {
-    const Vec2 radial = v - c;
+  auto on_circle = [&](const Vec2& q) {
+    const Vec2 radial = q - c;
     const double length = radial.norm();
-    return length > 0.0 ? Vec2(c + (r / length) * radial) : v;
+    return length > 0.0 ? Vec2(c + (r / length) * radial) : q;
   };
 
-  bool in_here = inside(vertices_[0]);
+  cell.vertices_W.resize(2 * n);  // at most two vertices per edge
+  cell.labels.resize(2 * n);
+  Vec2* out_vertex = cell.vertices_W.data();
+  std::int32_t* out_label = cell.labels.data();
+  std::size_t count = 0;
+  auto append = [&](const Vec2& q, std::int32_t label) { append_merged(out_vertex, out_label, count, q, label, tol_sq); };
+  const Vec2* v = vertices_.data();
+  bool in_here = inside(v[0]);
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec2& a = vertices_[k];
-    const Vec2& b = vertices_[k + 1 == n ? 0 : k + 1];
+    const Vec2& a = v[k];
+    const Vec2& b = v[k + 1];
     const bool in_next = inside(b);
-    if (in_here) {
-      cell.vertices_W.push_back(a);
-      cell.labels.push_back(labels_[k]);
-    }
+    if (in_here) append(a, labels_[k]);
     if (!(in_here && in_next)) {
       // |a + t d − c|² = r², solved in the cancellation-free form.
       const Vec2 d = b - a;
@@ -146,55 +164,28 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
       double t1 = root / qa;
       if (t0 > t1) std::swap(t0, t1);
       if (in_here) {  // exit
-        cell.vertices_W.push_back(on_circle(a + std::clamp(t1, 0.0, 1.0) * d));
-        cell.labels.push_back(kArcPiece);
+        append(on_circle(a + std::clamp(t1, 0.0, 1.0) * d), kArcPiece);
       } else if (in_next) {  // entry
-        cell.vertices_W.push_back(on_circle(a + std::clamp(t0, 0.0, 1.0) * d));
-        cell.labels.push_back(labels_[k]);
+        append(on_circle(a + std::clamp(t0, 0.0, 1.0) * d), labels_[k]);
       } else if (raw_disc > 0.0 && t0 > 0.0 && t1 < 1.0 && (t1 - t0) * std::sqrt(qa) > min_chord) {  // chord
-        cell.vertices_W.push_back(on_circle(a + t0 * d));
-        cell.labels.push_back(labels_[k]);
-        cell.vertices_W.push_back(on_circle(a + t1 * d));
-        cell.labels.push_back(kArcPiece);
+        append(on_circle(a + t0 * d), labels_[k]);
+        append(on_circle(a + t1 * d), kArcPiece);
       }
     }
     in_here = in_next;
   }
-  drop_repeated_vertices(cell.vertices_W, cell.labels);
-  if (!cell.vertices_W.empty()) return;
+  count = close_loop(out_vertex, count, tol_sq);
+  cell.vertices_W.resize(count);
+  cell.labels.resize(count);
+  if (count > 0) return;
 
   // The circle crosses no edge: the disk lies inside the polygon or misses it.
   double clearance = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec2 edge = vertices_[k + 1 == n ? 0 : k + 1] - vertices_[k];
-    clearance = std::min(clearance, cross(edge, c - vertices_[k]) / edge.norm());
+    const Vec2 edge = v[k + 1] - v[k];
+    clearance = std::min(clearance, cross(edge, c - v[k]) / edge.norm());
   }
   cell.full_disk = clearance >= r * (1.0 - 1e-9);
-}
-
-void ClipPolygon::drop_repeated_vertices(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const {
-  // Of two coincident vertices the first starts a zero-length piece: drop it, keep the label of
-  // the piece that really leaves the point (as clip_half_plane does while it clips).
-  const double tol_sq = tolerance_m_ * tolerance_m_;
-  std::size_t out = 0;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    const Vec2& next = v[k + 1 == v.size() ? 0 : k + 1];
-    if (k + 1 < v.size() && (v[k] - next).squaredNorm() <= tol_sq) continue;
-    v[out] = v[k];
-    labels[out] = labels[k];
-    ++out;
-  }
-  v.resize(out);
-  labels.resize(out);
-  close_loop(v, labels);
-}
-
-void ClipPolygon::close_loop(std::vector<Vec2>& v, std::vector<std::int32_t>& labels) const {
-  const double tol_sq = tolerance_m_ * tolerance_m_;
-  while (v.size() > 1 && (v.back() - v.front()).squaredNorm() <= tol_sq) {
-    v.pop_back();
-    labels.pop_back();
-  }
 }
 
 }  // namespace voroswarm::internal
