@@ -1,6 +1,7 @@
 #include "voroswarm/geometry/internal/clip_polygon.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -64,43 +65,100 @@ bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_
   const std::size_t n = size_;
   if (n == 0) return false;
   reserve(n + 3);  // the clip adds at most one vertex, and the repeat of the first follows it
-  // Scale-aware inside test: a vertex within tolerance of the line counts as inside, i.e.
-  // outside means value > tolerance·|normal|, tested on squares (no square root per clip).
-  const double slack_sq = tolerance_m_ * tolerance_m_ * normal.squaredNorm();
-  auto outside = [slack_sq](double value) { return (value > 0.0) & (value * value > slack_sq); };
+  // Scale-aware inside test: a vertex within tolerance of the line counts as inside.
+  const double slack = tolerance_m_ * std::sqrt(normal.squaredNorm());
   const Vec2* v = vertices_.data();
   double* value = values_.data();
-  bool cuts = false;
+  std::uint64_t outside = 0;  // bit k: vertex k is beyond the line (meaningful for n <= 64)
   for (std::size_t k = 0; k < n; ++k) {
     value[k] = normal.dot(v[k]) - offset;
-    cuts |= outside(value[k]);
+    outside |= std::uint64_t{value[k] > slack} << (k & 63);
   }
-  if (!cuts) return true;  // most half-planes of a team step miss the polygon: nothing to copy
+  // Beyond 64 vertices the mask only says whether anything is cut.
+  if (n > 64) outside = std::any_of(value, value + n, [slack](double x) { return x > slack; }) ? 1 : 0;
+  if (outside == 0) return true;  // most half-planes of a team step miss the polygon
   value[n] = value[0];
-
-  Vec2* out_vertex = next_vertices_.data();
-  std::int32_t* out_label = next_labels_.data();
-  const std::int32_t* labels = labels_.data();
-  const double tol_sq = tolerance_m_ * tolerance_m_;
   std::size_t count = 0;
-  bool in_here = !outside(value[0]);
-  for (std::size_t k = 0; k < n; ++k) {
-    const bool in_next = !outside(value[k + 1]);
-    if (in_here) append_merged(out_vertex, out_label, count, v[k], labels[k], tol_sq);
-    if (in_here != in_next) {
-      // Clamped: with the slack, the exact crossing can sit a rounding error outside the edge.
-      const double t = std::clamp(value[k] / (value[k] - value[k + 1]), 0.0, 1.0);
-      append_merged(out_vertex, out_label, count, v[k] + t * (v[k + 1] - v[k]), in_here ? label : labels[k], tol_sq);
-    }
-    in_here = in_next;
-  }
-  count = close_loop(out_vertex, count, tol_sq);
-  out_vertex[count] = out_vertex[0];
+  if (n > 64 || !clip_one_run(outside, label, count)) count = clip_every_edge(slack, label);
+  count = close_loop(next_vertices_.data(), count, tolerance_m_ * tolerance_m_);
+  next_vertices_[count] = next_vertices_[0];
   std::swap(vertices_, next_vertices_);
   std::swap(labels_, next_labels_);
   size_ = count >= 3 ? count : 0;
   measure_farthest();
   return size_ != 0;
+}
+
+Vec2 ClipPolygon::crossing(std::size_t k) const {
+  // Clamped: with the slack, the exact crossing can sit a rounding error outside the edge.
+  const double t = std::clamp(values_[k] / (values_[k] - values_[k + 1]), 0.0, 1.0);
+  return vertices_[k] + t * (vertices_[k + 1] - vertices_[k]);
+}
+
+bool ClipPolygon::clip_one_run(std::uint64_t outside, std::int32_t label, std::size_t& count) {
+  // The bits of a mask form one run [lo, hi] when it equals the run's own mask.
+  auto one_run = [](std::uint64_t mask, std::size_t& lo, std::size_t& hi) {
+    lo = static_cast<std::size_t>(std::countr_zero(mask));
+    hi = 63 - static_cast<std::size_t>(std::countl_zero(mask));
+    return mask == ((~std::uint64_t{0} >> (63 - hi)) & (~std::uint64_t{0} << lo));
+  };
+  const std::size_t n = size_;
+  const std::uint64_t inside = ~outside & (~std::uint64_t{0} >> (64 - n));
+  count = 0;
+  if (inside == 0) return true;  // all beyond: empty
+  const Vec2* v = vertices_.data();
+  const std::int32_t* labels = labels_.data();
+  Vec2* out_vertex = next_vertices_.data();
+  std::int32_t* out_label = next_labels_.data();
+  const double tol_sq = tolerance_m_ * tolerance_m_;
+  auto append = [&](const Vec2& q, std::int32_t piece_label) {
+    append_merged(out_vertex, out_label, count, q, piece_label, tol_sq);
+  };
+  // Vertices that were already apart (the last clip merged the rest) are copied without a test.
+  auto copy = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to; ++k) {
+      out_vertex[count] = v[k];
+      out_label[count++] = labels[k];
+    }
+  };
+  std::size_t lo = 0, hi = 0;
+  // In the order Sutherland–Hodgman would write, starting from vertex 0.
+  if ((outside & 1) == 0) {  // vertex 0 inside: the vertices lo … hi are cut off
+    if (!one_run(outside, lo, hi)) return false;
+    copy(0, lo);
+    append(crossing(lo - 1), label);
+    append(crossing(hi), labels[hi]);
+    if (hi + 1 < n) {
+      append(v[hi + 1], labels[hi + 1]);
+      copy(hi + 2, n);
+    }
+  } else {  // vertex 0 beyond: the vertices lo … hi are kept
+    if (!one_run(inside, lo, hi)) return false;
+    append(crossing(lo - 1), labels[lo - 1]);
+    append(v[lo], labels[lo]);
+    copy(lo + 1, hi + 1);
+    append(crossing(hi), label);
+  }
+  return true;
+}
+
+std::size_t ClipPolygon::clip_every_edge(double slack, std::int32_t label) {
+  const std::size_t n = size_;
+  const Vec2* v = vertices_.data();
+  const double* value = values_.data();
+  const std::int32_t* labels = labels_.data();
+  Vec2* out_vertex = next_vertices_.data();
+  std::int32_t* out_label = next_labels_.data();
+  const double tol_sq = tolerance_m_ * tolerance_m_;
+  std::size_t count = 0;
+  bool in_here = value[0] <= slack;
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool in_next = value[k + 1] <= slack;
+    if (in_here) append_merged(out_vertex, out_label, count, v[k], labels[k], tol_sq);
+    if (in_here != in_next) append_merged(out_vertex, out_label, count, crossing(k), in_here ? label : labels[k], tol_sq);
+    in_here = in_next;
+  }
+  return count;
 }
 
 void ClipPolygon::measure_farthest() {

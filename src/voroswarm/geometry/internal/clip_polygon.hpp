@@ -46,6 +46,14 @@ class ClipPolygon {
     if (vertices_.size() < capacity) grow(capacity);
   }
   void grow(std::size_t capacity);
+  // The point where edge k → k + 1 crosses the clipping line (values_ set).
+  Vec2 crossing(std::size_t k) const;
+  // Write the clipped polygon into next_* and return its vertex count (before close_loop).
+  // clip_one_run: when the vertices beyond the line (bit k of `outside`) form one cyclic run, as
+  // they do on a convex polygon; false otherwise (rounding on a nearly degenerate polygon).
+  // clip_every_edge: Sutherland–Hodgman, edge by edge, for any polygon.
+  bool clip_one_run(std::uint64_t outside, std::int32_t label, std::size_t& count);
+  std::size_t clip_every_edge(double slack, std::int32_t label);
   // Sets farthest_sq_ from the current vertices.
   void measure_farthest();
 

@@ -181,6 +181,38 @@ TEST(LimitedCell, AgentsOnTheBoundaryAndAtCornersHaveValidCells) {
   }
 }
 
+// A domain of 200 vertices (beyond the 64 of the clipper's one-run path, so its edge-by-edge path
+// runs): the unlimited cells partition it, and each agrees with the definition.
+TEST(LimitedCell, CellsOfAManySidedDomainPartitionIt) {
+  std::vector<Vec2> circle;
+  for (int k = 0; k < 200; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / 200.0;
+    circle.emplace_back(30.0 + 20.0 * std::cos(angle), -7.0 + 20.0 * std::sin(angle));
+  }
+  const auto q = ConvexPolygon::from_vertices(circle);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec2> team;
+  for (int k = 0; k < 12; ++k) {
+    const double radius = 20.0 * std::sqrt(unit(rng)), angle = 2.0 * std::numbers::pi * unit(rng);
+    team.emplace_back(30.0 + radius * std::cos(angle), -7.0 + radius * std::sin(angle));
+  }
+  double shoelace_total = 0.0;
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    const Cell cell = cell_of(q, team, i, kUnlimitedRange);
+    expect_finite(cell);
+    for (std::size_t k = 0; k < cell.piece_count(); ++k) shoelace_total += 0.5 * cross(cell.piece_start(k), cell.piece_end(k));
+    for (int s = 0; s < 200; ++s) {
+      const Vec2 x(10.0 + 40.0 * unit(rng), -27.0 + 40.0 * unit(rng));
+      const auto truth = testing::inside_by_definition(q, team, i, kUnlimitedRange, x, 1e-7);
+      if (!truth) continue;
+      ASSERT_EQ(cell_contains(cell, x), *truth) << "agent " << i << " at " << x.transpose();
+    }
+  }
+  const double regular_polygon_area = 0.5 * 200 * 20.0 * 20.0 * std::sin(2.0 * std::numbers::pi / 200.0);
+  EXPECT_NEAR(shoelace_total, regular_polygon_area, 1e-9 * regular_polygon_area);
+}
+
 // Property test: for random teams (some agents outside Q, clustered, collinear, coincident), the
 // stored cell and the definition agree at random sample points away from boundaries.
 class RandomTeams : public ::testing::TestWithParam<int> {};
