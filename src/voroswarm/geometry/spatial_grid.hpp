@@ -3,6 +3,7 @@
 // buckets around a point. Building is O(n); a ring query touches only the buckets of that ring.
 // The grid keeps its own copy of the points in bucket order, so a query reads contiguous memory
 // instead of chasing indices into the caller's array (at 10⁶ points that was 40 % of a team step).
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -41,6 +42,22 @@ class SpatialGrid {
         visit(std::span<const std::uint32_t>(index_.data() + begin, size),
               std::span<const Vec2>(points_W_.data() + begin, size));
       }
+    }
+  }
+
+  /// Calls visit(indices, points) once per row of the block of buckets within Chebyshev distance
+  /// `half_width` of bucket (column, row): rings 0 … half_width in as few spans as the CSR order
+  /// allows (a row of the block is contiguous), so short per-bucket loops are not paid for.
+  template <class Visit>
+  void for_each_row_of_block(std::int64_t column, std::int64_t row, std::int64_t half_width, Visit&& visit) const {
+    const auto first_column = static_cast<std::size_t>(std::max<std::int64_t>(column - half_width, 0));
+    const auto last_column = static_cast<std::size_t>(std::min<std::int64_t>(column + half_width, columns_ - 1));
+    const std::int64_t last_row = std::min<std::int64_t>(row + half_width, rows_ - 1);
+    for (std::int64_t r = std::max<std::int64_t>(row - half_width, 0); r <= last_row; ++r) {
+      const auto row_start = static_cast<std::size_t>(r * columns_);
+      const std::size_t begin = start_[row_start + first_column], size = start_[row_start + last_column + 1] - begin;
+      visit(std::span<const std::uint32_t>(index_.data() + begin, size),
+            std::span<const Vec2>(points_W_.data() + begin, size));
     }
   }
 

@@ -52,8 +52,11 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
           kept += static_cast<std::size_t>((d_sq < cut_sq) & (indices[k] != i));
         }
       };
-      grid.for_each_bucket_in_ring(column, row, ring, collect);
-      if (ring == 0) grid.for_each_bucket_in_ring(column, row, ++ring, collect);
+      if (ring == 0) {
+        grid.for_each_row_of_block(column, row, ++ring, collect);
+      } else {
+        grid.for_each_bucket_in_ring(column, row, ring, collect);
+      }
       std::sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(kept));
       for (const Candidate& c : std::span(candidates).first(kept)) {
         if (c.d_sq >= cut_sq) break;
