@@ -1,9 +1,11 @@
 #include "voroswarm/geometry/team_cells.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "voroswarm/geometry/internal/clip_polygon.hpp"
+#include "voroswarm/geometry/internal/small_sort.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
 
@@ -26,14 +28,11 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   const double h = grid.bucket_size();
 
   internal::ClipPolygon polygon;
-  struct Candidate {
-    double d_sq;
-    std::uint32_t id;
-    Vec2 p_W;
-    // Nearest first; ties broken by agent index.
-    bool operator<(const Candidate& o) const { return d_sq < o.d_sq || (d_sq == o.d_sq && id < o.id); }
-  };
-  std::vector<Candidate> candidates;
+  // Candidates within the cut radius, one integer key each: (distance² bits, agent id, slot).
+  // Ascending keys are nearest first, ties broken by id (a distance² is >= 0, and the bit patterns
+  // of such doubles order like their values); the slot finds the point.
+  std::vector<internal::SortKey128> keys;
+  std::vector<Vec2> points;
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
     const auto self = static_cast<std::int32_t>(i);
@@ -44,11 +43,16 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
       // Branch-free gathering (about half the points of a ring are within the cut radius, the
       // worst case for a branch predictor): write every point, keep those that qualify.
       std::size_t kept = 0;
-      auto collect = [&](std::span<const std::uint32_t> indices, std::span<const Vec2> points) {
-        if (candidates.size() < kept + indices.size()) candidates.resize(2 * (kept + indices.size()));
+      auto collect = [&](std::span<const std::uint32_t> indices, std::span<const Vec2> bucket_points) {
+        if (keys.size() < kept + indices.size()) {
+          keys.resize(2 * (kept + indices.size()));
+          points.resize(keys.size());
+        }
         for (std::size_t k = 0; k < indices.size(); ++k) {
-          const double d_sq = (points[k] - p).squaredNorm();
-          candidates[kept] = {d_sq, indices[k], points[k]};
+          const double d_sq = (bucket_points[k] - p).squaredNorm();
+          keys[kept] = (internal::SortKey128{std::bit_cast<std::uint64_t>(d_sq)} << 64) |
+                       (internal::SortKey128{indices[k]} << 32) | kept;
+          points[kept] = bucket_points[k];
           kept += static_cast<std::size_t>((d_sq < cut_sq) & (indices[k] != i));
         }
       };
@@ -57,10 +61,11 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
       } else {
         grid.for_each_bucket_in_ring(column, row, ring, collect);
       }
-      std::sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(kept));
-      for (const Candidate& c : std::span(candidates).first(kept)) {
-        if (c.d_sq >= cut_sq) break;
-        if (!polygon.clip_bisector(self, p, static_cast<std::int32_t>(c.id), c.p_W)) break;
+      internal::sort_small(std::span(keys).first(kept));
+      for (const internal::SortKey128 key : std::span(keys).first(kept)) {
+        if (std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64)) >= cut_sq) break;
+        const auto id = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
+        if (!polygon.clip_bisector(self, p, id, points[static_cast<std::uint32_t>(key)])) break;
         cut_sq = polygon.cut_radius_sq(reach_sq);
       }
       const double next_ring_distance = static_cast<double>(ring) * h;

@@ -1,0 +1,31 @@
+#include "voroswarm/geometry/internal/small_sort.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+namespace voroswarm::internal {
+namespace {
+
+// Every length through the network sizes and past them, keys with and without repeats, against
+// std::sort.
+TEST(SmallSort, AgreesWithStdSortAtEveryLength) {
+  std::mt19937_64 rng(3);
+  for (std::size_t length = 0; length <= 40; ++length) {
+    for (const std::uint64_t spread : {std::uint64_t{3}, ~std::uint64_t{0}}) {
+      for (int trial = 0; trial < 50; ++trial) {
+        std::vector<SortKey128> keys(length);
+        for (SortKey128& key : keys) key = (SortKey128{rng() % spread} << 64) | (rng() % spread);
+        std::vector<SortKey128> expected = keys;
+        std::sort(expected.begin(), expected.end());
+        sort_small(keys);
+        ASSERT_TRUE(keys == expected) << "length " << length << " spread " << spread;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace voroswarm::internal
