@@ -95,10 +95,11 @@ void BM_TeamStep(benchmark::State& state) {
   std::vector<Vec2> velocity(w.positions.size());
   for (auto _ : state) {
     // The cell carries p_i (its centre): agents come in spatial order, so reading w.positions[i]
-    // would be a cache miss per agent.
-    for_each_team_cell(w.domain, w.positions, kRange_m, [&](std::size_t i, const Cell& cell) {
-      velocity[i] = command_for_cell(problem, cell.center_W, cell).velocity_W;
-    });
+    // would be a cache miss per agent, and the write of velocity[i] is prefetched ahead.
+    for_each_team_cell(
+        w.domain, w.positions, kRange_m,
+        [&](std::size_t i, const Cell& cell) { velocity[i] = command_for_cell(problem, cell.center_W, cell).velocity_W; },
+        [&](std::size_t j) { __builtin_prefetch(&velocity[j], 1); });
     benchmark::DoNotOptimize(velocity.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -80,6 +80,9 @@ class SpatialGrid {
       }
   }
 
+  /// The point indices in the order for_each_in_bucket_order visits them.
+  std::span<const std::uint32_t> indices_in_bucket_order() const { return index_; }
+
   /// True when ring `ring` around (column, row) lies wholly outside the grid.
   bool ring_outside(std::int64_t column, std::int64_t row, std::int64_t ring) const {
     return column - ring < 0 && column + ring >= columns_ && row - ring < 0 && row + ring >= rows_;

@@ -13,10 +13,13 @@ namespace voroswarm {
 
 namespace {
 
-// Builds each agent's cell into cell_for(i) and then calls done(i).
-template <class CellFor, class Done>
+constexpr std::size_t kLookahead = 8;  // visits between upcoming(j) and agent j's cell
+
+// Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kLookahead
+// visits before cell_for(j).
+template <class CellFor, class Done, class Upcoming>
 void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m, CellFor&& cell_for,
-                Done&& done) {
+                Done&& done, Upcoming&& upcoming) {
   if (positions_W.empty()) return;
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
   // Rings 0 and 1 hold every neighbour that can matter once the bucket is at least the cut radius
@@ -34,7 +37,11 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   std::vector<internal::SortKey128> keys;
   std::vector<Vec2> points;
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
+  const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
+  for (std::size_t k = 0; k < std::min(kLookahead, order.size()); ++k) upcoming(order[k]);
+  std::size_t visits = 0;
   grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
+    if (++visits + kLookahead <= order.size()) upcoming(order[visits + kLookahead - 1]);
     const auto self = static_cast<std::int32_t>(i);
     polygon.reset(domain, p, geometric_tolerance(domain, p));
     double cut_sq = polygon.cut_radius_sq(reach_sq);
@@ -81,14 +88,21 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                       std::vector<Cell>& cells) {
   cells.resize(positions_W.size());
-  team_cells(domain, positions_W, range_m, [&](std::size_t i) -> Cell& { return cells[i]; }, [](std::size_t) {});
+  team_cells(domain, positions_W, range_m, [&](std::size_t i) -> Cell& { return cells[i]; }, [](std::size_t) {},
+             [&](std::size_t j) { __builtin_prefetch(&cells[j], 1); });
 }
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
-                        const std::function<void(std::size_t, const Cell&)>& visit) {
+                        const std::function<void(std::size_t, const Cell&)>& visit,
+                        const std::function<void(std::size_t)>& upcoming) {
   Cell buffer;
-  team_cells(domain, positions_W, range_m, [&](std::size_t) -> Cell& { return buffer; },
-             [&](std::size_t i) { visit(i, buffer); });
+  auto cell_for = [&](std::size_t) -> Cell& { return buffer; };
+  auto done = [&](std::size_t i) { visit(i, buffer); };
+  if (upcoming) {
+    team_cells(domain, positions_W, range_m, cell_for, done, upcoming);
+  } else {
+    team_cells(domain, positions_W, range_m, cell_for, done, [](std::size_t) {});
+  }
 }
 
 }  // namespace voroswarm

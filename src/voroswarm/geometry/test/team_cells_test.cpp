@@ -51,6 +51,26 @@ TEST(TeamCells, EqualTheCellsEachAgentBuildsFromEveryone) {
   }
 }
 
+// upcoming(j) announces every agent once, some visits before its cell (for prefetching).
+TEST(TeamCells, EveryAgentIsAnnouncedOnceBeforeItsVisit) {
+  std::mt19937_64 rng(21);
+  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
+  for (const int n : {1, 5, 300}) {
+    const auto team = random_team(rng, n, 50.0);
+    std::vector<int> announced(n, 0);
+    std::size_t visits = 0;
+    for_each_team_cell(
+        q, team, 4.0,
+        [&](std::size_t i, const Cell&) {
+          ++visits;
+          EXPECT_EQ(announced[i], 1) << "agent " << i << " visited before it was announced";
+        },
+        [&](std::size_t j) { ++announced[j]; });
+    EXPECT_EQ(visits, static_cast<std::size_t>(n));
+    EXPECT_EQ(std::count(announced.begin(), announced.end(), 1), n);
+  }
+}
+
 TEST(TeamCells, VisitorSeesTheSameCellsAsTheStoredBuild) {
   std::mt19937_64 rng(8);
   const auto q = ConvexPolygon::rectangle(0, 0, 60, 60);
