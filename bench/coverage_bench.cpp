@@ -10,8 +10,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "voroswarm/coverage/agent_step.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
@@ -119,8 +121,14 @@ void BM_CgalDelaunay(benchmark::State& state) {
 
 BENCHMARK(BM_AgentCell)->Arg(100)->Arg(10'000)->Arg(1'000'000);
 BENCHMARK(BM_CellMoments)->Arg(100)->Arg(10'000)->Arg(1'000'000);
-BENCHMARK(BM_TeamStep)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CgalDelaunay)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond);
+// On a shared machine the fastest of several repetitions is the steadiest figure for the ratio
+// (run with --benchmark_repetitions=N): "min" is reported beside mean and median.
+double fastest(const std::vector<double>& times) { return *std::min_element(times.begin(), times.end()); }
+
+BENCHMARK(BM_TeamStep)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_CgalDelaunay)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", fastest);
 
 }  // namespace
 }  // namespace voroswarm

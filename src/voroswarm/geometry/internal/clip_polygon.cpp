@@ -33,13 +33,17 @@ void ClipPolygon::grow(std::size_t capacity) {
 }
 
 void ClipPolygon::reset(const ConvexPolygon& domain, const Vec2& centre_W, double length_tolerance_m) {
-  size_ = domain.size();
-  reserve(size_ + 2);
-  std::copy(domain.vertices().begin(), domain.vertices().end(), vertices_.begin());
-  vertices_[size_] = vertices_[0];
-  std::fill_n(labels_.begin(), size_, kDomainEdge);
+  reserve(domain.size() + 2);
   centre_W_ = centre_W;
   tolerance_m_ = length_tolerance_m;
+  // Merged at this tolerance like every later vertex, so no piece is ever shorter than it (the
+  // clips copy runs of kept vertices without testing them again).
+  const double tol_sq = tolerance_m_ * tolerance_m_;
+  std::size_t count = 0;
+  for (const Vec2& v : domain.vertices()) append_merged(vertices_.data(), labels_.data(), count, v, kDomainEdge, tol_sq);
+  count = close_loop(vertices_.data(), count, tol_sq);
+  vertices_[count] = vertices_[0];
+  size_ = count >= 3 ? count : 0;
   measure_farthest();
 }
 
