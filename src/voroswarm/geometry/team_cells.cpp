@@ -15,6 +15,45 @@ namespace {
 
 constexpr std::size_t kLookahead = 8;  // visits between upcoming(j) and agent j's cell
 
+// One agent's candidate neighbours within its cut radius, nearest first once sorted. Each is one
+// integer key (distance² bits, agent id, slot): ascending keys are nearest first with ties broken
+// by id (a distance² is >= 0, and the bit patterns of such doubles order like their values), and
+// the slot finds the point.
+class Candidates {
+ public:
+  void clear() { size_ = 0; }
+
+  /// Keeps the points of one span closer to p than the cut radius, other than agent `self`.
+  /// Branch-free (about half the points of a ring qualify, the worst case for a branch
+  /// predictor): every point is written, the count advances for those that qualify.
+  void collect(std::span<const std::uint32_t> ids, std::span<const Vec2> points_W, const Vec2& p, std::uint32_t self,
+               double cut_sq) {
+    if (keys_.size() < size_ + ids.size()) {
+      keys_.resize(2 * (size_ + ids.size()));
+      points_W_.resize(keys_.size());
+    }
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const double d_sq = (points_W[k] - p).squaredNorm();
+      keys_[size_] = (Key{std::bit_cast<std::uint64_t>(d_sq)} << 64) | (Key{ids[k]} << 32) | size_;
+      points_W_[size_] = points_W[k];
+      size_ += static_cast<std::size_t>((d_sq < cut_sq) & (ids[k] != self));
+    }
+  }
+
+  void sort() { internal::sort_small(std::span(keys_).first(size_)); }
+
+  std::size_t size() const { return size_; }
+  double distance_sq(std::size_t k) const { return std::bit_cast<double>(static_cast<std::uint64_t>(keys_[k] >> 64)); }
+  std::int32_t id(std::size_t k) const { return static_cast<std::int32_t>(static_cast<std::uint32_t>(keys_[k] >> 32)); }
+  const Vec2& point_W(std::size_t k) const { return points_W_[static_cast<std::uint32_t>(keys_[k])]; }
+
+ private:
+  using Key = internal::SortKey128;
+  std::size_t size_ = 0;
+  std::vector<Key> keys_;
+  std::vector<Vec2> points_W_;
+};
+
 // Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kLookahead
 // visits before cell_for(j).
 template <class CellFor, class Done, class Upcoming>
@@ -31,11 +70,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   const double h = grid.bucket_size();
 
   internal::ClipPolygon polygon;
-  // Candidates within the cut radius, one integer key each: (distance² bits, agent id, slot).
-  // Ascending keys are nearest first, ties broken by id (a distance² is >= 0, and the bit patterns
-  // of such doubles order like their values); the slot finds the point.
-  std::vector<internal::SortKey128> keys;
-  std::vector<Vec2> points;
+  Candidates candidates;
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
   for (std::size_t k = 0; k < std::min(kLookahead, order.size()); ++k) upcoming(order[k]);
@@ -45,34 +80,21 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
     const auto self = static_cast<std::int32_t>(i);
     polygon.reset(domain, p, geometric_tolerance(domain, p));
     double cut_sq = polygon.cut_radius_sq(reach_sq);
-    // Rings 0 and 1 together, then one ring at a time until the next ring is out of reach.
+    // Rings 0 and 1 together (one span per row of their 3×3 block), then one ring at a time until
+    // the next ring is out of reach.
     for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
-      // Branch-free gathering (about half the points of a ring are within the cut radius, the
-      // worst case for a branch predictor): write every point, keep those that qualify.
-      std::size_t kept = 0;
-      auto collect = [&](std::span<const std::uint32_t> indices, std::span<const Vec2> bucket_points) {
-        if (keys.size() < kept + indices.size()) {
-          keys.resize(2 * (kept + indices.size()));
-          points.resize(keys.size());
-        }
-        for (std::size_t k = 0; k < indices.size(); ++k) {
-          const double d_sq = (bucket_points[k] - p).squaredNorm();
-          keys[kept] = (internal::SortKey128{std::bit_cast<std::uint64_t>(d_sq)} << 64) |
-                       (internal::SortKey128{indices[k]} << 32) | kept;
-          points[kept] = bucket_points[k];
-          kept += static_cast<std::size_t>((d_sq < cut_sq) & (indices[k] != i));
-        }
+      candidates.clear();
+      auto collect = [&](std::span<const std::uint32_t> ids, std::span<const Vec2> points_W) {
+        candidates.collect(ids, points_W, p, i, cut_sq);
       };
       if (ring == 0) {
         grid.for_each_row_of_block(column, row, ++ring, collect);
       } else {
         grid.for_each_bucket_in_ring(column, row, ring, collect);
       }
-      internal::sort_small(std::span(keys).first(kept));
-      for (const internal::SortKey128 key : std::span(keys).first(kept)) {
-        if (std::bit_cast<double>(static_cast<std::uint64_t>(key >> 64)) >= cut_sq) break;
-        const auto id = static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32));
-        if (!polygon.clip_bisector(self, p, id, points[static_cast<std::uint32_t>(key)])) break;
+      candidates.sort();
+      for (std::size_t k = 0; k < candidates.size() && candidates.distance_sq(k) < cut_sq; ++k) {
+        if (!polygon.clip_bisector(self, p, candidates.id(k), candidates.point_W(k))) break;
         cut_sq = polygon.cut_radius_sq(reach_sq);
       }
       const double next_ring_distance = static_cast<double>(ring) * h;

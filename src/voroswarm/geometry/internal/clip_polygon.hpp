@@ -1,6 +1,7 @@
 #pragma once
-// The working polygon of cell construction: Q clipped by bisector half-planes, one at a time
-// (Sutherland–Hodgman on a convex polygon), then intersected with the sensing disk.
+// The working polygon of cell construction: Q clipped by bisector half-planes, one at a time,
+// then intersected with the sensing disk. A clip cuts off the one run of vertices beyond the line
+// (a convex polygon has one), found from a bit mask; Sutherland–Hodgman, edge by edge, otherwise.
 // A clip is the inner loop of every team step, so the buffers are sized once and written
 // through raw pointers (no per-clip resize), and the vertex after the last repeats the first so
 // that edge loops need no wrap-around.
