@@ -12,6 +12,13 @@ CellMoments& CellMoments::operator+=(const CellMoments& other) {
   return *this;
 }
 
+CellMoments& CellMoments::operator*=(double weight) {
+  mass *= weight;
+  first *= weight;
+  second *= weight;
+  return *this;
+}
+
 double CellMoments::polar_moment_about(const Vec2& z_W) const {
   const Vec2 shift = z_W - origin_W;
   return second - 2.0 * shift.dot(first) + shift.squaredNorm() * mass;
@@ -23,11 +30,9 @@ CellMoments cell_moments(const Cell& cell, const Density& density, bool with_pol
 
 DensityAndArea density_and_area_moments(const Cell& cell, const Density& density, bool with_polar) {
   if (density.gaussians.empty() || cell.empty()) {
-    const CellMoments area = uniform_moments(cell);
-    DensityAndArea out{area, area};
-    out.density.mass *= density.uniform_weight;
-    out.density.first *= density.uniform_weight;
-    out.density.second *= density.uniform_weight;
+    DensityAndArea out{.density = {}, .area = uniform_moments(cell)};
+    out.density = out.area;
+    out.density *= density.uniform_weight;
     return out;
   }
   const double reach_m = internal::cell_reach(cell);
@@ -36,10 +41,10 @@ DensityAndArea density_and_area_moments(const Cell& cell, const Density& density
   DensityAndArea out;
   out.area = taylor.area_known() ? taylor.area_moments() : uniform_moments(cell);
   if (!with_polar) out.area.second = 0.0;
+  CellMoments uniform = out.area;
+  uniform *= density.uniform_weight;
   out.density = taylor.moments();
-  out.density.mass += density.uniform_weight * out.area.mass;
-  out.density.first += density.uniform_weight * out.area.first;
-  out.density.second += density.uniform_weight * out.area.second;
+  out.density += uniform;
   for (std::size_t k = 0; k < density.gaussians.size(); ++k)
     if (!taylor.covers(k)) out.density += internal::gaussian_moments(cell, reach_m, density.gaussians[k], with_polar);
   return out;

@@ -16,6 +16,7 @@ struct CellMoments {
   double second = 0.0;           ///< ∫ ‖q − o‖² φ dq [φ·m⁴]
 
   CellMoments& operator+=(const CellMoments& other);  ///< both about the same origin
+  CellMoments& operator*=(double weight);              ///< the moments of weight × φ
 
   /// C = o + first / M (eq. 2.7); meaningful only when mass > 0.
   Vec2 centroid_W() const { return origin_W + first / mass; }

@@ -48,13 +48,6 @@ static_assert(kMaxNodes == 6);
 
 const UnitRule& rule_exact_to(int degree) { return kRules[static_cast<std::size_t>(degree / 2)]; }
 
-// 1 / m for m = 1 … kMaxMonomialDegree + 1 (index m).
-constexpr auto kReciprocal = [] {
-  std::array<double, kMaxMonomialDegree + 2> r{};
-  for (std::size_t m = 1; m < r.size(); ++m) r[m] = 1.0 / static_cast<double>(m);
-  return r;
-}();
-
 // 1 / (m + 2) for the degree m of each monomial_index.
 constexpr auto kInverseDegreePlusTwo = [] {
   MonomialTable inv{};

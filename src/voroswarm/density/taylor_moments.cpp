@@ -13,13 +13,6 @@ constexpr double kMaxReachSqPerArea = 1e3;  // R² / A above this: slivers lose 
 constexpr double kMaxLogSpread = 2.0;       // ℓ + s above this: no degree <= 8 reaches tol
 constexpr double kMinLogMass = -600.0;      // below: deep tails, left to the exact kernel
 
-// 1 / m for m = 1 … 16 (index m; division is the slow part of these recurrences).
-constexpr auto kReciprocal = [] {
-  std::array<double, 17> r{};
-  for (std::size_t m = 1; m < r.size(); ++m) r[m] = 1.0 / static_cast<double>(m);
-  return r;
-}();
-
 // The lowest degree d <= kMaxTaylorDegree with scale · τ_d <= budget, or −1. τ_d = Σ_{m>d} f_m,
 // with f_m the t^m coefficients of exp(ℓ t + s t²): f_0 = 1, f_1 = ℓ,
 // (m + 1) f_{m+1} = ℓ f_m + 2s f_{m−1}. Bounded going forward, without summing a tail: with

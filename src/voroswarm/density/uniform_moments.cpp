@@ -34,9 +34,7 @@ CellMoments uniform_moments(const Cell& cell, double weight) {
       m.second += (area / 6.0) * (a.squaredNorm() + b.squaredNorm() + a.dot(b));
     }
   }
-  m.mass *= weight;
-  m.first *= weight;
-  m.second *= weight;
+  m *= weight;
   return m;
 }
 

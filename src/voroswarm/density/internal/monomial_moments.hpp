@@ -20,6 +20,14 @@ inline constexpr int kMaxMonomialDegree = 10;
 constexpr int monomial_index(int m, int j) { return m * (m + 1) / 2 + j; }
 constexpr int monomial_count(int degree) { return monomial_index(degree + 1, 0); }
 
+/// 1 / m for m = 1 … kMaxMonomialDegree + 1 (index m), for the recurrences here and in the Taylor
+/// expansion, whose degrees stay below it (division is their slow part).
+inline constexpr auto kReciprocal = [] {
+  std::array<double, kMaxMonomialDegree + 2> r{};
+  for (std::size_t m = 1; m < r.size(); ++m) r[m] = 1.0 / static_cast<double>(m);
+  return r;
+}();
+
 /// Coefficients or moments of bivariate monomials up to kMaxMonomialDegree, in monomial_index order.
 using MonomialTable = std::array<double, monomial_count(kMaxMonomialDegree)>;
 

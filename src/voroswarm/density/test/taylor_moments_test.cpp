@@ -172,7 +172,7 @@ TEST(TaylorMoments, TinyCellsAgreeWithBruteForce) {
   }
 }
 
-TEST(TaylorMoments, LargeCellsAndNarrowGaussiansGoToTheExactKernel) {
+TEST(TaylorMoments, CellsLargeAgainstSigmaGoToTheExactKernel) {
   const Cell big = cell_of(square(3.0), {{0.2, 0.1}, {2.0, 0.5}}, kUnlimitedRange);  // several σ across
   Density d;
   d.uniform_weight = 0.0;
