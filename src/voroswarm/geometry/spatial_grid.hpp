@@ -82,6 +82,8 @@ class SpatialGrid {
 
   /// The point indices in the order for_each_in_bucket_order visits them.
   std::span<const std::uint32_t> indices_in_bucket_order() const { return index_; }
+  /// The points in that order (the spans handed to visitors are pieces of it).
+  std::span<const Vec2> points_in_bucket_order() const { return points_W_; }
 
   /// True when ring `ring` around (column, row) lies wholly outside the grid.
   bool ring_outside(std::int64_t column, std::int64_t row, std::int64_t ring) const {

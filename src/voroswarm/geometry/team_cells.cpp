@@ -16,26 +16,28 @@ namespace {
 constexpr std::size_t kLookahead = 8;  // visits between upcoming(j) and agent j's cell
 
 // One agent's candidate neighbours within its cut radius, nearest first once sorted. Each is one
-// integer key (distance² bits, agent id, slot): ascending keys are nearest first with ties broken
-// by id (a distance² is >= 0, and the bit patterns of such doubles order like their values), and
-// the slot finds the point.
+// 64-bit key: the upper half of the distance²'s bits above the grid slot of the point. The bit
+// patterns of doubles >= 0 order like their values, so ascending keys are nearest first, and the
+// upper half alone is a lower bound of the distance² (its dropped mantissa bits are zeros): the
+// security-radius test on it never skips a neighbour that could cut. Distances within 2⁻²⁰ of
+// each other may come in grid order, which only changes the rounding of the cell.
 class Candidates {
  public:
+  explicit Candidates(const SpatialGrid& grid)
+      : ids_(grid.indices_in_bucket_order()), points_W_(grid.points_in_bucket_order()) {}
+
   void clear() { size_ = 0; }
 
-  /// Keeps the points of one span closer to p than the cut radius, other than agent `self`.
-  /// Branch-free (about half the points of a ring qualify, the worst case for a branch
+  /// Keeps the points of one span of the grid closer to p than the cut radius, other than agent
+  /// `self`. Branch-free (about half the points of a ring qualify, the worst case for a branch
   /// predictor): every point is written, the count advances for those that qualify.
   void collect(std::span<const std::uint32_t> ids, std::span<const Vec2> points_W, const Vec2& p, std::uint32_t self,
                double cut_sq) {
-    if (keys_.size() < size_ + ids.size()) {
-      keys_.resize(2 * (size_ + ids.size()));
-      points_W_.resize(keys_.size());
-    }
+    if (keys_.size() < size_ + ids.size()) keys_.resize(2 * (size_ + ids.size()));
+    const auto first_slot = static_cast<std::uint64_t>(ids.data() - ids_.data());
     for (std::size_t k = 0; k < ids.size(); ++k) {
       const double d_sq = (points_W[k] - p).squaredNorm();
-      keys_[size_] = (Key{std::bit_cast<std::uint64_t>(d_sq)} << 64) | (Key{ids[k]} << 32) | size_;
-      points_W_[size_] = points_W[k];
+      keys_[size_] = (std::bit_cast<std::uint64_t>(d_sq) & kUpperHalf) | (first_slot + k);
       size_ += static_cast<std::size_t>((d_sq < cut_sq) & (ids[k] != self));
     }
   }
@@ -43,15 +45,19 @@ class Candidates {
   void sort() { internal::sort_small(std::span(keys_).first(size_)); }
 
   std::size_t size() const { return size_; }
-  double distance_sq(std::size_t k) const { return std::bit_cast<double>(static_cast<std::uint64_t>(keys_[k] >> 64)); }
-  std::int32_t id(std::size_t k) const { return static_cast<std::int32_t>(static_cast<std::uint32_t>(keys_[k] >> 32)); }
-  const Vec2& point_W(std::size_t k) const { return points_W_[static_cast<std::uint32_t>(keys_[k])]; }
+  /// At most the distance² of candidate k (within a relative 2⁻²⁰).
+  double distance_sq_lower(std::size_t k) const { return std::bit_cast<double>(keys_[k] & kUpperHalf); }
+  std::int32_t id(std::size_t k) const { return static_cast<std::int32_t>(ids_[slot(k)]); }
+  const Vec2& point_W(std::size_t k) const { return points_W_[slot(k)]; }
 
  private:
-  using Key = internal::SortKey128;
+  static constexpr std::uint64_t kUpperHalf = ~std::uint64_t{0} << 32;
+  std::size_t slot(std::size_t k) const { return static_cast<std::uint32_t>(keys_[k]); }
+
+  std::span<const std::uint32_t> ids_;
+  std::span<const Vec2> points_W_;
   std::size_t size_ = 0;
-  std::vector<Key> keys_;
-  std::vector<Vec2> points_W_;
+  std::vector<std::uint64_t> keys_;
 };
 
 // Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kLookahead
@@ -70,7 +76,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   const double h = grid.bucket_size();
 
   internal::ClipPolygon polygon;
-  Candidates candidates;
+  Candidates candidates(grid);
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
   for (std::size_t k = 0; k < std::min(kLookahead, order.size()); ++k) upcoming(order[k]);
@@ -93,7 +99,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
         grid.for_each_bucket_in_ring(column, row, ring, collect);
       }
       candidates.sort();
-      for (std::size_t k = 0; k < candidates.size() && candidates.distance_sq(k) < cut_sq; ++k) {
+      for (std::size_t k = 0; k < candidates.size() && candidates.distance_sq_lower(k) < cut_sq; ++k) {
         if (!polygon.clip_bisector(self, p, candidates.id(k), candidates.point_W(k))) break;
         cut_sq = polygon.cut_radius_sq(reach_sq);
       }

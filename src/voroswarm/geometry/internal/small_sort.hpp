@@ -10,8 +10,6 @@
 
 namespace voroswarm::internal {
 
-__extension__ using SortKey128 = unsigned __int128;
-
 namespace detail {
 
 // Comparators of Batcher's network on N = 2^k inputs (Knuth, TAOCP 5.3.4, algorithm M).
@@ -28,16 +26,16 @@ constexpr auto batcher_network() {
 }
 
 template <int N>
-void sort_padded(std::span<SortKey128> keys) {
+void sort_padded(std::span<std::uint64_t> keys) {
   static constexpr auto kNetwork = batcher_network<N>();
-  std::array<SortKey128, N> padded;
+  std::array<std::uint64_t, N> padded;
   std::copy(keys.begin(), keys.end(), padded.begin());
-  std::fill(padded.begin() + static_cast<std::ptrdiff_t>(keys.size()), padded.end(), ~SortKey128{0});
+  std::fill(padded.begin() + static_cast<std::ptrdiff_t>(keys.size()), padded.end(), ~std::uint64_t{0});
 #pragma GCC unroll 64
   for (int c = 0; c < kNetwork.second; ++c) {
-    SortKey128& a = padded[kNetwork.first[c].first];
-    SortKey128& b = padded[kNetwork.first[c].second];
-    const SortKey128 low = a < b ? a : b, high = a < b ? b : a;
+    std::uint64_t& a = padded[kNetwork.first[c].first];
+    std::uint64_t& b = padded[kNetwork.first[c].second];
+    const std::uint64_t low = a < b ? a : b, high = a < b ? b : a;
     a = low;
     b = high;
   }
@@ -47,7 +45,7 @@ void sort_padded(std::span<SortKey128> keys) {
 }  // namespace detail
 
 /// Sorts keys ascending.
-inline void sort_small(std::span<SortKey128> keys) {
+inline void sort_small(std::span<std::uint64_t> keys) {
   if (keys.size() <= 1) return;
   if (keys.size() <= 4) return detail::sort_padded<4>(keys);
   if (keys.size() <= 8) return detail::sort_padded<8>(keys);

@@ -16,9 +16,9 @@ TEST(SmallSort, AgreesWithStdSortAtEveryLength) {
   for (std::size_t length = 0; length <= 40; ++length) {
     for (const std::uint64_t spread : {std::uint64_t{3}, ~std::uint64_t{0}}) {
       for (int trial = 0; trial < 50; ++trial) {
-        std::vector<SortKey128> keys(length);
-        for (SortKey128& key : keys) key = (SortKey128{rng() % spread} << 64) | (rng() % spread);
-        std::vector<SortKey128> expected = keys;
+        std::vector<std::uint64_t> keys(length);
+        for (std::uint64_t& key : keys) key = rng() % spread;
+        std::vector<std::uint64_t> expected = keys;
         std::sort(expected.begin(), expected.end());
         sort_small(keys);
         ASSERT_TRUE(keys == expected) << "length " << length << " spread " << spread;
