@@ -20,34 +20,54 @@ std::vector<Vec2> random_team(std::mt19937_64& rng, int n, double side) {
   return team;
 }
 
-// The grid-accelerated team build must give what each agent computes from the whole team.
+// The grid-accelerated team build gives what each agent computes from the whole team. The two
+// clip in different orders (ring by ring, and near-ties of distance in grid order), so vertices
+// agree to rounding: each one is matched up to rotation.
+void expect_cells_each_agent_builds(const ConvexPolygon& q, const std::vector<Vec2>& team, double r) {
+  const int n = static_cast<int>(team.size());
+  std::vector<Cell> cells;
+  build_team_cells(q, team, r, cells);
+  std::vector<NeighbourPosition> everyone;
+  for (int j = 0; j < n; ++j) everyone.push_back({j, team[j]});
+  CellWorkspace ws;
+  Cell expected;
+  for (int i = 0; i < n; ++i) {
+    build_cell(q, i, team[i], everyone, r, ws, expected);
+    const Cell& got = cells[i];
+    ASSERT_EQ(got.full_disk, expected.full_disk);
+    ASSERT_EQ(got.piece_count(), expected.piece_count()) << "r " << r << " n " << n << " agent " << i;
+    for (std::size_t k = 0; k < got.piece_count(); ++k) {
+      std::size_t match = got.piece_count();
+      for (std::size_t m = 0; m < expected.piece_count(); ++m)
+        if ((expected.vertices_W[m] - got.vertices_W[k]).norm() < 1e-9) match = m;
+      ASSERT_LT(match, got.piece_count()) << "vertex " << got.vertices_W[k].transpose() << " not expected";
+      EXPECT_EQ(got.labels[k], expected.labels[match]);
+    }
+  }
+}
+
 TEST(TeamCells, EqualTheCellsEachAgentBuildsFromEveryone) {
   std::mt19937_64 rng(99);
   const auto q = ConvexPolygon::rectangle(0, 0, 100, 100);
-  for (const double r : {kUnlimitedRange, 2.0, 6.0, 15.0, 300.0}) {
-    for (const int n : {1, 2, 7, 60, 400}) {
-      const auto team = random_team(rng, n, 100.0);
-      std::vector<Cell> cells;
-      build_team_cells(q, team, r, cells);
-      std::vector<NeighbourPosition> everyone;
-      for (int j = 0; j < n; ++j) everyone.push_back({j, team[j]});
-      CellWorkspace ws;
-      Cell expected;
-      for (int i = 0; i < n; ++i) {
-        build_cell(q, i, team[i], everyone, r, ws, expected);
-        const Cell& got = cells[i];
-        ASSERT_EQ(got.full_disk, expected.full_disk);
-        ASSERT_EQ(got.piece_count(), expected.piece_count()) << "r " << r << " n " << n << " agent " << i;
-        // Clipping order differs (ring by ring), so vertices agree to rounding; find the rotation.
-        for (std::size_t k = 0; k < got.piece_count(); ++k) {
-          std::size_t match = got.piece_count();
-          for (std::size_t m = 0; m < expected.piece_count(); ++m)
-            if ((expected.vertices_W[m] - got.vertices_W[k]).norm() < 1e-9) match = m;
-          ASSERT_LT(match, got.piece_count()) << "vertex " << got.vertices_W[k].transpose() << " not expected";
-          EXPECT_EQ(got.labels[k], expected.labels[match]);
-        }
-      }
-    }
+  for (const double r : {kUnlimitedRange, 2.0, 6.0, 15.0, 300.0})
+    for (const int n : {1, 2, 7, 60, 400}) expect_cells_each_agent_builds(q, random_team(rng, n, 100.0), r);
+}
+
+// A square lattice: every agent has four neighbours at exactly one distance, four more at
+// another, and Voronoi vertices shared by four cells. Then the lattice moved by 1e-7 m, far above
+// the clip tolerance but below the resolution of the team build's distance keys (2⁻²⁰ of d²), so
+// the near-ties are taken in grid order there and in distance order by each agent.
+TEST(TeamCells, EqualTheAgentsCellsOnALatticeAndWithNearTies) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> jitter(-1e-7, 1e-7);
+  const auto q = ConvexPolygon::rectangle(0, 0, 60, 60);
+  for (const bool jittered : {false, true}) {
+    std::vector<Vec2> lattice;
+    for (int row = 0; row < 12; ++row)
+      for (int column = 0; column < 12; ++column)
+        lattice.push_back(Vec2(2.5 + 5.0 * column, 2.5 + 5.0 * row) +
+                          (jittered ? Vec2(jitter(rng), jitter(rng)) : Vec2::Zero()));
+    for (const double r : {kUnlimitedRange, 3.0, 4.0}) expect_cells_each_agent_builds(q, lattice, r);
   }
 }
 
