@@ -1,9 +1,11 @@
 #pragma once
 // Sorting the few candidate neighbours of one cell (typically 4–16) with Batcher's odd–even merge
-// network: a fixed sequence of branch-free compare-exchanges, where insertion sort mispredicts a
-// branch per element on these random keys. Longer lists fall back to std::sort.
+// network, pruned to their exact count: a fixed sequence of branch-free compare-exchanges, where
+// insertion sort mispredicts a branch per element on these random keys. Longer lists fall back
+// to std::sort.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -25,21 +27,37 @@ constexpr auto batcher_network() {
   return std::pair{pairs, count};
 }
 
+// Batcher's network on the next power of two, keeping the comparators among the first N wires:
+// the others would only meet the +∞ padding, which never moves (a comparator puts the larger key
+// on its higher wire), so these sort N keys in place.
 template <int N>
-void sort_padded(std::span<std::uint64_t> keys) {
-  static constexpr auto kNetwork = batcher_network<N>();
-  std::array<std::uint64_t, N> padded;
-  std::copy(keys.begin(), keys.end(), padded.begin());
-  std::fill(padded.begin() + static_cast<std::ptrdiff_t>(keys.size()), padded.end(), ~std::uint64_t{0});
+constexpr auto pruned_network() {
+  constexpr int kWires = std::bit_ceil(static_cast<unsigned>(N));
+  constexpr auto kFull = batcher_network<kWires>();
+  std::array<std::pair<int, int>, kFull.second> pairs{};
+  int count = 0;
+  for (int c = 0; c < kFull.second; ++c)
+    if (kFull.first[c].second < N) pairs[count++] = kFull.first[c];
+  return std::pair{pairs, count};
+}
+
+template <int N>
+void sort_network(std::span<std::uint64_t> keys) {
+  static constexpr auto kNetwork = pruned_network<N>();
+  std::uint64_t* key = keys.data();
 #pragma GCC unroll 64
   for (int c = 0; c < kNetwork.second; ++c) {
-    std::uint64_t& a = padded[kNetwork.first[c].first];
-    std::uint64_t& b = padded[kNetwork.first[c].second];
+    std::uint64_t& a = key[kNetwork.first[c].first];
+    std::uint64_t& b = key[kNetwork.first[c].second];
     const std::uint64_t low = a < b ? a : b, high = a < b ? b : a;
     a = low;
     b = high;
   }
-  std::copy_n(padded.begin(), keys.size(), keys.begin());
+}
+
+template <int... Ns>
+void sort_network_of_size(std::span<std::uint64_t> keys, std::integer_sequence<int, Ns...>) {
+  ((keys.size() == static_cast<std::size_t>(Ns) ? sort_network<Ns>(keys) : void()), ...);
 }
 
 }  // namespace detail
@@ -47,10 +65,8 @@ void sort_padded(std::span<std::uint64_t> keys) {
 /// Sorts keys ascending.
 inline void sort_small(std::span<std::uint64_t> keys) {
   if (keys.size() <= 1) return;
-  if (keys.size() <= 4) return detail::sort_padded<4>(keys);
-  if (keys.size() <= 8) return detail::sort_padded<8>(keys);
-  if (keys.size() <= 16) return detail::sort_padded<16>(keys);
-  std::sort(keys.begin(), keys.end());
+  if (keys.size() > 16) return std::sort(keys.begin(), keys.end());
+  detail::sort_network_of_size(keys, std::integer_sequence<int, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16>());
 }
 
 }  // namespace voroswarm::internal
