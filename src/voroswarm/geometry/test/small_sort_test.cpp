@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <random>
 #include <vector>
 
@@ -23,6 +24,20 @@ TEST(SmallSort, AgreesWithStdSortAtEveryLength) {
         sort_small(keys);
         ASSERT_TRUE(keys == expected) << "length " << length << " spread " << spread;
       }
+    }
+  }
+}
+
+// By the 0–1 principle (Knuth, TAOCP 5.3.4) a comparator network sorts every input once it sorts
+// every input of zeros and ones: all 2^n of them for each network size n.
+TEST(SmallSort, EachNetworkSortsEveryZeroOneInput) {
+  for (std::size_t n = 2; n <= 16; ++n) {
+    for (std::uint32_t bits = 0; bits < (1u << n); ++bits) {
+      std::vector<std::uint64_t> keys(n);
+      for (std::size_t k = 0; k < n; ++k) keys[k] = (bits >> k) & 1u;
+      sort_small(keys);
+      ASSERT_TRUE(std::is_sorted(keys.begin(), keys.end())) << "size " << n << " input " << bits;
+      ASSERT_EQ(std::count(keys.begin(), keys.end(), 1u), std::popcount(bits)) << "size " << n << " input " << bits;
     }
   }
 }
