@@ -73,13 +73,13 @@ bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_
   const double slack = tolerance_m_ * std::sqrt(normal.squaredNorm());
   const Vec2* v = vertices_.data();
   double* value = values_.data();
-  std::uint64_t outside = 0;  // bit k: vertex k is beyond the line (meaningful for n <= 64)
+  // Bit k: vertex k is beyond the line. Beyond 64 vertices the bits alias, and the mask only says
+  // whether anything is cut (then the clip goes edge by edge).
+  std::uint64_t outside = 0;
   for (std::size_t k = 0; k < n; ++k) {
     value[k] = normal.dot(v[k]) - offset;
     outside |= std::uint64_t{value[k] > slack} << (k & 63);
   }
-  // Beyond 64 vertices the mask only says whether anything is cut.
-  if (n > 64) outside = std::any_of(value, value + n, [slack](double x) { return x > slack; }) ? 1 : 0;
   if (outside == 0) return true;  // most half-planes of a team step miss the polygon
   value[n] = value[0];
   std::size_t count = 0;
