@@ -13,6 +13,19 @@ constexpr double kMaxReachSqPerArea = 1e3;  // R² / A above this: slivers lose 
 constexpr double kMaxLogSpread = 2.0;       // ℓ + s above this: no degree <= 8 reaches tol
 constexpr double kMinLogMass = -600.0;      // below: deep tails, left to the exact kernel
 
+// log(kTaylorTolerance / K), tabled for K <= 64 so that a cell evaluates no logarithm for it
+// (namespace scope: read without a guard).
+const auto kLogShare = [] {
+  std::array<double, 65> t{};
+  for (std::size_t k = 1; k < t.size(); ++k) t[k] = std::log(kTaylorTolerance / static_cast<double>(k));
+  return t;
+}();
+
+double log_tolerance_share(std::size_t components) {
+  return components < kLogShare.size() ? kLogShare[components]
+                                       : std::log(kTaylorTolerance / static_cast<double>(components));
+}
+
 // The lowest degree d <= kMaxTaylorDegree with scale · τ_d <= budget, or −1. τ_d = Σ_{m>d} f_m,
 // with f_m the t^m coefficients of exp(ℓ t + s t²): f_0 = 1, f_1 = ℓ,
 // (m + 1) f_{m+1} = ℓ f_m + 2s f_{m−1}. Bounded going forward, without summing a tail: with
@@ -79,6 +92,39 @@ void add_exp_quadratic_of_degree(int d, const Vec2& b, const Eigen::Matrix2d& P,
   ((d == Ds ? add_exp_quadratic<Ds>(b, P, scale, sum) : void()), ...);
 }
 
+// ∫ p(δ), ∫ δ p(δ) and (with_polar) ∫ |δ|² p(δ) for the degree-D polynomial p with coefficients t,
+// from the monomial moments M; unrolled for each D.
+template <int D>
+void contract(bool with_polar, const MonomialTable& t, const MonomialTable& M, CellMoments& out) {
+  double mass = 0.0, first_x = 0.0, first_y = 0.0, second = 0.0;
+#pragma GCC unroll 16
+  for (int m = 0; m <= D; ++m) {
+#pragma GCC unroll 16
+    for (int j = 0; j <= m; ++j) {
+      const double c = t[monomial_index(m, j)];
+      mass += c * M[monomial_index(m, j)];
+      first_x += c * M[monomial_index(m + 1, j)];
+      first_y += c * M[monomial_index(m + 1, j + 1)];
+    }
+  }
+  if (with_polar) {
+#pragma GCC unroll 16
+    for (int m = 0; m <= D; ++m)
+#pragma GCC unroll 16
+      for (int j = 0; j <= m; ++j)
+        second += t[monomial_index(m, j)] * (M[monomial_index(m + 2, j)] + M[monomial_index(m + 2, j + 2)]);
+  }
+  out.mass = mass;
+  out.first = {first_x, first_y};
+  out.second = second;
+}
+
+template <int... Ds>
+void contract_of_degree(int d, bool with_polar, const MonomialTable& t, const MonomialTable& M, CellMoments& out,
+                        std::integer_sequence<int, Ds...>) {
+  ((d == Ds ? contract<Ds>(with_polar, t, M, out) : void()), ...);
+}
+
 struct Expansion {
   double log_scale;  // log a_k = log w_k − |u_c|²/2
   double spread;     // ℓ + s
@@ -115,20 +161,8 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& de
     degree_ = -1;
     return;
   }
-  // ∫ p(δ), ∫ δ p(δ) and ∫ |δ|² p(δ) from the monomial moments, and the area moments besides.
-  double mass = 0.0, first_x = 0.0, first_y = 0.0, second = 0.0;
-  for (int m = 0; m <= degree_; ++m) {
-    for (int j = 0; j <= m; ++j) {
-      const double t = coefficients[monomial_index(m, j)];
-      mass += t * M[monomial_index(m, j)];
-      first_x += t * M[monomial_index(m + 1, j)];
-      first_y += t * M[monomial_index(m + 1, j + 1)];
-      if (with_polar) second += t * (M[monomial_index(m + 2, j)] + M[monomial_index(m + 2, j + 2)]);
-    }
-  }
-  moments_.mass = mass;
-  moments_.first = {first_x, first_y};
-  moments_.second = second;
+  contract_of_degree(degree_, with_polar, coefficients, M, moments_,
+                     std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
   if (!area_known_) {
     area_.mass = M[0];
     area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
@@ -151,8 +185,8 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     log_floor = std::max(log_floor, e.log_scale - e.spread);
   }
   if (log_floor < kMinLogMass) return;
-  const double tolerance = kTaylorTolerance / static_cast<double>(density.gaussians.size()) / polar_factor;
-  const double log_budget = std::log(tolerance) + log_floor;
+  const double log_budget = log_floor + log_tolerance_share(density.gaussians.size()) -
+                            (polar_factor == 1.0 ? 0.0 : std::log(polar_factor));
   const double budget = std::exp(log_budget);  // >= e^{−660}: no underflow
 
   for (std::size_t k = 0; k < count; ++k) {
