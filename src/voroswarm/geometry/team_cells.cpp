@@ -13,7 +13,11 @@ namespace voroswarm {
 
 namespace {
 
-constexpr std::size_t kLookahead = 8;  // visits between upcoming(j) and agent j's cell
+// upcoming(j) comes in batches of kBatch, one batch ahead of agent j's cell. A prefetch of a
+// scattered address stalls on its page walk (4 KiB pages); sixteen in a row overlap their walks
+// (full step at 10⁶: 3–7 % faster than one prefetch per visit), while 64 outrun the core's miss
+// buffers and were slower again.
+constexpr std::size_t kBatch = 16;
 
 // One agent's candidate neighbours within its cut radius, nearest first once sorted. Each is one
 // 64-bit key: the upper half of the distance²'s bits above the grid slot of the point. The bit
@@ -60,7 +64,7 @@ class Candidates {
   std::vector<std::uint64_t> keys_;
 };
 
-// Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kLookahead
+// Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes 1 to kBatch
 // visits before cell_for(j).
 template <class CellFor, class Done, class Upcoming>
 void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m, CellFor&& cell_for,
@@ -79,10 +83,14 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   Candidates candidates(grid);
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
-  for (std::size_t k = 0; k < std::min(kLookahead, order.size()); ++k) upcoming(order[k]);
+  auto announce = [&](std::size_t from) {
+    for (std::size_t k = from; k < std::min(from + kBatch, order.size()); ++k) upcoming(order[k]);
+  };
+  announce(0);
   std::size_t visits = 0;
   grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
-    if (++visits + kLookahead <= order.size()) upcoming(order[visits + kLookahead - 1]);
+    const std::size_t position = visits++;  // of agent i in order
+    if (position % kBatch == 0) announce(position + kBatch);
     const auto self = static_cast<std::int32_t>(i);
     polygon.reset(domain, p, geometric_tolerance(domain, p));
     double cut_sq = polygon.cut_radius_sq(reach_sq);

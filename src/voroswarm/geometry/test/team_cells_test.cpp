@@ -75,7 +75,7 @@ TEST(TeamCells, EqualTheAgentsCellsOnALatticeAndWithNearTies) {
 TEST(TeamCells, EveryAgentIsAnnouncedOnceBeforeItsVisit) {
   std::mt19937_64 rng(21);
   const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
-  for (const int n : {1, 5, 300}) {
+  for (const int n : {1, 5, 16, 33, 300}) {  // around and across the batches of announcements
     const auto team = random_team(rng, n, 50.0);
     std::vector<int> announced(n, 0);
     std::size_t visits = 0;
