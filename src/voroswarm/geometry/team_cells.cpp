@@ -15,8 +15,8 @@ namespace {
 
 // upcoming(j) comes in batches of kBatch, one batch ahead of agent j's cell. A prefetch of a
 // scattered address stalls on its page walk (4 KiB pages); sixteen in a row overlap their walks
-// (full step at 10⁶: 3–7 % faster than one prefetch per visit), while 64 outrun the core's miss
-// buffers and were slower again.
+// (full step at 10⁶: 3–10 % faster than one prefetch per visit in nine of ten alternating runs),
+// and 64 were slower again.
 constexpr std::size_t kBatch = 16;
 
 // One agent's candidate neighbours within its cut radius, nearest first once sorted. Each is one
@@ -64,8 +64,8 @@ class Candidates {
   std::vector<std::uint64_t> keys_;
 };
 
-// Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes 1 to kBatch
-// visits before cell_for(j).
+// Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kBatch to
+// 2·kBatch − 1 visits before cell_for(j) (the first kBatch agents before any visit).
 template <class CellFor, class Done, class Upcoming>
 void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m, CellFor&& cell_for,
                 Done&& done, Upcoming&& upcoming) {

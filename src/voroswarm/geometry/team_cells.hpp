@@ -17,9 +17,9 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
 
 /// The same cells one at a time, visit(i, cell), reusing one buffer: no per-agent storage. Agents
 /// come in spatial (grid bucket) order, not index order, so what the caller writes per agent lands
-/// at scattered addresses; upcoming(j), if given, is called 1 to 16 visits before agent j's (in
-/// batches of 16, so the page walks of the prefetches overlap), for the caller to prefetch that
-/// address (at 10⁶ agents the write misses were 10 % of a team step).
+/// at scattered addresses; upcoming(j), if given, is called 16 to 31 visits before agent j's (in
+/// batches of 16, so that the page walks of the prefetches overlap; the first 16 before any visit),
+/// for the caller to prefetch that address (at 10⁶ agents the write misses were 10 % of a step).
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         const std::function<void(std::size_t, const Cell&)>& visit,
                         const std::function<void(std::size_t)>& upcoming = {});
