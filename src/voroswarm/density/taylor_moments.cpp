@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <numbers>
 #include <utility>
 
@@ -13,10 +14,10 @@ constexpr double kMaxReachSqPerArea = 1e3;  // R² / A above this: slivers lose 
 constexpr double kMaxLogSpread = 2.0;       // ℓ + s above this: no degree <= 8 reaches tol
 constexpr double kMinLogMass = -600.0;      // below: deep tails, left to the exact kernel
 
-// log(kTaylorTolerance / K), tabled for K <= 64 so that a cell evaluates no logarithm for it
-// (namespace scope: read without a guard).
+// log(kTaylorTolerance / K), tabled for K <= kMaxExpandedComponents so that a cell evaluates no
+// logarithm for it (namespace scope: read without a guard).
 const auto kLogShare = [] {
-  std::array<double, 65> t{};
+  std::array<double, kMaxExpandedComponents + 1> t{};
   for (std::size_t k = 1; k < t.size(); ++k) t[k] = std::log(kTaylorTolerance / static_cast<double>(k));
   return t;
 }();
@@ -86,10 +87,16 @@ void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, Mo
   for (int k = 0; k < monomial_count(D); ++k) sum[k] += t[k];
 }
 
-template <int... Ds>
-void add_exp_quadratic_of_degree(int d, const Vec2& b, const Eigen::Matrix2d& P, double scale, MonomialTable& sum,
-                                 std::integer_sequence<int, Ds...>) {
-  ((d == Ds ? add_exp_quadratic<Ds>(b, P, scale, sum) : void()), ...);
+// Calls f(std::integral_constant<int, d>{}) for the runtime degree d <= kMaxTaylorDegree, so that
+// each degree runs fully unrolled.
+template <class F, int... Ds>
+void with_degree(int d, F&& f, std::integer_sequence<int, Ds...>) {
+  ((d == Ds ? f(std::integral_constant<int, Ds>{}) : void()), ...);
+}
+
+template <class F>
+void with_degree(int d, F&& f) {
+  with_degree(d, f, std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
 }
 
 // ∫ p(δ), ∫ δ p(δ) and (with_polar) ∫ |δ|² p(δ) for the degree-D polynomial p with coefficients t,
@@ -117,12 +124,6 @@ void contract(bool with_polar, const MonomialTable& t, const MonomialTable& M, C
   out.mass = mass;
   out.first = {first_x, first_y};
   out.second = second;
-}
-
-template <int... Ds>
-void contract_of_degree(int d, bool with_polar, const MonomialTable& t, const MonomialTable& M, CellMoments& out,
-                        std::integer_sequence<int, Ds...>) {
-  ((d == Ds ? contract<Ds>(with_polar, t, M, out) : void()), ...);
 }
 
 struct Expansion {
@@ -161,8 +162,7 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& de
     degree_ = -1;
     return;
   }
-  contract_of_degree(degree_, with_polar, coefficients, M, moments_,
-                     std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+  with_degree(degree_, [&](auto degree) { contract<decltype(degree)::value>(with_polar, coefficients, M, moments_); });
   if (!area_known_) {
     area_.mass = M[0];
     area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
@@ -172,11 +172,11 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& de
 
 void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,
                            MonomialTable& coefficients) {
-  const std::size_t count = std::min<std::size_t>(density.gaussians.size(), 64);
+  const std::size_t count = std::min(density.gaussians.size(), kMaxExpandedComponents);
   // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
   double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
                                                   : -std::numeric_limits<double>::infinity();
-  std::array<Expansion, 64> expansions;
+  std::array<Expansion, kMaxExpandedComponents> expansions;
   for (std::size_t k = 0; k < density.gaussians.size(); ++k) {
     const Gaussian& g = density.gaussians[k];
     if (g.weight() == 0.0) continue;
@@ -201,8 +201,10 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     const double scale = std::exp(e.log_scale);  // not negligible, so log a_k > log_budget − 2
     const int d = lowest_degree(e.l, e.s, scale, budget);
     if (d < 0) continue;
-    add_exp_quadratic_of_degree(d, g.precision() * (c - g.mean_W()), g.precision(), scale, coefficients,
-                                std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+    const Vec2 b = g.precision() * (c - g.mean_W());
+    with_degree(d, [&](auto degree) {
+      add_exp_quadratic<decltype(degree)::value>(b, g.precision(), scale, coefficients);
+    });
     degree_ = std::max(degree_, d);
     covered_ |= std::uint64_t{1} << k;
   }

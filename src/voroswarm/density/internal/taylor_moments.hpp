@@ -15,6 +15,7 @@
 // (centroid error below tol of the cell's reach) and the polar moment, whose lower bound is
 // A²/2π for area A, within tol after the factor 2πR²/A. Components that need more than
 // kMaxTaylorDegree (cells not small against σ) are left to the exact kernel.
+#include <cstddef>
 #include <cstdint>
 
 #include "voroswarm/density/internal/monomial_moments.hpp"
@@ -24,6 +25,8 @@ namespace voroswarm::internal {
 
 inline constexpr int kMaxTaylorDegree = kMaxMonomialDegree - 2;
 inline constexpr double kTaylorTolerance = 1e-12;  ///< bound on the relative error it introduces
+/// Components beyond the first 64 always take the exact kernel (one bit each in covers()).
+inline constexpr std::size_t kMaxExpandedComponents = 64;
 
 class TaylorMixture {
  public:
@@ -32,7 +35,7 @@ class TaylorMixture {
   TaylorMixture(const Cell& cell, double reach_m, const Density& density, bool with_polar);
 
   /// Gaussian k is accounted for in moments() (expanded, or negligible against the rest).
-  bool covers(std::size_t k) const { return k < 64 && (covered_ >> k & 1u) != 0; }
+  bool covers(std::size_t k) const { return k < kMaxExpandedComponents && (covered_ >> k & 1u) != 0; }
   /// Moments of the covered Gaussians, about the cell centre.
   const CellMoments& moments() const { return moments_; }
   /// Total degree of the expansion used, or −1 when no Gaussian is expanded.
