@@ -192,19 +192,24 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
   auto inside = [&](const Vec2& q) { return (q - c).squaredNorm() <= r_sq; };
   // A crossing found from the quadratic is off the circle by up to √ε·r when the edge is nearly
   // tangent. Moved radially onto it, the arc's ends are the vertices the edges end at, so the
-  // boundary closes to rounding (Green's-theorem moments integrate around it).
+  // boundary closes to rounding (Green's-theorem moments integrate around it). The factor
+  // r/|q − c| = (1 + e)^(−1/2) with e = |q − c|²/r² − 1 ~ √ε is its series to e², exact to
+  // rounding without a square root or a division; the exact form for a larger e, never expected.
+  const double inverse_r_sq = 1.0 / r_sq;
   auto on_circle = [&](const Vec2& q) {
     const Vec2 radial = q - c;
+    const double e = radial.squaredNorm() * inverse_r_sq - 1.0;
+    if (std::abs(e) < 1e-6) return Vec2(c + (1.0 - e * (0.5 - 0.375 * e)) * radial);
     const double length = radial.norm();
     return length > 0.0 ? Vec2(c + (r / length) * radial) : q;
   };
-
   cell.vertices_W.resize(2 * n);  // at most two vertices per edge
   cell.labels.resize(2 * n);
   Vec2* out_vertex = cell.vertices_W.data();
   std::int32_t* out_label = cell.labels.data();
   std::size_t count = 0;
   auto append = [&](const Vec2& q, std::int32_t label) { append_merged(out_vertex, out_label, count, q, label, tol_sq); };
+  auto root_over = [](double numerator, double root) { return root != 0.0 ? numerator / root : 0.0; };
   const Vec2* v = vertices_.data();
   bool in_here = inside(v[0]);
   for (std::size_t k = 0; k < n; ++k) {
@@ -222,16 +227,21 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
       const double raw_disc = qb * qb - qa * qc;
       const double disc = std::max(raw_disc, 0.0);
       const double root = -(qb + std::copysign(std::sqrt(disc), qb));
-      double t0 = root != 0.0 ? qc / root : 0.0;
-      double t1 = root / qa;
-      if (t0 > t1) std::swap(t0, t1);
-      if (in_here) {  // exit
+      // The roots are qc/root and root/qa, the larger being root/qa when qb < 0 (then root > 0):
+      // an exit or an entry needs one of them, one division.
+      if (in_here) {  // exit: the larger root
+        const double t1 = std::signbit(qb) ? root / qa : root_over(qc, root);
         append(on_circle(a + std::clamp(t1, 0.0, 1.0) * d), kArcPiece);
-      } else if (in_next) {  // entry
+      } else if (in_next) {  // entry: the smaller root
+        const double t0 = std::signbit(qb) ? root_over(qc, root) : root / qa;
         append(on_circle(a + std::clamp(t0, 0.0, 1.0) * d), labels_[k]);
-      } else if (raw_disc > 0.0 && t0 > 0.0 && t1 < 1.0 && (t1 - t0) * std::sqrt(qa) > min_chord) {  // chord
-        append(on_circle(a + t0 * d), labels_[k]);
-        append(on_circle(a + t1 * d), kArcPiece);
+      } else {
+        double t0 = root_over(qc, root), t1 = root / qa;
+        if (t0 > t1) std::swap(t0, t1);
+        if (raw_disc > 0.0 && t0 > 0.0 && t1 < 1.0 && (t1 - t0) * std::sqrt(qa) > min_chord) {  // chord
+          append(on_circle(a + t0 * d), labels_[k]);
+          append(on_circle(a + t1 * d), kArcPiece);
+        }
       }
     }
     in_here = in_next;
