@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -68,6 +69,47 @@ TEST(TeamCells, EqualTheAgentsCellsOnALatticeAndWithNearTies) {
         lattice.push_back(Vec2(2.5 + 5.0 * column, 2.5 + 5.0 * row) +
                           (jittered ? Vec2(jitter(rng), jitter(rng)) : Vec2::Zero()));
     for (const double r : {kUnlimitedRange, 3.0, 4.0}) expect_cells_each_agent_builds(q, lattice, r);
+  }
+}
+
+// The exact lattice in closed form: every cell is the 5 m square around its agent (the domain's
+// sides are lattice lines too). With r = 4 > 2.5·√2 the disk holds the square; with r = 3 the
+// circle crosses each side at ±√(3² − 2.5²) from its midpoint, and the cell alternates four
+// straight pieces (on the sides) with four arcs (across the corners).
+TEST(TeamCells, LatticeCellsAreTheSquaresAndTheirDiskCaps) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 60, 60);
+  std::vector<Vec2> lattice;
+  for (int row = 0; row < 12; ++row)
+    for (int column = 0; column < 12; ++column) lattice.emplace_back(2.5 + 5.0 * column, 2.5 + 5.0 * row);
+  const double half_chord = std::sqrt(3.0 * 3.0 - 2.5 * 2.5);
+  for (const double r : {kUnlimitedRange, 4.0, 3.0}) {
+    std::vector<Cell> cells;
+    build_team_cells(q, lattice, r, cells);
+    for (std::size_t i = 0; i < lattice.size(); ++i) {
+      std::vector<Vec2> corners;  // relative to the agent, counter-clockwise
+      if (r == 3.0) {
+        for (const Vec2& side : {Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0), Vec2(0, -1)}) {
+          const Vec2 along(-side.y(), side.x());
+          corners.push_back(2.5 * side - half_chord * along);
+          corners.push_back(2.5 * side + half_chord * along);
+        }
+      } else {
+        corners = {{2.5, -2.5}, {2.5, 2.5}, {-2.5, 2.5}, {-2.5, -2.5}};
+      }
+      const Cell& cell = cells[i];
+      ASSERT_EQ(cell.piece_count(), corners.size()) << "r " << r << " agent " << i;
+      // The cell may start at any corner: align on the first, then walk both counter-clockwise.
+      std::size_t shift = corners.size();
+      for (std::size_t m = 0; m < corners.size(); ++m)
+        if ((cell.vertices_W[0] - lattice[i] - corners[m]).norm() < 1e-9) shift = m;
+      ASSERT_LT(shift, corners.size()) << "r " << r << " agent " << i;
+      for (std::size_t k = 0; k < corners.size(); ++k) {
+        const std::size_t m = (k + shift) % corners.size();
+        EXPECT_NEAR((cell.vertices_W[k] - lattice[i] - corners[m]).norm(), 0.0, 1e-12) << "r " << r << " agent " << i;
+        // With r = 3 the pieces leaving the even corners run along a side, the others are arcs.
+        EXPECT_EQ(cell.is_arc(k), r == 3.0 && m % 2 == 1) << "r " << r << " agent " << i << " piece " << k;
+      }
+    }
   }
 }
 
