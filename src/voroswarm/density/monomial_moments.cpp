@@ -90,6 +90,12 @@ void add_triangle(const Vec2& a, const Vec2& b, PairTable& lanes) {
     }
 }
 
+template <int... Degrees>
+void add_triangle_of_degree(int degree, const Vec2& a, const Vec2& b, PairTable& lanes,
+                            std::integer_sequence<int, Degrees...>) {
+  ((degree == Degrees ? add_triangle<Degrees>(a, b, lanes) : void()), ...);
+}
+
 // Sector of radius r from direction (c0, s0) counter-clockwise over `sweep` to (c1, s1), times
 // (m + 2): r^{m+2} J_ij. J_ij = ∫ cos^i sin^j dθ by the reduction formulas, with E_pq = [cos^p sin^q]
 // between the ends:
@@ -131,22 +137,11 @@ void add_sector(double r, double c0, double s0, double c1, double s1, double swe
   }
 }
 
-// Adds every piece of the cell: the fan triangles into lanes, the sectors into out.
-template <int Degree>
-void add_pieces(const Cell& cell, PairTable& lanes, MonomialTable& out) {
-  const double r = cell.radius_m;
-  auto add_sector_between = [&](const Vec2& from, const Vec2& to, double sweep) {  // both on the circle
-    add_sector<Degree>(r, from.x() / r, from.y() / r, to.x() / r, to.y() / r, sweep, out);
-  };
-  if (cell.full_disk) add_sector_between({r, 0.0}, {r, 0.0}, 2.0 * std::numbers::pi);
-  for (std::size_t k = 0; !cell.empty() && k < cell.piece_count(); ++k) {
-    const Vec2 a = cell.piece_start(k) - cell.center_W, b = cell.piece_end(k) - cell.center_W;
-    if (cell.is_arc(k)) {
-      add_sector_between(a, b, arc_sweep(cell, k));
-    } else {
-      add_triangle<Degree>(a, b, lanes);
-    }
-  }
+template <int... Degrees>
+void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to, double sweep, MonomialTable& out,
+                          std::integer_sequence<int, Degrees...>) {
+  const double c0 = from.x() / r, s0 = from.y() / r, c1 = to.x() / r, s1 = to.y() / r;
+  ((degree == Degrees ? add_sector<Degrees>(r, c0, s0, c1, s1, sweep, out) : void()), ...);
 }
 
 }  // namespace
@@ -156,7 +151,17 @@ void monomial_moments(const Cell& cell, int degree, MonomialTable& moments) {
   std::fill(moments.begin(), moments.begin() + count, 0.0);
   PairTable lanes;
   std::fill(lanes.begin(), lanes.begin() + count, Pair::Zero());
-  with_degree<kMaxMonomialDegree>(degree, [&](auto d) { add_pieces<decltype(d)::value>(cell, lanes, moments); });
+  constexpr auto kDegrees = std::make_integer_sequence<int, kMaxMonomialDegree + 1>();
+  const double r = cell.radius_m;
+  if (cell.full_disk) add_sector_of_degree(degree, r, {r, 0.0}, {r, 0.0}, 2.0 * std::numbers::pi, moments, kDegrees);
+  for (std::size_t k = 0; !cell.empty() && k < cell.piece_count(); ++k) {
+    const Vec2 a = cell.piece_start(k) - cell.center_W, b = cell.piece_end(k) - cell.center_W;
+    if (cell.is_arc(k)) {
+      add_sector_of_degree(degree, r, a, b, arc_sweep(cell, k), moments, kDegrees);
+    } else {
+      add_triangle_of_degree(degree, a, b, lanes, kDegrees);
+    }
+  }
   for (int k = 0; k < count; ++k) moments[k] = (moments[k] + lanes[k].sum()) * kInverseDegreePlusTwo[k];
 }
 

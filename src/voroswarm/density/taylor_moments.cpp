@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <numbers>
+#include <utility>
 
 namespace voroswarm::internal {
 namespace {
@@ -85,6 +87,18 @@ void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, Mo
   for (int k = 0; k < monomial_count(D); ++k) sum[k] += t[k];
 }
 
+// Calls f(std::integral_constant<int, d>{}) for the runtime degree d <= kMaxTaylorDegree, so that
+// each degree runs fully unrolled.
+template <class F, int... Ds>
+void with_degree(int d, F&& f, std::integer_sequence<int, Ds...>) {
+  ((d == Ds ? f(std::integral_constant<int, Ds>{}) : void()), ...);
+}
+
+template <class F>
+void with_degree(int d, F&& f) {
+  with_degree(d, f, std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+}
+
 // ∫ p(δ), ∫ δ p(δ) and (with_polar) ∫ |δ|² p(δ) for the degree-D polynomial p with coefficients t,
 // from the monomial moments M; unrolled for each D.
 template <int D>
@@ -148,7 +162,7 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& de
     degree_ = -1;
     return;
   }
-  with_degree<kMaxTaylorDegree>(degree_, [&](auto degree) { contract<decltype(degree)::value>(with_polar, coefficients, M, moments_); });
+  with_degree(degree_, [&](auto degree) { contract<decltype(degree)::value>(with_polar, coefficients, M, moments_); });
   if (!area_known_) {
     area_.mass = M[0];
     area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
@@ -188,7 +202,7 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     const int d = lowest_degree(e.l, e.s, scale, budget);
     if (d < 0) continue;
     const Vec2 b = g.precision() * (c - g.mean_W());
-    with_degree<kMaxTaylorDegree>(d, [&](auto degree) {
+    with_degree(d, [&](auto degree) {
       add_exp_quadratic<decltype(degree)::value>(b, g.precision(), scale, coefficients);
     });
     degree_ = std::max(degree_, d);

@@ -9,8 +9,6 @@
 //   ∫_sector x^i y^j = r^{m+2} / (m + 2) · ∫_θ0^θ1 cos^i θ sin^j θ dθ,
 // whose angular integrals follow from the classical reduction formulas in closed form.
 #include <array>
-#include <type_traits>
-#include <utility>
 
 #include "voroswarm/geometry/cell.hpp"
 
@@ -29,15 +27,6 @@ inline constexpr auto kReciprocal = [] {
   for (std::size_t m = 1; m < r.size(); ++m) r[m] = 1.0 / static_cast<double>(m);
   return r;
 }();
-
-/// Calls f(std::integral_constant<int, d>{}) for the runtime degree d in [0, Max], so that each
-/// degree's kernel is a separate, fully unrolled instance (nothing happens for other d).
-template <int Max, class F>
-void with_degree(int d, F&& f) {
-  [&]<int... Ds>(std::integer_sequence<int, Ds...>) {
-    ((d == Ds ? f(std::integral_constant<int, Ds>{}) : void()), ...);
-  }(std::make_integer_sequence<int, Max + 1>());
-}
 
 /// Coefficients or moments of bivariate monomials up to kMaxMonomialDegree, in monomial_index order.
 using MonomialTable = std::array<double, monomial_count(kMaxMonomialDegree)>;
