@@ -86,27 +86,27 @@ TEST(TeamCells, LatticeCellsAreTheSquaresAndTheirDiskCaps) {
     std::vector<Cell> cells;
     build_team_cells(q, lattice, r, cells);
     for (std::size_t i = 0; i < lattice.size(); ++i) {
-      std::vector<Vec2> corners;  // relative to the agent, counter-clockwise
+      std::vector<Vec2> expected;  // the cell's vertices relative to the agent, counter-clockwise
       if (r == 3.0) {
         for (const Vec2& side : {Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0), Vec2(0, -1)}) {
           const Vec2 along(-side.y(), side.x());
-          corners.push_back(2.5 * side - half_chord * along);
-          corners.push_back(2.5 * side + half_chord * along);
+          expected.push_back(2.5 * side - half_chord * along);
+          expected.push_back(2.5 * side + half_chord * along);
         }
       } else {
-        corners = {{2.5, -2.5}, {2.5, 2.5}, {-2.5, 2.5}, {-2.5, -2.5}};
+        expected = {{2.5, -2.5}, {2.5, 2.5}, {-2.5, 2.5}, {-2.5, -2.5}};
       }
       const Cell& cell = cells[i];
-      ASSERT_EQ(cell.piece_count(), corners.size()) << "r " << r << " agent " << i;
-      // The cell may start at any corner: align on the first, then walk both counter-clockwise.
-      std::size_t shift = corners.size();
-      for (std::size_t m = 0; m < corners.size(); ++m)
-        if ((cell.vertices_W[0] - lattice[i] - corners[m]).norm() < 1e-9) shift = m;
-      ASSERT_LT(shift, corners.size()) << "r " << r << " agent " << i;
-      for (std::size_t k = 0; k < corners.size(); ++k) {
-        const std::size_t m = (k + shift) % corners.size();
-        EXPECT_NEAR((cell.vertices_W[k] - lattice[i] - corners[m]).norm(), 0.0, 1e-12) << "r " << r << " agent " << i;
-        // With r = 3 the pieces leaving the even corners run along a side, the others are arcs.
+      ASSERT_EQ(cell.piece_count(), expected.size()) << "r " << r << " agent " << i;
+      // The cell may start at any of them: align on the first, then walk both counter-clockwise.
+      std::size_t shift = expected.size();
+      for (std::size_t m = 0; m < expected.size(); ++m)
+        if ((cell.vertices_W[0] - lattice[i] - expected[m]).norm() < 1e-9) shift = m;
+      ASSERT_LT(shift, expected.size()) << "r " << r << " agent " << i;
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        const std::size_t m = (k + shift) % expected.size();
+        EXPECT_NEAR((cell.vertices_W[k] - lattice[i] - expected[m]).norm(), 0.0, 1e-12) << "r " << r << " agent " << i;
+        // With r = 3 the pieces leaving the even ones run along a side, the others are arcs.
         EXPECT_EQ(cell.is_arc(k), r == 3.0 && m % 2 == 1) << "r " << r << " agent " << i << " piece " << k;
       }
     }
