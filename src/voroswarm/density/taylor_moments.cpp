@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <numbers>
+#include <type_traits>
 #include <utility>
 
 namespace voroswarm::internal {

@@ -113,21 +113,31 @@ TEST(TeamCells, LatticeCellsAreTheSquaresAndTheirDiskCaps) {
   }
 }
 
-// upcoming(j) announces every agent once, some visits before its cell (for prefetching).
+// upcoming(j) announces every agent once, before its cell (for prefetching): as the header says,
+// 16 to 31 visits before it, or before any visit for the first 16.
 TEST(TeamCells, EveryAgentIsAnnouncedOnceBeforeItsVisit) {
   std::mt19937_64 rng(21);
   const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
   for (const int n : {1, 5, 16, 33, 300}) {  // around and across the batches of announcements
     const auto team = random_team(rng, n, 50.0);
     std::vector<int> announced(n, 0);
+    std::vector<std::size_t> announced_at(n, 0);  // visits completed when j was announced
     std::size_t visits = 0;
     for_each_team_cell(
         q, team, 4.0,
         [&](std::size_t i, const Cell&) {
-          ++visits;
           EXPECT_EQ(announced[i], 1) << "agent " << i << " visited before it was announced";
+          const std::size_t ahead = visits - announced_at[i];
+          if (visits >= 16) {
+            EXPECT_GE(ahead, 16u) << "agent " << i;
+          }
+          EXPECT_LE(ahead, 31u) << "agent " << i;
+          ++visits;
         },
-        [&](std::size_t j) { ++announced[j]; });
+        [&](std::size_t j) {
+          ++announced[j];
+          announced_at[j] = visits;
+        });
     EXPECT_EQ(visits, static_cast<std::size_t>(n));
     EXPECT_EQ(std::count(announced.begin(), announced.end(), 1), n);
   }
