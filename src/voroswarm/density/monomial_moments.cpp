@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <boost/math/quadrature/gauss.hpp>
+#include <cstring>
 #include <numbers>
 #include <utility>
 
@@ -97,13 +98,13 @@ void add_triangle_of_degree(int degree, const Vec2& a, const Vec2& b, PairTable&
 }
 
 // Sector of radius r from direction (c0, s0) counter-clockwise over `sweep` to (c1, s1), times
-// (m + 2): r^{m+2} J_ij. J_ij = ∫ cos^i sin^j dθ by the reduction formulas, with E_pq = [cos^p sin^q]
+// (m + 2): r^{m+2} J_ij, added into the first lane. J_ij = ∫ cos^i sin^j dθ by the reduction formulas, with E_pq = [cos^p sin^q]
 // between the ends:
 //   J_1j = E_{0,j+1} / (j + 1),
 //   J_0j = (−E_{1,j−1} + (j − 1) J_{0,j−2}) / j,
 //   J_ij = ( E_{i−1,j+1} + (i − 1) J_{i−2,j}) / (i + j)   (i >= 2).
 template <int Degree>
-void add_sector(double r, double c0, double s0, double c1, double s1, double sweep, MonomialTable& out) {
+void add_sector(double r, double c0, double s0, double c1, double s1, double sweep, PairTable& lanes) {
   std::array<double, Degree + 2> cp0, sp0, cp1, sp1;
   cp0[0] = sp0[0] = cp1[0] = sp1[0] = 1.0;
 #pragma GCC unroll 16
@@ -132,37 +133,36 @@ void add_sector(double r, double c0, double s0, double c1, double s1, double swe
         value = (E(i - 1, j + 1) + (i - 1) * J[monomial_index(m - 2, j)]) * kReciprocal[m];
       }
       J[monomial_index(m, j)] = value;
-      out[monomial_index(m, j)] += r_power * value;
+      lanes[monomial_index(m, j)](0) += r_power * value;
     }
   }
 }
 
 template <int... Degrees>
-void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to, double sweep, MonomialTable& out,
+void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to, double sweep, PairTable& lanes,
                           std::integer_sequence<int, Degrees...>) {
   const double c0 = from.x() / r, s0 = from.y() / r, c1 = to.x() / r, s1 = to.y() / r;
-  ((degree == Degrees ? add_sector<Degrees>(r, c0, s0, c1, s1, sweep, out) : void()), ...);
+  ((degree == Degrees ? add_sector<Degrees>(r, c0, s0, c1, s1, sweep, lanes) : void()), ...);
 }
 
 }  // namespace
 
 void monomial_moments(const Cell& cell, int degree, MonomialTable& moments) {
-  const int count = monomial_count(degree);
-  std::fill(moments.begin(), moments.begin() + count, 0.0);
-  PairTable lanes;
-  std::fill(lanes.begin(), lanes.begin() + count, Pair::Zero());
+  const auto count = static_cast<std::size_t>(monomial_count(degree));
+  PairTable lanes;  // every piece adds into these; zeroed as bytes (a loop of Pair stores costs more)
+  std::memset(static_cast<void*>(lanes.data()), 0, count * sizeof(Pair));
   constexpr auto kDegrees = std::make_integer_sequence<int, kMaxMonomialDegree + 1>();
   const double r = cell.radius_m;
-  if (cell.full_disk) add_sector_of_degree(degree, r, {r, 0.0}, {r, 0.0}, 2.0 * std::numbers::pi, moments, kDegrees);
+  if (cell.full_disk) add_sector_of_degree(degree, r, {r, 0.0}, {r, 0.0}, 2.0 * std::numbers::pi, lanes, kDegrees);
   for (std::size_t k = 0; !cell.empty() && k < cell.piece_count(); ++k) {
     const Vec2 a = cell.piece_start(k) - cell.center_W, b = cell.piece_end(k) - cell.center_W;
     if (cell.is_arc(k)) {
-      add_sector_of_degree(degree, r, a, b, arc_sweep(cell, k), moments, kDegrees);
+      add_sector_of_degree(degree, r, a, b, arc_sweep(cell, k), lanes, kDegrees);
     } else {
       add_triangle_of_degree(degree, a, b, lanes, kDegrees);
     }
   }
-  for (int k = 0; k < count; ++k) moments[k] = (moments[k] + lanes[k].sum()) * kInverseDegreePlusTwo[k];
+  for (std::size_t k = 0; k < count; ++k) moments[k] = (lanes[k](0) + lanes[k](1)) * kInverseDegreePlusTwo[k];
 }
 
 }  // namespace voroswarm::internal

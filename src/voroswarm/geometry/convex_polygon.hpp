@@ -26,6 +26,8 @@ class ConvexPolygon {
   double area() const { return area_m2_; }
   /// Largest distance between a vertex and the centroid of the vertices [m]; sets tolerances.
   double extent() const { return extent_m_; }
+  /// Squared length of the shortest edge [m²].
+  double shortest_edge_sq() const { return shortest_edge_sq_m2_; }
 
   /// Inside: distance from q to the boundary [m]. Outside: negative, minus the largest distance to
   /// the line of an edge that q lies beyond (a lower bound on the Euclidean distance).
@@ -38,6 +40,7 @@ class ConvexPolygon {
   std::vector<Vec2> vertices_W_;
   double area_m2_ = 0.0;
   double extent_m_ = 0.0;
+  double shortest_edge_sq_m2_ = 0.0;
 };
 
 }  // namespace voroswarm
