@@ -151,7 +151,8 @@ TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& de
   }
   const double polar_factor = with_polar ? std::max(1.0, 2.0 * std::numbers::pi * reach_m * reach_m / area_.mass) : 1.0;
   if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
-  MonomialTable coefficients{};  // Σ_k a_k × Taylor polynomial of component k
+  MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, degrees <= kMaxTaylorDegree
+  std::fill_n(coefficients.begin(), monomial_count(kMaxTaylorDegree), 0.0);
   expand(cell.center_W, reach_m, density, polar_factor, coefficients);
   if (degree_ < 0) return;
 

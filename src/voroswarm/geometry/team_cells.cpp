@@ -32,17 +32,19 @@ class Candidates {
 
   void clear() { size_ = 0; }
 
-  /// Keeps the points of one span of the grid closer to p than the cut radius, other than agent
-  /// `self`. Branch-free (about half the points of a ring qualify, the worst case for a branch
-  /// predictor): every point is written, the count advances for those that qualify.
-  void collect(std::span<const std::uint32_t> ids, std::span<const Vec2> points_W, const Vec2& p, std::uint32_t self,
-               double cut_sq) {
+  /// Keeps the points of one span of the grid closer to p than the cut radius, other than the
+  /// agent itself (grid slot `self_slot`). Branch-free (about half the points of a ring qualify,
+  /// the worst case for a branch predictor): every point is written, the count advances for those
+  /// that qualify.
+  void collect(std::span<const std::uint32_t> ids, std::span<const Vec2> points_W, const Vec2& p,
+               std::uint64_t self_slot, double cut_sq) {
     if (keys_.size() < size_ + ids.size()) keys_.resize(2 * (size_ + ids.size()));
     const auto first_slot = static_cast<std::uint64_t>(ids.data() - ids_.data());
     for (std::size_t k = 0; k < ids.size(); ++k) {
       const double d_sq = (points_W[k] - p).squaredNorm();
-      keys_[size_] = (std::bit_cast<std::uint64_t>(d_sq) & kUpperHalf) | (first_slot + k);
-      size_ += static_cast<std::size_t>((d_sq < cut_sq) & (ids[k] != self));
+      const std::uint64_t slot = first_slot + k;
+      keys_[size_] = (std::bit_cast<std::uint64_t>(d_sq) & kUpperHalf) | slot;
+      size_ += static_cast<std::size_t>((d_sq < cut_sq) & (slot != self_slot));
     }
   }
 
@@ -89,7 +91,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   announce(0);
   std::size_t visits = 0;
   grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
-    const std::size_t position = visits++;  // of agent i in order
+    const std::size_t position = visits++;  // of agent i in order, and its slot in the grid
     if (position % kBatch == 0) announce(position + kBatch);
     const auto self = static_cast<std::int32_t>(i);
     polygon.reset(domain, p, geometric_tolerance(domain, p));
@@ -99,7 +101,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
     for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
       candidates.clear();
       auto collect = [&](std::span<const std::uint32_t> ids, std::span<const Vec2> points_W) {
-        candidates.collect(ids, points_W, p, i, cut_sq);
+        candidates.collect(ids, points_W, p, position, cut_sq);
       };
       if (ring == 0) {
         grid.for_each_row_of_block(column, row, ++ring, collect);
