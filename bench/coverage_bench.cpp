@@ -2,7 +2,8 @@
 //   BM_AgentCell      one agent: limited cell from its neighbours + 4-Gaussian mass and centroid
 //   BM_CellMoments    the 4-Gaussian mass and centroid (and area moments) alone, on those cells
 //   BM_TeamStep       every agent: own limited cell, centroid and command (the observer-side fast
-//                     path; each cell is what the agent would compute from its neighbours)
+//                     path; each cell is what the agent would compute from its neighbours), with the
+//                     workspace kept across steps (/1) or built afresh (/0)
 //   BM_CgalDelaunay   CGAL Delaunay_triangulation_2 (Epick), range insert with spatial sort
 // n random agents in a square of side 10·√n m (one per 100 m²), r = 8 m: about 8 agents within
 // 2r, 6 Voronoi neighbours. Run: build/release/bench/coverage_bench --benchmark_filter=...
@@ -95,11 +96,13 @@ void BM_TeamStep(benchmark::State& state) {
   const World w = make_world(static_cast<std::size_t>(state.range(0)));
   const CoverageProblem problem = w.problem();
   std::vector<Vec2> velocity(w.positions.size());
+  TeamCellsWorkspace workspace;  // kept across steps, as a control loop keeps it
   for (auto _ : state) {
     // The cell carries p_i (its centre): agents come in spatial order, so reading w.positions[i]
     // would be a cache miss per agent, and the write of velocity[i] is prefetched ahead.
+    TeamCellsWorkspace fresh;
     for_each_team_cell(
-        w.domain, w.positions, kRange_m,
+        w.domain, w.positions, kRange_m, state.range(1) != 0 ? workspace : fresh,
         [&](std::size_t i, const Cell& cell) { velocity[i] = command_for_cell(problem, cell.center_W, cell).velocity_W; },
         [&](std::size_t j) { __builtin_prefetch(&velocity[j], 1); });
     benchmark::DoNotOptimize(velocity.data());
@@ -125,8 +128,10 @@ BENCHMARK(BM_CellMoments)->Arg(100)->Arg(10'000)->Arg(1'000'000);
 // (run with --benchmark_repetitions=N): "min" is reported beside mean and median.
 double fastest(const std::vector<double>& times) { return *std::min_element(times.begin(), times.end()); }
 
-BENCHMARK(BM_TeamStep)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond)
-    ->ComputeStatistics("min", fastest);
+// Second argument: 1 keeps the workspace across steps (what a control loop does), 0 builds it
+// afresh every step (the one-shot call).
+BENCHMARK(BM_TeamStep)->ArgsProduct({{100, 1'000, 10'000, 100'000, 1'000'000}, {1}})->Args({1'000'000, 0})
+    ->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_CgalDelaunay)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", fastest);
 

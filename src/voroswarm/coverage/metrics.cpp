@@ -34,9 +34,9 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
   m.H = m.A = m.cvt_error_m = 0.0;
   m.E.reset();
   m.agents.assign(n, AgentCellSummary{});  // keeps its capacity between calls
-  build_team_cells(domain_, positions_W, kUnlimitedRange, unlimited_);
+  build_team_cells(domain_, positions_W, kUnlimitedRange, team_workspace_, unlimited_);
   const bool limited = std::isfinite(range_m_);
-  if (limited) build_team_cells(domain_, positions_W, range_m_, limited_);
+  if (limited) build_team_cells(domain_, positions_W, range_m_, team_workspace_, limited_);
   const std::vector<Cell>& covered = limited ? limited_ : unlimited_;
 
   double covered_mass = 0.0, covered_area = 0.0;

@@ -12,6 +12,7 @@
 #include "voroswarm/density/density.hpp"
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
+#include "voroswarm/geometry/team_cells.hpp"
 
 namespace voroswarm {
 
@@ -44,6 +45,7 @@ class CoverageObserver {
   double range_m_;
   double domain_mass_ = 0.0;
   std::vector<Cell> unlimited_, limited_;
+  TeamCellsWorkspace team_workspace_;
   CoverageMetrics metrics_;
 };
 

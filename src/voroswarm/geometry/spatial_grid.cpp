@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace voroswarm {
 namespace {
@@ -30,7 +31,7 @@ double SpatialGrid::default_bucket_size(std::span<const Vec2> points_W) {
   return std::sqrt(2.0 * size.x() * size.y() / n);
 }
 
-SpatialGrid::SpatialGrid(std::span<const Vec2> points_W, double bucket_size_m) {
+void SpatialGrid::rebuild(std::span<const Vec2> points_W, double bucket_size_m) {
   const Box box = bounds(points_W);
   origin_W_ = box.lo;
   const Vec2 size = box.hi - box.lo;
@@ -41,21 +42,24 @@ SpatialGrid::SpatialGrid(std::span<const Vec2> points_W, double bucket_size_m) {
   columns_ = static_cast<std::int64_t>(size.x() / bucket_m_) + 1;
   rows_ = static_cast<std::int64_t>(size.y() / bucket_m_) + 1;
 
+  // Counting sort by bucket, stable. start_[b] serves as the write cursor of bucket b, which leaves
+  // it at the start of bucket b + 1; one shift puts it back.
   start_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
-  std::vector<std::uint32_t> bucket(points_W.size());
+  bucket_.resize(points_W.size());
   for (std::size_t k = 0; k < points_W.size(); ++k) {
-    bucket[k] = static_cast<std::uint32_t>(row_of(points_W[k]) * columns_ + column_of(points_W[k]));
-    ++start_[bucket[k] + 1];
+    bucket_[k] = static_cast<std::uint32_t>(bucket_of(points_W[k]));
+    ++start_[bucket_[k] + 1];
   }
-  for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+  std::partial_sum(start_.begin(), start_.end(), start_.begin());
   index_.resize(points_W.size());
   points_W_.resize(points_W.size());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t k = 0; k < points_W.size(); ++k) {
-    const std::uint32_t slot = fill[bucket[k]]++;
+    const std::uint32_t slot = start_[bucket_[k]]++;
     index_[slot] = static_cast<std::uint32_t>(k);
     points_W_[slot] = points_W[k];
   }
+  std::shift_right(start_.begin(), start_.end(), 1);
+  start_[0] = 0;
 }
 
 std::int64_t SpatialGrid::column_of(const Vec2& q_W) const {

@@ -15,7 +15,13 @@ namespace voroswarm {
 class SpatialGrid {
  public:
   /// Buckets of side about bucket_size_m, at most ~4n buckets in all.
-  SpatialGrid(std::span<const Vec2> points_W, double bucket_size_m);
+  SpatialGrid(std::span<const Vec2> points_W, double bucket_size_m) { rebuild(points_W, bucket_size_m); }
+  /// An empty grid, to rebuild() later.
+  SpatialGrid() = default;
+
+  /// The grid of a new point set, in the storage of the old one: a caller that rebuilds every step
+  /// allocates (and the kernel maps and zeroes) nothing after the first.
+  void rebuild(std::span<const Vec2> points_W, double bucket_size_m);
 
   /// Bucket side chosen for about two points per bucket.
   static double default_bucket_size(std::span<const Vec2> points_W);
@@ -25,6 +31,7 @@ class SpatialGrid {
   std::int64_t rows() const { return rows_; }
   std::int64_t column_of(const Vec2& q_W) const;
   std::int64_t row_of(const Vec2& q_W) const;
+  std::size_t bucket_of(const Vec2& q_W) const { return static_cast<std::size_t>(row_of(q_W) * columns_ + column_of(q_W)); }
 
   /// Calls visit(indices, points) with the contents of each bucket at Chebyshev distance exactly
   /// `ring` from bucket (column, row): two spans of equal length. Every point in ring k lies at
@@ -97,6 +104,7 @@ class SpatialGrid {
   std::vector<std::uint32_t> start_;  // bucket b holds index_[start_[b] .. start_[b+1])
   std::vector<std::uint32_t> index_;
   std::vector<Vec2> points_W_;  // points_W_[k] = the caller's point index_[k]
+  std::vector<std::uint32_t> bucket_;  // scratch of rebuild(): the bucket of each caller's point
 };
 
 }  // namespace voroswarm

@@ -69,8 +69,8 @@ class Candidates {
 // Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kBatch to
 // 2·kBatch − 1 visits before cell_for(j) (the first kBatch agents before any visit).
 template <class CellFor, class Done, class Upcoming>
-void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m, CellFor&& cell_for,
-                Done&& done, Upcoming&& upcoming) {
+void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                TeamCellsWorkspace& workspace, CellFor&& cell_for, Done&& done, Upcoming&& upcoming) {
   if (positions_W.empty()) return;
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
   // Rings 0 and 1 hold every neighbour that can matter once the bucket is at least the cut radius
@@ -78,7 +78,8 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   // min(2r, 1.5× default), never below the default, so most agents need no second ring.
   const double default_m = SpatialGrid::default_bucket_size(positions_W);
   const double bucket_m = std::max(default_m, std::min(2.0 * range_m, 1.5 * default_m));
-  const SpatialGrid grid(positions_W, bucket_m);
+  workspace.grid.rebuild(positions_W, bucket_m);
+  const SpatialGrid& grid = workspace.grid;
   const double h = grid.bucket_size();
 
   internal::ClipPolygon polygon;
@@ -125,21 +126,34 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
 
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                       std::vector<Cell>& cells) {
+  TeamCellsWorkspace workspace;
+  build_team_cells(domain, positions_W, range_m, workspace, cells);
+}
+
+void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                      TeamCellsWorkspace& workspace, std::vector<Cell>& cells) {
   cells.resize(positions_W.size());
-  team_cells(domain, positions_W, range_m, [&](std::size_t i) -> Cell& { return cells[i]; }, [](std::size_t) {},
-             [&](std::size_t j) { __builtin_prefetch(&cells[j], 1); });
+  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t i) -> Cell& { return cells[i]; },
+             [](std::size_t) {}, [&](std::size_t j) { __builtin_prefetch(&cells[j], 1); });
 }
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         const std::function<void(std::size_t, const Cell&)>& visit,
                         const std::function<void(std::size_t)>& upcoming) {
+  TeamCellsWorkspace workspace;
+  for_each_team_cell(domain, positions_W, range_m, workspace, visit, upcoming);
+}
+
+void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                        TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
+                        const std::function<void(std::size_t)>& upcoming) {
   Cell buffer;
   auto cell_for = [&](std::size_t) -> Cell& { return buffer; };
   auto done = [&](std::size_t i) { visit(i, buffer); };
   if (upcoming) {
-    team_cells(domain, positions_W, range_m, cell_for, done, upcoming);
+    team_cells(domain, positions_W, range_m, workspace, cell_for, done, upcoming);
   } else {
-    team_cells(domain, positions_W, range_m, cell_for, done, [](std::size_t) {});
+    team_cells(domain, positions_W, range_m, workspace, cell_for, done, [](std::size_t) {});
   }
 }
 

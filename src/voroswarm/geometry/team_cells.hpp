@@ -8,12 +8,24 @@
 
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
+#include "voroswarm/geometry/spatial_grid.hpp"
 
 namespace voroswarm {
+
+/// What a team computation keeps from one call to the next: the spatial grid (about 24 bytes per
+/// agent). A loop that passes the same workspace every step maps no new memory after the first;
+/// built afresh, the grid's 25 MB at 10⁶ agents were mapped and zeroed again by the kernel every
+/// step whenever malloc had handed them back (up to 50 ms of a 950 ms step on this VM).
+class TeamCellsWorkspace {
+ public:
+  SpatialGrid grid;
+};
 
 /// cells[i] = V_i ∩ Q ∩ B(p_i, r) with agent ids equal to indices; range_m may be kUnlimitedRange.
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                       std::vector<Cell>& cells);
+void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                      TeamCellsWorkspace& workspace, std::vector<Cell>& cells);
 
 /// The same cells one at a time, visit(i, cell), reusing one buffer: no per-agent storage. Agents
 /// come in spatial (grid bucket) order, not index order, so what the caller writes per agent lands
@@ -22,6 +34,9 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
 /// for the caller to prefetch that address (at 10⁶ agents the write misses were 10 % of a step).
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         const std::function<void(std::size_t, const Cell&)>& visit,
+                        const std::function<void(std::size_t)>& upcoming = {});
+void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                        TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
                         const std::function<void(std::size_t)>& upcoming = {});
 
 }  // namespace voroswarm

@@ -24,10 +24,16 @@ std::vector<Vec2> random_team(std::mt19937_64& rng, int n, double side) {
 // The grid-accelerated team build gives what each agent computes from the whole team. The two
 // clip in different orders (ring by ring, and near-ties of distance in grid order), so vertices
 // agree to rounding: each one is matched up to rotation.
-void expect_cells_each_agent_builds(const ConvexPolygon& q, const std::vector<Vec2>& team, double r) {
+// With a workspace, the team build runs in the storage its previous calls left behind.
+void expect_cells_each_agent_builds(const ConvexPolygon& q, const std::vector<Vec2>& team, double r,
+                                    TeamCellsWorkspace* workspace = nullptr) {
   const int n = static_cast<int>(team.size());
   std::vector<Cell> cells;
-  build_team_cells(q, team, r, cells);
+  if (workspace) {
+    build_team_cells(q, team, r, *workspace, cells);
+  } else {
+    build_team_cells(q, team, r, cells);
+  }
   std::vector<NeighbourPosition> everyone;
   for (int j = 0; j < n; ++j) everyone.push_back({j, team[j]});
   CellWorkspace ws;
@@ -52,6 +58,21 @@ TEST(TeamCells, EqualTheCellsEachAgentBuildsFromEveryone) {
   const auto q = ConvexPolygon::rectangle(0, 0, 100, 100);
   for (const double r : {kUnlimitedRange, 2.0, 6.0, 15.0, 300.0})
     for (const int n : {1, 2, 7, 60, 400}) expect_cells_each_agent_builds(q, random_team(rng, n, 100.0), r);
+}
+
+// A workspace reused from a large team to a small one and back, in another domain and at other
+// ranges, keeps nothing of the previous team.
+TEST(TeamCells, OneWorkspaceServesTeamsOfEverySizeInTurn) {
+  std::mt19937_64 rng(41);
+  TeamCellsWorkspace workspace;
+  const auto big = ConvexPolygon::rectangle(0, 0, 100, 100);
+  const auto small = ConvexPolygon::rectangle(-5, 2, 15, 12);
+  expect_cells_each_agent_builds(big, random_team(rng, 500, 100.0), 6.0, &workspace);
+  std::vector<Vec2> few = random_team(rng, 9, 10.0);
+  for (Vec2& p : few) p += Vec2(-5, 2);
+  expect_cells_each_agent_builds(small, few, kUnlimitedRange, &workspace);
+  expect_cells_each_agent_builds(small, {few[0]}, 3.0, &workspace);
+  expect_cells_each_agent_builds(big, random_team(rng, 300, 100.0), 15.0, &workspace);
 }
 
 // A square lattice: every agent has four neighbours at exactly one distance, four more at
