@@ -98,8 +98,8 @@ void add_triangle_of_degree(int degree, const Vec2& a, const Vec2& b, PairTable&
 }
 
 // Sector of radius r from direction (c0, s0) counter-clockwise over `sweep` to (c1, s1), times
-// (m + 2): r^{m+2} J_ij, added into the first lane. J_ij = ∫ cos^i sin^j dθ by the reduction formulas, with E_pq = [cos^p sin^q]
-// between the ends:
+// (m + 2): r^{m+2} J_ij, added into the first lane. J_ij = ∫ cos^i sin^j dθ by the reduction
+// formulas, with E_pq = [cos^p sin^q] between the ends:
 //   J_1j = E_{0,j+1} / (j + 1),
 //   J_0j = (−E_{1,j−1} + (j − 1) J_{0,j−2}) / j,
 //   J_ij = ( E_{i−1,j+1} + (i − 1) J_{i−2,j}) / (i + j)   (i >= 2).

@@ -12,12 +12,11 @@
 
 namespace voroswarm {
 
-/// What a team computation keeps from one call to the next: the spatial grid (about 24 bytes per
-/// agent). A loop that passes the same workspace every step maps no new memory after the first;
-/// built afresh, the grid's 25 MB at 10⁶ agents were mapped and zeroed again by the kernel every
-/// step whenever malloc had handed them back (up to 50 ms of a 950 ms step on this VM).
-class TeamCellsWorkspace {
- public:
+/// Buffers a team computation reuses from call to call: the spatial grid, about 26 bytes per agent.
+/// A loop that passes the same workspace every step maps no new memory after the first; built
+/// afresh, the grid's 25 MB at 10⁶ agents were mapped and zeroed again by the kernel every step in
+/// which malloc had handed them back (up to 50 ms of a 950 ms step on this VM).
+struct TeamCellsWorkspace {
   SpatialGrid grid;
 };
 
