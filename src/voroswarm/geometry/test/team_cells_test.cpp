@@ -75,6 +75,23 @@ TEST(TeamCells, OneWorkspaceServesTeamsOfEverySizeInTurn) {
   expect_cells_each_agent_builds(big, random_team(rng, 300, 100.0), 15.0, &workspace);
 }
 
+// Q with a 1e-6 m chamfer on one corner. An agent inside Q works at a tolerance of about 1e-11 m
+// and keeps all five vertices (Q copied as it is); one 10⁷ m away works at about 1e-5 m, so the
+// chamfer's two vertices are one point to it and its cell (all of Q, no neighbours) has four.
+TEST(TeamCells, TheStartingPolygonIsQMergedAtTheAgentsTolerance) {
+  const std::vector<Vec2> corners = {{0, 0}, {1, 0}, {1, 1 - 1e-6}, {1 - 1e-6, 1}, {0, 1}};
+  const ConvexPolygon q = ConvexPolygon::from_vertices(corners);
+  std::vector<Cell> cells;
+  build_team_cells(q, std::vector<Vec2>{{0.5, 0.5}}, kUnlimitedRange, cells);
+  EXPECT_EQ(cells[0].vertices_W, corners);
+  build_team_cells(q, std::vector<Vec2>{{-1e7, 0.5}}, kUnlimitedRange, cells);
+  ASSERT_EQ(cells[0].piece_count(), 4u);
+  EXPECT_EQ(cells[0].vertices_W[0], corners[0]);
+  EXPECT_EQ(cells[0].vertices_W[1], corners[1]);
+  EXPECT_EQ(cells[0].vertices_W[2], corners[3]);  // the later of two merged vertices stays
+  EXPECT_EQ(cells[0].vertices_W[3], corners[4]);
+}
+
 // A square lattice: every agent has four neighbours at exactly one distance, four more at
 // another, and Voronoi vertices shared by four cells. Then the lattice moved by 1e-7 m, far above
 // the clip tolerance but below the resolution of the team build's distance keys (2⁻²⁰ of d²), so
