@@ -95,7 +95,6 @@ ConvexPolygon ConvexPolygon::rectangle(double x0, double y0, double x1, double y
 
 ConvexPolygon::ConvexPolygon(std::vector<Vec2> ccw_vertices_W) : vertices_W_(std::move(ccw_vertices_W)) {
   Vec2 mean = Vec2::Zero();
-  shortest_edge_sq_m2_ = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < size(); ++k) {
     area_m2_ += 0.5 * cross(vertex(k), next_vertex(k));
     mean += vertex(k);

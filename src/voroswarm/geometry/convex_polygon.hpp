@@ -1,5 +1,6 @@
 #pragma once
 // The coverage domain Q (thesis 2.1.1): a convex polygon, stored counter-clockwise.
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -40,7 +41,7 @@ class ConvexPolygon {
   std::vector<Vec2> vertices_W_;
   double area_m2_ = 0.0;
   double extent_m_ = 0.0;
-  double shortest_edge_sq_m2_ = 0.0;
+  double shortest_edge_sq_m2_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace voroswarm

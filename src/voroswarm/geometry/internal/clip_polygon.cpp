@@ -39,12 +39,12 @@ void ClipPolygon::reset(const ConvexPolygon& domain, const Vec2& centre_W, doubl
   // Merged at this tolerance like every later vertex, so no piece is ever shorter than it (the
   // clips copy runs of kept vertices without testing them again).
   const double tol_sq = tolerance_m_ * tolerance_m_;
-  std::size_t count = domain.size();
+  std::size_t count = 0;
   if (domain.shortest_edge_sq() > tol_sq) {  // nothing to merge (every real domain): a plain copy
+    count = domain.size();
     std::copy(domain.vertices().begin(), domain.vertices().end(), vertices_.begin());
     std::fill_n(labels_.begin(), count, kDomainEdge);
   } else {
-    count = 0;
     for (const Vec2& v : domain.vertices()) append_merged(vertices_.data(), labels_.data(), count, v, kDomainEdge, tol_sq);
     count = close_loop(vertices_.data(), count, tol_sq);
   }

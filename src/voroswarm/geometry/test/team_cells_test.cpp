@@ -29,11 +29,8 @@ void expect_cells_each_agent_builds(const ConvexPolygon& q, const std::vector<Ve
                                     TeamCellsWorkspace* workspace = nullptr) {
   const int n = static_cast<int>(team.size());
   std::vector<Cell> cells;
-  if (workspace) {
-    build_team_cells(q, team, r, *workspace, cells);
-  } else {
-    build_team_cells(q, team, r, cells);
-  }
+  TeamCellsWorkspace fresh;
+  build_team_cells(q, team, r, workspace ? *workspace : fresh, cells);
   std::vector<NeighbourPosition> everyone;
   for (int j = 0; j < n; ++j) everyone.push_back({j, team[j]});
   CellWorkspace ws;
