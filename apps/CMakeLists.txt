@@ -6,6 +6,6 @@ configure_file(default_run_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_r
 
 add_executable(voroswarm main.cpp commands.cpp eval_command.cpp run_command.cpp sweep_command.cpp default_scenario.cpp
                          ${CMAKE_CURRENT_BINARY_DIR}/default_run_scenario.cpp)
-target_link_libraries(voroswarm PRIVATE voroswarm::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(voroswarm PRIVATE voroswarm::batch CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(voroswarm PRIVATE ${PROJECT_SOURCE_DIR})
 voroswarm_warnings(voroswarm)

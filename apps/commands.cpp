@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::apps {
 

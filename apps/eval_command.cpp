@@ -9,7 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/default_scenario.hpp"
 #include "voroswarm/coverage/metrics.hpp"
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::apps {
 namespace {

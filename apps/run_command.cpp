@@ -11,7 +11,7 @@
 #include "apps/commands.hpp"
 #include "apps/default_scenario.hpp"
 #include "voroswarm/sim/run.hpp"
-#include "voroswarm/sim/run_output.hpp"
+#include "voroswarm/report/run_output.hpp"
 
 namespace voroswarm::apps {
 namespace {

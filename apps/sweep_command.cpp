@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "apps/commands.hpp"
-#include "voroswarm/sim/sweep.hpp"
+#include "voroswarm/batch/sweep.hpp"
 
 namespace voroswarm::apps {
 namespace {

@@ -7,5 +7,5 @@ voroswarm_warnings(coverage_bench)
 target_compile_options(coverage_bench PRIVATE -Wno-conversion -Wno-shadow)
 
 add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE voroswarm::sim benchmark::benchmark)
+target_link_libraries(sim_bench PRIVATE voroswarm::report benchmark::benchmark)
 voroswarm_warnings(sim_bench)

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "voroswarm/geometry/vec2.hpp"
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm {
 

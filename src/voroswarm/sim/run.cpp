@@ -62,13 +62,6 @@ class MetricsRecorder {
 
 }  // namespace
 
-void write_metrics_csv(std::ostream& out, const std::vector<MetricsSample>& metrics) {
-  out << "t,H,A,E,cvt_error,alive\n";
-  for (const MetricsSample& m : metrics)
-    out << format_number(m.t_s) << ',' << format_number(m.H) << ',' << format_number(m.A) << ','
-        << (m.E ? format_number(*m.E) : "") << ',' << format_number(m.cvt_error_m) << ',' << m.alive << '\n';
-}
-
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   Simulation sim(scenario);

@@ -7,8 +7,8 @@
 #include <ostream>
 #include <vector>
 
-#include "voroswarm/sim/number_text.hpp"
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
 namespace voroswarm {
@@ -47,8 +47,5 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {})
 
 /// Runs a simulation already built (and so already validated) from its current step to its end.
 RunResult run_simulation(Simulation& sim, const RunOptions& options = {});
-
-/// The CSV header and one row per sample; E is empty when the range is unlimited.
-void write_metrics_csv(std::ostream& out, const std::vector<MetricsSample>& metrics);
 
 }  // namespace voroswarm

@@ -21,7 +21,7 @@
 #include "voroswarm/sim/coverage_agent.hpp"
 #include "voroswarm/sim/radio.hpp"
 #include "voroswarm/sim/random.hpp"
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/vehicle/vehicle.hpp"
 
 namespace voroswarm {

@@ -3,7 +3,7 @@
 // centre, each at least a minimum separation from those already placed.
 #include <vector>
 
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm {
 

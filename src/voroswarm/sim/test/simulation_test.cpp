@@ -6,6 +6,7 @@
 
 #include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/team_cells.hpp"
+#include "voroswarm/report/metrics_csv.hpp"
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/test/csv_rows.hpp"
 

@@ -1,4 +1,4 @@
-#include "voroswarm/sim/sweep.hpp"
+#include "voroswarm/batch/sweep.hpp"
 
 #include <gtest/gtest.h>
 

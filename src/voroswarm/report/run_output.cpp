@@ -1,4 +1,4 @@
-#include "voroswarm/sim/run_output.hpp"
+#include "voroswarm/report/run_output.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -6,7 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "voroswarm/sim/plots.hpp"
+#include "voroswarm/report/metrics_csv.hpp"
+#include "voroswarm/report/plots.hpp"
 
 namespace voroswarm {
 namespace {

@@ -1,4 +1,4 @@
-#include "voroswarm/sim/plots.hpp"
+#include "voroswarm/report/plots.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "voroswarm/geometry/team_cells.hpp"
-#include "voroswarm/sim/svg.hpp"
+#include "voroswarm/report/svg.hpp"
 
 namespace voroswarm {
 namespace {

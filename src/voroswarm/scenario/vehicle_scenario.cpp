@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "voroswarm/sim/internal/scenario_parts.hpp"
+#include "voroswarm/scenario/internal/scenario_parts.hpp"
 
 namespace voroswarm::internal {
 namespace {

@@ -1,4 +1,4 @@
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,7 +7,7 @@
 #include <initializer_list>
 #include <sstream>
 
-#include "voroswarm/sim/internal/scenario_parts.hpp"
+#include "voroswarm/scenario/internal/scenario_parts.hpp"
 
 namespace voroswarm {
 namespace internal {
@@ -81,34 +81,15 @@ double read_range(const YamlReader& in, const YAML::Node& root) {
 
 }  // namespace
 
-YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) YamlReader(source_name).fail(root, "(top level)", "expected a mapping of scenario keys");
-  return root;
-}
-
 CoverageScenario read_coverage(const YamlReader& in, const YAML::Node& root) {
   return CoverageScenario{read_domain(in, root), read_density(in, root), read_range(in, root)};
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw ScenarioError(path + ": cannot open file");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
 }
 
 }  // namespace internal
 
 CoverageScenario parse_coverage_scenario(std::string_view yaml_text, const std::string& source_name) {
-  const internal::YamlReader in(source_name);
-  const YAML::Node root = internal::load_yaml(yaml_text, source_name);
+  const YamlReader in(source_name);
+  const YAML::Node root = load_yaml(yaml_text, source_name);
   in.only_keys(root, "", internal::kTopLevelKeys);
   try {
     return internal::read_coverage(in, root);
@@ -118,11 +99,11 @@ CoverageScenario parse_coverage_scenario(std::string_view yaml_text, const std::
 }
 
 CoverageScenario load_coverage_scenario(const std::string& path) {
-  return parse_coverage_scenario(internal::slurp(path), path);
+  return parse_coverage_scenario(slurp(path), path);
 }
 
 std::vector<AgentPosition> read_positions_csv(const std::string& path) {
-  return parse_positions_csv(internal::slurp(path), path);
+  return parse_positions_csv(slurp(path), path);
 }
 
 }  // namespace voroswarm

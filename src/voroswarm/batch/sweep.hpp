@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "voroswarm/sim/run.hpp"
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm {
 
@@ -74,8 +74,6 @@ struct RunStats {
   double convergence_time_s = 0;
 };
 RunStats run_stats(const std::vector<MetricsSample>& metrics, double tolerance);
-
-std::vector<MetricsSample> read_metrics_csv(const std::filesystem::path& path);
 
 /// Reads every run's metrics from dir/runs/ and writes dir/runs.csv (a row per run),
 /// dir/points.csv (mean and spread over seeds per grid point) and dir/<metric>.svg. Throws

@@ -1,4 +1,4 @@
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,32 @@
-#include "voroswarm/sim/internal/yaml_reader.hpp"
+#include "voroswarm/scenario/yaml_reader.hpp"
 
 #include <cmath>
 #include <limits>
+#include <fstream>
 #include <sstream>
 
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm {
+
+YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) YamlReader(source_name).fail(root, "(top level)", "expected a mapping of scenario keys");
+  return root;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw ScenarioError(path + ": cannot open file");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
 
 Override parse_override(const std::string& text) {
   const auto eq = text.find('=');
@@ -150,4 +170,4 @@ std::vector<Vec2> YamlReader::points(const YAML::Node& n, const std::string& key
   return out;
 }
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm

@@ -5,9 +5,9 @@
 #include <limits>
 #include <optional>
 
-#include "voroswarm/sim/internal/scenario_parts.hpp"
-#include "voroswarm/sim/number_text.hpp"
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/internal/scenario_parts.hpp"
+#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm {
 namespace internal {
@@ -150,11 +150,11 @@ std::int64_t steps_per_period(double rate_hz, double step_s, const std::string& 
 }
 
 Scenario parse_scenario(std::string_view yaml_text, const std::string& source_name, std::span<const std::string> overrides) {
-  std::vector<internal::Override> parsed;
-  for (const std::string& text : overrides) parsed.push_back(internal::parse_override(text));
-  YAML::Node root = internal::load_yaml(yaml_text, source_name);
-  internal::apply_overrides(root, parsed);
-  const internal::YamlReader in(source_name, parsed);
+  std::vector<Override> parsed;
+  for (const std::string& text : overrides) parsed.push_back(parse_override(text));
+  YAML::Node root = load_yaml(yaml_text, source_name);
+  apply_overrides(root, parsed);
+  const YamlReader in(source_name, parsed);
   in.only_keys(root, "", internal::kTopLevelKeys);
   try {
     Scenario s(internal::read_coverage(in, root));
@@ -176,7 +176,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source_na
 }
 
 Scenario load_scenario(const std::string& path, std::span<const std::string> overrides) {
-  return parse_scenario(internal::slurp(path), path, overrides);
+  return parse_scenario(slurp(path), path, overrides);
 }
 
 std::string to_yaml(const Scenario& s) {

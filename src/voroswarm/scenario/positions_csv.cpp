@@ -2,7 +2,7 @@
 #include <set>
 #include <sstream>
 
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm {
 

@@ -5,9 +5,10 @@
 #include <fstream>
 #include <map>
 
-#include "voroswarm/sim/run_output.hpp"
-#include "voroswarm/sim/svg.hpp"
-#include "voroswarm/sim/sweep.hpp"
+#include "voroswarm/batch/sweep.hpp"
+#include "voroswarm/report/metrics_csv.hpp"
+#include "voroswarm/report/run_output.hpp"
+#include "voroswarm/report/svg.hpp"
 
 namespace voroswarm {
 namespace {

@@ -1,4 +1,4 @@
-#include "voroswarm/sim/svg.hpp"
+#include "voroswarm/report/svg.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,13 +6,20 @@
 #include <cstdint>
 #include <initializer_list>
 #include <span>
+#include <string_view>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm {
+
+/// Parses the text; throws ScenarioError with the line on a YAML syntax error or a non-mapping.
+YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name);
+
+/// The file's bytes; throws ScenarioError naming the path when it cannot be read.
+std::string slurp(const std::string& path);
 
 /// One `--set key=value` override: dotted key path and the YAML text of its value.
 struct Override {
@@ -58,4 +65,4 @@ class YamlReader {
   std::vector<Override> overrides_;
 };
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm

@@ -1,4 +1,4 @@
-#include "voroswarm/sim/number_text.hpp"
+#include "voroswarm/scenario/number_text.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "voroswarm/sim/sweep.hpp"
+#include "voroswarm/batch/sweep.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,8 +10,8 @@
 #include <sstream>
 #include <thread>
 
-#include "voroswarm/sim/internal/scenario_parts.hpp"
-#include "voroswarm/sim/run_output.hpp"
+#include "voroswarm/scenario/internal/scenario_parts.hpp"
+#include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/spawn.hpp"
 
 namespace voroswarm {
@@ -23,7 +23,7 @@ std::string flow_text(const YAML::Node& n) {
   return out.c_str();
 }
 
-std::vector<std::uint64_t> read_seeds(const internal::YamlReader& in, const YAML::Node& n) {
+std::vector<std::uint64_t> read_seeds(const YamlReader& in, const YAML::Node& n) {
   std::vector<std::uint64_t> seeds;
   if (!n || n.IsNull()) return {1};
   const auto max = std::numeric_limits<std::int64_t>::max();
@@ -45,7 +45,7 @@ std::vector<std::string> overrides_of(const SweepPlan& plan, const SweepRun& run
   return sets;
 }
 
-void read_plot(const internal::YamlReader& in, const YAML::Node& root, SweepPlan& plan) {
+void read_plot(const YamlReader& in, const YAML::Node& root, SweepPlan& plan) {
   auto is_axis = [&](const std::string& key) { return plan.axis_index(key) < plan.axes.size(); };
   // Defaults: lines over the first axis, panels over the next two.
   if (!plan.axes.empty()) plan.line_key = plan.axes[0].key;
@@ -94,14 +94,14 @@ std::size_t SweepPlan::point_count() const {
 }
 
 SweepPlan load_sweep(const std::string& path) {
-  const internal::YamlReader in(path);
-  const YAML::Node root = internal::load_yaml(internal::slurp(path), path);
+  const YamlReader in(path);
+  const YAML::Node root = load_yaml(slurp(path), path);
   in.only_keys(root, "", {"scenario", "seeds", "set", "grid", "plot", "convergence"});
   SweepPlan plan;
   if (!root["scenario"]) in.fail(root, "scenario", "missing (the base scenario file)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path() / in.text(root["scenario"], "scenario");
   plan.base_source = base.string();
-  plan.base_yaml = internal::slurp(plan.base_source);
+  plan.base_yaml = slurp(plan.base_source);
   plan.seeds = read_seeds(in, root["seeds"]);
   if (const YAML::Node set = root["set"]; set && !set.IsNull()) {
     if (!set.IsMap()) in.fail(set, "set", "expected a mapping of key: value");
@@ -213,31 +213,6 @@ RunStats run_stats(const std::vector<MetricsSample>& m, double tolerance) {
   while (settled > 0 && std::abs(m[settled - 1].H - h_end) <= band) --settled;
   s.convergence_time_s = m[settled].t_s - m.front().t_s;
   return s;
-}
-
-std::vector<MetricsSample> read_metrics_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path.string() + ": cannot open file");
-  std::string line;
-  std::getline(in, line);
-  if (line != "t,H,A,E,cvt_error,alive") throw ScenarioError(path.string() + ":1: expected the header t,H,A,E,cvt_error,alive");
-  std::vector<MetricsSample> out;
-  for (std::size_t number = 2; std::getline(in, line); ++number) {
-    std::vector<std::string> f;
-    std::istringstream cells(line);
-    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
-    try {
-      if (f.size() != 6) throw std::invalid_argument("fields");
-      MetricsSample m;
-      m.t_s = std::stod(f[0]), m.H = std::stod(f[1]), m.A = std::stod(f[2]);
-      if (!f[3].empty()) m.E = std::stod(f[3]);
-      m.cvt_error_m = std::stod(f[4]), m.alive = std::stoi(f[5]);
-      out.push_back(m);
-    } catch (const std::exception&) {
-      throw ScenarioError(path.string() + ":" + std::to_string(number) + ": expected 6 numeric fields, got '" + line + "'");
-    }
-  }
-  return out;
 }
 
 }  // namespace voroswarm

@@ -4,8 +4,8 @@
 #include <string>
 #include <string_view>
 
-#include "voroswarm/sim/internal/yaml_reader.hpp"
-#include "voroswarm/sim/scenario.hpp"
+#include "voroswarm/scenario/yaml_reader.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::internal {
 
@@ -13,13 +13,7 @@ inline constexpr std::initializer_list<const char*> kTopLevelKeys = {
     "domain", "density", "sensing", "seed", "duration", "time_step", "log_rate", "metrics_rate", "team",
     "controller", "radio", "noise", "vehicle", "wind", "name", "description"};
 
-/// Parses the text; throws ScenarioError with the line on a YAML syntax error or a non-mapping.
-YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name);
-
 CoverageScenario read_coverage(const YamlReader& in, const YAML::Node& root);
-
-/// The file's bytes; throws ScenarioError naming the path when it cannot be read.
-std::string slurp(const std::string& path);
 
 /// Reads `vehicle` and `wind` (vehicle_scenario.cpp).
 void read_vehicle(const YamlReader& in, const YAML::Node& root, Scenario& s);

@@ -1,0 +1,4 @@
+voroswarm_module(batch
+  SOURCES sweep.cpp sweep_report.cpp
+  DEPS voroswarm::report voroswarm::sim voroswarm::scenario yaml-cpp Threads::Threads
+  TESTS test/sweep_test.cpp)

@@ -1,0 +1,19 @@
+#pragma once
+// metrics.csv, the observer's time series of a run: header t,H,A,E,cvt_error,alive, one row per
+// sample, numbers as the shortest text that reads back to the same double.
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include "voroswarm/sim/run.hpp"
+
+namespace voroswarm {
+
+/// The CSV header and one row per sample; E is empty when the range is unlimited.
+void write_metrics_csv(std::ostream& out, const std::vector<MetricsSample>& metrics);
+
+/// Reads a file written by write_metrics_csv; throws ScenarioError naming the file and line of a
+/// bad row.
+std::vector<MetricsSample> read_metrics_csv(const std::filesystem::path& path);
+
+}  // namespace voroswarm
