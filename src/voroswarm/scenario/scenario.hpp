@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "voroswarm/agent/agent.hpp"
 #include "voroswarm/coverage/control_law.hpp"
 #include "voroswarm/density/density.hpp"
 #include "voroswarm/geometry/cell.hpp"
@@ -69,10 +70,6 @@ struct NoiseConfig {
 
 enum class VehicleModel { single_integrator, quadrotor };
 
-/// Where each drone points its nose (thesis 4.1.4): as it started, at its cell's centroid, or at
-/// a fixed point.
-enum class HeadingMode { keep, face_centroid, face_point };
-
 struct VehicleConfig {
   VehicleModel model = VehicleModel::single_integrator;
   double altitude_m = 10.0;  ///< flight altitude over the plane [m] (ENU, z up)
@@ -82,8 +79,7 @@ struct VehicleConfig {
   double climb_rate_m_s = 1.0;
   double max_speed_m_s = std::numeric_limits<double>::infinity();  ///< the vehicle's own cap [m/s]
   double controller_rate_hz = 100.0;  ///< flight controller (quadrotor) [Hz]
-  HeadingMode heading = HeadingMode::keep;
-  Vec2 heading_point_W = Vec2::Zero();  ///< for HeadingMode::face_point [m]
+  HeadingConfig heading;  ///< where the drone points its nose (the agent's choice)
   /// Body, rotors, gains, reference limits and heading PID as the file gives them; the speed cap
   /// and the controller period follow from the rest of the scenario (quadrotor_config()).
   QuadrotorConfig quadrotor;
@@ -127,6 +123,14 @@ Scenario load_scenario(const std::string& path, std::span<const std::string> ove
 
 /// The resolved scenario as YAML, every default written out; parse_scenario reads it back equal.
 std::string to_yaml(const Scenario& scenario);
+
+/// Checks what the key-by-key checks of the reader cannot: rates that divide into whole time
+/// steps, a duration that leaves time for coverage. Throws ScenarioError naming the key.
+void validate(const Scenario& scenario);
+
+/// What every drone of the scenario is given before take-off: the domain, the range, the law,
+/// the neighbour timeout, the mission phases and the heading logic.
+AgentConfig agent_config(const Scenario& scenario);
 
 /// The speed a vehicle may fly: the lower of its own cap and the controller's [m/s].
 double vehicle_speed_cap(const Scenario& scenario);

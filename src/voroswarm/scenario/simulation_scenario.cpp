@@ -149,6 +149,33 @@ std::int64_t steps_per_period(double rate_hz, double step_s, const std::string& 
   throw ScenarioError(key + ": " + internal::period_problem(rate_hz, step_s));
 }
 
+AgentConfig agent_config(const Scenario& s) {
+  AgentConfig a;
+  a.domain = s.coverage.domain;
+  a.sensing_range_m = s.coverage.range_m;
+  a.law = s.controller.law;
+  a.neighbour_timeout_s = s.radio.timeout_s;
+  a.mission = MissionPlan::for_duration(s.duration_s, s.vehicle.altitude_m, s.vehicle.climb_rate_m_s, s.vehicle.takeoff);
+  a.heading = s.vehicle.heading;
+  return a;
+}
+
+void validate(const Scenario& s) {
+  steps_per_period(s.controller.rate_hz, s.time_step_s, "controller.rate");
+  steps_per_period(s.radio.rate_hz, s.time_step_s, "radio.rate");
+  steps_per_period(s.log_rate_hz, s.time_step_s, "log_rate");
+  steps_per_period(s.metrics_rate_hz, s.time_step_s, "metrics_rate");
+  const MissionPlan mission = agent_config(s).mission;
+  if (mission.landing_start_s <= mission.coverage_start_s)
+    throw ScenarioError("duration: " + format_number(s.duration_s) + " s leaves no time for coverage between take-off and landing (" +
+                        format_number(mission.coverage_start_s) + " s each at vehicle.climb_rate)");
+  try {
+    agent_config(s).validate();
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(std::string("agent: ") + e.what());
+  }
+}
+
 Scenario parse_scenario(std::string_view yaml_text, const std::string& source_name, std::span<const std::string> overrides) {
   std::vector<Override> parsed;
   for (const std::string& text : overrides) parsed.push_back(parse_override(text));

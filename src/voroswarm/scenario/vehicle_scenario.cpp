@@ -25,13 +25,13 @@ void read_heading(const YamlReader& in, const YAML::Node& node, VehicleConfig& v
   HeadingPidGains& pid = v.quadrotor.heading;
   optional(node, "mode", [&](const YAML::Node& n) {
     const std::string mode = in.text(n, "vehicle.heading.mode");
-    if (mode == "keep") v.heading = HeadingMode::keep;
-    else if (mode == "face_centroid") v.heading = HeadingMode::face_centroid;
-    else if (mode == "face_point") v.heading = HeadingMode::face_point;
+    if (mode == "keep") v.heading.mode = HeadingMode::keep;
+    else if (mode == "face_centroid") v.heading.mode = HeadingMode::face_centroid;
+    else if (mode == "face_point") v.heading.mode = HeadingMode::face_point;
     else in.fail(n, "vehicle.heading.mode", "expected keep, face_centroid or face_point, got '" + mode + "'");
   });
-  optional(node, "point", [&](const YAML::Node& n) { v.heading_point_W = in.point(n, "vehicle.heading.point"); });
-  if (v.heading == HeadingMode::face_point && !node["point"]) in.fail(node, "vehicle.heading.point", "missing (needed by face_point)");
+  optional(node, "point", [&](const YAML::Node& n) { v.heading.point_W = in.point(n, "vehicle.heading.point"); });
+  if (v.heading.mode == HeadingMode::face_point && !node["point"]) in.fail(node, "vehicle.heading.point", "missing (needed by face_point)");
   optional(node, "k_p", [&](const YAML::Node& n) { pid.k_p = in.non_negative(n, "vehicle.heading.k_p"); });
   optional(node, "k_i", [&](const YAML::Node& n) { pid.k_i = in.non_negative(n, "vehicle.heading.k_i"); });
   optional(node, "k_d", [&](const YAML::Node& n) { pid.k_d = in.non_negative(n, "vehicle.heading.k_d"); });
@@ -128,8 +128,8 @@ void emit_vehicle(YAML::Emitter& out, const Scenario& s) {
   key("max_speed"), emit_number(out, v.max_speed_m_s);
   const HeadingPidGains& pid = v.quadrotor.heading;
   key("heading") << YAML::BeginMap;
-  key("mode") << (v.heading == HeadingMode::keep ? "keep" : v.heading == HeadingMode::face_centroid ? "face_centroid" : "face_point");
-  if (v.heading == HeadingMode::face_point) key("point"), emit_point(out, v.heading_point_W);
+  key("mode") << (v.heading.mode == HeadingMode::keep ? "keep" : v.heading.mode == HeadingMode::face_centroid ? "face_centroid" : "face_point");
+  if (v.heading.mode == HeadingMode::face_point) key("point"), emit_point(out, v.heading.point_W);
   key("k_p"), emit_number(out, pid.k_p);
   key("k_i"), emit_number(out, pid.k_i);
   key("k_d"), emit_number(out, pid.k_d);

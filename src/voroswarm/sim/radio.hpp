@@ -1,70 +1,61 @@
 #pragma once
-// Single-hop broadcast radio between agents (thesis 3.2.2). A beacon reaches every other live
-// agent strictly within radio range of the sender at send time, except those it is lost to, and
-// arrives a fixed latency later. Nothing is relayed. Delivery is decided on true positions (the
-// physics of the link); the beacon itself carries only what the sender knows.
+// The simulator's transports: links that depend on where the antennas truly are.
+//
+// Radio: single-hop broadcast (thesis 3.2.2). A beacon reaches every other live antenna strictly
+// within radio range of the sender at send time, except those it is lost to, and arrives a fixed
+// latency later. Nothing is relayed. Delivery is decided on true positions (the physics of the
+// link); the beacon itself carries only what the sender knows.
 #include <cstdint>
 #include <deque>
 #include <span>
 #include <vector>
 
-#include "voroswarm/geometry/vec2.hpp"
+#include "voroswarm/agent/transport.hpp"
+#include "voroswarm/geometry/spatial_grid.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm {
 
-struct Beacon {
-  std::int32_t sender_id = 0;
-  Vec2 p_W = Vec2::Zero();  ///< the sender's own position estimate [m]
-  Vec2 v_W = Vec2::Zero();  ///< the sender's velocity [m/s]
-  double sent_s = 0.0;      ///< send time [s]
-};
-
-/// What one agent has heard: the newest beacon of each neighbour, sorted by sender id.
-class Inbox {
+/// A transport of the simulated world: before each round of sends the world tells it where every
+/// antenna is.
+class SimulatedTransport : public Transport {
  public:
-  void receive(const Beacon& beacon) { arrived_.push_back(beacon); }
-
-  /// Folds in what arrived since the last call and forgets neighbours last heard before
-  /// oldest_sent_s. Allocates only while the buffers grow to their working size.
-  void refresh(double oldest_sent_s);
-
-  /// The neighbours as of the last refresh().
-  std::span<const Beacon> neighbours() const { return latest_; }
-
- private:
-  std::vector<Beacon> latest_, arrived_, merged_;
+  /// The antennas for the sends that follow: ids[k] truly at p_true_W[k]; those with alive[k] = 0
+  /// neither send nor hear. The three spans have equal length; ids are unique and non-negative.
+  virtual void place_antennas(std::span<const AgentId> ids, std::span<const Vec2> p_true_W,
+                              std::span<const std::uint8_t> alive) = 0;
 };
 
-class Radio {
+class Radio final : public SimulatedTransport {
  public:
   Radio(const RadioConfig& config, std::uint64_t seed);
 
-  /// Sends beacons[k] from agent beacons[k].sender_id, which is its index into positions and
-  /// inboxes. p_true_W are the true positions at send time; dead agents neither send nor hear.
-  void broadcast(std::span<const Beacon> beacons, std::span<const Vec2> p_true_W, std::span<const std::uint8_t> alive,
-                 std::span<Inbox> inboxes);
-
-  /// Hands over every beacon due by now_s.
-  void deliver(double now_s, std::span<Inbox> inboxes);
-
-  std::uint64_t sent() const { return sent_; }
-  std::uint64_t delivered() const { return delivered_; }
+  void place_antennas(std::span<const AgentId> ids, std::span<const Vec2> p_true_W,
+                      std::span<const std::uint8_t> alive) override;
+  /// A sender not placed, or not alive, reaches no one.
+  void send(const Beacon& beacon) override;
+  void deliver(double now_s, const Receiver& receive) override;
+  TransportStats stats() const override { return stats_; }
 
  private:
   struct InFlight {
     double due_s;
-    std::uint32_t receiver;
+    AgentId receiver;
     Beacon beacon;
   };
-  void hand_over(std::uint32_t receiver, const Beacon& beacon, std::span<Inbox> inboxes);
-  void send_to_all(const Beacon& beacon, std::span<const std::uint8_t> alive, std::span<Inbox> inboxes);
+  void hand_over(std::uint32_t receiver_slot, const Beacon& beacon);
 
   RadioConfig config_;
   std::uint64_t seed_;
-  std::uint64_t round_ = 0;
-  std::uint64_t sent_ = 0, delivered_ = 0;
-  std::deque<InFlight> in_flight_;  // due times grow with push order: latency is constant
+  std::uint64_t round_ = 0;  // beacon rounds so far: one per place_antennas()
+  TransportStats stats_;
+  std::vector<AgentId> ids_;
+  std::vector<Vec2> p_true_W_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<std::int32_t> slot_of_id_;  // −1: no antenna with that id
+  SpatialGrid grid_;                      // of p_true_W_, for a finite range
+  std::int64_t rings_ = 0;
+  std::deque<InFlight> in_flight_;        // due times grow with push order: latency is constant
 };
 
 }  // namespace voroswarm

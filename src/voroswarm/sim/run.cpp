@@ -104,8 +104,8 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   if (options.progress) options.progress(sim.time_s(), scenario.duration_s);
   result.final_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   result.simulated_s = sim.time_s();
-  result.beacons_sent = sim.radio().sent();
-  result.beacons_delivered = sim.radio().delivered();
+  result.beacons_sent = sim.transport().stats().sent;
+  result.beacons_delivered = sim.transport().stats().delivered;
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

@@ -1,37 +1,42 @@
 #pragma once
-// The simulated world (thesis 3.2): it owns the truth (vehicle states, who is alive), feeds each
-// agent exactly what its sensors and radio deliver, and advances the vehicles. One step, at time
-// t = k·dt:
-//   1. on control ticks each live agent gets a new position estimate, truth + N(0, σ²) per axis;
-//   2. on beacon ticks each live agent broadcasts its estimate and velocity;
-//   3. the radio hands over every beacon due by t;
-//   4. on control ticks each live agent computes its command from what it knows;
-//   5. every vehicle integrates dt under its held command (and the wind).
+// The simulated world (thesis 3.2): it owns the truth (vehicle states, who is alive), gives each
+// agent exactly what its sensors and its transport deliver, and flies the vehicles on the agents'
+// set-points. One step, at time t = k·dt:
+//   1. on control ticks each live agent measures its own state: horizontal position truth +
+//      N(0, σ²) per axis, altitude exact (the autopilot's altimeter);
+//   2. on beacon ticks the transport learns where the antennas are and each live agent's beacon
+//      is sent;
+//   3. the transport hands over every beacon due by t;
+//   4. on control ticks each live agent ticks (docs/architecture.md, "one tick") and its
+//      set-point goes to its flight stack;
+//   5. every vehicle integrates dt under its held set-point (and the wind).
 // With equal control and beacon rates, no latency and no loss, an agent's neighbours are then the
 // other agents' estimates of this same tick.
-// With take-off on (vehicle.takeoff), the mission has three phases known to every drone in
-// advance: climb to the common altitude, coverage, and landing for the last stretch
-// (thesis 3.2.1). Coverage runs only in the middle one. The vertical channel, altitude hold, is
-// flown by the autopilot on its own altimeter (modelled as exact).
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
-#include "voroswarm/sim/coverage_agent.hpp"
+#include "voroswarm/agent/agent.hpp"
+#include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/radio.hpp"
 #include "voroswarm/sim/random.hpp"
-#include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/vehicle/vehicle.hpp"
 
 namespace voroswarm {
 
-enum class MissionPhase { takeoff, coverage, landing };
-
 class Simulation {
  public:
-  /// Validates what the parser cannot (start positions) and builds the team; throws ScenarioError.
-  explicit Simulation(const Scenario& scenario);
+  /// Validates the scenario and builds the team; throws ScenarioError. The transport carries the
+  /// beacons; by default the scenario's radio.
+  explicit Simulation(const Scenario& scenario, std::unique_ptr<SimulatedTransport> transport = nullptr);
+
+  // A simulation owns its vehicles and its transport: it moves, it does not copy.
+  Simulation(Simulation&&) noexcept = default;
+  Simulation& operator=(Simulation&&) noexcept = default;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+  ~Simulation() = default;
 
   const Scenario& scenario() const { return scenario_; }
   std::int64_t step_index() const { return step_; }
@@ -43,11 +48,9 @@ class Simulation {
   std::span<const Vec2> true_positions_W() const { return p_true_W_; }
   std::span<const std::uint8_t> alive() const { return alive_; }
   const VehicleState& vehicle_state(std::size_t i) const { return vehicles_[i]->state(); }
-  const CoverageAgent& agent(std::size_t i) const { return agents_[i]; }
-  const Radio& radio() const { return radio_; }
-  MissionPhase phase_at(double t_s) const;
-  double coverage_start_s() const { return coverage_start_s_; }
-  double landing_start_s() const { return landing_start_s_; }
+  const Agent& agent(std::size_t i) const { return agents_[i]; }
+  const SimulatedTransport& transport() const { return *transport_; }
+  const MissionPlan& mission() const { return mission_; }
 
   /// True when step k falls on a tick of the given period in steps.
   static bool on_tick(std::int64_t k, std::int64_t period) { return k % period == 0; }
@@ -55,27 +58,24 @@ class Simulation {
   std::int64_t metrics_period() const { return metrics_period_; }
 
  private:
-  void sense();
+  void sense(double now_s);
   void broadcast(double now_s);
   void control(double now_s);
   void blow_wind();
-  Vec3 vertical_command(std::size_t i, MissionPhase phase) const;
-  double heading_target(std::size_t i, const CoverageCommand& c) const;
 
   Scenario scenario_;
-  CoverageProblem problem_;
+  MissionPlan mission_;
   std::int64_t step_ = 0, total_steps_ = 0;
   std::int64_t control_period_ = 1, beacon_period_ = 1, log_period_ = 1, metrics_period_ = 1;
   std::vector<std::unique_ptr<Vehicle>> vehicles_;
-  std::vector<CoverageAgent> agents_;
-  std::vector<Inbox> inboxes_;
+  std::vector<Agent> agents_;
+  std::vector<AgentId> ids_;
+  std::vector<std::int32_t> slot_of_id_;
   std::vector<RandomStream> noise_, wind_noise_;
   std::vector<Vec3> gust_W_;
-  double coverage_start_s_ = 0.0, landing_start_s_ = 0.0;
-  std::vector<Vec2> p_true_W_, p_estimate_W_;
+  std::vector<Vec2> p_true_W_;
   std::vector<std::uint8_t> alive_;
-  std::vector<Beacon> outbox_;
-  Radio radio_;
+  std::unique_ptr<SimulatedTransport> transport_;
 };
 
 }  // namespace voroswarm

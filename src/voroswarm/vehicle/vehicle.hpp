@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace voroswarm {
+#include "voroswarm/geometry/vec2.hpp"
 
-using Vec3 = Eigen::Vector3d;
+namespace voroswarm {
 
 struct VehicleState {
   Vec3 p_W = Vec3::Zero();                                    ///< position [m]

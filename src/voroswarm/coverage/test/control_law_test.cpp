@@ -10,6 +10,14 @@
 namespace voroswarm {
 namespace {
 
+LocalView view_of(std::int32_t id, const Vec2& p_W, std::vector<NeighbourPosition> neighbours) {
+  LocalView view;
+  view.self_id = id;
+  view.p_W = p_W;
+  view.neighbours = std::move(neighbours);
+  return view;
+}
+
 TEST(ControlLaw, LloydIsProportionalToTheCentroidError) {
   ControlLawParams p;
   p.gain = 0.5;
@@ -56,7 +64,7 @@ TEST(AgentStep, ZeroMassCellSteersToTheAreaCentroid) {
   d.uniform_weight = 0.0;
   d.gaussians = {Gaussian::isotropic({1e4, 1e4}, 1.0, 1.0)};  // underflows to 0 over Q
   CoverageProblem problem{&q, &d, kUnlimitedRange, {}};
-  LocalView view{0, {2, 3}, {}};
+  const LocalView view = view_of(0, {2, 3}, {});
   CellWorkspace ws;
   Cell cell;
   const CoverageCommand c = agent_step(problem, view, ws, cell);
@@ -69,7 +77,7 @@ TEST(AgentStep, EmptyCellHoldsStill) {
   const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
   const Density d = Density::uniform();
   CoverageProblem problem{&q, &d, kUnlimitedRange, {}};
-  LocalView view{0, {100, 5}, {{1, {9, 5}}}};
+  const LocalView view = view_of(0, {100, 5}, {{1, {9, 5}}});
   CellWorkspace ws;
   Cell cell;
   const CoverageCommand c = agent_step(problem, view, ws, cell);
@@ -95,7 +103,7 @@ TEST(AgentStep, LloydIterationReachesTheKnownCentroidalConfiguration) {
     previous_H = H;
     std::vector<Vec2> next = team;
     for (int i = 0; i < 2; ++i) {
-      const LocalView view{i, team[i], {{1 - i, team[1 - i]}}};
+      const LocalView view = view_of(i, team[i], {{1 - i, team[1 - i]}});
       next[i] = team[i] + agent_step(problem, view, ws, cell).velocity_W;  // dt = 1, k = 1
     }
     team = next;

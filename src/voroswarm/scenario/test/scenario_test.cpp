@@ -183,7 +183,7 @@ TEST(SimulationScenario, QuadrotorDefaultsAndItsResolvedFileReadBackEqual) {
   EXPECT_EQ(quadrotor_config(s).limits.max_speed_m_s, 2.0);  // the controller's cap reaches the vehicle
   EXPECT_EQ(s.vehicle.quadrotor.body.mass_kg, 2.0);
   EXPECT_EQ(s.vehicle.quadrotor.gains.k_I, 0.5);
-  EXPECT_EQ(s.vehicle.heading_point_W, Vec2(3, 4));
+  EXPECT_EQ(s.vehicle.heading.point_W, Vec2(3, 4));
   EXPECT_EQ(s.wind.gust_std_m_s, 0.5);
   const std::string yaml = to_yaml(s);
   EXPECT_EQ(to_yaml(parse_scenario(yaml, "resolved.yaml")), yaml);

@@ -130,16 +130,16 @@ controller: {max_speed: 2}
 vehicle: {model: quadrotor, altitude: 8, climb_rate: 2}
 )");
   Simulation sim(s);
-  EXPECT_EQ(sim.coverage_start_s(), 8.0 / 2.0 + 2.0);
-  EXPECT_EQ(sim.landing_start_s(), 40.0 - 6.0);
+  EXPECT_EQ(sim.mission().coverage_start_s, 8.0 / 2.0 + 2.0);
+  EXPECT_EQ(sim.mission().landing_start_s, 40.0 - 6.0);
   const std::vector<Vec2> start(sim.true_positions_W().begin(), sim.true_positions_W().end());
   for (std::size_t i = 0; i < sim.size(); ++i) EXPECT_EQ(sim.vehicle_state(i).p_W.z(), 0.0);
-  while (sim.time_s() < sim.coverage_start_s() - 1e-9) sim.step();
+  while (sim.time_s() < sim.mission().coverage_start_s - 1e-9) sim.step();
   for (std::size_t i = 0; i < sim.size(); ++i) {
     EXPECT_NEAR(sim.vehicle_state(i).p_W.z(), 8.0, 0.1) << i;                      // up at the common altitude
     EXPECT_LT((sim.true_positions_W()[i] - start[i]).norm(), 0.05) << i;            // and still where it rose
   }
-  while (sim.time_s() < sim.landing_start_s() - 1e-9) sim.step();
+  while (sim.time_s() < sim.mission().landing_start_s - 1e-9) sim.step();
   double spread = 0;
   for (std::size_t i = 0; i < sim.size(); ++i) spread += (sim.true_positions_W()[i] - start[i]).norm();
   EXPECT_GT(spread, 20.0);  // coverage moved them apart

@@ -1,0 +1,80 @@
+#include "voroswarm/agent/agent.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace voroswarm {
+namespace {
+
+void prefixed(const char* prefix, auto&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(prefix) + e.what());
+  }
+}
+
+}  // namespace
+
+void AgentConfig::validate() const {
+  if (!(sensing_range_m > 0.0))
+    throw std::invalid_argument("sensing_range: expected a number > 0, got " + std::to_string(sensing_range_m));
+  if (!(neighbour_timeout_s > 0.0))
+    throw std::invalid_argument("neighbour_timeout: expected a number > 0, got " + std::to_string(neighbour_timeout_s));
+  prefixed("law.", [&] { law.validate(); });
+  prefixed("mission.", [&] { mission.validate(); });
+  prefixed("heading.", [&] { heading.validate(); });
+}
+
+Agent::Agent(AgentId id, AgentConfig config, DensityBelief belief) : config_(std::move(config)), belief_(std::move(belief)) {
+  if (id < 0) throw std::invalid_argument("agent id: expected a number >= 0, got " + std::to_string(id));
+  config_.validate();
+  view_.self_id = id;
+  set_point_.altitude_m = config_.mission.altitude_m;
+}
+
+void Agent::update_view(double now_s) {
+  inbox_.refresh(now_s - config_.neighbour_timeout_s);
+  view_.p_W = measurement_.p_W;
+  view_.t_s = measurement_.t_s;
+  view_.neighbours.clear();
+  view_.neighbour_velocities_W.clear();
+  view_.neighbour_stamps_s.clear();
+  for (const Beacon& b : inbox_.neighbours()) {
+    view_.neighbours.push_back(NeighbourPosition{b.sender_id, b.p_W});
+    view_.neighbour_velocities_W.push_back(b.v_W);
+    view_.neighbour_stamps_s.push_back(b.sent_s);
+  }
+}
+
+double Agent::vertical_velocity(MissionPhase phase) const {
+  const MissionPlan& m = config_.mission;
+  if (phase == MissionPhase::landing) return -m.climb_rate_m_s;
+  return std::clamp(m.altitude_m - measurement_.altitude_m, -m.climb_rate_m_s, m.climb_rate_m_s);
+}
+
+const SetPoint& Agent::tick(double now_s) {
+  update_view(now_s);
+  const MissionPhase phase = config_.mission.phase_at(now_s);
+  set_point_.phase = phase;
+  set_point_.velocity_W = Vec3(0.0, 0.0, vertical_velocity(phase));
+  set_point_.yaw_W_rad.reset();
+  if (phase != MissionPhase::coverage) {
+    command_ = CoverageCommand{};
+    command_.target_W = view_.p_W;
+    return set_point_;
+  }
+  const CoverageProblem problem{&config_.domain, &belief_.density, config_.sensing_range_m, config_.law};
+  command_ = agent_step(problem, view_, workspace_, cell_);
+  set_point_.velocity_W.head<2>() = filter(command_.velocity_W);
+  set_point_.yaw_W_rad = heading_to_face(config_.heading, view_.p_W, command_.target_W);
+  return set_point_;
+}
+
+Beacon Agent::beacon(double now_s) const {
+  return Beacon{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s};
+}
+
+}  // namespace voroswarm

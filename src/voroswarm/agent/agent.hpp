@@ -1,0 +1,108 @@
+#pragma once
+// One drone's whole onboard software (thesis 3.2, 4.1.4; docs/architecture.md, "the agent"). It
+// knows nothing of the world or of any transport: beacons come in through receive(), its own state
+// estimate through measure(), and at each control tick it gives a set-point for the flight stack;
+// at each beacon tick, the beacon it wants sent. One tick runs the pipeline
+//   estimate → LocalView → coverage law → safety filter → set-point,
+// where the LocalView is the agent's own position estimate, the neighbours its inbox holds (with
+// their stamps and velocities) and the density it believes. The safety filter passes the
+// coverage command through unchanged.
+#include <optional>
+
+#include "voroswarm/agent/beacon.hpp"
+#include "voroswarm/agent/heading.hpp"
+#include "voroswarm/agent/inbox.hpp"
+#include "voroswarm/agent/mission.hpp"
+#include "voroswarm/coverage/agent_step.hpp"
+#include "voroswarm/density/density.hpp"
+#include "voroswarm/geometry/convex_polygon.hpp"
+
+namespace voroswarm {
+
+/// The mission as the drone is given it before take-off.
+struct AgentConfig {
+  ConvexPolygon domain = ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0);  ///< Q, world frame [m]
+  double sensing_range_m = kUnlimitedRange;  ///< r of the limited cell (eq. 4.23) [m]
+  ControlLawParams law;                      ///< the coverage law (eqs. 2.8, 4.1–4.2)
+  double neighbour_timeout_s = 1.0;          ///< a neighbour not heard for this long is forgotten [s]
+  MissionPlan mission;
+  HeadingConfig heading;
+
+  /// Throws std::invalid_argument naming the field of the first value out of range.
+  void validate() const;
+};
+
+/// The density φ the agent believes, as of stamp_s: given at start, later replaced by updates
+/// from an operator's uplink or from the agent's own perception.
+struct DensityBelief {
+  Density density;
+  double stamp_s = 0.0;  ///< time the belief describes [s]
+};
+
+/// The agent's own state estimate.
+struct Measurement {
+  double t_s = 0.0;            ///< time of the measurement [s]
+  Vec2 p_W = Vec2::Zero();     ///< horizontal position estimate (GNSS), world frame [m]
+  double altitude_m = 0.0;     ///< altitude over the plane (altimeter), ENU z [m]
+};
+
+/// What the flight stack is asked to do until the next tick.
+struct SetPoint {
+  MissionPhase phase = MissionPhase::takeoff;
+  /// Velocity reference, world frame: horizontal from the coverage law in the coverage phase,
+  /// vertical from the altitude hold (a unit-gain approach to the mission altitude at most the
+  /// climb rate) or, when landing, the climb rate downwards [m/s].
+  Vec3 velocity_W = Vec3::Zero();
+  double altitude_m = 0.0;        ///< the mission altitude being held [m]
+  /// Yaw to turn to, about z from the world x axis [rad]; empty: hold the current heading.
+  std::optional<double> yaw_W_rad;
+};
+
+class Agent {
+ public:
+  /// Validates the configuration; throws std::invalid_argument naming the field.
+  Agent(AgentId id, AgentConfig config, DensityBelief belief);
+
+  AgentId id() const { return view_.self_id; }
+
+  /// A beacon a neighbour sent; folded in at the next tick.
+  void receive(const Beacon& beacon) { inbox_.receive(beacon); }
+  /// The agent's own state estimate, kept until the next one.
+  void measure(const Measurement& measurement) { measurement_ = measurement; }
+  /// Replaces the density the agent believes.
+  void update_belief(DensityBelief belief) { belief_ = std::move(belief); }
+
+  /// One control tick at now_s: neighbours not heard for neighbour_timeout_s are forgotten, then
+  /// the pipeline runs on what the agent holds. Never throws; allocates only while its buffers grow.
+  const SetPoint& tick(double now_s);
+
+  /// The beacon to send at now_s: the last position estimate and the last commanded velocity.
+  Beacon beacon(double now_s) const;
+
+  const AgentConfig& config() const { return config_; }
+  const DensityBelief& belief() const { return belief_; }
+  const Measurement& measurement() const { return measurement_; }
+  const LocalView& view() const { return view_; }
+  const Cell& cell() const { return cell_; }
+  /// The coverage law's output at the last tick (before the safety filter).
+  const CoverageCommand& coverage_command() const { return command_; }
+  const SetPoint& set_point() const { return set_point_; }
+
+ private:
+  void update_view(double now_s);
+  /// The safety filter's slot (thesis 4.2): the identity until one is configured.
+  Vec2 filter(const Vec2& velocity_W) const { return velocity_W; }
+  double vertical_velocity(MissionPhase phase) const;
+
+  AgentConfig config_;
+  DensityBelief belief_;
+  Inbox inbox_;
+  Measurement measurement_;
+  LocalView view_;
+  CellWorkspace workspace_;
+  Cell cell_;
+  CoverageCommand command_;
+  SetPoint set_point_;
+};
+
+}  // namespace voroswarm

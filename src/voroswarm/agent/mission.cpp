@@ -1,0 +1,34 @@
+#include "voroswarm/agent/mission.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace voroswarm {
+
+MissionPlan MissionPlan::for_duration(double duration_s, double altitude_m, double climb_rate_m_s, bool takeoff) {
+  MissionPlan plan;
+  plan.altitude_m = altitude_m;
+  plan.climb_rate_m_s = climb_rate_m_s;
+  const double transit_s = takeoff ? altitude_m / climb_rate_m_s + 2.0 : 0.0;
+  plan.coverage_start_s = transit_s;
+  plan.landing_start_s = takeoff ? duration_s - transit_s : std::numeric_limits<double>::infinity();
+  return plan;
+}
+
+MissionPhase MissionPlan::phase_at(double t_s) const {
+  if (t_s < coverage_start_s) return MissionPhase::takeoff;
+  return t_s < landing_start_s ? MissionPhase::coverage : MissionPhase::landing;
+}
+
+void MissionPlan::validate() const {
+  if (!(std::isfinite(altitude_m) && altitude_m > 0.0))
+    throw std::invalid_argument("altitude: expected a finite number > 0, got " + std::to_string(altitude_m));
+  if (!(climb_rate_m_s > 0.0))
+    throw std::invalid_argument("climb_rate: expected a number > 0, got " + std::to_string(climb_rate_m_s));
+  if (!(coverage_start_s >= 0.0 && landing_start_s > coverage_start_s))
+    throw std::invalid_argument("coverage starts at " + std::to_string(coverage_start_s) + " s and landing at " +
+                                std::to_string(landing_start_s) + " s: no time is left for coverage");
+}
+
+}  // namespace voroswarm

@@ -1,0 +1,33 @@
+#pragma once
+// How beacons move between agents, whatever carries them: the simulator's radio model, or a
+// middleware between processes. An agent never sees its transport; the program that hosts the
+// agent sends the agent's beacon and hands it what the transport delivers.
+#include <cstdint>
+#include <functional>
+
+#include "voroswarm/agent/beacon.hpp"
+
+namespace voroswarm {
+
+struct TransportStats {
+  std::uint64_t sent = 0;       ///< beacons handed to send()
+  std::uint64_t delivered = 0;  ///< beacons handed to a receiver (one beacon reaches many)
+};
+
+class Transport {
+ public:
+  /// Called once per beacon that reaches a receiver.
+  using Receiver = std::function<void(AgentId receiver_id, const Beacon& beacon)>;
+
+  virtual ~Transport() = default;
+
+  /// Takes the beacon its sender wants sent now (at beacon.sent_s).
+  virtual void send(const Beacon& beacon) = 0;
+
+  /// Hands every beacon due by now_s to receive(), in the order they fell due.
+  virtual void deliver(double now_s, const Receiver& receive) = 0;
+
+  virtual TransportStats stats() const = 0;
+};
+
+}  // namespace voroswarm
