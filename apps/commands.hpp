@@ -16,5 +16,6 @@ void set_action(CLI::App& command, std::function<void()> body, const char* failu
 void register_eval(CLI::App& app);
 void register_run(CLI::App& app);
 void register_sweep(CLI::App& app);
+void register_keys(CLI::App& app);
 
 }  // namespace voroswarm::apps

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   voroswarm::apps::register_eval(app);
   voroswarm::apps::register_run(app);
   voroswarm::apps::register_sweep(app);
+  voroswarm::apps::register_keys(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -10,12 +10,14 @@
 #include <sstream>
 #include <thread>
 
-#include "voroswarm/scenario/internal/scenario_parts.hpp"
+#include "voroswarm/scenario/yaml_reader.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/spawn.hpp"
 
 namespace voroswarm {
 namespace {
+
+constexpr const char* kNotAKey = "not a scenario key (`voroswarm keys` lists them)";
 
 std::string flow_text(const YAML::Node& n) {
   YAML::Emitter out;
@@ -105,12 +107,17 @@ SweepPlan load_sweep(const std::string& path) {
   plan.seeds = read_seeds(in, root["seeds"]);
   if (const YAML::Node set = root["set"]; set && !set.IsNull()) {
     if (!set.IsMap()) in.fail(set, "set", "expected a mapping of key: value");
-    for (const auto& kv : set) plan.fixed_overrides.push_back(kv.first.as<std::string>() + "=" + flow_text(kv.second));
+    for (const auto& kv : set) {
+      const std::string key = kv.first.as<std::string>();
+      if (!is_scenario_key(key)) in.fail(kv.first, "set." + key, kNotAKey);
+      plan.fixed_overrides.push_back(key + "=" + flow_text(kv.second));
+    }
   }
   if (const YAML::Node grid = root["grid"]; grid && !grid.IsNull()) {
     if (!grid.IsMap()) in.fail(grid, "grid", "expected a mapping of key: [values]");
     for (const auto& kv : grid) {
       SweepAxis axis{kv.first.as<std::string>(), {}};
+      if (!is_scenario_key(axis.key)) in.fail(kv.first, "grid." + axis.key, kNotAKey);
       if (!kv.second.IsSequence() || kv.second.size() == 0) in.fail(kv.second, "grid." + axis.key, "expected a non-empty list of values");
       for (const auto& v : kv.second) axis.values.push_back(flow_text(v));
       plan.axes.push_back(std::move(axis));

@@ -1,4 +1,7 @@
 voroswarm_module(scenario
-  SOURCES scenario.cpp simulation_scenario.cpp vehicle_scenario.cpp positions_csv.cpp yaml_reader.cpp number_text.cpp
+  SOURCES key_table.cpp scenario_reader.cpp scenario.cpp reference.cpp positions_csv.cpp yaml_reader.cpp number_text.cpp
   DEPS voroswarm::agent voroswarm::coverage voroswarm::vehicle yaml-cpp
   TESTS test/scenario_test.cpp)
+if(TARGET scenario_test)
+  target_compile_definitions(scenario_test PRIVATE VOROSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -124,9 +124,17 @@ Scenario load_scenario(const std::string& path, std::span<const std::string> ove
 /// The resolved scenario as YAML, every default written out; parse_scenario reads it back equal.
 std::string to_yaml(const Scenario& scenario);
 
-/// Checks what the key-by-key checks of the reader cannot: rates that divide into whole time
-/// steps, a duration that leaves time for coverage. Throws ScenarioError naming the key.
+/// Checks a scenario as the reader checks a file: every key's range, then the conditions across
+/// keys (rates that divide into whole time steps, a duration that leaves time for coverage, a
+/// flyable quadrotor, ...). Throws ScenarioError naming the key. Simulation calls it, so a scenario
+/// built in code is held to the same rules as one read from a file.
 void validate(const Scenario& scenario);
+
+/// True for a key or a section of keys a scenario may hold ("radio.range", "radio").
+bool is_scenario_key(std::string_view path);
+
+/// The reference of every scenario key (docs/scenario.md) as Markdown.
+std::string scenario_reference_markdown();
 
 /// What every drone of the scenario is given before take-off: the domain, the range, the law,
 /// the neighbour timeout, the mission phases and the heading logic.

@@ -35,6 +35,21 @@ Override parse_override(const std::string& text) {
   return Override{text.substr(0, eq), text.substr(eq + 1)};
 }
 
+namespace {
+
+// A mapping written onto a mapping changes only the keys it names, recursively; anything else
+// replaces what was there.
+void merge_into(YAML::Node& parent, const std::string& key, const YAML::Node& value) {
+  YAML::Node existing = parent[key];
+  if (!value.IsMap() || !existing.IsMap()) {
+    parent[key] = value;
+    return;
+  }
+  for (const auto& entry : value) merge_into(existing, entry.first.as<std::string>(), entry.second);
+}
+
+}  // namespace
+
 void apply_overrides(YAML::Node& root, std::span<const Override> overrides) {
   for (const Override& o : overrides) {
     YAML::Node value;
@@ -50,7 +65,7 @@ void apply_overrides(YAML::Node& root, std::span<const Override> overrides) {
       const std::string part = o.key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
       if (part.empty()) throw ScenarioError("--set " + o.key + "=" + o.value + ": empty part in the key");
       if (dot == std::string::npos) {
-        at[part] = value;
+        merge_into(at, part, value);
         break;
       }
       YAML::Node next = at[part];

@@ -30,7 +30,8 @@ struct Override {
 /// Parses "a.b.c=value"; throws ScenarioError naming the text when there is no '=' or no key.
 Override parse_override(const std::string& text);
 
-/// Writes each override's value into the tree (a mapping), creating mappings on the way.
+/// Writes each override's value into the tree (a mapping), creating mappings on the way. A
+/// mapping value is merged into a mapping already there: it changes only the keys it names.
 void apply_overrides(YAML::Node& root, std::span<const Override> overrides);
 
 class YamlReader {

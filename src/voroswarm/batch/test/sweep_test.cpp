@@ -120,6 +120,24 @@ TEST(Sweep, BadGridValuesFailAtLoadNamingThePoint) {
   EXPECT_THROW(load_sweep(dir.write("s3.yaml", "scenario: nothere.yaml\n").string()), ScenarioError);
 }
 
+TEST(Sweep, AMisspelledKeyInSetOrGridIsAnErrorNamingIt) {
+  TempDir dir("misspelled");
+  dir.write("base.yaml", kBase);
+  auto error = [&](const std::string& sweep) {
+    try {
+      load_sweep(dir.write("sweep.yaml", "scenario: base.yaml\n" + sweep).string());
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("set: {radio.rnage: 3}\n"), (dir.path / "sweep.yaml").string() + ":2: set.radio.rnage: not a scenario key (`voroswarm keys` lists them)");
+  EXPECT_EQ(error("grid:\n  sensing.rang: [10, 20]\n"), (dir.path / "sweep.yaml").string() + ":3: grid.sensing.rang: not a scenario key (`voroswarm keys` lists them)");
+  // A section set as a mapping is checked key by key when the grid points are parsed.
+  EXPECT_NE(error("set: {radio: {rnage: 3}}\n").find("radio.rnage: unknown key"), std::string::npos);
+  EXPECT_EQ(error("set: {radio: {range: 3}}\ngrid: {sensing.range: [10]}\n"), "");
+}
+
 TEST(RunStats, ConvergenceTimeAndMeansFromAKnownCurve) {
   // H(t) = −(5 − t)² until t = 5, then 0; samples every 0.1 s to t = 10. H_end = 0 and the band
   // is 0.05 · 25 = 1.25, entered for good when (5 − t)² ≤ 1.25, i.e. t ≥ 5 − √1.25 = 3.882.

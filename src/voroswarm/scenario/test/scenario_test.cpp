@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 namespace voroswarm {
 namespace {
@@ -187,6 +191,91 @@ TEST(SimulationScenario, QuadrotorDefaultsAndItsResolvedFileReadBackEqual) {
   EXPECT_EQ(s.wind.gust_std_m_s, 0.5);
   const std::string yaml = to_yaml(s);
   EXPECT_EQ(to_yaml(parse_scenario(yaml, "resolved.yaml")), yaml);
+}
+
+}  // namespace
+}  // namespace voroswarm
+
+namespace voroswarm {
+namespace {
+
+TEST(SimulationScenario, ASectionSetAsAMappingChangesOnlyTheKeysItNames) {
+  const std::string file = std::string(kFullScenario) + "wind: {velocity: [1, 2, 0], gust_time_constant: 3}\n";
+  const Scenario s = parse_scenario(file, "s.yaml", std::vector<std::string>{"radio={range: 20, loss: 0.1}", "wind={gust_std: 0.5}"});
+  EXPECT_EQ(s.radio.range_m, 20.0);
+  EXPECT_EQ(s.radio.loss, 0.1);
+  EXPECT_EQ(s.radio.rate_hz, 10.0);      // from the file
+  EXPECT_EQ(s.wind.gust_time_constant_s, 3.0);  // from the file, not the default 2
+  EXPECT_EQ(s.wind.velocity_W, Vec3(1, 2, 0));
+  EXPECT_EQ(s.wind.gust_std_m_s, 0.5);
+  // A plain value still replaces what was there, mapping or not.
+  EXPECT_EQ(parse_scenario(file, "s.yaml", std::vector<std::string>{"team.positions=[[5, 5]]", "team.count=1"}).team.positions_W.size(), 1u);
+}
+
+TEST(SimulationScenario, AScenarioBuiltInCodeIsCheckedLikeAFile) {
+  const Scenario good = parse_scenario(kFullScenario, "s.yaml");
+  EXPECT_NO_THROW(validate(good));
+  auto error = [](const Scenario& s) {
+    try {
+      validate(s);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Scenario s = good;
+  s.radio.loss = 1.5;
+  EXPECT_EQ(error(s), "radio.loss: expected a probability in [0, 1], got 1.5");
+  s = good;
+  s.controller.rate_hz = 30.0;
+  EXPECT_EQ(error(s), "controller.rate: a period of 1/30 s is not a whole number of time steps of 0.01 s");
+  s = good;
+  s.team.count = 3;
+  EXPECT_EQ(error(s), "team.count: 3 disagrees with the 2 team.positions given");
+  s = good;
+  s.vehicle.heading.min_distance_m = -1.0;
+  EXPECT_EQ(error(s), "vehicle.heading.min_distance: expected a finite number >= 0, got -1");
+  s = good;
+  s.vehicle.model = VehicleModel::quadrotor;  // with the 0.01 s step of a single integrator: 100 Hz divides, but
+  s.vehicle.quadrotor.rotors.max_thrust_N = 1.0;  // four rotors of 1 N cannot lift 1.5 kg
+  EXPECT_NE(error(s).find("vehicle: "), std::string::npos) << error(s);
+  s = good;
+  s.duration_s = 5.0;
+  s.vehicle.takeoff = true;  // 10 m at 1 m/s + 2 s, twice: more than 5 s
+  EXPECT_NE(error(s).find("duration: 5 s leaves no time for coverage"), std::string::npos) << error(s);
+}
+
+// The keys of a resolved scenario, found by walking its YAML (independently of the key table).
+void leaf_paths(const YAML::Node& n, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& entry : n) {
+    const std::string path = prefix.empty() ? entry.first.as<std::string>() : prefix + "." + entry.first.as<std::string>();
+    if (entry.second.IsMap()) leaf_paths(entry.second, path, out);
+    else out.push_back(path);
+  }
+}
+
+TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenarioHolds) {
+  std::ifstream file(std::string(VOROSWARM_SOURCE_DIR) + "/docs/scenario.md", std::ios::binary);
+  ASSERT_TRUE(file) << "docs/scenario.md is missing";
+  std::ostringstream text;
+  text << file.rdbuf();
+  EXPECT_EQ(text.str(), scenario_reference_markdown()) << "regenerate it: build/release/apps/voroswarm keys > docs/scenario.md";
+  // A quadrotor facing a point with a spawn centre and a name writes every key there is.
+  const Scenario s = parse_scenario(std::string(kFullScenario) + "description: d\n", "s.yaml", std::vector<std::string>{
+      "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}"});
+  std::vector<std::string> paths;
+  leaf_paths(YAML::Load(to_yaml(s)), "", paths);
+  std::size_t rows = 0;  // the reference's table rows, one per key
+  for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
+  EXPECT_EQ(paths.size(), rows);
+  EXPECT_EQ(rows, 60u);  // 8 at the top level, 52 in the sections (counted by hand in docs/scenario.md)
+  for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
+    const std::string key = path == "domain.polygon" ? "domain" : path;
+    EXPECT_NE(text.str().find("| `" + key + "` |"), std::string::npos) << key << " is not in docs/scenario.md";
+    EXPECT_TRUE(is_scenario_key(key)) << key;
+  }
+  EXPECT_FALSE(is_scenario_key("radio.rnage"));
+  EXPECT_TRUE(is_scenario_key("vehicle.gains"));
 }
 
 }  // namespace
