@@ -185,6 +185,7 @@ Key domain_key() {
   };
   k.required = [](const Scenario&) { return true; };
   k.required_doc = "expected domain: {polygon: [[x, y], ...]} or {square: a}";
+  k.parts = {"polygon", "square"};
   return k;
 }
 

@@ -19,6 +19,13 @@ bool is_key(std::string_view path) {
   return std::any_of(keys.begin(), keys.end(), [&](const Key& k) { return k.path == path; });
 }
 
+bool is_part_of_key(std::string_view path) {
+  for (const Key& k : internal::scenario_keys())
+    for (const std::string& part : k.parts)
+      if (path == k.path + "." + part) return true;
+  return false;
+}
+
 bool is_section(std::string_view path) {
   const auto keys = internal::scenario_keys();
   return std::any_of(keys.begin(), keys.end(), [&](const Key& k) {
@@ -138,6 +145,6 @@ CoverageScenario load_coverage_scenario(const std::string& path) { return parse_
 
 std::vector<AgentPosition> read_positions_csv(const std::string& path) { return parse_positions_csv(slurp(path), path); }
 
-bool is_scenario_key(std::string_view path) { return is_key(path) || is_section(path); }
+bool is_scenario_key(std::string_view path) { return is_key(path) || is_section(path) || is_part_of_key(path); }
 
 }  // namespace voroswarm

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/scenario/yaml_reader.hpp"
@@ -34,6 +35,9 @@ struct Key {
   std::function<void(Scenario&)> derive_default;  ///< a default that follows from other keys
   ScenarioTest required;      ///< if set and true, the key must be given
   std::string required_doc;   ///< e.g. "needed by face_point"
+  /// Names inside a value that is a mapping of its own ("domain": polygon, square), so that
+  /// "domain.square" can be set and swept like a key.
+  std::vector<std::string> parts;
 };
 
 /// A condition across keys. A problem is blamed on `key`, at the line of `key` in the file or,

@@ -276,6 +276,8 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
   }
   EXPECT_FALSE(is_scenario_key("radio.rnage"));
   EXPECT_TRUE(is_scenario_key("vehicle.gains"));
+  EXPECT_TRUE(is_scenario_key("domain.square"));
+  EXPECT_FALSE(is_scenario_key("domain.circle"));
 }
 
 }  // namespace
