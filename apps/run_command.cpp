@@ -21,6 +21,8 @@ struct RunCommandOptions {
   std::string out_dir = "voroswarm-run";
   std::vector<std::string> overrides;
   bool trajectories = true;
+  bool commands = false;
+  bool cells = false;
   bool quiet = false;
 };
 
@@ -36,13 +38,17 @@ void run_command(const RunCommandOptions& o) {
   Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
   const std::filesystem::path dir(o.out_dir);
   std::filesystem::create_directories(dir);
-  std::ofstream trajectories;
+  std::ofstream trajectories, commands, cells;
   RunOptions options;
-  if (o.trajectories) {
-    trajectories.open(dir / "trajectories.csv", std::ios::binary);
-    if (!trajectories) throw std::runtime_error("cannot write " + (dir / "trajectories.csv").string());
-    options.trajectories_csv = &trajectories;
-  }
+  auto open = [&](bool wanted, std::ofstream& file, const char* name, std::ostream*& into) {
+    if (!wanted) return;
+    file.open(dir / name, std::ios::binary);
+    if (!file) throw std::runtime_error("cannot write " + (dir / name).string());
+    into = &file;
+  };
+  open(o.trajectories, trajectories, "trajectories.csv", options.trajectories_csv);
+  open(o.commands, commands, "commands.csv", options.commands_csv);
+  open(o.cells, cells, "cells.csv", options.cells_csv);
   const bool tty = isatty(STDERR_FILENO) != 0;
   if (!o.quiet && tty) options.progress = show_progress;
   const RunResult result = run_simulation(sim, options);
@@ -56,7 +62,8 @@ void run_command(const RunCommandOptions& o) {
               << "final H = " << last.H << ", A = " << last.A << ", E = " << (last.E ? format_number(*last.E) : "n/a")
               << ", cvt_error = " << last.cvt_error_m << " m\n"
               << "wrote " << dir.string() << "/{scenario.yaml, metrics.csv, "
-              << (o.trajectories ? "trajectories.csv, " : "") << "summary.json, metrics.svg, cells.svg}\n";
+              << (o.trajectories ? "trajectories.csv, " : "") << (o.commands ? "commands.csv, " : "")
+              << (o.cells ? "cells.csv, " : "") << "summary.json, metrics.svg, cells.svg}\n";
   }
 }
 
@@ -69,6 +76,8 @@ void register_run(CLI::App& app) {
   run->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
   run->add_option("--set", o->overrides, "Override a scenario key, e.g. --set controller.gain=2 (repeatable)");
   run->add_flag("!--no-trajectories", o->trajectories, "Do not write trajectories.csv");
+  run->add_flag("--commands", o->commands, "Also write commands.csv: each agent's set-point, target and view size at the log rate");
+  run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");
   run->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   set_action(*run, [o] { run_command(*o); });
 }

@@ -99,12 +99,10 @@ void BM_TeamStep(benchmark::State& state) {
   TeamCellsWorkspace workspace;  // kept across steps, as a control loop keeps it
   for (auto _ : state) {
     // The cell carries p_i (its centre): agents come in spatial order, so reading w.positions[i]
-    // would be a cache miss per agent, and the write of velocity[i] is prefetched ahead.
+    // would be a cache miss per agent.
     TeamCellsWorkspace fresh;
-    for_each_team_cell(
-        w.domain, w.positions, kRange_m, state.range(1) != 0 ? workspace : fresh,
-        [&](std::size_t i, const Cell& cell) { velocity[i] = command_for_cell(problem, cell.center_W, cell).velocity_W; },
-        [&](std::size_t j) { __builtin_prefetch(&velocity[j], 1); });
+    fill_from_team_cells(w.domain, w.positions, kRange_m, state.range(1) != 0 ? workspace : fresh, std::span<Vec2>(velocity),
+                         [&](const Cell& cell, Vec2& v) { v = command_for_cell(problem, cell.center_W, cell).velocity_W; });
     benchmark::DoNotOptimize(velocity.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -1,1 +1,6 @@
-
+# Cross-module tests.
+add_executable(architecture_test architecture_test.cpp)
+target_link_libraries(architecture_test PRIVATE GTest::gtest_main)
+target_compile_definitions(architecture_test PRIVATE VOROSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+voroswarm_warnings(architecture_test)
+gtest_discover_tests(architecture_test DISCOVERY_TIMEOUT 60)

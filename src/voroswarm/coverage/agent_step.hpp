@@ -1,6 +1,6 @@
 #pragma once
-// What one agent does each control tick, from its LocalView only (DESIGN.md, "the one rule"):
-// build its limited cell, integrate the density over it, steer to the centroid.
+// What one agent does each control tick, from its LocalView only (docs/architecture.md, "the one
+// rule"): build its limited cell, integrate the density over it, steer to the centroid.
 #include <cstdint>
 #include <vector>
 

@@ -4,8 +4,24 @@
 #include <functional>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
+
+#include "voroswarm/geometry/internal/clip_polygon.hpp"
 
 namespace voroswarm {
+
+struct CellWorkspace::Buffers {
+  internal::ClipPolygon polygon;
+  std::vector<std::pair<double, std::uint32_t>> by_distance;
+};
+
+CellWorkspace::CellWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+CellWorkspace::~CellWorkspace() = default;
+CellWorkspace::CellWorkspace(CellWorkspace&&) noexcept = default;
+CellWorkspace& CellWorkspace::operator=(CellWorkspace&&) noexcept = default;
+CellWorkspace::CellWorkspace(const CellWorkspace&) : CellWorkspace() {}
+CellWorkspace& CellWorkspace::operator=(const CellWorkspace&) { return *this; }
 
 double geometric_tolerance(const ConvexPolygon& domain, const Vec2& p_W) {
   return 1e-12 * (domain.extent() + (p_W - domain.vertex(0)).norm());
@@ -16,7 +32,7 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
                 Cell& cell) {
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
 
-  auto& order = workspace.by_distance;
+  auto& order = workspace.buffers().by_distance;
   order.clear();
   for (std::uint32_t k = 0; k < neighbours.size(); ++k) {
     if (neighbours[k].id == self_id) continue;
@@ -29,7 +45,7 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
   const std::greater<> farther;
   std::make_heap(order.begin(), order.end(), farther);
 
-  auto& polygon = workspace.polygon;
+  auto& polygon = workspace.buffers().polygon;
   polygon.reset(domain, p_W, geometric_tolerance(domain, p_W));
   double cut_sq = polygon.cut_radius_sq(reach_sq);
   for (auto end = order.end(); end != order.begin(); --end) {

@@ -4,13 +4,11 @@
 // farther than 2r cannot touch B(p_i, r), and one farther than twice the farthest vertex of the
 // current polygon cannot cut it, so neighbours are visited nearest first and the rest skipped.
 #include <cstdint>
+#include <memory>
 #include <span>
-#include <utility>
-#include <vector>
 
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
-#include "voroswarm/geometry/internal/clip_polygon.hpp"
 
 namespace voroswarm {
 
@@ -19,10 +17,22 @@ struct NeighbourPosition {
   Vec2 p_W = Vec2::Zero();   ///< its position as the agent knows it [m]
 };
 
-/// Buffers reused from call to call, so that a steady-state call does not allocate.
-struct CellWorkspace {
-  internal::ClipPolygon polygon;
-  std::vector<std::pair<double, std::uint32_t>> by_distance;
+/// Buffers build_cell() reuses from call to call, so that a steady-state call does not allocate.
+/// A copy starts with empty buffers of its own.
+class CellWorkspace {
+ public:
+  CellWorkspace();
+  ~CellWorkspace();
+  CellWorkspace(CellWorkspace&&) noexcept;
+  CellWorkspace& operator=(CellWorkspace&&) noexcept;
+  CellWorkspace(const CellWorkspace&);
+  CellWorkspace& operator=(const CellWorkspace&);
+
+  struct Buffers;  ///< defined where build_cell() is
+  Buffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<Buffers> buffers_;
 };
 
 /// Length below which two points are the same point, for a problem of this size [m].

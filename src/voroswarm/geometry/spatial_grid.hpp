@@ -2,7 +2,7 @@
 // Uniform bucket grid over a point set (flat CSR arrays), for neighbour queries in rings of
 // buckets around a point. Building is O(n); a ring query touches only the buckets of that ring.
 // The grid keeps its own copy of the points in bucket order, so a query reads contiguous memory
-// instead of chasing indices into the caller's array (at 10⁶ points that was 40 % of a team step).
+// instead of chasing indices into the caller's array.
 #include <algorithm>
 #include <cstdint>
 #include <span>

@@ -6,6 +6,7 @@
 
 #include "voroswarm/geometry/internal/clip_polygon.hpp"
 #include "voroswarm/geometry/internal/small_sort.hpp"
+#include "voroswarm/geometry/internal/team_traversal.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
 
@@ -13,11 +14,6 @@ namespace voroswarm {
 
 namespace {
 
-// upcoming(j) comes in batches of kBatch, one batch ahead of agent j's cell. A prefetch of a
-// scattered address stalls on its page walk (4 KiB pages); sixteen in a row overlap their walks
-// (full step at 10⁶: 3–10 % faster than one prefetch per visit in nine of ten alternating runs),
-// and 64 were slower again.
-constexpr std::size_t kBatch = 16;
 
 // One agent's candidate neighbours within its cut radius, nearest first once sorted. Each is one
 // 64-bit key: the upper half of the distance²'s bits above the grid slot of the point. The bit
@@ -67,7 +63,8 @@ class Candidates {
 };
 
 // Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kBatch to
-// 2·kBatch − 1 visits before cell_for(j) (the first kBatch agents before any visit).
+// 2·kBatch − 1 visits before cell_for(j) (the first kBatch agents before any visit), for the
+// caller to prefetch what it writes for j.
 template <class CellFor, class Done, class Upcoming>
 void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                 TeamCellsWorkspace& workspace, CellFor&& cell_for, Done&& done, Upcoming&& upcoming) {
@@ -87,13 +84,13 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
   auto announce = [&](std::size_t from) {
-    for (std::size_t k = from; k < std::min(from + kBatch, order.size()); ++k) upcoming(order[k]);
+    for (std::size_t k = from; k < std::min(from + internal::kAnnounceBatch, order.size()); ++k) upcoming(order[k]);
   };
   announce(0);
   std::size_t visits = 0;
   grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
     const std::size_t position = visits++;  // of agent i in order, and its slot in the grid
-    if (position % kBatch == 0) announce(position + kBatch);
+    if (position % internal::kAnnounceBatch == 0) announce(position + internal::kAnnounceBatch);
     const auto self = static_cast<std::int32_t>(i);
     polygon.reset(domain, p, geometric_tolerance(domain, p));
     double cut_sq = polygon.cut_radius_sq(reach_sq);
@@ -124,6 +121,18 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
 
 }  // namespace
 
+namespace internal {
+
+void for_each_team_cell_announcing(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                                   TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
+                                   const std::function<void(std::size_t)>& upcoming) {
+  Cell buffer;
+  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
+             [&](std::size_t i) { visit(i, buffer); }, upcoming);
+}
+
+}  // namespace internal
+
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                       std::vector<Cell>& cells) {
   TeamCellsWorkspace workspace;
@@ -138,23 +147,26 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
 }
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
-                        const std::function<void(std::size_t, const Cell&)>& visit,
-                        const std::function<void(std::size_t)>& upcoming) {
+                        const std::function<void(std::size_t, const Cell&)>& visit) {
   TeamCellsWorkspace workspace;
-  for_each_team_cell(domain, positions_W, range_m, workspace, visit, upcoming);
+  for_each_team_cell(domain, positions_W, range_m, workspace, visit);
+}
+
+void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                        TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit) {
+  Cell buffer;
+  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
+                       [&](std::size_t i) { visit(i, buffer); }, [](std::size_t) {});
 }
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
-                        const std::function<void(std::size_t)>& upcoming) {
+                        PerAgentResults results) {
   Cell buffer;
-  auto cell_for = [&](std::size_t) -> Cell& { return buffer; };
-  auto done = [&](std::size_t i) { visit(i, buffer); };
-  if (upcoming) {
-    team_cells(domain, positions_W, range_m, workspace, cell_for, done, upcoming);
-  } else {
-    team_cells(domain, positions_W, range_m, workspace, cell_for, done, [](std::size_t) {});
-  }
+  auto* const base = static_cast<char*>(results.data);
+  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
+                       [&](std::size_t i) { visit(i, buffer); },
+                       [&](std::size_t j) { __builtin_prefetch(base + j * results.stride_bytes, 1); });
 }
 
 }  // namespace voroswarm

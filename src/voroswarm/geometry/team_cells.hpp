@@ -13,9 +13,7 @@
 namespace voroswarm {
 
 /// Buffers a team computation reuses from call to call: the spatial grid, about 26 bytes per agent.
-/// A loop that passes the same workspace every step maps no new memory after the first; built
-/// afresh, the grid's 25 MB at 10⁶ agents were mapped and zeroed again by the kernel every step in
-/// which malloc had handed them back (up to 50 ms of a 950 ms step on this VM).
+/// A loop that passes the same workspace every step maps no new memory after the first.
 struct TeamCellsWorkspace {
   SpatialGrid grid;
 };
@@ -27,15 +25,32 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
                       TeamCellsWorkspace& workspace, std::vector<Cell>& cells);
 
 /// The same cells one at a time, visit(i, cell), reusing one buffer: no per-agent storage. Agents
-/// come in spatial (grid bucket) order, not index order, so what the caller writes per agent lands
-/// at scattered addresses; upcoming(j), if given, is called 16 to 31 visits before agent j's (in
-/// batches of 16, so that the page walks of the prefetches overlap; the first 16 before any visit),
-/// for the caller to prefetch that address (at 10⁶ agents the write misses were 10 % of a step).
+/// come in spatial (grid bucket) order, not index order.
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
-                        const std::function<void(std::size_t, const Cell&)>& visit,
-                        const std::function<void(std::size_t)>& upcoming = {});
+                        const std::function<void(std::size_t, const Cell&)>& visit);
+void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                        TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit);
+
+/// Where a visit stores one result per agent: agent i's at data + i · stride_bytes.
+struct PerAgentResults {
+  void* data = nullptr;
+  std::size_t stride_bytes = 0;
+};
+
+/// for_each_team_cell for a visit that stores agent i's result in `results`. Agents come in
+/// spatial order and results lie in index order, so the traversal brings each result's memory
+/// into cache ahead of its visit.
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
-                        const std::function<void(std::size_t)>& upcoming = {});
+                        PerAgentResults results);
+
+/// fill(cell_i, results[i]) for every agent i: one result per agent from its cell, no cell stored.
+template <class Result, class Fill>
+void fill_from_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                          TeamCellsWorkspace& workspace, std::span<Result> results, Fill&& fill) {
+  for_each_team_cell(
+      domain, positions_W, range_m, workspace, [&](std::size_t i, const Cell& cell) { fill(cell, results[i]); },
+      PerAgentResults{results.data(), sizeof(Result)});
+}
 
 }  // namespace voroswarm

@@ -1,6 +1,6 @@
 #pragma once
-// Seeded random numbers owned by a run (DESIGN.md: same scenario + seed, same bytes). Each stream
-// is SplitMix64 started from a hash of (seed, stream id), so an agent's draws depend only on the
+// Seeded random numbers owned by a run (same scenario + seed, same bytes). Each stream is
+// SplitMix64 started from a hash of (seed, stream id), so an agent's draws depend only on the
 // seed, its id and how often it drew, never on the order in which agents or threads run.
 #include <cmath>
 #include <cstdint>

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "voroswarm/coverage/metrics.hpp"
+#include "voroswarm/scenario/number_text.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
 namespace voroswarm {
@@ -34,6 +35,52 @@ void write_trajectory_rows(std::ostream& out, const Simulation& sim, std::string
       for (int k = 0; k < 4; ++k) line += ',', append_fixed(line, s.rotor_thrust_N[k], 4);
     }
     line += '\n';
+  }
+  out << line;
+}
+
+const char* phase_name(MissionPhase phase) {
+  return phase == MissionPhase::takeoff ? "takeoff" : phase == MissionPhase::coverage ? "coverage" : "landing";
+}
+
+void append_number(std::string& line, double v) { line += format_number(v); }
+
+void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, std::string& line) {
+  line.clear();
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    if (!sim.alive()[i]) continue;
+    const Agent& agent = sim.agent(i);
+    const SetPoint& sp = agent.set_point();
+    const CoverageCommand& c = agent.coverage_command();
+    append_fixed(line, t_s, 3);
+    line += ',' + std::to_string(agent.id()) + ',' + phase_name(sp.phase);
+    for (int k = 0; k < 3; ++k) line += ',', append_fixed(line, sp.velocity_W[k], 4);
+    line += ',';
+    if (sp.yaw_W_rad) append_fixed(line, *sp.yaw_W_rad, 6);
+    for (int k = 0; k < 2; ++k) line += ',', append_fixed(line, c.target_W[k], 4);
+    line += ',', append_number(line, c.mass);
+    line += ',' + std::to_string(agent.view().neighbours.size()) + '\n';
+  }
+  out << line;
+}
+
+void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, std::string& line) {
+  line.clear();
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const Agent& agent = sim.agent(i);
+    if (!sim.alive()[i] || agent.set_point().phase != MissionPhase::coverage) continue;
+    const Cell& cell = agent.cell();
+    auto row = [&](long piece, const Vec2& q, std::int32_t label) {
+      append_fixed(line, t_s, 3);
+      line += ',' + std::to_string(agent.id());
+      for (int k = 0; k < 2; ++k) line += ',', append_fixed(line, cell.center_W[k], 4);
+      line += ',', append_number(line, cell.radius_m);
+      line += ',' + std::to_string(piece);
+      for (int k = 0; k < 2; ++k) line += ',', append_fixed(line, q[k], 4);
+      line += ',' + std::to_string(label) + '\n';
+    };
+    if (cell.full_disk) row(-1, cell.center_W + Vec2(cell.radius_m, 0.0), kArcPiece);
+    for (std::size_t k = 0; k < cell.piece_count(); ++k) row(static_cast<long>(k), cell.vertices_W[k], cell.labels[k]);
   }
   out << line;
 }
@@ -81,6 +128,8 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   if (options.trajectories_csv)
     *options.trajectories_csv << (scenario.vehicle.model == VehicleModel::quadrotor ? "t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,f1,f2,f3,f4\n"
                                                                                        : "t,id,x,y,z,vx,vy,vz\n");
+  if (options.commands_csv) *options.commands_csv << "t,id,phase,vx,vy,vz,yaw,target_x,target_y,mass,neighbours\n";
+  if (options.cells_csv) *options.cells_csv << "t,id,cx,cy,r,piece,x,y,label\n";
   std::string line;
   auto last_progress = wall_start;
   while (true) {
@@ -92,7 +141,12 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
       for (std::size_t i = 0; keep_tracks && i < sim.size(); ++i) result.tracks_W[i].push_back(sim.true_positions_W()[i]);
     }
     if (last) break;
+    const double t_s = sim.time_s();
     sim.step();
+    if (Simulation::on_tick(k, sim.log_period())) {
+      if (options.commands_csv) write_command_rows(*options.commands_csv, sim, t_s, line);
+      if (options.cells_csv) write_cell_rows(*options.cells_csv, sim, t_s, line);
+    }
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_progress > std::chrono::milliseconds(250)) {

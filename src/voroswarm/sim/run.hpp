@@ -27,6 +27,12 @@ struct RunOptions {
   /// t,id,x,y,z,vx,vy,vz rows at the log rate, if set; a quadrotor adds its attitude
   /// quaternion qw,qx,qy,qz (body FLU to world ENU) and rotor thrusts f1..f4 [N].
   std::ostream* trajectories_csv = nullptr;
+  /// t,id,phase,vx,vy,vz,yaw,target_x,target_y,mass,neighbours rows at the log rate, if set: each
+  /// agent's set-point from its latest control tick at or before t (docs/architecture.md).
+  std::ostream* commands_csv = nullptr;
+  /// t,id,cx,cy,r,piece,x,y,label rows at the log rate, if set: each boundary piece of the cell
+  /// each agent built at its latest control tick at or before t, in the coverage phase.
+  std::ostream* cells_csv = nullptr;
   std::size_t track_limit = 256;             ///< keep tracks for the plot only for teams up to this size
   /// Called now and then with (simulated time, total time) [s], e.g. for a progress bar.
   std::function<void(double, double)> progress = nullptr;

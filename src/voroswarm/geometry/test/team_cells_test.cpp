@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "voroswarm/geometry/internal/team_traversal.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/proximity_graph.hpp"
 #include "voroswarm/geometry/test/cell_membership.hpp"
@@ -148,8 +149,8 @@ TEST(TeamCells, LatticeCellsAreTheSquaresAndTheirDiskCaps) {
   }
 }
 
-// upcoming(j) announces every agent once, before its cell (for prefetching): as the header says,
-// 16 to 31 visits before it, or before any visit for the first 16.
+// upcoming(j) announces every agent once, before its cell (for prefetching): as the internal
+// header says, 16 to 31 visits before it, or before any visit for the first 16.
 TEST(TeamCells, EveryAgentIsAnnouncedOnceBeforeItsVisit) {
   std::mt19937_64 rng(21);
   const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
@@ -158,8 +159,9 @@ TEST(TeamCells, EveryAgentIsAnnouncedOnceBeforeItsVisit) {
     std::vector<int> announced(n, 0);
     std::vector<std::size_t> announced_at(n, 0);  // visits completed when j was announced
     std::size_t visits = 0;
-    for_each_team_cell(
-        q, team, 4.0,
+    TeamCellsWorkspace workspace;
+    internal::for_each_team_cell_announcing(
+        q, team, 4.0, workspace,
         [&](std::size_t i, const Cell&) {
           EXPECT_EQ(announced[i], 1) << "agent " << i << " visited before it was announced";
           const std::size_t ahead = visits - announced_at[i];
@@ -192,6 +194,29 @@ TEST(TeamCells, VisitorSeesTheSameCellsAsTheStoredBuild) {
     EXPECT_EQ(cell.full_disk, stored[i].full_disk);
   });
   EXPECT_EQ(visited, team.size());
+}
+
+TEST(TeamCells, FilledResultsAreThoseOfTheStoredBuild) {
+  std::mt19937_64 rng(9);
+  const auto q = ConvexPolygon::rectangle(0, 0, 60, 60);
+  const auto team = random_team(rng, 400, 60.0);
+  std::vector<Cell> stored;
+  build_team_cells(q, team, 4.0, stored);
+  struct Result {
+    std::size_t pieces = 0;
+    Vec2 first = Vec2::Zero();
+  };
+  std::vector<Result> results(team.size());
+  TeamCellsWorkspace workspace;
+  fill_from_team_cells(q, team, 4.0, workspace, std::span<Result>(results), [](const Cell& cell, Result& r) {
+    r.pieces = cell.piece_count() + 1;
+    r.first = cell.vertices_W.empty() ? Vec2::Zero() : cell.vertices_W[0];
+  });
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    EXPECT_EQ(results[i].pieces, stored[i].piece_count() + 1) << i;
+    const Vec2 first = stored[i].vertices_W.empty() ? Vec2::Zero() : stored[i].vertices_W[0];
+    EXPECT_EQ(results[i].first, first) << i;
+  }
 }
 
 TEST(TeamCells, PartitionTheDomainWhenUnlimited) {

@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "voroswarm/report/metrics_csv.hpp"
+#include "voroswarm/sim/test/run_text.hpp"
 #include "voroswarm/sim/radio.hpp"
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/simulation.hpp"
@@ -140,7 +140,7 @@ TEST(OneRule, WithoutNoiseTheBeaconsCarryTheEstimateWhichIsThenTheTruth) {
 std::string run_bytes(Simulation& sim) {
   std::ostringstream traj, metrics;
   const RunResult r = run_simulation(sim, RunOptions{.trajectories_csv = &traj});
-  write_metrics_csv(metrics, r.metrics);
+  metrics << testing::metrics_text(r.metrics);
   return traj.str() + metrics.str();
 }
 

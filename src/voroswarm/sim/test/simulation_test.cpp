@@ -6,7 +6,7 @@
 
 #include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/team_cells.hpp"
-#include "voroswarm/report/metrics_csv.hpp"
+#include "voroswarm/sim/test/run_text.hpp"
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/test/csv_rows.hpp"
 
@@ -98,7 +98,7 @@ TEST(Simulation, SameScenarioAndSeedGiveTheSameBytes) {
   auto once = [&](const Scenario& scenario) {
     std::ostringstream traj, metrics;
     const RunResult r = run_scenario(scenario, RunOptions{.trajectories_csv = &traj});
-    write_metrics_csv(metrics, r.metrics);
+    metrics << testing::metrics_text(r.metrics);
     return traj.str() + metrics.str();
   };
   const std::string first = once(s);
