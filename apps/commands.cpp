@@ -11,7 +11,7 @@ void set_action(CLI::App& command, std::function<void()> body, const char* failu
     int status = 0;
     try {
       body();
-    } catch (const ScenarioError& e) {
+    } catch (const scenario::ScenarioError& e) {
       std::cerr << "error: " << e.what() << "\n";
       status = kExitBadInput;
     } catch (const std::exception& e) {

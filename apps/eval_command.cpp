@@ -22,11 +22,11 @@ struct EvalOptions {
 
 nlohmann::json number_or_null(std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
-nlohmann::json evaluate(const CoverageScenario& scenario, const std::vector<AgentPosition>& agents) {
+nlohmann::json evaluate(const scenario::CoverageScenario& scenario, const std::vector<scenario::AgentPosition>& agents) {
   std::vector<Vec2> positions;
-  for (const AgentPosition& a : agents) positions.push_back(a.p_W);
-  CoverageObserver observer(scenario.domain, scenario.density, scenario.range_m);
-  const CoverageMetrics& m = observer.evaluate(positions);
+  for (const scenario::AgentPosition& a : agents) positions.push_back(a.p_W);
+  coverage::CoverageObserver observer(scenario.domain, scenario.density, scenario.range_m);
+  const coverage::CoverageMetrics& m = observer.evaluate(positions);
   nlohmann::json out;
   out["n"] = agents.size();
   out["range"] = std::isfinite(scenario.range_m) ? nlohmann::json(scenario.range_m) : nlohmann::json(nullptr);
@@ -36,7 +36,7 @@ nlohmann::json evaluate(const CoverageScenario& scenario, const std::vector<Agen
   out["cvt_error"] = m.cvt_error_m;
   nlohmann::json& list = out["agents"] = nlohmann::json::array();
   for (std::size_t i = 0; i < agents.size(); ++i) {
-    const AgentCellSummary& cell = m.agents[i];
+    const coverage::AgentCellSummary& cell = m.agents[i];
     list.push_back({{"id", agents[i].id},
                     {"area", cell.area_m2},
                     {"mass", cell.mass},
@@ -48,11 +48,13 @@ nlohmann::json evaluate(const CoverageScenario& scenario, const std::vector<Agen
 void run_eval(const EvalOptions& options) {
   const bool builtin = options.scenario_path.empty();
   if (builtin != options.positions_path.empty())
-    throw ScenarioError("eval: give both --scenario and --positions, or neither for the built-in default");
-  const CoverageScenario scenario = builtin ? parse_coverage_scenario(kDefaultScenarioYaml, "(built-in default scenario)")
-                                            : load_coverage_scenario(options.scenario_path);
-  const std::vector<AgentPosition> agents = builtin ? parse_positions_csv(kDefaultPositionsCsv, "(built-in default positions)")
-                                                    : read_positions_csv(options.positions_path);
+    throw scenario::ScenarioError("eval: give both --scenario and --positions, or neither for the built-in default");
+  const scenario::CoverageScenario scenario =
+      builtin ? scenario::parse_coverage_scenario(kDefaultScenarioYaml, "(built-in default scenario)")
+              : scenario::load_coverage_scenario(options.scenario_path);
+  const std::vector<scenario::AgentPosition> agents =
+      builtin ? scenario::parse_positions_csv(kDefaultPositionsCsv, "(built-in default positions)")
+              : scenario::read_positions_csv(options.positions_path);
   nlohmann::json out = evaluate(scenario, agents);
   out["scenario"] = builtin ? "(built-in default: thesis 3.2.2 field test, 7 drones, r = 50 m)" : options.scenario_path;
   std::cout << out.dump(options.indent) << "\n";

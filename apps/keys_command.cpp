@@ -8,7 +8,7 @@ namespace voroswarm::apps {
 
 void register_keys(CLI::App& app) {
   CLI::App* keys = app.add_subcommand("keys", "Print the reference of every scenario key (Markdown)");
-  set_action(*keys, [] { std::cout << scenario_reference_markdown(); });
+  set_action(*keys, [] { std::cout << scenario::scenario_reference_markdown(); });
 }
 
 }  // namespace voroswarm::apps

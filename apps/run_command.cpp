@@ -33,13 +33,14 @@ void show_progress(double t_s, double total_s) {
 
 void run_command(const RunCommandOptions& o) {
   const bool builtin = o.scenario_path.empty();
-  const Scenario scenario = builtin ? parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
-                                    : load_scenario(o.scenario_path, o.overrides);
-  Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
+  const scenario::Scenario scenario =
+      builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
+              : scenario::load_scenario(o.scenario_path, o.overrides);
+  sim::Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
   const std::filesystem::path dir(o.out_dir);
   std::filesystem::create_directories(dir);
   std::ofstream trajectories, commands, cells;
-  RunOptions options;
+  sim::RunOptions options;
   auto open = [&](bool wanted, std::ofstream& file, const char* name, std::ostream*& into) {
     if (!wanted) return;
     file.open(dir / name, std::ios::binary);
@@ -51,15 +52,15 @@ void run_command(const RunCommandOptions& o) {
   open(o.cells, cells, "cells.csv", options.cells_csv);
   const bool tty = isatty(STDERR_FILENO) != 0;
   if (!o.quiet && tty) options.progress = show_progress;
-  const RunResult result = run_simulation(sim, options);
+  const sim::RunResult result = run_simulation(sim, options);
   if (options.progress) std::fprintf(stderr, "\n");
-  write_run_outputs(dir, scenario, result);
+  report::write_run_outputs(dir, scenario, result);
   if (!o.quiet) {
-    const MetricsSample& last = result.metrics.back();
+    const sim::MetricsSample& last = result.metrics.back();
     std::cout << (builtin ? "built-in default (thesis 3.2.2 field test)" : o.scenario_path) << ": " << result.initial_W.size()
               << " agents, " << result.simulated_s << " s simulated in " << result.wall_s << " s (real-time factor "
               << result.real_time_factor() << ")\n"
-              << "final H = " << last.H << ", A = " << last.A << ", E = " << (last.E ? format_number(*last.E) : "n/a")
+              << "final H = " << last.H << ", A = " << last.A << ", E = " << (last.E ? scenario::format_number(*last.E) : "n/a")
               << ", cvt_error = " << last.cvt_error_m << " m\n"
               << "wrote " << dir.string() << "/{scenario.yaml, metrics.csv, "
               << (o.trajectories ? "trajectories.csv, " : "") << (o.commands ? "commands.csv, " : "")
@@ -76,7 +77,8 @@ void register_run(CLI::App& app) {
   run->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
   run->add_option("--set", o->overrides, "Override a scenario key, e.g. --set controller.gain=2 (repeatable)");
   run->add_flag("!--no-trajectories", o->trajectories, "Do not write trajectories.csv");
-  run->add_flag("--commands", o->commands, "Also write commands.csv: each agent's set-point, target and view size at the log rate");
+  run->add_flag("--commands", o->commands,
+                "Also write commands.csv: each agent's set-point, target and view size at the log rate");
   run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");
   run->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   set_action(*run, [o] { run_command(*o); });

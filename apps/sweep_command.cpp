@@ -25,10 +25,10 @@ struct SweepOptions {
   bool quiet = false;
 };
 
-void list_runs(const SweepPlan& plan) {
+void list_runs(const batch::SweepPlan& plan) {
   std::cout << plan.run_count() << " runs (" << plan.point_count() << " grid points x " << plan.seeds.size() << " seeds)\n";
   for (std::size_t k = 0; k < plan.run_count(); ++k) {
-    const SweepRun run = sweep_run(plan, k);
+    const batch::SweepRun run = sweep_run(plan, k);
     std::cout << k << ":";
     for (std::size_t a = 0; a < plan.axes.size(); ++a) std::cout << " " << plan.axes[a].key << "=" << run.values[a];
     std::cout << " seed=" << run.seed << "\n";
@@ -36,13 +36,13 @@ void list_runs(const SweepPlan& plan) {
 }
 
 void sweep_command(const SweepOptions& o) {
-  const SweepPlan plan = load_sweep(o.sweep_path);
+  const batch::SweepPlan plan = batch::load_sweep(o.sweep_path);
   if (o.list) {
     list_runs(plan);
     return;
   }
   if (o.index) {
-    run_sweep_index(plan, *o.index, o.out_dir, o.trajectories);
+    batch::run_sweep_index(plan, *o.index, o.out_dir, o.trajectories);
     return;
   }
   if (!o.collect_only) {
@@ -51,10 +51,10 @@ void sweep_command(const SweepOptions& o) {
     auto progress = [&](std::size_t done, std::size_t total) {
       if (tty && !o.quiet) std::fprintf(stderr, "\r  %zu / %zu runs", done, total);
     };
-    run_sweep(plan, o.out_dir, jobs, o.trajectories, progress);
+    batch::run_sweep(plan, o.out_dir, jobs, o.trajectories, progress);
     if (tty && !o.quiet) std::fprintf(stderr, "\n");
   }
-  collect_sweep(plan, o.out_dir);
+  batch::collect_sweep(plan, o.out_dir);
   if (!o.quiet)
     std::cout << plan.run_count() << " runs; wrote " << o.out_dir << "/{runs.csv, points.csv, runs/<index>/, *.svg}\n";
 }

@@ -26,19 +26,19 @@ namespace {
 constexpr double kRange_m = 8.0;
 
 struct World {
-  ConvexPolygon domain;
-  Density density;
+  geometry::ConvexPolygon domain;
+  density::Density density;
   std::vector<Vec2> positions;
-  CoverageProblem problem() const { return {&domain, &density, kRange_m, {}}; }
+  coverage::CoverageProblem problem() const { return {&domain, &density, kRange_m, {}}; }
 };
 
 World make_world(std::size_t n) {
   const double side = 10.0 * std::sqrt(static_cast<double>(n));
-  World w{ConvexPolygon::rectangle(0, 0, side, side), {}, {}};
+  World w{geometry::ConvexPolygon::rectangle(0, 0, side, side), {}, {}};
   w.density.uniform_weight = 0.0;
   const double sigma = side / 8.0;
   for (const Vec2& mean : {Vec2(0.25, 0.25), Vec2(0.75, 0.3), Vec2(0.5, 0.75), Vec2(0.2, 0.7)})
-    w.density.gaussians.push_back(Gaussian::isotropic(side * mean, sigma, 1.0));
+    w.density.gaussians.push_back(density::Gaussian::isotropic(side * mean, sigma, 1.0));
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(0.0, side);
   w.positions.resize(n);
@@ -48,30 +48,31 @@ World make_world(std::size_t n) {
 
 // Each agent's LocalView: every agent within 2r, as a perfect radio of that range would deliver
 // (for the first 4096 agents, spread over the whole square).
-std::vector<LocalView> local_views(const World& w) {
-  const SpatialGrid grid(w.positions, 2.0 * kRange_m);
-  std::vector<LocalView> views(std::min<std::size_t>(w.positions.size(), 4096));
+std::vector<coverage::LocalView> local_views(const World& w) {
+  const geometry::SpatialGrid grid(w.positions, 2.0 * kRange_m);
+  std::vector<coverage::LocalView> views(std::min<std::size_t>(w.positions.size(), 4096));
   for (std::size_t i = 0; i < views.size(); ++i) {
     views[i].self_id = static_cast<std::int32_t>(i);
     views[i].p_W = w.positions[i];
     for (std::int64_t ring = 0; ring <= 1; ++ring)
-      grid.for_each_in_ring(grid.column_of(w.positions[i]), grid.row_of(w.positions[i]), ring, [&](std::uint32_t j, const Vec2& q) {
-        if (j != i && (q - w.positions[i]).norm() < 2 * kRange_m)
-          views[i].neighbours.push_back({static_cast<std::int32_t>(j), q});
-      });
+      grid.for_each_in_ring(grid.column_of(w.positions[i]), grid.row_of(w.positions[i]), ring,
+                            [&](std::uint32_t j, const Vec2& q) {
+                              if (j != i && (q - w.positions[i]).norm() < 2 * kRange_m)
+                                views[i].neighbours.push_back({static_cast<std::int32_t>(j), q});
+                            });
   }
   return views;
 }
 
 void BM_AgentCell(benchmark::State& state) {
   const World w = make_world(static_cast<std::size_t>(state.range(0)));
-  const CoverageProblem problem = w.problem();
-  const std::vector<LocalView> views = local_views(w);
-  CellWorkspace workspace;
-  Cell cell;
+  const coverage::CoverageProblem problem = w.problem();
+  const std::vector<coverage::LocalView> views = local_views(w);
+  geometry::CellWorkspace workspace;
+  geometry::Cell cell;
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(agent_step(problem, views[k], workspace, cell));
+    benchmark::DoNotOptimize(coverage::agent_step(problem, views[k], workspace, cell));
     k = k + 1 == views.size() ? 0 : k + 1;
   }
   state.SetItemsProcessed(state.iterations());
@@ -79,14 +80,14 @@ void BM_AgentCell(benchmark::State& state) {
 
 void BM_CellMoments(benchmark::State& state) {
   const World w = make_world(static_cast<std::size_t>(state.range(0)));
-  const std::vector<LocalView> views = local_views(w);
-  std::vector<Cell> cells(views.size());
-  CellWorkspace workspace;
+  const std::vector<coverage::LocalView> views = local_views(w);
+  std::vector<geometry::Cell> cells(views.size());
+  geometry::CellWorkspace workspace;
   for (std::size_t k = 0; k < views.size(); ++k)
-    build_cell(w.domain, views[k].self_id, views[k].p_W, views[k].neighbours, kRange_m, workspace, cells[k]);
+    geometry::build_cell(w.domain, views[k].self_id, views[k].p_W, views[k].neighbours, kRange_m, workspace, cells[k]);
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(density_and_area_moments(cells[k], w.density, false));
+    benchmark::DoNotOptimize(density::density_and_area_moments(cells[k], w.density, false));
     k = k + 1 == cells.size() ? 0 : k + 1;
   }
   state.SetItemsProcessed(state.iterations());
@@ -94,15 +95,16 @@ void BM_CellMoments(benchmark::State& state) {
 
 void BM_TeamStep(benchmark::State& state) {
   const World w = make_world(static_cast<std::size_t>(state.range(0)));
-  const CoverageProblem problem = w.problem();
+  const coverage::CoverageProblem problem = w.problem();
   std::vector<Vec2> velocity(w.positions.size());
-  TeamCellsWorkspace workspace;  // kept across steps, as a control loop keeps it
+  geometry::TeamCellsWorkspace workspace;  // kept across steps, as a control loop keeps it
   for (auto _ : state) {
     // The cell carries p_i (its centre): agents come in spatial order, so reading w.positions[i]
     // would be a cache miss per agent.
-    TeamCellsWorkspace fresh;
-    fill_from_team_cells(w.domain, w.positions, kRange_m, state.range(1) != 0 ? workspace : fresh, std::span<Vec2>(velocity),
-                         [&](const Cell& cell, Vec2& v) { v = command_for_cell(problem, cell.center_W, cell).velocity_W; });
+    geometry::TeamCellsWorkspace fresh;
+    fill_from_team_cells(
+        w.domain, w.positions, kRange_m, state.range(1) != 0 ? workspace : fresh, std::span<Vec2>(velocity),
+        [&](const geometry::Cell& cell, Vec2& v) { v = command_for_cell(problem, cell.center_W, cell).velocity_W; });
     benchmark::DoNotOptimize(velocity.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -22,11 +22,11 @@
 namespace voroswarm {
 namespace {
 
-Density four_gaussians(double side) {
-  Density d;
+density::Density four_gaussians(double side) {
+  density::Density d;
   d.uniform_weight = 0.0;
   for (const Vec2& mean : {Vec2(0.25, 0.25), Vec2(0.75, 0.3), Vec2(0.5, 0.75), Vec2(0.2, 0.7)})
-    d.gaussians.push_back(Gaussian::isotropic(side * mean, side / 8.0, 1.0));
+    d.gaussians.push_back(density::Gaussian::isotropic(side * mean, side / 8.0, 1.0));
   return d;
 }
 
@@ -38,9 +38,10 @@ std::vector<Vec2> uniform_positions(std::size_t n, double side) {
   return p;
 }
 
-Scenario bench_scenario(std::size_t n, double duration_s) {
+scenario::Scenario bench_scenario(std::size_t n, double duration_s) {
   const double side = 10.0 * std::sqrt(static_cast<double>(n)), range = 8.0;
-  Scenario s(CoverageScenario{ConvexPolygon::rectangle(0, 0, side, side), four_gaussians(side), range});
+  scenario::Scenario s(
+      scenario::CoverageScenario{geometry::ConvexPolygon::rectangle(0, 0, side, side), four_gaussians(side), range});
   s.duration_s = duration_s;
   s.time_step_s = 0.01;
   s.metrics_rate_hz = 1.0;
@@ -54,7 +55,7 @@ Scenario bench_scenario(std::size_t n, double duration_s) {
 
 void BM_Simulation(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
-  Simulation sim(bench_scenario(n, 1e9));
+  sim::Simulation sim(bench_scenario(n, 1e9));
   for (int k = 0; k < 100; ++k) sim.step();  // warm-up: buffers reach their working size
   for (auto _ : state)
     for (int k = 0; k < 100; ++k) sim.step();
@@ -65,11 +66,11 @@ void BM_Simulation(benchmark::State& state) {
 
 void BM_QuadrotorSimulation(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
-  Scenario s = bench_scenario(n, 1e9);
+  scenario::Scenario s = bench_scenario(n, 1e9);
   s.time_step_s = 0.002;
-  s.vehicle.model = VehicleModel::quadrotor;
+  s.vehicle.model = scenario::VehicleModel::quadrotor;
   s.vehicle.takeoff = false;  // measure the coverage phase
-  Simulation sim(s);
+  sim::Simulation sim(s);
   for (int k = 0; k < 500; ++k) sim.step();  // warm-up
   for (auto _ : state)
     for (int k = 0; k < 500; ++k) sim.step();
@@ -77,30 +78,30 @@ void BM_QuadrotorSimulation(benchmark::State& state) {
 }
 
 void BM_RunScenario(benchmark::State& state) {
-  const Scenario s = bench_scenario(static_cast<std::size_t>(state.range(0)), 5.0);
-  for (auto _ : state) benchmark::DoNotOptimize(run_scenario(s));
+  const scenario::Scenario s = bench_scenario(static_cast<std::size_t>(state.range(0)), 5.0);
+  for (auto _ : state) benchmark::DoNotOptimize(sim::run_scenario(s));
   state.counters["sim_s_per_s"] = benchmark::Counter(5.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_DecentralizedStep(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   const double side = 1024.0;
-  const ConvexPolygon domain = ConvexPolygon::rectangle(0, 0, side, side);
-  const Density density = four_gaussians(side);
-  const CoverageProblem problem{&domain, &density, kUnlimitedRange, {}};
+  const geometry::ConvexPolygon domain = geometry::ConvexPolygon::rectangle(0, 0, side, side);
+  const density::Density density = four_gaussians(side);
+  const coverage::CoverageProblem problem{&domain, &density, geometry::kUnlimitedRange, {}};
   const std::vector<Vec2> p = uniform_positions(n, side);
-  std::vector<LocalView> views(n);
+  std::vector<coverage::LocalView> views(n);
   for (std::size_t i = 0; i < n; ++i) {
     views[i].self_id = static_cast<std::int32_t>(i);
     views[i].p_W = p[i];
     for (std::size_t j = 0; j < n; ++j)
       if (j != i) views[i].neighbours.push_back({static_cast<std::int32_t>(j), p[j]});
   }
-  CellWorkspace workspace;
-  Cell cell;
+  geometry::CellWorkspace workspace;
+  geometry::Cell cell;
   std::vector<Vec2> velocity(n);
   for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) velocity[i] = agent_step(problem, views[i], workspace, cell).velocity_W;
+    for (std::size_t i = 0; i < n; ++i) velocity[i] = coverage::agent_step(problem, views[i], workspace, cell).velocity_W;
     benchmark::DoNotOptimize(velocity.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -38,7 +38,8 @@ Rules rules_of(const std::string& architecture_md) {
     std::set<std::string>& allowed = rules[m[1]];
     const std::regex name("[a-z_]+");
     const std::string used = m[2];
-    for (auto it = std::sregex_iterator(used.begin(), used.end(), name); it != std::sregex_iterator(); ++it) allowed.insert(it->str());
+    for (auto it = std::sregex_iterator(used.begin(), used.end(), name); it != std::sregex_iterator(); ++it)
+      allowed.insert(it->str());
   }
   return rules;
 }
@@ -86,14 +87,16 @@ TEST(Architecture, EveryIncludeFollowsTheDependencyRule) {
 }
 
 TEST(Architecture, TheCheckFindsAnUpwardIncludeAndAnotherModulesInternals) {
-  const fs::path root = fs::temp_directory_path() / ("voroswarm_arch_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path root =
+      fs::temp_directory_path() / ("voroswarm_arch_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::remove_all(root);
   fs::create_directories(root / "geometry");
   fs::create_directories(root / "density");
   std::ofstream(root / "geometry/a.hpp") << "#include \"voroswarm/density/density.hpp\"\n";
   std::ofstream(root / "density/b.cpp") << "#include <vector>\n#include \"voroswarm/geometry/vec2.hpp\"\n"
                                         << "  #include \"voroswarm/geometry/internal/clip_polygon.hpp\"\n";
-  const Rules rules = rules_of("| module | holds | may use |\n|---|---|---|\n| `geometry` | x | — |\n| `density` | y | geometry |\n");
+  const Rules rules =
+      rules_of("| module | holds | may use |\n|---|---|---|\n| `geometry` | x | — |\n| `density` | y | geometry |\n");
   const std::vector<std::string> found = violations(root, rules);
   fs::remove_all(root);
   ASSERT_EQ(found.size(), 2u);

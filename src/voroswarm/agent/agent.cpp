@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::agent {
 namespace {
 
 void prefixed(const char* prefix, auto&& check) {
@@ -43,7 +43,7 @@ void Agent::update_view(double now_s) {
   view_.neighbour_velocities_W.clear();
   view_.neighbour_stamps_s.clear();
   for (const Beacon& b : inbox_.neighbours()) {
-    view_.neighbours.push_back(NeighbourPosition{b.sender_id, b.p_W});
+    view_.neighbours.push_back(geometry::NeighbourPosition{b.sender_id, b.p_W});
     view_.neighbour_velocities_W.push_back(b.v_W);
     view_.neighbour_stamps_s.push_back(b.sent_s);
   }
@@ -62,12 +62,12 @@ const SetPoint& Agent::tick(double now_s) {
   set_point_.velocity_W = Vec3(0.0, 0.0, vertical_velocity(phase));
   set_point_.yaw_W_rad.reset();
   if (phase != MissionPhase::coverage) {
-    command_ = CoverageCommand{};
+    command_ = coverage::CoverageCommand{};
     command_.target_W = view_.p_W;
     return set_point_;
   }
-  const CoverageProblem problem{&config_.domain, &belief_.density, config_.sensing_range_m, config_.law};
-  command_ = agent_step(problem, view_, workspace_, cell_);
+  const coverage::CoverageProblem problem{&config_.domain, &belief_.density, config_.sensing_range_m, config_.law};
+  command_ = coverage::agent_step(problem, view_, workspace_, cell_);
   set_point_.velocity_W.head<2>() = filter(command_.velocity_W);
   set_point_.yaw_W_rad = heading_to_face(config_.heading, view_.p_W, command_.target_W);
   return set_point_;
@@ -77,4 +77,4 @@ Beacon Agent::beacon(double now_s) const {
   return Beacon{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s};
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

@@ -17,13 +17,13 @@
 #include "voroswarm/density/density.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 /// The mission as the drone is given it before take-off.
 struct AgentConfig {
-  ConvexPolygon domain = ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0);  ///< Q, world frame [m]
-  double sensing_range_m = kUnlimitedRange;  ///< r of the limited cell (eq. 4.23) [m]
-  ControlLawParams law;                      ///< the coverage law (eqs. 2.8, 4.1–4.2)
+  geometry::ConvexPolygon domain = geometry::ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0);  ///< Q, world frame [m]
+  double sensing_range_m = geometry::kUnlimitedRange;  ///< r of the limited cell (eq. 4.23) [m]
+  coverage::ControlLawParams law;                      ///< the coverage law (eqs. 2.8, 4.1–4.2)
   double neighbour_timeout_s = 1.0;          ///< a neighbour not heard for this long is forgotten [s]
   MissionPlan mission;
   HeadingConfig heading;
@@ -35,7 +35,7 @@ struct AgentConfig {
 /// The density φ the agent believes, as of stamp_s: given at start, later replaced by updates
 /// from an operator's uplink or from the agent's own perception.
 struct DensityBelief {
-  Density density;
+  density::Density density;
   double stamp_s = 0.0;  ///< time the belief describes [s]
 };
 
@@ -82,10 +82,10 @@ class Agent {
   const AgentConfig& config() const { return config_; }
   const DensityBelief& belief() const { return belief_; }
   const Measurement& measurement() const { return measurement_; }
-  const LocalView& view() const { return view_; }
-  const Cell& cell() const { return cell_; }
+  const coverage::LocalView& view() const { return view_; }
+  const geometry::Cell& cell() const { return cell_; }
   /// The coverage law's output at the last tick (before the safety filter).
-  const CoverageCommand& coverage_command() const { return command_; }
+  const coverage::CoverageCommand& coverage_command() const { return command_; }
   const SetPoint& set_point() const { return set_point_; }
 
  private:
@@ -98,11 +98,11 @@ class Agent {
   DensityBelief belief_;
   Inbox inbox_;
   Measurement measurement_;
-  LocalView view_;
-  CellWorkspace workspace_;
-  Cell cell_;
-  CoverageCommand command_;
+  coverage::LocalView view_;
+  geometry::CellWorkspace workspace_;
+  geometry::Cell cell_;
+  coverage::CoverageCommand command_;
   SetPoint set_point_;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

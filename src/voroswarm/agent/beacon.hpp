@@ -5,7 +5,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 /// A drone's identity on the radio: any non-negative number, unique in the team.
 using AgentId = std::int32_t;
@@ -17,4 +17,4 @@ struct Beacon {
   double sent_s = 0.0;      ///< send time [s]
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 void HeadingConfig::validate() const {
   if (!point_W.allFinite()) throw std::invalid_argument("point: expected finite coordinates");
@@ -19,4 +19,4 @@ std::optional<double> heading_to_face(const HeadingConfig& config, const Vec2& p
   return std::atan2(towards.y(), towards.x());
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

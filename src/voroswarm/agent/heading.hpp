@@ -5,7 +5,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 enum class HeadingMode { keep, face_centroid, face_point };
 
@@ -25,4 +25,4 @@ struct HeadingConfig {
 /// target is target_W; empty when the heading should be held.
 std::optional<double> heading_to_face(const HeadingConfig& config, const Vec2& p_W, const Vec2& target_W);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <iterator>
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 void Inbox::refresh(double oldest_sent_s) {
   if (arrived_.empty()) {
@@ -25,4 +25,4 @@ void Inbox::refresh(double oldest_sent_s) {
   arrived_.clear();
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

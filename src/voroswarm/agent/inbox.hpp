@@ -6,7 +6,7 @@
 
 #include "voroswarm/agent/beacon.hpp"
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 class Inbox {
  public:
@@ -23,4 +23,4 @@ class Inbox {
   std::vector<Beacon> latest_, arrived_, merged_;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

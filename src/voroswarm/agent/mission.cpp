@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 MissionPlan MissionPlan::for_duration(double duration_s, double altitude_m, double climb_rate_m_s, bool takeoff) {
   MissionPlan plan;
@@ -31,4 +31,4 @@ void MissionPlan::validate() const {
                                 std::to_string(landing_start_s) + " s: no time is left for coverage");
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

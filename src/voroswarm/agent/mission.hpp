@@ -3,7 +3,7 @@
 // altitude, coverage, and landing for the last stretch. Coverage runs only in the middle one.
 #include <limits>
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 enum class MissionPhase { takeoff, coverage, landing };
 
@@ -25,4 +25,4 @@ struct MissionPlan {
   void validate() const;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

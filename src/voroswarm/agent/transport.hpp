@@ -7,7 +7,7 @@
 
 #include "voroswarm/agent/beacon.hpp"
 
-namespace voroswarm {
+namespace voroswarm::agent {
 
 struct TransportStats {
   std::uint64_t sent = 0;       ///< beacons handed to send()
@@ -30,4 +30,4 @@ class Transport {
   virtual TransportStats stats() const = 0;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

@@ -14,7 +14,7 @@
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/spawn.hpp"
 
-namespace voroswarm {
+namespace voroswarm::batch {
 namespace {
 
 constexpr const char* kNotAKey = "not a scenario key (`voroswarm keys` lists them)";
@@ -25,7 +25,7 @@ std::string flow_text(const YAML::Node& n) {
   return out.c_str();
 }
 
-std::vector<std::uint64_t> read_seeds(const YamlReader& in, const YAML::Node& n) {
+std::vector<std::uint64_t> read_seeds(const scenario::YamlReader& in, const YAML::Node& n) {
   std::vector<std::uint64_t> seeds;
   if (!n || n.IsNull()) return {1};
   const auto max = std::numeric_limits<std::int64_t>::max();
@@ -47,7 +47,7 @@ std::vector<std::string> overrides_of(const SweepPlan& plan, const SweepRun& run
   return sets;
 }
 
-void read_plot(const YamlReader& in, const YAML::Node& root, SweepPlan& plan) {
+void read_plot(const scenario::YamlReader& in, const YAML::Node& root, SweepPlan& plan) {
   auto is_axis = [&](const std::string& key) { return plan.axis_index(key) < plan.axes.size(); };
   // Defaults: lines over the first axis, panels over the next two.
   if (!plan.axes.empty()) plan.line_key = plan.axes[0].key;
@@ -65,7 +65,8 @@ void read_plot(const YamlReader& in, const YAML::Node& root, SweepPlan& plan) {
     plan.panel_keys.clear();
     for (std::size_t k = 0; k < p.size(); ++k) {
       plan.panel_keys.push_back(in.text(p[k], "plot.panels[" + std::to_string(k) + "]"));
-      if (!is_axis(plan.panel_keys.back())) in.fail(p[k], "plot.panels", "'" + plan.panel_keys.back() + "' is not a key of the grid");
+      if (!is_axis(plan.panel_keys.back()))
+        in.fail(p[k], "plot.panels", "'" + plan.panel_keys.back() + "' is not a key of the grid");
     }
   }
   if (plot["metrics"]) {
@@ -96,20 +97,20 @@ std::size_t SweepPlan::point_count() const {
 }
 
 SweepPlan load_sweep(const std::string& path) {
-  const YamlReader in(path);
-  const YAML::Node root = load_yaml(slurp(path), path);
+  const scenario::YamlReader in(path);
+  const YAML::Node root = scenario::load_yaml(scenario::slurp(path), path);
   in.only_keys(root, "", {"scenario", "seeds", "set", "grid", "plot", "convergence"});
   SweepPlan plan;
   if (!root["scenario"]) in.fail(root, "scenario", "missing (the base scenario file)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path() / in.text(root["scenario"], "scenario");
   plan.base_source = base.string();
-  plan.base_yaml = slurp(plan.base_source);
+  plan.base_yaml = scenario::slurp(plan.base_source);
   plan.seeds = read_seeds(in, root["seeds"]);
   if (const YAML::Node set = root["set"]; set && !set.IsNull()) {
     if (!set.IsMap()) in.fail(set, "set", "expected a mapping of key: value");
     for (const auto& kv : set) {
       const std::string key = kv.first.as<std::string>();
-      if (!is_scenario_key(key)) in.fail(kv.first, "set." + key, kNotAKey);
+      if (!scenario::is_scenario_key(key)) in.fail(kv.first, "set." + key, kNotAKey);
       plan.fixed_overrides.push_back(key + "=" + flow_text(kv.second));
     }
   }
@@ -117,8 +118,9 @@ SweepPlan load_sweep(const std::string& path) {
     if (!grid.IsMap()) in.fail(grid, "grid", "expected a mapping of key: [values]");
     for (const auto& kv : grid) {
       SweepAxis axis{kv.first.as<std::string>(), {}};
-      if (!is_scenario_key(axis.key)) in.fail(kv.first, "grid." + axis.key, kNotAKey);
-      if (!kv.second.IsSequence() || kv.second.size() == 0) in.fail(kv.second, "grid." + axis.key, "expected a non-empty list of values");
+      if (!scenario::is_scenario_key(axis.key)) in.fail(kv.first, "grid." + axis.key, kNotAKey);
+      if (!kv.second.IsSequence() || kv.second.size() == 0)
+        in.fail(kv.second, "grid." + axis.key, "expected a non-empty list of values");
       for (const auto& v : kv.second) axis.values.push_back(flow_text(v));
       plan.axes.push_back(std::move(axis));
     }
@@ -133,9 +135,9 @@ SweepPlan load_sweep(const std::string& path) {
   for (std::size_t p = 0; p < plan.point_count(); ++p) {
     const SweepRun run = sweep_run(plan, p * plan.seeds.size());
     try {
-      initial_positions(sweep_scenario(plan, run));
-    } catch (const ScenarioError& e) {
-      throw ScenarioError(path + ": grid point " + std::to_string(p) + ": " + e.what());
+      sim::initial_positions(sweep_scenario(plan, run));
+    } catch (const scenario::ScenarioError& e) {
+      throw scenario::ScenarioError(path + ": grid point " + std::to_string(p) + ": " + e.what());
     }
   }
   return plan;
@@ -143,7 +145,7 @@ SweepPlan load_sweep(const std::string& path) {
 
 SweepRun sweep_run(const SweepPlan& plan, std::size_t index) {
   if (index >= plan.run_count())
-    throw ScenarioError("sweep: run index " + std::to_string(index) + " is out of range (the sweep has " +
+    throw scenario::ScenarioError("sweep: run index " + std::to_string(index) + " is out of range (the sweep has " +
                         std::to_string(plan.run_count()) + " runs, 0 to " + std::to_string(plan.run_count() - 1) + ")");
   SweepRun run;
   run.index = index;
@@ -158,22 +160,22 @@ SweepRun sweep_run(const SweepPlan& plan, std::size_t index) {
   return run;
 }
 
-Scenario sweep_scenario(const SweepPlan& plan, const SweepRun& run) {
-  return parse_scenario(plan.base_yaml, plan.base_source, overrides_of(plan, run));
+scenario::Scenario sweep_scenario(const SweepPlan& plan, const SweepRun& run) {
+  return scenario::parse_scenario(plan.base_yaml, plan.base_source, overrides_of(plan, run));
 }
 
 void run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesystem::path& dir, bool trajectories) {
-  const Scenario scenario = sweep_scenario(plan, sweep_run(plan, index));
-  Simulation sim(scenario);
+  const scenario::Scenario scenario = sweep_scenario(plan, sweep_run(plan, index));
+  sim::Simulation sim(scenario);
   const std::filesystem::path out = dir / "runs" / std::to_string(index);
   std::filesystem::create_directories(out);
   std::ofstream traj;
-  RunOptions options;
+  sim::RunOptions options;
   if (trajectories) {
     traj.open(out / "trajectories.csv", std::ios::binary);
     options.trajectories_csv = &traj;
   }
-  write_run_outputs(out, scenario, run_simulation(sim, options));
+  report::write_run_outputs(out, scenario, sim::run_simulation(sim, options));
 }
 
 void run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned jobs, bool trajectories,
@@ -203,11 +205,11 @@ void run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned
   if (failure) std::rethrow_exception(failure);
 }
 
-RunStats run_stats(const std::vector<MetricsSample>& m, double tolerance) {
+RunStats run_stats(const std::vector<sim::MetricsSample>& m, double tolerance) {
   RunStats s;
   if (m.empty()) return s;
   s.final_sample = m.back();
-  for (const MetricsSample& x : m) {
+  for (const sim::MetricsSample& x : m) {
     s.mean_H += x.H, s.mean_A += x.A, s.mean_E += x.E.value_or(std::nan("")), s.mean_cvt_error_m += x.cvt_error_m;
   }
   const auto n = static_cast<double>(m.size());
@@ -222,4 +224,4 @@ RunStats run_stats(const std::vector<MetricsSample>& m, double tolerance) {
   return s;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::batch

@@ -21,7 +21,7 @@
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::batch {
 
 struct SweepAxis {
   std::string key;                  ///< dotted scenario key
@@ -56,7 +56,7 @@ struct SweepRun {
 SweepPlan load_sweep(const std::string& path);
 
 SweepRun sweep_run(const SweepPlan& plan, std::size_t index);
-Scenario sweep_scenario(const SweepPlan& plan, const SweepRun& run);
+scenario::Scenario sweep_scenario(const SweepPlan& plan, const SweepRun& run);
 
 /// Runs index `index` into dir/runs/<index>/ (metrics.csv, summary.json, scenario.yaml, ...).
 void run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesystem::path& dir, bool trajectories);
@@ -67,17 +67,17 @@ void run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned
 
 /// Final and time-averaged metrics of one run, and when H settled.
 struct RunStats {
-  MetricsSample final_sample;
+  sim::MetricsSample final_sample;
   double mean_H = 0, mean_A = 0, mean_E = 0, mean_cvt_error_m = 0;
   /// First time after which H stays within tolerance × |H_end − H(0)| of H_end, where H_end is
   /// the mean over the last 10 % of the run (robust to position noise) [s].
   double convergence_time_s = 0;
 };
-RunStats run_stats(const std::vector<MetricsSample>& metrics, double tolerance);
+RunStats run_stats(const std::vector<sim::MetricsSample>& metrics, double tolerance);
 
 /// Reads every run's metrics from dir/runs/ and writes dir/runs.csv (a row per run),
 /// dir/points.csv (mean and spread over seeds per grid point) and dir/<metric>.svg. Throws
 /// ScenarioError listing the missing runs if some have not been run.
 void collect_sweep(const SweepPlan& plan, const std::filesystem::path& dir);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::batch

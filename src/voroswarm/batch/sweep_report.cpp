@@ -10,7 +10,7 @@
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/report/svg.hpp"
 
-namespace voroswarm {
+namespace voroswarm::batch {
 namespace {
 
 // Appends every part (GCC 12 warns falsely on chains of `"literal" + string` temporaries).
@@ -26,24 +26,24 @@ std::string csv_field(const std::string& s) {
   return quoted;
 }
 
-std::string number_or_empty(double v) { return std::isfinite(v) ? format_number(v) : ""; }
+std::string number_or_empty(double v) { return std::isfinite(v) ? scenario::format_number(v) : ""; }
 
 constexpr const char* kStatNames[] = {"final_H", "final_A", "final_E", "final_cvt_error",
                                       "mean_H", "mean_A", "mean_E", "mean_cvt_error", "convergence_time"};
 
 std::vector<double> stat_values(const RunStats& s) {
-  const MetricsSample& f = s.final_sample;
+  const sim::MetricsSample& f = s.final_sample;
   return {f.H, f.A, f.E.value_or(std::nan("")), f.cvt_error_m, s.mean_H, s.mean_A, s.mean_E, s.mean_cvt_error_m,
           s.convergence_time_s};
 }
 
 struct Collected {
   SweepRun run;
-  std::vector<MetricsSample> metrics;
+  std::vector<sim::MetricsSample> metrics;
   std::vector<double> stats;  ///< stat_values of the run, in kStatNames order
 };
 
-double metric_value(const MetricsSample& m, const std::string& name) {
+double metric_value(const sim::MetricsSample& m, const std::string& name) {
   if (name == "H") return m.H;
   if (name == "A") return m.A;
   if (name == "E") return m.E.value_or(std::nan(""));
@@ -93,11 +93,11 @@ std::string points_table(const SweepPlan& plan, const std::vector<Collected>& ru
 }
 
 // One line: the mean over its runs of the metric at each sample time.
-Series mean_curve(const std::vector<const Collected*>& group, const std::string& metric, std::string label) {
-  Series s{std::move(label), {}, {}, ""};
+report::Series mean_curve(const std::vector<const Collected*>& group, const std::string& metric, std::string label) {
+  report::Series s{std::move(label), {}, {}, ""};
   std::size_t samples = group.front()->metrics.size();
   for (const Collected* c : group) samples = std::min(samples, c->metrics.size());
-  for (std::size_t k : thinned_indices(samples, 300)) {
+  for (std::size_t k : report::thinned_indices(samples, 300)) {
     double sum = 0;
     for (const Collected* c : group) sum += metric_value(c->metrics[k], metric);
     s.x.push_back(group.front()->metrics[k].t_s);
@@ -113,12 +113,12 @@ std::string metric_figure(const SweepPlan& plan, const std::vector<Collected>& r
   const std::size_t rows = panel_axes.size() > 0 ? plan.axes[panel_axes[0]].values.size() : 1;
   const std::size_t cols = panel_axes.size() > 1 ? plan.axes[panel_axes[1]].values.size() : 1;
   const double w = 330, h = 240;
-  SvgDocument doc(w * static_cast<double>(cols), h * static_cast<double>(rows) + 30);
-  doc.text(w * static_cast<double>(cols) / 2, 20, metric + " against time, mean over " + std::to_string(plan.seeds.size()) + " seeds", 15,
-           "middle");
+  report::SvgDocument doc(w * static_cast<double>(cols), h * static_cast<double>(rows) + 30);
+  doc.text(w * static_cast<double>(cols) / 2, 20,
+           metric + " against time, mean over " + std::to_string(plan.seeds.size()) + " seeds", 15, "middle");
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t c = 0; c < cols; ++c) {
-      Chart chart{"", "t [s]", metric, {}};
+      report::Chart chart{"", "t [s]", metric, {}};
       for (std::size_t k = 0; k < panel_axes.size(); ++k) {
         const SweepAxis& axis = plan.axes[panel_axes[k]];
         append(chart.title, k ? ", " : "", axis.key, " = ", axis.values[k == 0 ? r : c]);
@@ -156,17 +156,18 @@ void collect_sweep(const SweepPlan& plan, const std::filesystem::path& dir) {
       if (++missing_count <= 20) append(missing, missing.empty() ? "" : " ", std::to_string(k));
       continue;
     }
-    Collected c{sweep_run(plan, k), read_metrics_csv(metrics), {}};
+    Collected c{sweep_run(plan, k), report::read_metrics_csv(metrics), {}};
     c.stats = stat_values(run_stats(c.metrics, plan.convergence_tolerance));
     runs.push_back(std::move(c));
   }
   if (missing_count > 0)
-    throw ScenarioError("sweep: " + std::to_string(missing_count) + " of " + std::to_string(plan.run_count()) +
+    throw scenario::ScenarioError("sweep: " + std::to_string(missing_count) + " of " + std::to_string(plan.run_count()) +
                         " runs have no metrics.csv in " + (dir / "runs").string() + " (" + missing +
                         (missing_count > 20 ? " ..." : "") + "); run them with --index first");
-  write_text_file(dir / "runs.csv", runs_table(plan, runs));
-  write_text_file(dir / "points.csv", points_table(plan, runs));
-  for (const std::string& metric : plan.plot_metrics) write_text_file(dir / (metric + ".svg"), metric_figure(plan, runs, metric));
+  report::write_text_file(dir / "runs.csv", runs_table(plan, runs));
+  report::write_text_file(dir / "points.csv", points_table(plan, runs));
+  for (const std::string& metric : plan.plot_metrics)
+    report::write_text_file(dir / (metric + ".svg"), metric_figure(plan, runs, metric));
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::batch

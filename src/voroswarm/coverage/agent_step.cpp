@@ -3,9 +3,9 @@
 #include <cmath>
 #include <limits>
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 
-TargetKind choose_target(const CellMoments& density_moments, const CellMoments& area_moments, Vec2& target_W) {
+TargetKind choose_target(const density::CellMoments& density_moments, const density::CellMoments& area_moments, Vec2& target_W) {
   if (density_moments.mass > std::numeric_limits<double>::min()) {
     target_W = density_moments.centroid_W();
     if (target_W.allFinite()) return TargetKind::density_centroid;
@@ -18,11 +18,11 @@ TargetKind choose_target(const CellMoments& density_moments, const CellMoments& 
   return TargetKind::none;
 }
 
-CoverageCommand command_for_cell(const CoverageProblem& problem, const Vec2& p_W, const Cell& cell) {
+CoverageCommand command_for_cell(const CoverageProblem& problem, const Vec2& p_W, const geometry::Cell& cell) {
   CoverageCommand command;
   command.target_W = p_W;
   if (cell.empty()) return command;
-  const auto [density, area] = density_and_area_moments(cell, *problem.density, false);
+  const auto [density, area] = density::density_and_area_moments(cell, *problem.density, false);
   command.mass = density.mass;
   command.area_m2 = area.mass;
   command.target = choose_target(density, area, command.target_W);
@@ -30,9 +30,10 @@ CoverageCommand command_for_cell(const CoverageProblem& problem, const Vec2& p_W
   return command;
 }
 
-CoverageCommand agent_step(const CoverageProblem& problem, const LocalView& view, CellWorkspace& workspace, Cell& cell) {
-  build_cell(*problem.domain, view.self_id, view.p_W, view.neighbours, problem.range_m, workspace, cell);
+CoverageCommand agent_step(const CoverageProblem& problem, const LocalView& view, geometry::CellWorkspace& workspace,
+                           geometry::Cell& cell) {
+  geometry::build_cell(*problem.domain, view.self_id, view.p_W, view.neighbours, problem.range_m, workspace, cell);
   return command_for_cell(problem, view.p_W, cell);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

@@ -8,7 +8,7 @@
 #include "voroswarm/density/moments.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 
 /// Everything agent i knows at a tick: its own position estimate and the neighbours it heard,
 /// each with the velocity it announced and the time it said so (parallel arrays).
@@ -16,7 +16,7 @@ struct LocalView {
   std::int32_t self_id = 0;
   Vec2 p_W = Vec2::Zero();                     ///< own position estimate, world frame [m]
   double t_s = 0.0;                            ///< time of that estimate [s]
-  std::vector<NeighbourPosition> neighbours;   ///< last known neighbour positions, world frame [m]
+  std::vector<geometry::NeighbourPosition> neighbours;   ///< last known neighbour positions, world frame [m]
   std::vector<Vec2> neighbour_velocities_W;    ///< the velocity each announced [m/s]
   std::vector<double> neighbour_stamps_s;      ///< when each sent what is known of it [s]
 };
@@ -37,20 +37,21 @@ struct CoverageCommand {
 
 /// The coverage mission as every agent knows it.
 struct CoverageProblem {
-  const ConvexPolygon* domain = nullptr;
-  const Density* density = nullptr;
-  double range_m = kUnlimitedRange;
+  const geometry::ConvexPolygon* domain = nullptr;
+  const density::Density* density = nullptr;
+  double range_m = geometry::kUnlimitedRange;
   ControlLawParams law;
 };
 
 /// Target point of a cell: its density centroid when the density mass is a normal positive
 /// number, else its area centroid (so agents where φ vanishes still spread out), else none.
-TargetKind choose_target(const CellMoments& density_moments, const CellMoments& area_moments, Vec2& target_W);
+TargetKind choose_target(const density::CellMoments& density_moments, const density::CellMoments& area_moments, Vec2& target_W);
 
 /// One agent's tick. `cell` and `workspace` are the agent's reusable buffers.
-CoverageCommand agent_step(const CoverageProblem& problem, const LocalView& view, CellWorkspace& workspace, Cell& cell);
+CoverageCommand agent_step(const CoverageProblem& problem, const LocalView& view, geometry::CellWorkspace& workspace,
+                           geometry::Cell& cell);
 
 /// The same from a cell already built (the simulator's fast path builds all cells at once).
-CoverageCommand command_for_cell(const CoverageProblem& problem, const Vec2& p_W, const Cell& cell);
+CoverageCommand command_for_cell(const CoverageProblem& problem, const Vec2& p_W, const geometry::Cell& cell);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 
 ControlLaw parse_control_law(std::string_view name) {
   if (name == "lloyd") return ControlLaw::lloyd;
@@ -41,4 +41,4 @@ Vec2 coverage_velocity(const Vec2& p_W, const Vec2& target_W, const ControlLawPa
   return saturate(gain * error, params.max_speed);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

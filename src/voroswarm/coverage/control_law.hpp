@@ -9,7 +9,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 
 enum class ControlLaw { lloyd, smooth };
 
@@ -36,4 +36,4 @@ Vec2 coverage_velocity(const Vec2& p_W, const Vec2& target_W, const ControlLawPa
 /// u scaled down, direction kept, so that ‖u‖ <= max_speed.
 Vec2 saturate(const Vec2& u, double max_speed);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

@@ -7,25 +7,25 @@
 #include "voroswarm/density/moments.hpp"
 #include "voroswarm/geometry/team_cells.hpp"
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 namespace {
 
-Cell domain_as_cell(const ConvexPolygon& domain) {
-  Cell cell;
+geometry::Cell domain_as_cell(const geometry::ConvexPolygon& domain) {
+  geometry::Cell cell;
   Vec2 mean = Vec2::Zero();
   for (const Vec2& v : domain.vertices()) mean += v;
   cell.center_W = mean / static_cast<double>(domain.size());
-  cell.radius_m = kUnlimitedRange;
+  cell.radius_m = geometry::kUnlimitedRange;
   cell.vertices_W = domain.vertices();
-  cell.labels.assign(domain.size(), kDomainEdge);
+  cell.labels.assign(domain.size(), geometry::kDomainEdge);
   return cell;
 }
 
 }  // namespace
 
-CoverageObserver::CoverageObserver(const ConvexPolygon& domain, const Density& density, double range_m)
+CoverageObserver::CoverageObserver(const geometry::ConvexPolygon& domain, const density::Density& density, double range_m)
     : domain_(domain), density_(density), range_m_(range_m) {
-  domain_mass_ = cell_moments(domain_as_cell(domain), density, false).mass;
+  domain_mass_ = density::cell_moments(domain_as_cell(domain), density, false).mass;
 }
 
 const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> positions_W) {
@@ -34,27 +34,27 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
   m.H = m.A = m.cvt_error_m = 0.0;
   m.E.reset();
   m.agents.assign(n, AgentCellSummary{});  // keeps its capacity between calls
-  build_team_cells(domain_, positions_W, kUnlimitedRange, team_workspace_, unlimited_);
+  geometry::build_team_cells(domain_, positions_W, geometry::kUnlimitedRange, team_workspace_, unlimited_);
   const bool limited = std::isfinite(range_m_);
   if (limited) build_team_cells(domain_, positions_W, range_m_, team_workspace_, limited_);
-  const std::vector<Cell>& covered = limited ? limited_ : unlimited_;
+  const std::vector<geometry::Cell>& covered = limited ? limited_ : unlimited_;
 
   double covered_mass = 0.0, covered_area = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     // eq. (3.1): polar moment of the unlimited cell about the agent.
-    DensityAndArea unlimited_moments;
+    density::DensityAndArea unlimited_moments;
     if (!unlimited_[i].empty()) {
-      unlimited_moments = density_and_area_moments(unlimited_[i], density_, true);
+      unlimited_moments = density::density_and_area_moments(unlimited_[i], density_, true);
       m.H -= unlimited_moments.density.polar_moment_about(positions_W[i]);
     }
-    const Cell& cell = covered[i];
+    const geometry::Cell& cell = covered[i];
     AgentCellSummary& agent = m.agents[i];
     agent.empty = cell.empty();
     agent.centroid_W = positions_W[i];
     if (agent.empty) continue;
-    const DensityAndArea moments = limited ? density_and_area_moments(cell, density_, false) : unlimited_moments;
-    const CellMoments& mass = moments.density;
-    const CellMoments& area = moments.area;
+    const density::DensityAndArea moments = limited ? density_and_area_moments(cell, density_, false) : unlimited_moments;
+    const density::CellMoments& mass = moments.density;
+    const density::CellMoments& area = moments.area;
     agent.area_m2 = area.mass;
     agent.mass = mass.mass;
     choose_target(mass, area, agent.centroid_W);
@@ -67,4 +67,4 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
   return m;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

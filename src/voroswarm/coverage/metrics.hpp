@@ -14,7 +14,7 @@
 #include "voroswarm/geometry/convex_polygon.hpp"
 #include "voroswarm/geometry/team_cells.hpp"
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 
 struct AgentCellSummary {
   double area_m2 = 0.0;
@@ -34,19 +34,19 @@ struct CoverageMetrics {
 /// Reusable observer: keeps its cell buffers between calls, and ∫_Q φ, which does not change.
 class CoverageObserver {
  public:
-  CoverageObserver(const ConvexPolygon& domain, const Density& density, double range_m);
+  CoverageObserver(const geometry::ConvexPolygon& domain, const density::Density& density, double range_m);
 
   const CoverageMetrics& evaluate(std::span<const Vec2> positions_W);
   double domain_mass() const { return domain_mass_; }
 
  private:
-  ConvexPolygon domain_;
-  Density density_;
+  geometry::ConvexPolygon domain_;
+  density::Density density_;
   double range_m_;
   double domain_mass_ = 0.0;
-  std::vector<Cell> unlimited_, limited_;
-  TeamCellsWorkspace team_workspace_;
+  std::vector<geometry::Cell> unlimited_, limited_;
+  geometry::TeamCellsWorkspace team_workspace_;
   CoverageMetrics metrics_;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::density {
 namespace {
 
 void require(bool ok, const std::string& what) {
@@ -59,4 +59,4 @@ double Density::operator()(const Vec2& q_W) const {
   return value;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::density

@@ -7,7 +7,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::density {
 
 class Gaussian {
  public:
@@ -49,4 +49,4 @@ struct Density {
   double operator()(const Vec2& q_W) const;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::density

@@ -26,7 +26,7 @@
 #include "voroswarm/density/internal/gaussian_moments.hpp"
 #include "voroswarm/density/moments.hpp"
 
-namespace voroswarm {
+namespace voroswarm::density {
 namespace {
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;  // m0, m1x, m1y, A, B, C
@@ -222,7 +222,7 @@ double distance_to_segment(const Vec2& q, const Vec2& a, const Vec2& b) {
 }
 
 // Lower bound on the distance, in standard deviations, from the Gaussian centre to the boundary.
-double boundary_clearance_sigmas(const Cell& cell, const Gaussian& gaussian) {
+double boundary_clearance_sigmas(const geometry::Cell& cell, const Gaussian& gaussian) {
   const Eigen::Matrix2d& L_inv = gaussian.cholesky_inverse();
   const Vec2& mu = gaussian.mean_W();
   if (cell.full_disk) return std::abs((mu - cell.center_W).norm() - cell.radius_m) / gaussian.sigma_max();
@@ -246,7 +246,7 @@ double boundary_clearance_sigmas(const Cell& cell, const Gaussian& gaussian) {
 // route would subtract terms of size (1 + ‖u_o‖²)·m0 to leave one of size diam_u²·m0; with
 // panels >= diam_u · max(1, ρ_max) the integrand varies by at most e-fold across a panel and the
 // rule is exact to rounding.
-double fan_polar_moment(const Cell& cell, const Vec2& w, const Eigen::Matrix2d& L_inv, const Eigen::Matrix2d& LtL,
+double fan_polar_moment(const geometry::Cell& cell, const Vec2& w, const Eigen::Matrix2d& L_inv, const Eigen::Matrix2d& LtL,
                         int panels) {
   const auto& x = Legendre<8>::x();
   const auto& wt = Legendre<8>::w();
@@ -284,9 +284,10 @@ double fan_polar_moment(const Cell& cell, const Vec2& w, const Eigen::Matrix2d& 
   for (std::size_t k = 0; k < cell.piece_count(); ++k) {
     const Vec2 a = cell.piece_start(k) - cell.center_W, b = cell.piece_end(k) - cell.center_W;
     if (cell.is_arc(k)) {
-      total += sector(std::atan2(a.y(), a.x()), arc_sweep(cell, k));
+      total += sector(std::atan2(a.y(), a.x()), geometry::arc_sweep(cell, k));
     } else {
-      total += cross(a, b) * square(panels, panels, [&](double s, double t) { return s * integrand(s * ((1.0 - t) * a + t * b)); });
+      total +=
+          cross(a, b) * square(panels, panels, [&](double s, double t) { return s * integrand(s * ((1.0 - t) * a + t * b)); });
     }
   }
   return total;
@@ -296,14 +297,14 @@ double fan_polar_moment(const Cell& cell, const Vec2& w, const Eigen::Matrix2d& 
 
 namespace internal {
 
-double cell_reach(const Cell& cell) {
+double cell_reach(const geometry::Cell& cell) {
   if (cell.has_arcs()) return cell.radius_m;
   double reach_sq = 0.0;
   for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - cell.center_W).squaredNorm());
   return std::sqrt(reach_sq);
 }
 
-CellMoments gaussian_moments(const Cell& cell, double reach_m, const Gaussian& gaussian, bool with_polar) {
+CellMoments gaussian_moments(const geometry::Cell& cell, double reach_m, const Gaussian& gaussian, bool with_polar) {
   CellMoments out;
   out.origin_W = cell.center_W;
   if (cell.empty() || gaussian.weight() == 0.0) return out;
@@ -314,7 +315,7 @@ CellMoments gaussian_moments(const Cell& cell, double reach_m, const Gaussian& g
   if (coarse_clearance > kUnderflow) return out;
   if (!far) {
     const double clearance = boundary_clearance_sigmas(cell, gaussian);
-    const bool centre_inside = cell_contains(cell, gaussian.mean_W());
+    const bool centre_inside = geometry::cell_contains(cell, gaussian.mean_W());
     if (!centre_inside && clearance > kUnderflow) return out;
     far = !centre_inside && clearance >= kFarBoundary;
   }
@@ -334,7 +335,7 @@ CellMoments gaussian_moments(const Cell& cell, double reach_m, const Gaussian& g
     for (std::size_t k = 0; k < cell.piece_count(); ++k) {
       if (cell.is_arc(k)) {
         const Vec2 from = cell.piece_start(k) - cell.center_W;
-        const double sweep = arc_sweep(cell, k);
+        const double sweep = geometry::arc_sweep(cell, k);
         add_arc(u_centre, e0, e1, std::atan2(from.y(), from.x()), sweep, far, radius_u * sweep, rho_max, acc);
       } else {
         // Vertices as u_centre + L⁻¹(q − o): every vertex shares the one rounding of u_centre
@@ -376,8 +377,8 @@ CellMoments gaussian_moments(const Cell& cell, double reach_m, const Gaussian& g
 
 }  // namespace internal
 
-CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool with_polar) {
+CellMoments gaussian_moments(const geometry::Cell& cell, const Gaussian& gaussian, bool with_polar) {
   return internal::gaussian_moments(cell, internal::cell_reach(cell), gaussian, with_polar);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::density

@@ -3,7 +3,7 @@
 #include "voroswarm/density/internal/gaussian_moments.hpp"
 #include "voroswarm/density/internal/taylor_moments.hpp"
 
-namespace voroswarm {
+namespace voroswarm::density {
 
 CellMoments& CellMoments::operator+=(const CellMoments& other) {
   mass += other.mass;
@@ -24,11 +24,11 @@ double CellMoments::polar_moment_about(const Vec2& z_W) const {
   return second - 2.0 * shift.dot(first) + shift.squaredNorm() * mass;
 }
 
-CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar) {
+CellMoments cell_moments(const geometry::Cell& cell, const Density& density, bool with_polar) {
   return density_and_area_moments(cell, density, with_polar).density;
 }
 
-DensityAndArea density_and_area_moments(const Cell& cell, const Density& density, bool with_polar) {
+DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Density& density, bool with_polar) {
   if (density.gaussians.empty() || cell.empty()) {
     DensityAndArea out{.density = {}, .area = uniform_moments(cell)};
     out.density = out.area;
@@ -50,4 +50,4 @@ DensityAndArea density_and_area_moments(const Cell& cell, const Density& density
   return out;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::density

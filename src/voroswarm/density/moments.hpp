@@ -6,7 +6,7 @@
 #include "voroswarm/density/density.hpp"
 #include "voroswarm/geometry/cell.hpp"
 
-namespace voroswarm {
+namespace voroswarm::density {
 
 /// Moments taken about a reference point o (the cell's centre), which keeps them well conditioned.
 struct CellMoments {
@@ -25,20 +25,20 @@ struct CellMoments {
 };
 
 /// φ ≡ weight over the cell, in closed form.
-CellMoments uniform_moments(const Cell& cell, double weight = 1.0);
+CellMoments uniform_moments(const geometry::Cell& cell, double weight = 1.0);
 /// One Gaussian component over the cell (edges exact with erf and Owen's T, arcs by adaptive
 /// Gauss–Kronrod). Without with_polar, `second` is left 0 (the control law needs only M and C).
-CellMoments gaussian_moments(const Cell& cell, const Gaussian& gaussian, bool with_polar = true);
+CellMoments gaussian_moments(const geometry::Cell& cell, const Gaussian& gaussian, bool with_polar = true);
 /// The whole density: uniform part plus every Gaussian. Gaussians that are smooth across the cell
 /// (cells small against σ) share one Taylor expansion with a proven error bound below 1e-12
 /// relative (internal/taylor_moments.hpp); the rest take the exact kernel.
-CellMoments cell_moments(const Cell& cell, const Density& density, bool with_polar = true);
+CellMoments cell_moments(const geometry::Cell& cell, const Density& density, bool with_polar = true);
 
 struct DensityAndArea {
   CellMoments density;  ///< cell_moments(cell, density, with_polar)
   CellMoments area;     ///< uniform_moments(cell), to rounding (polar part only with_polar)
 };
 /// Both at once: the small-cell path gets the area moments for free.
-DensityAndArea density_and_area_moments(const Cell& cell, const Density& density, bool with_polar);
+DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Density& density, bool with_polar);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::density

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <utility>
 
-namespace voroswarm::internal {
+namespace voroswarm::density::internal {
 namespace {
 
 constexpr int kMaxNodes = kMaxMonomialDegree / 2 + 1;
@@ -147,7 +147,7 @@ void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to
 
 }  // namespace
 
-void monomial_moments(const Cell& cell, int degree, MonomialTable& moments) {
+void monomial_moments(const geometry::Cell& cell, int degree, MonomialTable& moments) {
   const auto count = static_cast<std::size_t>(monomial_count(degree));
   PairTable lanes;  // every piece adds into these; zeroed as bytes (a loop of Pair stores costs more)
   std::memset(static_cast<void*>(lanes.data()), 0, count * sizeof(Pair));
@@ -157,7 +157,7 @@ void monomial_moments(const Cell& cell, int degree, MonomialTable& moments) {
   for (std::size_t k = 0; !cell.empty() && k < cell.piece_count(); ++k) {
     const Vec2 a = cell.piece_start(k) - cell.center_W, b = cell.piece_end(k) - cell.center_W;
     if (cell.is_arc(k)) {
-      add_sector_of_degree(degree, r, a, b, arc_sweep(cell, k), lanes, kDegrees);
+      add_sector_of_degree(degree, r, a, b, geometry::arc_sweep(cell, k), lanes, kDegrees);
     } else {
       add_triangle_of_degree(degree, a, b, lanes, kDegrees);
     }
@@ -165,4 +165,4 @@ void monomial_moments(const Cell& cell, int degree, MonomialTable& moments) {
   for (std::size_t k = 0; k < count; ++k) moments[k] = (lanes[k](0) + lanes[k](1)) * kInverseDegreePlusTwo[k];
 }
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::density::internal

@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <utility>
 
-namespace voroswarm::internal {
+namespace voroswarm::density::internal {
 namespace {
 
 constexpr double kMaxReachSqPerArea = 1e3;  // R² / A above this: slivers lose digits in M_ij
@@ -141,7 +141,7 @@ Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
 
 }  // namespace
 
-TaylorMixture::TaylorMixture(const Cell& cell, double reach_m, const Density& density, bool with_polar) {
+TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const Density& density, bool with_polar) {
   moments_.origin_W = area_.origin_W = cell.center_W;
   if (density.gaussians.empty() || cell.empty()) return;
   // The polar bound needs the area before the degree is chosen; otherwise M_00 gives it after.
@@ -211,4 +211,4 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
   }
 }
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::density::internal

@@ -6,9 +6,9 @@
 
 #include "voroswarm/density/moments.hpp"
 
-namespace voroswarm {
+namespace voroswarm::density {
 
-CellMoments uniform_moments(const Cell& cell, double weight) {
+CellMoments uniform_moments(const geometry::Cell& cell, double weight) {
   CellMoments m;
   m.origin_W = cell.center_W;
   if (cell.full_disk) {
@@ -23,7 +23,7 @@ CellMoments uniform_moments(const Cell& cell, double weight) {
     const Vec2 b = cell.piece_end(k) - cell.center_W;
     if (cell.is_arc(k)) {
       const double r2 = cell.radius_m * cell.radius_m;
-      const double sweep = arc_sweep(cell, k);
+      const double sweep = geometry::arc_sweep(cell, k);
       m.mass += 0.5 * r2 * sweep;
       m.first += (r2 / 3.0) * Vec2(b.y() - a.y(), a.x() - b.x());
       m.second += 0.25 * r2 * r2 * sweep;
@@ -38,4 +38,4 @@ CellMoments uniform_moments(const Cell& cell, double weight) {
   return m;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::density

@@ -11,7 +11,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 inline constexpr std::int32_t kDomainEdge = -1;  ///< piece lies on ∂Q
 inline constexpr std::int32_t kArcPiece = -2;    ///< piece is a CCW arc of ∂B(center, radius)
@@ -48,4 +48,4 @@ double arc_sweep(const Cell& cell, std::size_t k);
 /// (The cell is convex, so the half-planes of the pieces it kept and the disk define it.)
 bool cell_contains(const Cell& cell, const Vec2& q_W);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 namespace {
 
 std::string describe(std::size_t index, const Vec2& v) {
@@ -113,4 +113,4 @@ double ConvexPolygon::signed_distance(const Vec2& q_W) const {
   return inside;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

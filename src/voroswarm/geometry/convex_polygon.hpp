@@ -6,7 +6,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 class ConvexPolygon {
  public:
@@ -44,4 +44,4 @@ class ConvexPolygon {
   double shortest_edge_sq_m2_ = std::numeric_limits<double>::infinity();
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

@@ -9,7 +9,7 @@
 
 #include "voroswarm/geometry/internal/clip_polygon.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 struct CellWorkspace::Buffers {
   internal::ClipPolygon polygon;
@@ -80,4 +80,4 @@ bool cell_contains(const Cell& cell, const Vec2& q_W) {
   return !arcs || (q_W - cell.center_W).norm() <= cell.radius_m;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

@@ -10,7 +10,7 @@
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 struct NeighbourPosition {
   std::int32_t id = 0;       ///< the neighbour's agent id (labels the bisector edge)
@@ -44,4 +44,4 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
                 std::span<const NeighbourPosition> neighbours, double range_m, CellWorkspace& workspace,
                 Cell& cell);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

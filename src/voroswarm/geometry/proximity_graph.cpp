@@ -4,7 +4,7 @@
 
 #include "voroswarm/geometry/team_cells.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 std::vector<GraphEdge> shared_edge_graph(std::span<const Cell> cells) {
   std::vector<GraphEdge> edges;
@@ -35,4 +35,4 @@ std::vector<GraphEdge> limited_delaunay_graph(const ConvexPolygon& domain, std::
   return shared_edge_graph(cells);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

@@ -8,7 +8,7 @@
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 using GraphEdge = std::pair<std::int32_t, std::int32_t>;  ///< (i, j) with i < j
 
@@ -25,4 +25,4 @@ std::vector<GraphEdge> delaunay_graph(const ConvexPolygon& domain, std::span<con
 std::vector<GraphEdge> limited_delaunay_graph(const ConvexPolygon& domain, std::span<const Vec2> positions_W,
                                               double R_m);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

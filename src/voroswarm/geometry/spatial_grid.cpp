@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 namespace {
 
 struct Box {
@@ -72,4 +72,4 @@ std::int64_t SpatialGrid::row_of(const Vec2& q_W) const {
   return std::clamp<std::int64_t>(r, 0, rows_ - 1);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

@@ -10,7 +10,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 class SpatialGrid {
  public:
@@ -107,4 +107,4 @@ class SpatialGrid {
   std::vector<std::uint32_t> bucket_;  // scratch of rebuild(): the bucket of each caller's point
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

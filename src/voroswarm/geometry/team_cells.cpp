@@ -10,7 +10,7 @@
 #include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 namespace {
 
@@ -169,4 +169,4 @@ void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> posit
                        [&](std::size_t j) { __builtin_prefetch(base + j * results.stride_bytes, 1); });
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

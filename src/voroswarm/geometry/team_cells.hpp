@@ -10,7 +10,7 @@
 #include "voroswarm/geometry/convex_polygon.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 
 /// Buffers a team computation reuses from call to call: the spatial grid, about 26 bytes per agent.
 /// A loop that passes the same workspace every step maps no new memory after the first.
@@ -53,4 +53,4 @@ void fill_from_team_cells(const ConvexPolygon& domain, std::span<const Vec2> pos
       PerAgentResults{results.data(), sizeof(Result)});
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

@@ -8,38 +8,40 @@
 #include "voroswarm/scenario/number_text.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::report {
 
-void write_metrics_csv(std::ostream& out, const std::vector<MetricsSample>& metrics) {
+void write_metrics_csv(std::ostream& out, const std::vector<sim::MetricsSample>& metrics) {
   out << "t,H,A,E,cvt_error,alive\n";
-  for (const MetricsSample& m : metrics)
-    out << format_number(m.t_s) << ',' << format_number(m.H) << ',' << format_number(m.A) << ','
-        << (m.E ? format_number(*m.E) : "") << ',' << format_number(m.cvt_error_m) << ',' << m.alive << '\n';
+  for (const sim::MetricsSample& m : metrics)
+    out << scenario::format_number(m.t_s) << ',' << scenario::format_number(m.H) << ',' << scenario::format_number(m.A) << ','
+        << (m.E ? scenario::format_number(*m.E) : "") << ',' << scenario::format_number(m.cvt_error_m) << ',' << m.alive << '\n';
 }
 
-std::vector<MetricsSample> read_metrics_csv(const std::filesystem::path& path) {
+std::vector<sim::MetricsSample> read_metrics_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw ScenarioError(path.string() + ": cannot open file");
+  if (!in) throw scenario::ScenarioError(path.string() + ": cannot open file");
   std::string line;
   std::getline(in, line);
-  if (line != "t,H,A,E,cvt_error,alive") throw ScenarioError(path.string() + ":1: expected the header t,H,A,E,cvt_error,alive");
-  std::vector<MetricsSample> out;
+  if (line != "t,H,A,E,cvt_error,alive")
+    throw scenario::ScenarioError(path.string() + ":1: expected the header t,H,A,E,cvt_error,alive");
+  std::vector<sim::MetricsSample> out;
   for (std::size_t number = 2; std::getline(in, line); ++number) {
     std::vector<std::string> f;
     std::istringstream cells(line);
     for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
     try {
       if (f.size() != 6) throw std::invalid_argument("fields");
-      MetricsSample m;
+      sim::MetricsSample m;
       m.t_s = std::stod(f[0]), m.H = std::stod(f[1]), m.A = std::stod(f[2]);
       if (!f[3].empty()) m.E = std::stod(f[3]);
       m.cvt_error_m = std::stod(f[4]), m.alive = std::stoi(f[5]);
       out.push_back(m);
     } catch (const std::exception&) {
-      throw ScenarioError(path.string() + ":" + std::to_string(number) + ": expected 6 numeric fields, got '" + line + "'");
+      throw scenario::ScenarioError(path.string() + ":" + std::to_string(number) + ": expected 6 numeric fields, got '" + line +
+                                    "'");
     }
   }
   return out;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

@@ -7,13 +7,13 @@
 
 #include "voroswarm/sim/run.hpp"
 
-namespace voroswarm {
+namespace voroswarm::report {
 
 /// The CSV header and one row per sample; E is empty when the range is unlimited.
-void write_metrics_csv(std::ostream& out, const std::vector<MetricsSample>& metrics);
+void write_metrics_csv(std::ostream& out, const std::vector<sim::MetricsSample>& metrics);
 
 /// Reads a file written by write_metrics_csv; throws ScenarioError naming the file and line of a
 /// bad row.
-std::vector<MetricsSample> read_metrics_csv(const std::filesystem::path& path);
+std::vector<sim::MetricsSample> read_metrics_csv(const std::filesystem::path& path);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

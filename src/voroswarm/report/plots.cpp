@@ -8,11 +8,11 @@
 #include "voroswarm/geometry/team_cells.hpp"
 #include "voroswarm/report/svg.hpp"
 
-namespace voroswarm {
+namespace voroswarm::report {
 namespace {
 
-Chart metric_chart(const std::vector<MetricsSample>& metrics, const char* title, const char* y_label,
-                   double (*value)(const MetricsSample&)) {
+Chart metric_chart(const std::vector<sim::MetricsSample>& metrics, const char* title, const char* y_label,
+                   double (*value)(const sim::MetricsSample&)) {
   Series s;
   for (std::size_t k : thinned_indices(metrics.size(), 600)) {
     s.x.push_back(metrics[k].t_s);
@@ -33,7 +33,7 @@ struct MapFrame {
   }
 };
 
-std::string cell_path(const Cell& cell, const MapFrame& f) {
+std::string cell_path(const geometry::Cell& cell, const MapFrame& f) {
   char b[128];
   if (cell.full_disk) {
     std::snprintf(b, sizeof b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"", f.X(cell.center_W.x()), f.Y(cell.center_W.y()),
@@ -45,7 +45,7 @@ std::string cell_path(const Cell& cell, const MapFrame& f) {
     const Vec2& end = cell.piece_end(k);
     if (cell.is_arc(k)) {
       // The world's counter-clockwise arc is counter-clockwise on screen too: SVG sweep-flag 0.
-      const double sweep = arc_sweep(cell, k), r = cell.radius_m * f.scale;
+      const double sweep = geometry::arc_sweep(cell, k), r = cell.radius_m * f.scale;
       std::snprintf(b, sizeof b, " A%.2f %.2f 0 %d 0 ", r, r, sweep > std::numbers::pi ? 1 : 0);
       d += b + f.point(end);
     } else {
@@ -57,21 +57,22 @@ std::string cell_path(const Cell& cell, const MapFrame& f) {
 
 }  // namespace
 
-std::string metrics_svg(const std::vector<MetricsSample>& metrics, const std::string& title) {
+std::string metrics_svg(const std::vector<sim::MetricsSample>& metrics, const std::string& title) {
   SvgDocument doc(900, 640);
   doc.text(450, 18, title, 15, "middle");
-  doc.chart(metric_chart(metrics, "H (3.1)", "H", [](const MetricsSample& m) { return m.H; }), 0, 25, 450, 300);
-  doc.chart(metric_chart(metrics, "A (3.2)", "A", [](const MetricsSample& m) { return m.A; }), 450, 25, 450, 300);
+  doc.chart(metric_chart(metrics, "H (3.1)", "H", [](const sim::MetricsSample& m) { return m.H; }), 0, 25, 450, 300);
+  doc.chart(metric_chart(metrics, "A (3.2)", "A", [](const sim::MetricsSample& m) { return m.A; }), 450, 25, 450, 300);
   doc.chart(metric_chart(metrics, "E (3.3)", "E",
-                         [](const MetricsSample& m) { return m.E.value_or(std::numeric_limits<double>::quiet_NaN()); }),
+                         [](const sim::MetricsSample& m) { return m.E.value_or(std::numeric_limits<double>::quiet_NaN()); }),
             0, 330, 450, 300);
-  doc.chart(metric_chart(metrics, "CVT error (5.14)", "sum |p - C| [m]", [](const MetricsSample& m) { return m.cvt_error_m; }),
-            450, 330, 450, 300);
+  doc.chart(
+      metric_chart(metrics, "CVT error (5.14)", "sum |p - C| [m]", [](const sim::MetricsSample& m) { return m.cvt_error_m; }),
+      450, 330, 450, 300);
   return doc.str();
 }
 
-std::string cells_svg(const Scenario& scenario, const RunResult& result, const std::string& title) {
-  const ConvexPolygon& q = scenario.coverage.domain;
+std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title) {
+  const geometry::ConvexPolygon& q = scenario.coverage.domain;
   Vec2 lo = q.vertex(0), hi = q.vertex(0);
   for (const Vec2& v : q.vertices()) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
   const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y());
@@ -81,8 +82,8 @@ std::string cells_svg(const Scenario& scenario, const RunResult& result, const s
   std::string outline = "<path d=\"M" + f.point(q.vertex(0));
   for (std::size_t k = 1; k < q.size(); ++k) outline += " L" + f.point(q.vertex(k));
   doc.add(outline + " Z\" fill=\"#f7f7f7\" stroke=\"#222\" stroke-width=\"1.5\"/>");
-  std::vector<Cell> cells;
-  build_team_cells(q, result.final_W, scenario.coverage.range_m, cells);
+  std::vector<geometry::Cell> cells;
+  geometry::build_team_cells(q, result.final_W, scenario.coverage.range_m, cells);
   for (std::size_t i = 0; i < cells.size(); ++i)
     if (!cells[i].empty())
       doc.add(cell_path(cells[i], f) + " fill=\"" + palette_color(i) + "\" fill-opacity=\"0.18\" stroke=\"" + palette_color(i) +
@@ -91,7 +92,8 @@ std::string cells_svg(const Scenario& scenario, const RunResult& result, const s
   char b[160];
   for (std::size_t i = 0; i < result.tracks_W.size(); ++i) {
     std::string d;
-    for (std::size_t k : thinned_indices(result.tracks_W[i].size(), 600)) d += (d.empty() ? "M" : " L") + f.point(result.tracks_W[i][k]);
+    for (std::size_t k : thinned_indices(result.tracks_W[i].size(), 600))
+      d += (d.empty() ? "M" : " L") + f.point(result.tracks_W[i][k]);
     if (!d.empty()) doc.add("<path d=\"" + d + "\" fill=\"none\" stroke=\"" + palette_color(i) + "\" stroke-width=\"1\"/>");
     std::snprintf(b, sizeof b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"none\" stroke=\"%s\"/>",
                   f.X(result.initial_W[i].x()), f.Y(result.initial_W[i].y()), dot, palette_color(i).c_str());
@@ -106,4 +108,4 @@ std::string cells_svg(const Scenario& scenario, const RunResult& result, const s
   return doc.str();
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

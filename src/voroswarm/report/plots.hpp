@@ -4,13 +4,13 @@
 
 #include "voroswarm/sim/run.hpp"
 
-namespace voroswarm {
+namespace voroswarm::report {
 
 /// H, A, E and the CVT error against time, one panel each.
-std::string metrics_svg(const std::vector<MetricsSample>& metrics, const std::string& title);
+std::string metrics_svg(const std::vector<sim::MetricsSample>& metrics, const std::string& title);
 
 /// The domain, each agent's final limited cell (arcs drawn as arcs), its trajectory, start
 /// (hollow) and end (filled) positions.
-std::string cells_svg(const Scenario& scenario, const RunResult& result, const std::string& title);
+std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

@@ -9,17 +9,17 @@
 #include "voroswarm/report/metrics_csv.hpp"
 #include "voroswarm/report/plots.hpp"
 
-namespace voroswarm {
+namespace voroswarm::report {
 namespace {
 
 std::string positions_csv(const std::vector<Vec2>& p) {
   std::string out = "id,x,y\n";
   for (std::size_t i = 0; i < p.size(); ++i)
-    out += std::to_string(i) + "," + format_number(p[i].x()) + "," + format_number(p[i].y()) + "\n";
+    out += std::to_string(i) + "," + scenario::format_number(p[i].x()) + "," + scenario::format_number(p[i].y()) + "\n";
   return out;
 }
 
-nlohmann::json sample_json(const MetricsSample& m) {
+nlohmann::json sample_json(const sim::MetricsSample& m) {
   return {{"t", m.t_s}, {"H", m.H}, {"A", m.A}, {"E", m.E ? nlohmann::json(*m.E) : nlohmann::json(nullptr)},
           {"cvt_error", m.cvt_error_m}, {"alive", m.alive}};
 }
@@ -34,7 +34,7 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-std::string summary_json(const Scenario& s, const RunResult& r) {
+std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   nlohmann::json out;
   out["version"] = version();
   out["name"] = s.name;
@@ -49,8 +49,8 @@ std::string summary_json(const Scenario& s, const RunResult& r) {
   return out.dump(2) + "\n";
 }
 
-void write_run_outputs(const std::filesystem::path& dir, const Scenario& s, const RunResult& r) {
-  write_text_file(dir / "scenario.yaml", to_yaml(s));
+void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& s, const sim::RunResult& r) {
+  write_text_file(dir / "scenario.yaml", scenario::to_yaml(s));
   std::ostringstream metrics;
   write_metrics_csv(metrics, r.metrics);
   write_text_file(dir / "metrics.csv", metrics.str());
@@ -62,4 +62,4 @@ void write_run_outputs(const std::filesystem::path& dir, const Scenario& s, cons
   write_text_file(dir / "summary.json", summary_json(s, r));
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

@@ -11,13 +11,13 @@
 
 #include "voroswarm/sim/run.hpp"
 
-namespace voroswarm {
+namespace voroswarm::report {
 
 /// The summary as JSON text.
-std::string summary_json(const Scenario& scenario, const RunResult& result);
+std::string summary_json(const scenario::Scenario& scenario, const sim::RunResult& result);
 
 /// Writes everything but trajectories.csv into dir (which must exist).
-void write_run_outputs(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result);
+void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& scenario, const sim::RunResult& result);
 
 /// Writes text to path whole; throws std::runtime_error naming the path when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
@@ -25,4 +25,4 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
 /// Library version ("0.1.0").
 const char* version();
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-namespace voroswarm {
+namespace voroswarm::report {
 namespace {
 
 std::string px(double v) {
@@ -47,7 +47,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
       break;
     }
   std::vector<double> ticks;
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
   return ticks;
 }
 
@@ -99,16 +100,19 @@ void SvgDocument::chart(const Chart& c, double x, double y, double w, double h) 
   add("<rect x=\"" + px(left) + "\" y=\"" + px(top) + "\" width=\"" + px(right - left) + "\" height=\"" + px(bottom - top) +
       "\" fill=\"none\" stroke=\"#444\"/>");
   for (double t : nice_ticks(rx.lo, rx.hi)) {
-    add("<line x1=\"" + px(X(t)) + "\" y1=\"" + px(top) + "\" x2=\"" + px(X(t)) + "\" y2=\"" + px(bottom) + "\" stroke=\"#ddd\"/>");
+    add("<line x1=\"" + px(X(t)) + "\" y1=\"" + px(top) + "\" x2=\"" + px(X(t)) + "\" y2=\"" + px(bottom) +
+        "\" stroke=\"#ddd\"/>");
     text(X(t), bottom + 14, tick_label(t), 10, "middle");
   }
   for (double t : nice_ticks(ry.lo, ry.hi)) {
-    add("<line x1=\"" + px(left) + "\" y1=\"" + px(Y(t)) + "\" x2=\"" + px(right) + "\" y2=\"" + px(Y(t)) + "\" stroke=\"#ddd\"/>");
+    add("<line x1=\"" + px(left) + "\" y1=\"" + px(Y(t)) + "\" x2=\"" + px(right) + "\" y2=\"" + px(Y(t)) +
+        "\" stroke=\"#ddd\"/>");
     text(left - 4, Y(t) + 3, tick_label(t), 10, "end");
   }
   text((left + right) / 2, bottom + 30, c.x_label, 11, "middle");
-  add("<text x=\"" + px(x + 12) + "\" y=\"" + px((top + bottom) / 2) + "\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 " +
-      px(x + 12) + " " + px((top + bottom) / 2) + ")\">" + escaped(c.y_label) + "</text>");
+  add("<text x=\"" + px(x + 12) + "\" y=\"" + px((top + bottom) / 2) +
+      "\" font-size=\"11\" text-anchor=\"middle\" transform=\"rotate(-90 " + px(x + 12) + " " + px((top + bottom) / 2) + ")\">" +
+      escaped(c.y_label) + "</text>");
   for (std::size_t k = 0; k < c.series.size(); ++k) {
     const Series& s = c.series[k];
     const std::string& color = s.color.empty() ? palette_color(k) : s.color;
@@ -136,8 +140,8 @@ void SvgDocument::chart(const Chart& c, double x, double y, double w, double h) 
 
 std::string SvgDocument::str() const {
   return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(width_) + "\" height=\"" + px(height_) + "\" viewBox=\"0 0 " +
-         px(width_) + " " + px(height_) + "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" +
-         body_ + "</svg>\n";
+         px(width_) + " " + px(height_) +
+         "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" + body_ + "</svg>\n";
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace voroswarm {
+namespace voroswarm::report {
 
 struct Series {
   std::string label;
@@ -49,4 +49,4 @@ std::string tick_label(double v);
 /// XML-escaped text.
 std::string escaped(const std::string& s);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::report

@@ -11,7 +11,7 @@
 #include "voroswarm/scenario/internal/key_table.hpp"
 #include "voroswarm/scenario/number_text.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm::scenario::internal {
 namespace {
 
 // Scenario members are reached through small functions; the const overloads of the builders
@@ -66,7 +66,8 @@ Key number(std::string path, Range range, std::string unit, std::string def, std
 
 template <class Int>
 Key integer(std::string path, std::int64_t min, std::int64_t max, std::string def, std::string doc, Member<Int> member) {
-  Key k = described(path, "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]", "", std::move(def), std::move(doc));
+  Key k = described(path, "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]", "", std::move(def),
+                    std::move(doc));
   k.read = [path, min, max, member](const YamlReader& in, const YAML::Node& n, Scenario& s) {
     member(s) = static_cast<Int>(in.integer(n, path, min, max));
   };
@@ -158,17 +159,17 @@ Key derived(Key k, std::function<void(Scenario&)> derive) {
 
 // ---- the kinds that need more than one value ----
 
-ConvexPolygon read_domain(const YamlReader& in, const YAML::Node& domain) {
+geometry::ConvexPolygon read_domain(const YamlReader& in, const YAML::Node& domain) {
   in.only_keys(domain, "domain", {"polygon", "square"});
   const YAML::Node polygon = domain["polygon"], square = domain["square"];
   if (bool(polygon) == bool(square)) in.fail(domain, "domain", "expected exactly one of 'polygon' and 'square'");
   if (square) {
     const double side = in.finite_positive(square, "domain.square");
-    return ConvexPolygon::rectangle(0.0, 0.0, side, side);
+    return geometry::ConvexPolygon::rectangle(0.0, 0.0, side, side);
   }
   const std::vector<Vec2> vertices = in.points(polygon, "domain.polygon");
   try {
-    return ConvexPolygon::from_vertices(vertices);
+    return geometry::ConvexPolygon::from_vertices(vertices);
   } catch (const std::invalid_argument& e) {
     in.fail(polygon, "domain.polygon", e.what());
   }
@@ -189,26 +190,26 @@ Key domain_key() {
   return k;
 }
 
-Gaussian read_gaussian(const YamlReader& in, const YAML::Node& n, const std::string& key) {
+density::Gaussian read_gaussian(const YamlReader& in, const YAML::Node& n, const std::string& key) {
   in.only_keys(n, key, {"mean", "sigma", "covariance", "weight"});
   if (!n["mean"]) in.fail(n, key + ".mean", "missing");
   const Vec2 mean = in.point(n["mean"], key + ".mean");
   const double weight = n["weight"] ? in.non_negative(n["weight"], key + ".weight") : 1.0;
   const bool has_sigma = bool(n["sigma"]), has_cov = bool(n["covariance"]);
   if (has_sigma == has_cov) in.fail(n, key, "expected exactly one of 'sigma' and 'covariance'");
-  if (has_sigma) return Gaussian::isotropic(mean, in.positive(n["sigma"], key + ".sigma"), weight);
+  if (has_sigma) return density::Gaussian::isotropic(mean, in.positive(n["sigma"], key + ".sigma"), weight);
   const YAML::Node c = n["covariance"];
   if (!c.IsSequence() || c.size() != 2) in.fail(c, key + ".covariance", "expected [[a, b], [b, c]]");
   Eigen::Matrix2d cov;
   for (int r = 0; r < 2; ++r) cov.row(r) = in.point(c[r], key + ".covariance[" + std::to_string(r) + "]").transpose();
   try {
-    return Gaussian::with_covariance(mean, cov, weight);
+    return density::Gaussian::with_covariance(mean, cov, weight);
   } catch (const std::invalid_argument& e) {
     in.fail(c, key + ".covariance", e.what());
   }
 }
 
-void emit_gaussian(YAML::Emitter& out, const Gaussian& g) {
+void emit_gaussian(YAML::Emitter& out, const density::Gaussian& g) {
   out << YAML::Flow << YAML::BeginMap << YAML::Key << "mean" << YAML::Value;
   emit_point(out, g.mean_W());
   const Eigen::Matrix2d& c = g.covariance();
@@ -237,14 +238,15 @@ Key gaussians_key() {
   };
   k.write = [](YAML::Emitter& out, const Scenario& s) {
     out << YAML::BeginSeq;
-    for (const Gaussian& g : s.coverage.density.gaussians) emit_gaussian(out, g);
+    for (const density::Gaussian& g : s.coverage.density.gaussians) emit_gaussian(out, g);
     out << YAML::EndSeq;
   };
   return k;
 }
 
 Key positions_key() {
-  Key k = described("team.positions", "list of [x, y]", "m", "(spawned)", "explicit start positions, in agent id order; they set team.count");
+  Key k = described("team.positions", "list of [x, y]", "m", "(spawned)",
+                    "explicit start positions, in agent id order; they set team.count");
   k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) { s.team.positions_W = in.points(n, "team.positions"); };
   k.write = [](YAML::Emitter& out, const Scenario& s) {
     out << YAML::Flow << YAML::BeginSeq;
@@ -262,7 +264,9 @@ Key positions_key() {
 
 Key spawn_center_key() {
   Key k = described("team.spawn.center", "[x, y]", "m", "centroid of Q", "centre of the disk the team is spawned in");
-  k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) { s.team.spawn_center_W = in.point(n, "team.spawn.center"); };
+  k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
+    s.team.spawn_center_W = in.point(n, "team.spawn.center");
+  };
   k.write = [](YAML::Emitter& out, const Scenario& s) { emit_point(out, *s.team.spawn_center_W); };
   k.omitted = [](const Scenario& s) { return !s.team.spawn_center_W.has_value(); };
   return k;
@@ -277,10 +281,12 @@ std::vector<Key> make_keys() {
       integer<std::uint64_t>("seed", 0, kMaxSeed, "1", "every random draw derives from it: same scenario and seed, same bytes",
                              [](Scenario& s) -> auto& { return s.seed; }),
       number("duration", kFinitePositive, "s", "120", "simulated time", [](Scenario& s) -> auto& { return s.duration_s; }),
-      derived(number("time_step", kFinitePositive, "s", "0.01 (quadrotor: 0.002)", "vehicle integration step; every rate must divide into whole steps",
+      derived(number("time_step", kFinitePositive, "s", "0.01 (quadrotor: 0.002)",
+                     "vehicle integration step; every rate must divide into whole steps",
                      [](Scenario& s) -> auto& { return s.time_step_s; }),
               [](Scenario& s) { s.time_step_s = s.vehicle.model == VehicleModel::quadrotor ? 0.002 : 0.01; }),
-      number("log_rate", kFinitePositive, "Hz", "10", "trajectory samples per second", [](Scenario& s) -> auto& { return s.log_rate_hz; }),
+      number("log_rate", kFinitePositive, "Hz", "10", "trajectory samples per second",
+             [](Scenario& s) -> auto& { return s.log_rate_hz; }),
       derived(number("metrics_rate", kFinitePositive, "Hz", "log_rate", "observer samples per second",
                      [](Scenario& s) -> auto& { return s.metrics_rate_hz; }),
               [](Scenario& s) { s.metrics_rate_hz = s.log_rate_hz; }),
@@ -289,7 +295,8 @@ std::vector<Key> make_keys() {
                      [](Scenario& s) -> auto& { return s.coverage.density.uniform_weight; }),
               [](Scenario& s) { s.coverage.density.uniform_weight = s.coverage.density.gaussians.empty() ? 1.0 : 0.0; }),
       gaussians_key(),
-      number("sensing.range", kPositive, "m", ".inf", "r: each agent's cell is V_i ∩ B(p_i, r) (eq. 4.23); .inf for plain Voronoi cells",
+      number("sensing.range", kPositive, "m", ".inf",
+             "r: each agent's cell is V_i ∩ B(p_i, r) (eq. 4.23); .inf for plain Voronoi cells",
              [](Scenario& s) -> auto& { return s.coverage.range_m; }),
       derived(integer<std::int32_t>("team.count", 1, kMaxAgents, "7 (with positions: their number)", "number of drones",
                                     [](Scenario& s) -> auto& { return s.team.count; }),
@@ -300,26 +307,34 @@ std::vector<Key> make_keys() {
       spawn_center_key(),
       number("team.spawn.radius", kNonNegative, "m", "5", "spawned drones start uniformly in this disk ∩ Q",
              [](Scenario& s) -> auto& { return s.team.spawn_radius_m; }),
-      number("team.spawn.min_separation", kNonNegative, "m", "0.5", "each spawned drone at least this far from those placed before",
+      number("team.spawn.min_separation", kNonNegative, "m", "0.5",
+             "each spawned drone at least this far from those placed before",
              [](Scenario& s) -> auto& { return s.team.spawn_min_separation_m; }),
-      choice<ControlLaw>("controller.law", {"lloyd", "smooth"}, "Lloyd's u = k (C − p) (eq. 2.8) or the smooth gain (eqs. 4.1–4.2)",
+      choice<coverage::ControlLaw>("controller.law", {"lloyd", "smooth"},
+                         "Lloyd's u = k (C − p) (eq. 2.8) or the smooth gain (eqs. 4.1–4.2)",
                          [](Scenario& s) -> auto& { return s.controller.law.law; }),
       number("controller.gain", kFinitePositive, "1/s", "1", "k", [](Scenario& s) -> auto& { return s.controller.law.gain; }),
       number("controller.smoothness", kPositive, "√m", "1", "s of eq. (4.1): the gain rises near ‖C − p‖ = s²",
              [](Scenario& s) -> auto& { return s.controller.law.smoothness; }),
       number("controller.max_speed", kPositive, "m/s", ".inf", "the command is saturated to this speed",
              [](Scenario& s) -> auto& { return s.controller.law.max_speed; }),
-      number("controller.rate", kPositive, "Hz", "10", "control ticks per second", [](Scenario& s) -> auto& { return s.controller.rate_hz; }),
+      number("controller.rate", kPositive, "Hz", "10", "control ticks per second",
+             [](Scenario& s) -> auto& { return s.controller.rate_hz; }),
       number("radio.range", kPositive, "m", ".inf", "a beacon reaches drones strictly closer than this (single hop)",
              [](Scenario& s) -> auto& { return s.radio.range_m; }),
-      number("radio.rate", kPositive, "Hz", "10", "beacons per second per drone", [](Scenario& s) -> auto& { return s.radio.rate_hz; }),
-      number("radio.latency", kNonNegative, "s", "0", "delay from send to delivery", [](Scenario& s) -> auto& { return s.radio.latency_s; }),
-      number("radio.loss", kProbability, "", "0", "probability that one beacon misses one receiver", [](Scenario& s) -> auto& { return s.radio.loss; }),
+      number("radio.rate", kPositive, "Hz", "10", "beacons per second per drone",
+             [](Scenario& s) -> auto& { return s.radio.rate_hz; }),
+      number("radio.latency", kNonNegative, "s", "0", "delay from send to delivery",
+             [](Scenario& s) -> auto& { return s.radio.latency_s; }),
+      number("radio.loss", kProbability, "", "0", "probability that one beacon misses one receiver",
+             [](Scenario& s) -> auto& { return s.radio.loss; }),
       number("radio.timeout", kPositive, "s", "1", "a neighbour not heard for this long is forgotten",
              [](Scenario& s) -> auto& { return s.radio.timeout_s; }),
-      number("noise.position", kNonNegative, "m", "0", "std of each horizontal axis of a drone's own position estimate (thesis: 1)",
+      number("noise.position", kNonNegative, "m", "0",
+             "std of each horizontal axis of a drone's own position estimate (thesis: 1)",
              [](Scenario& s) -> auto& { return s.noise.position_m; }),
-      choice<VehicleModel>("vehicle.model", {"single_integrator", "quadrotor"}, "kinematic point, or rigid body on SE(3) (eqs. 2.12–2.15)",
+      choice<VehicleModel>("vehicle.model", {"single_integrator", "quadrotor"},
+                           "kinematic point, or rigid body on SE(3) (eqs. 2.12–2.15)",
                            [](Scenario& s) -> auto& { return s.vehicle.model; }),
       number("vehicle.altitude", kFinitePositive, "m", "10", "flight altitude over the plane (ENU z)",
              [](Scenario& s) -> auto& { return s.vehicle.altitude_m; }),
@@ -330,56 +345,72 @@ std::vector<Key> make_keys() {
              [](Scenario& s) -> auto& { return s.vehicle.climb_rate_m_s; }),
       number("vehicle.max_speed", kPositive, "m/s", ".inf", "the vehicle's own speed cap (thesis 3.2.2: 2, 4.1.4: 8)",
              [](Scenario& s) -> auto& { return s.vehicle.max_speed_m_s; }),
-      choice<HeadingMode>("vehicle.heading.mode", {"keep", "face_centroid", "face_point"}, "where the nose points (thesis 4.1.4)",
+      choice<agent::HeadingMode>("vehicle.heading.mode", {"keep", "face_centroid", "face_point"},
+                          "where the nose points (thesis 4.1.4)",
                           [](Scenario& s) -> auto& { return s.vehicle.heading.mode; }),
-      point("vehicle.heading.point", "(none)", "the point faced by face_point", [](Scenario& s) -> auto& { return s.vehicle.heading.point_W; }),
+      point("vehicle.heading.point", "(none)", "the point faced by face_point",
+            [](Scenario& s) -> auto& { return s.vehicle.heading.point_W; }),
       number("vehicle.heading.min_distance", kNonNegative, "m", "2",
              "closer than this to the point faced the heading is held: the bearing would be mostly position noise",
              [](Scenario& s) -> auto& { return s.vehicle.heading.min_distance_m; }),
-      number("vehicle.heading.k_p", kNonNegative, "1/s", "2", "heading PID, proportional", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.heading.k_p; }),
-      number("vehicle.heading.k_i", kNonNegative, "1/s²", "0", "heading PID, integral", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.heading.k_i; }),
-      number("vehicle.heading.k_d", kNonNegative, "", "0", "heading PID, derivative", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.heading.k_d; }),
+      number("vehicle.heading.k_p", kNonNegative, "1/s", "2", "heading PID, proportional",
+             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.heading.k_p; }),
+      number("vehicle.heading.k_i", kNonNegative, "1/s²", "0", "heading PID, integral",
+             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.heading.k_i; }),
+      number("vehicle.heading.k_d", kNonNegative, "", "0", "heading PID, derivative",
+             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.heading.k_d; }),
       number("vehicle.heading.max_rate", kPositive, "rad/s", "1.5", "largest yaw rate the heading PID commands",
              [](Scenario& s) -> auto& { return s.vehicle.quadrotor.heading.max_rate_rad_s; }),
       quadrotor_only(number("vehicle.max_acceleration", kPositive, "m/s²", "4", "of the reference trajectory",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.limits.max_acceleration_m_s2; })),
       quadrotor_only(number("vehicle.reference_time_constant", kPositive, "s", "0.3", "lag of the reference velocity",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.limits.time_constant_s; })),
-      quadrotor_only(number("vehicle.acceleration_time_constant", kPositive, "s", "0.3", "smoothing of the reference acceleration (bounds jerk)",
+      quadrotor_only(number("vehicle.acceleration_time_constant", kPositive, "s", "0.3",
+                            "smoothing of the reference acceleration (bounds jerk)",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.limits.acceleration_time_constant_s; })),
       quadrotor_only(number("vehicle.leash", kPositive, "m", "2", "largest distance the reference leads the vehicle",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.limits.leash_m; })),
-      quadrotor_only(number("vehicle.mass", kPositive, "kg", "1.5", "m of eq. (2.13)", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.body.mass_kg; })),
-      quadrotor_only(vec3("vehicle.inertia", "kg m²", "[0.0123, 0.0123, 0.0224]", "principal moments of inertia J (eq. 2.15), body FLU",
+      quadrotor_only(number("vehicle.mass", kPositive, "kg", "1.5", "m of eq. (2.13)",
+                            [](Scenario& s) -> auto& { return s.vehicle.quadrotor.body.mass_kg; })),
+      quadrotor_only(vec3("vehicle.inertia", "kg m²", "[0.0123, 0.0123, 0.0224]",
+                          "principal moments of inertia J (eq. 2.15), body FLU",
                           [](Scenario& s) -> auto& { return s.vehicle.quadrotor.body.inertia_kg_m2; })),
       quadrotor_only(number("vehicle.arm_length", kPositive, "m", "0.225", "rotor distance from the centre",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.rotors.arm_length_m; })),
       quadrotor_only(number("vehicle.thrust_to_torque", kPositive, "m", "0.0135", "c_τf: rotor drag torque per newton of thrust",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.rotors.thrust_to_torque_m; })),
-      quadrotor_only(number("vehicle.min_rotor_thrust", kNonNegative, "N", "0", "", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.rotors.min_thrust_N; })),
-      quadrotor_only(number("vehicle.max_rotor_thrust", kPositive, "N", "8", "", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.rotors.max_thrust_N; })),
+      quadrotor_only(number("vehicle.min_rotor_thrust", kNonNegative, "N", "0", "",
+                            [](Scenario& s) -> auto& { return s.vehicle.quadrotor.rotors.min_thrust_N; })),
+      quadrotor_only(number("vehicle.max_rotor_thrust", kPositive, "N", "8", "",
+                            [](Scenario& s) -> auto& { return s.vehicle.quadrotor.rotors.max_thrust_N; })),
       quadrotor_only(number("vehicle.drag", kNonNegative, "N s/m", "0", "linear drag against the air velocity",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.body.drag_N_s_m; })),
       quadrotor_only(number("vehicle.controller_rate", kPositive, "Hz", "100", "the geometric controller's rate",
                             [](Scenario& s) -> auto& { return s.vehicle.controller_rate_hz; })),
-      quadrotor_only(number("vehicle.gains.k_x", kNonNegative, "N/m", "24", "position gain (eq. 2.16)", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_x; })),
-      quadrotor_only(number("vehicle.gains.k_v", kNonNegative, "N s/m", "8.4", "velocity gain (eq. 2.16)", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_v; })),
-      quadrotor_only(number("vehicle.gains.k_R", kNonNegative, "N m", "1.28", "attitude gain (eq. 2.20)", [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_R; })),
+      quadrotor_only(number("vehicle.gains.k_x", kNonNegative, "N/m", "24", "position gain (eq. 2.16)",
+                            [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_x; })),
+      quadrotor_only(number("vehicle.gains.k_v", kNonNegative, "N s/m", "8.4", "velocity gain (eq. 2.16)",
+                            [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_v; })),
+      quadrotor_only(number("vehicle.gains.k_R", kNonNegative, "N m", "1.28", "attitude gain (eq. 2.20)",
+                            [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_R; })),
       quadrotor_only(number("vehicle.gains.k_Omega", kNonNegative, "N m s", "0.37", "angular-rate gain (eq. 2.20)",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_Omega; })),
-      quadrotor_only(number("vehicle.gains.k_I", kNonNegative, "N/(m s)", "0", "integral gain of the position loop (thesis 2.3.4)",
+      quadrotor_only(number("vehicle.gains.k_I", kNonNegative, "N/(m s)", "0",
+                            "integral gain of the position loop (thesis 2.3.4)",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.k_I; })),
       quadrotor_only(number("vehicle.gains.integral_limit", kNonNegative, "N", "2", "bound on the integral term's force",
                             [](Scenario& s) -> auto& { return s.vehicle.quadrotor.gains.integral_limit_N; })),
-      vec3("wind.velocity", "m/s", "[0, 0, 0]", "constant air velocity, world frame", [](Scenario& s) -> auto& { return s.wind.velocity_W; }),
+      vec3("wind.velocity", "m/s", "[0, 0, 0]", "constant air velocity, world frame",
+           [](Scenario& s) -> auto& { return s.wind.velocity_W; }),
       number("wind.gust_std", kNonNegative, "m/s", "0", "std of each axis of the per-vehicle Gauss–Markov gusts",
              [](Scenario& s) -> auto& { return s.wind.gust_std_m_s; }),
-      number("wind.gust_time_constant", kPositive, "s", "2", "correlation time of the gusts", [](Scenario& s) -> auto& { return s.wind.gust_time_constant_s; }),
+      number("wind.gust_time_constant", kPositive, "s", "2", "correlation time of the gusts",
+             [](Scenario& s) -> auto& { return s.wind.gust_time_constant_s; }),
   };
   for (Key& k : keys)
     if (k.path == "vehicle.heading.point") {
-      k.omitted = [](const Scenario& s) { return s.vehicle.heading.mode != HeadingMode::face_point; };
-      k.required = [](const Scenario& s) { return s.vehicle.heading.mode == HeadingMode::face_point; };
+      k.omitted = [](const Scenario& s) { return s.vehicle.heading.mode != agent::HeadingMode::face_point; };
+      k.required = [](const Scenario& s) { return s.vehicle.heading.mode == agent::HeadingMode::face_point; };
       k.required_doc = "needed by face_point";
     }
   return keys;
@@ -388,46 +419,58 @@ std::vector<Key> make_keys() {
 // ---- checks across keys ----
 
 Rule divides_time_step(std::string key, Member<double> rate) {
-  return Rule{key, "time_step", "one period of " + key + " is a whole number of time steps", [rate](const Scenario& s) -> std::optional<std::string> {
+  return Rule{key, "time_step", "one period of " + key + " is a whole number of time steps",
+              [rate](const Scenario& s) -> std::optional<std::string> {
                 const double r = at(rate, s);
                 if (whole_steps(r, s.time_step_s)) return std::nullopt;
-                return "a period of 1/" + format_number(r) + " s is not a whole number of time steps of " + format_number(s.time_step_s) + " s";
+                return "a period of 1/" + format_number(r) + " s is not a whole number of time steps of " +
+                       format_number(s.time_step_s) + " s";
               }};
 }
 
 std::vector<Rule> make_rules() {
   std::vector<Rule> rules = {
-      divides_time_step("controller.rate", [](Scenario& s) -> auto& { return s.controller.rate_hz; }),
-      divides_time_step("radio.rate", [](Scenario& s) -> auto& { return s.radio.rate_hz; }),
-      divides_time_step("log_rate", [](Scenario& s) -> auto& { return s.log_rate_hz; }),
-      divides_time_step("metrics_rate", [](Scenario& s) -> auto& { return s.metrics_rate_hz; }),
-      Rule{"duration", "", "the duration is at least one time step", [](const Scenario& s) -> std::optional<std::string> {
+      divides_time_step(
+          "controller.rate", [](Scenario & s) -> auto& { return s.controller.rate_hz; }),
+      divides_time_step(
+          "radio.rate", [](Scenario & s) -> auto& { return s.radio.rate_hz; }),
+      divides_time_step(
+          "log_rate", [](Scenario & s) -> auto& { return s.log_rate_hz; }),
+      divides_time_step(
+          "metrics_rate", [](Scenario & s) -> auto& { return s.metrics_rate_hz; }),
+      Rule{"duration", "", "the duration is at least one time step",
+           [](const Scenario& s) -> std::optional<std::string> {
              if (s.duration_s >= s.time_step_s) return std::nullopt;
              return "is shorter than one time_step";
            }},
       Rule{"duration", "vehicle.climb_rate", "with take-off, the duration leaves time for coverage between climb and descent",
            [](const Scenario& s) -> std::optional<std::string> {
-             const MissionPlan m = agent_config(s).mission;
+             const agent::MissionPlan m = agent_config(s).mission;
              if (m.landing_start_s > m.coverage_start_s) return std::nullopt;
              return format_number(s.duration_s) + " s leaves no time for coverage between take-off and landing (" +
                     format_number(m.coverage_start_s) + " s each at vehicle.climb_rate)";
            }},
       Rule{"team.count", "", "team.count equals the number of team.positions when both are given",
            [](const Scenario& s) -> std::optional<std::string> {
-             if (s.team.positions_W.empty() || static_cast<std::size_t>(s.team.count) == s.team.positions_W.size()) return std::nullopt;
-             return std::to_string(s.team.count) + " disagrees with the " + std::to_string(s.team.positions_W.size()) + " team.positions given";
+             if (s.team.positions_W.empty() || static_cast<std::size_t>(s.team.count) == s.team.positions_W.size())
+               return std::nullopt;
+             return std::to_string(s.team.count) + " disagrees with the " + std::to_string(s.team.positions_W.size()) +
+                    " team.positions given";
            }},
-      Rule{"density", "", "the density is not zero everywhere", [](const Scenario& s) -> std::optional<std::string> {
+      Rule{"density", "", "the density is not zero everywhere",
+           [](const Scenario& s) -> std::optional<std::string> {
              if (s.coverage.density.uniform_weight > 0.0 || !s.coverage.density.gaussians.empty()) return std::nullopt;
              return "is zero everywhere";
            }},
       Rule{"vehicle.controller_rate", "time_step", "(quadrotor) one flight-controller period is a whole number of time steps",
            [](const Scenario& s) -> std::optional<std::string> {
-             if (s.vehicle.model != VehicleModel::quadrotor || whole_steps(s.vehicle.controller_rate_hz, s.time_step_s)) return std::nullopt;
+             if (s.vehicle.model != VehicleModel::quadrotor || whole_steps(s.vehicle.controller_rate_hz, s.time_step_s))
+               return std::nullopt;
              return "a period of 1/" + format_number(s.vehicle.controller_rate_hz) + " s is not a whole number of time steps of " +
                     format_number(s.time_step_s) + " s";
            }},
-      Rule{"vehicle", "", "(quadrotor) the body, rotors and gains make a flyable vehicle", [](const Scenario& s) -> std::optional<std::string> {
+      Rule{"vehicle", "", "(quadrotor) the body, rotors and gains make a flyable vehicle",
+           [](const Scenario& s) -> std::optional<std::string> {
              if (s.vehicle.model != VehicleModel::quadrotor) return std::nullopt;
              try {
                quadrotor_config(s).validate();
@@ -469,4 +512,4 @@ std::span<const Rule> scenario_rules() {
   return rules;
 }
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::scenario::internal

@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 
 std::string format_number(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -11,4 +11,4 @@ std::string format_number(double v) {
   return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

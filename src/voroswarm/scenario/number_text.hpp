@@ -3,9 +3,9 @@
 // same double, so that written results and resolved scenarios reproduce runs bit for bit.
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 
 /// Shortest round-trip decimal of v; "inf" / "-inf" for infinities.
 std::string format_number(double v);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

@@ -4,7 +4,7 @@
 
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 
 std::vector<AgentPosition> parse_positions_csv(std::string_view text, const std::string& source_name) {
   auto fail = [&](std::size_t line, const std::string& what) -> void {
@@ -27,7 +27,8 @@ std::vector<AgentPosition> parse_positions_csv(std::string_view text, const std:
     std::istringstream cells(line);
     for (std::string f; std::getline(cells, f, ',');) fields.push_back(trim(f));
     if (!header) {
-      if (fields != std::vector<std::string>{"id", "x", "y"}) fail(number, "expected the header 'id,x,y', got '" + trim(line) + "'");
+      if (fields != std::vector<std::string>{"id", "x", "y"})
+        fail(number, "expected the header 'id,x,y', got '" + trim(line) + "'");
       header = true;
       continue;
     }
@@ -58,4 +59,4 @@ std::vector<AgentPosition> parse_positions_csv(std::string_view text, const std:
   return agents;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

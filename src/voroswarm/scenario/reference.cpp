@@ -4,7 +4,7 @@
 #include "voroswarm/scenario/internal/key_table.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 namespace {
 
 std::string cell(const std::string& s) {
@@ -38,11 +38,12 @@ std::string scenario_reference_markdown() {
     std::string meaning = k.doc;
     if (!k.applies_doc.empty()) meaning += (meaning.empty() ? "" : "; ") + k.applies_doc;
     if (k.required && k.path != "domain") meaning += "; " + k.required_doc;
-    md += "| `" + k.path + "` | " + cell(k.value) + " | " + cell(k.unit) + " | " + cell(k.default_doc) + " | " + cell(meaning) + " |\n";
+    md += "| `" + k.path + "` | " + cell(k.value) + " | " + cell(k.unit) + " | " + cell(k.default_doc) + " | " + cell(meaning) +
+          " |\n";
   }
   md += "\n## Checks across keys\n\n";
   for (const internal::Rule& r : internal::scenario_rules()) md += "- `" + r.key + "`: " + r.doc + "\n";
   return md;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

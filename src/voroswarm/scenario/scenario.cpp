@@ -9,7 +9,7 @@
 #include "voroswarm/scenario/internal/key_table.hpp"
 #include "voroswarm/scenario/number_text.hpp"
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 namespace {
 
 std::vector<std::string> split_path(const std::string& path) {
@@ -60,24 +60,24 @@ std::int64_t steps_per_period(double rate_hz, double step_s, const std::string& 
                       format_number(step_s) + " s");
 }
 
-AgentConfig agent_config(const Scenario& s) {
-  AgentConfig a;
+agent::AgentConfig agent_config(const Scenario& s) {
+  agent::AgentConfig a;
   a.domain = s.coverage.domain;
   a.sensing_range_m = s.coverage.range_m;
   a.law = s.controller.law;
   a.neighbour_timeout_s = s.radio.timeout_s;
-  a.mission = MissionPlan::for_duration(s.duration_s, s.vehicle.altitude_m, s.vehicle.climb_rate_m_s, s.vehicle.takeoff);
+  a.mission = agent::MissionPlan::for_duration(s.duration_s, s.vehicle.altitude_m, s.vehicle.climb_rate_m_s, s.vehicle.takeoff);
   a.heading = s.vehicle.heading;
   return a;
 }
 
 double vehicle_speed_cap(const Scenario& s) { return std::min(s.vehicle.max_speed_m_s, s.controller.law.max_speed); }
 
-QuadrotorConfig quadrotor_config(const Scenario& s) {
-  QuadrotorConfig q = s.vehicle.quadrotor;
+vehicle::QuadrotorConfig quadrotor_config(const Scenario& s) {
+  vehicle::QuadrotorConfig q = s.vehicle.quadrotor;
   q.limits.max_speed_m_s = vehicle_speed_cap(s);
   q.controller_period_steps = steps_per_period(s.vehicle.controller_rate_hz, s.time_step_s, "vehicle.controller_rate");
   return q;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

@@ -27,7 +27,7 @@
 #include "voroswarm/geometry/convex_polygon.hpp"
 #include "voroswarm/vehicle/quadrotor.hpp"
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 
 /// A bad scenario or input file; what() reads "file:line: key: what was expected, got what".
 class ScenarioError : public std::runtime_error {
@@ -36,9 +36,9 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct CoverageScenario {
-  ConvexPolygon domain;
-  Density density;
-  double range_m = kUnlimitedRange;  ///< sensing range r [m]
+  geometry::ConvexPolygon domain;
+  density::Density density;
+  double range_m = geometry::kUnlimitedRange;  ///< sensing range r [m]
 };
 
 /// Where the team starts: explicit positions, or spawned near a centre (thesis 3.2.1).
@@ -51,13 +51,13 @@ struct TeamConfig {
 };
 
 struct ControllerConfig {
-  ControlLawParams law;
+  coverage::ControlLawParams law;
   double rate_hz = 10.0;  ///< control ticks per second [Hz]
 };
 
 /// Single-hop broadcast radio (thesis 3.2.2: XBee mesh limited to one hop).
 struct RadioConfig {
-  double range_m = kUnlimitedRange;  ///< a beacon reaches agents strictly closer than this [m]
+  double range_m = geometry::kUnlimitedRange;  ///< a beacon reaches agents strictly closer than this [m]
   double rate_hz = 10.0;             ///< beacons per second per agent [Hz]
   double latency_s = 0.0;            ///< delay from send to delivery [s]
   double loss = 0.0;                 ///< probability that one beacon misses one receiver
@@ -79,10 +79,10 @@ struct VehicleConfig {
   double climb_rate_m_s = 1.0;
   double max_speed_m_s = std::numeric_limits<double>::infinity();  ///< the vehicle's own cap [m/s]
   double controller_rate_hz = 100.0;  ///< flight controller (quadrotor) [Hz]
-  HeadingConfig heading;  ///< where the drone points its nose (the agent's choice)
+  agent::HeadingConfig heading;  ///< where the drone points its nose (the agent's choice)
   /// Body, rotors, gains, reference limits and heading PID as the file gives them; the speed cap
   /// and the controller period follow from the rest of the scenario (quadrotor_config()).
-  QuadrotorConfig quadrotor;
+  vehicle::QuadrotorConfig quadrotor;
 };
 
 /// Air velocity around every vehicle: a constant part plus per-vehicle gusts, a first-order
@@ -138,7 +138,7 @@ std::string scenario_reference_markdown();
 
 /// What every drone of the scenario is given before take-off: the domain, the range, the law,
 /// the neighbour timeout, the mission phases and the heading logic.
-AgentConfig agent_config(const Scenario& scenario);
+agent::AgentConfig agent_config(const Scenario& scenario);
 
 /// The speed a vehicle may fly: the lower of its own cap and the controller's [m/s].
 double vehicle_speed_cap(const Scenario& scenario);
@@ -146,7 +146,7 @@ double vehicle_speed_cap(const Scenario& scenario);
 /// The flight stack of the scenario's quadrotors: vehicle.quadrotor with the speed cap above and
 /// the controller period in physics steps. Throws ScenarioError when the controller rate does
 /// not divide into whole time steps.
-QuadrotorConfig quadrotor_config(const Scenario& scenario);
+vehicle::QuadrotorConfig quadrotor_config(const Scenario& scenario);
 
 /// Steps of `step_s` in one period of `rate_hz`; throws ScenarioError naming `key` unless the
 /// period is a whole number (≥ 1) of steps, so that every tick falls on a step exactly.
@@ -161,4 +161,4 @@ struct AgentPosition {
 std::vector<AgentPosition> read_positions_csv(const std::string& path);
 std::vector<AgentPosition> parse_positions_csv(std::string_view text, const std::string& source_name);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

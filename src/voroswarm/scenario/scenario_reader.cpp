@@ -9,7 +9,7 @@
 #include "voroswarm/scenario/internal/key_table.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 namespace {
 
 using internal::Key;
@@ -95,7 +95,8 @@ YAML::Node nearest(const YAML::Node& root, const std::string& path) {
 Scenario read(const YamlReader& in, const YAML::Node& root) {
   check_section(in, root, "");
   const auto keys = internal::scenario_keys();
-  Scenario s(CoverageScenario{ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0), Density::uniform(), kUnlimitedRange});
+  Scenario s(CoverageScenario{geometry::ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0), density::Density::uniform(),
+                              geometry::kUnlimitedRange});
   std::vector<YAML::Node> given(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k) given[k] = find(root, keys[k].path);
   for (std::size_t k = 0; k < keys.size(); ++k)
@@ -147,4 +148,4 @@ std::vector<AgentPosition> read_positions_csv(const std::string& path) { return 
 
 bool is_scenario_key(std::string_view path) { return is_key(path) || is_section(path) || is_part_of_key(path); }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

@@ -7,7 +7,7 @@
 
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 
 YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name) {
   YAML::Node root;
@@ -185,4 +185,4 @@ std::vector<Vec2> YamlReader::points(const YAML::Node& n, const std::string& key
   return out;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

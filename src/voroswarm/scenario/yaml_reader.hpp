@@ -13,7 +13,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 
 /// Parses the text; throws ScenarioError with the line on a YAML syntax error or a non-mapping.
 YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name);
@@ -66,4 +66,4 @@ class YamlReader {
   std::vector<Override> overrides_;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

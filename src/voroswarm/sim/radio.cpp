@@ -6,11 +6,12 @@
 
 #include "voroswarm/sim/random.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 
-Radio::Radio(const RadioConfig& config, std::uint64_t seed) : config_(config), seed_(seed) {}
+Radio::Radio(const scenario::RadioConfig& config, std::uint64_t seed) : config_(config), seed_(seed) {}
 
-void Radio::place_antennas(std::span<const AgentId> ids, std::span<const Vec2> p_true_W, std::span<const std::uint8_t> alive) {
+void Radio::place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p_true_W,
+                           std::span<const std::uint8_t> alive) {
   if (ids.size() != p_true_W.size() || ids.size() != alive.size())
     throw std::invalid_argument("Radio::place_antennas: ids, positions and alive flags differ in length");
   ++round_;
@@ -24,14 +25,14 @@ void Radio::place_antennas(std::span<const AgentId> ids, std::span<const Vec2> p
     slot_of_id_[id] = static_cast<std::int32_t>(k);
   }
   if (!std::isfinite(config_.range_m)) return;
-  grid_.rebuild(p_true_W_, std::max(config_.range_m, SpatialGrid::default_bucket_size(p_true_W_)));
+  grid_.rebuild(p_true_W_, std::max(config_.range_m, geometry::SpatialGrid::default_bucket_size(p_true_W_)));
   // Points in ring k lie at least (k − 1)·bucket away, so rings up to ceil(range / bucket) hold
   // every point strictly closer than the range.
   rings_ = static_cast<std::int64_t>(std::ceil(config_.range_m / grid_.bucket_size()));
 }
 
-void Radio::hand_over(std::uint32_t receiver_slot, const Beacon& beacon) {
-  const AgentId receiver = ids_[receiver_slot];
+void Radio::hand_over(std::uint32_t receiver_slot, const agent::Beacon& beacon) {
+  const agent::AgentId receiver = ids_[receiver_slot];
   // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.
   if (config_.loss > 0.0 &&
       uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(beacon.sender_id),
@@ -40,7 +41,7 @@ void Radio::hand_over(std::uint32_t receiver_slot, const Beacon& beacon) {
   in_flight_.push_back(InFlight{beacon.sent_s + config_.latency_s, receiver, beacon});
 }
 
-void Radio::send(const Beacon& beacon) {
+void Radio::send(const agent::Beacon& beacon) {
   ++stats_.sent;
   const auto sender_id = static_cast<std::size_t>(beacon.sender_id);
   if (beacon.sender_id < 0 || sender_id >= slot_of_id_.size() || slot_of_id_[sender_id] < 0) return;
@@ -71,4 +72,4 @@ void Radio::deliver(double now_s, const Receiver& receive) {
   }
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

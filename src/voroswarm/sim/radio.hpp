@@ -14,48 +14,48 @@
 #include "voroswarm/geometry/spatial_grid.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 
 /// A transport of the simulated world: before each round of sends the world tells it where every
 /// antenna is.
-class SimulatedTransport : public Transport {
+class SimulatedTransport : public agent::Transport {
  public:
   /// The antennas for the sends that follow: ids[k] truly at p_true_W[k]; those with alive[k] = 0
   /// neither send nor hear. The three spans have equal length; ids are unique and non-negative.
-  virtual void place_antennas(std::span<const AgentId> ids, std::span<const Vec2> p_true_W,
+  virtual void place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p_true_W,
                               std::span<const std::uint8_t> alive) = 0;
 };
 
 class Radio final : public SimulatedTransport {
  public:
-  Radio(const RadioConfig& config, std::uint64_t seed);
+  Radio(const scenario::RadioConfig& config, std::uint64_t seed);
 
-  void place_antennas(std::span<const AgentId> ids, std::span<const Vec2> p_true_W,
+  void place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p_true_W,
                       std::span<const std::uint8_t> alive) override;
   /// A sender not placed, or not alive, reaches no one.
-  void send(const Beacon& beacon) override;
+  void send(const agent::Beacon& beacon) override;
   void deliver(double now_s, const Receiver& receive) override;
-  TransportStats stats() const override { return stats_; }
+  agent::TransportStats stats() const override { return stats_; }
 
  private:
   struct InFlight {
     double due_s;
-    AgentId receiver;
-    Beacon beacon;
+    agent::AgentId receiver;
+    agent::Beacon beacon;
   };
-  void hand_over(std::uint32_t receiver_slot, const Beacon& beacon);
+  void hand_over(std::uint32_t receiver_slot, const agent::Beacon& beacon);
 
-  RadioConfig config_;
+  scenario::RadioConfig config_;
   std::uint64_t seed_;
   std::uint64_t round_ = 0;  // beacon rounds so far: one per place_antennas()
-  TransportStats stats_;
-  std::vector<AgentId> ids_;
+  agent::TransportStats stats_;
+  std::vector<agent::AgentId> ids_;
   std::vector<Vec2> p_true_W_;
   std::vector<std::uint8_t> alive_;
   std::vector<std::int32_t> slot_of_id_;  // −1: no antenna with that id
-  SpatialGrid grid_;                      // of p_true_W_, for a finite range
+  geometry::SpatialGrid grid_;                      // of p_true_W_, for a finite range
   std::int64_t rings_ = 0;
   std::deque<InFlight> in_flight_;        // due times grow with push order: latency is constant
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -8,7 +8,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 
 /// SplitMix64's output function: a bijective 64-bit mix with full avalanche.
 constexpr std::uint64_t mix64(std::uint64_t z) {
@@ -55,4 +55,4 @@ constexpr double uniform_from_keys(std::uint64_t seed, RandomPurpose purpose, st
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -8,7 +8,7 @@
 #include "voroswarm/scenario/number_text.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
 // Fixed decimals keep trajectory files compact; 0.1 mm and 0.1 mm/s are below any noise here.
@@ -19,11 +19,11 @@ void append_fixed(std::string& line, double v, int decimals) {
 }
 
 void write_trajectory_rows(std::ostream& out, const Simulation& sim, std::string& line) {
-  const bool with_attitude = sim.scenario().vehicle.model == VehicleModel::quadrotor;
+  const bool with_attitude = sim.scenario().vehicle.model == scenario::VehicleModel::quadrotor;
   line.clear();
   for (std::size_t i = 0; i < sim.size(); ++i) {
     if (!sim.alive()[i]) continue;
-    const VehicleState& s = sim.vehicle_state(i);
+    const vehicle::VehicleState& s = sim.vehicle_state(i);
     append_fixed(line, sim.time_s(), 3);
     line += ',';
     line += std::to_string(sim.agent(i).id());
@@ -39,19 +39,19 @@ void write_trajectory_rows(std::ostream& out, const Simulation& sim, std::string
   out << line;
 }
 
-const char* phase_name(MissionPhase phase) {
-  return phase == MissionPhase::takeoff ? "takeoff" : phase == MissionPhase::coverage ? "coverage" : "landing";
+const char* phase_name(agent::MissionPhase phase) {
+  return phase == agent::MissionPhase::takeoff ? "takeoff" : phase == agent::MissionPhase::coverage ? "coverage" : "landing";
 }
 
-void append_number(std::string& line, double v) { line += format_number(v); }
+void append_number(std::string& line, double v) { line += scenario::format_number(v); }
 
 void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, std::string& line) {
   line.clear();
   for (std::size_t i = 0; i < sim.size(); ++i) {
     if (!sim.alive()[i]) continue;
-    const Agent& agent = sim.agent(i);
-    const SetPoint& sp = agent.set_point();
-    const CoverageCommand& c = agent.coverage_command();
+    const agent::Agent& agent = sim.agent(i);
+    const agent::SetPoint& sp = agent.set_point();
+    const coverage::CoverageCommand& c = agent.coverage_command();
     append_fixed(line, t_s, 3);
     line += ',' + std::to_string(agent.id()) + ',' + phase_name(sp.phase);
     for (int k = 0; k < 3; ++k) line += ',', append_fixed(line, sp.velocity_W[k], 4);
@@ -67,9 +67,9 @@ void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, st
 void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, std::string& line) {
   line.clear();
   for (std::size_t i = 0; i < sim.size(); ++i) {
-    const Agent& agent = sim.agent(i);
-    if (!sim.alive()[i] || agent.set_point().phase != MissionPhase::coverage) continue;
-    const Cell& cell = agent.cell();
+    const agent::Agent& agent = sim.agent(i);
+    if (!sim.alive()[i] || agent.set_point().phase != agent::MissionPhase::coverage) continue;
+    const geometry::Cell& cell = agent.cell();
     auto row = [&](long piece, const Vec2& q, std::int32_t label) {
       append_fixed(line, t_s, 3);
       line += ',' + std::to_string(agent.id());
@@ -79,7 +79,7 @@ void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, std::
       for (int k = 0; k < 2; ++k) line += ',', append_fixed(line, q[k], 4);
       line += ',' + std::to_string(label) + '\n';
     };
-    if (cell.full_disk) row(-1, cell.center_W + Vec2(cell.radius_m, 0.0), kArcPiece);
+    if (cell.full_disk) row(-1, cell.center_W + Vec2(cell.radius_m, 0.0), geometry::kArcPiece);
     for (std::size_t k = 0; k < cell.piece_count(); ++k) row(static_cast<long>(k), cell.vertices_W[k], cell.labels[k]);
   }
   out << line;
@@ -87,7 +87,7 @@ void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, std::
 
 class MetricsRecorder {
  public:
-  explicit MetricsRecorder(const Scenario& s) : observer_(s.coverage.domain, s.coverage.density, s.coverage.range_m) {}
+  explicit MetricsRecorder(const scenario::Scenario& s) : observer_(s.coverage.domain, s.coverage.density, s.coverage.range_m) {}
 
   MetricsSample sample(const Simulation& sim) {
     live_.clear();
@@ -97,19 +97,19 @@ class MetricsRecorder {
     m.t_s = sim.time_s();
     m.alive = static_cast<std::int32_t>(live_.size());
     if (live_.empty()) return m;
-    const CoverageMetrics& c = observer_.evaluate(live_);
+    const coverage::CoverageMetrics& c = observer_.evaluate(live_);
     m.H = c.H, m.A = c.A, m.E = c.E, m.cvt_error_m = c.cvt_error_m;
     return m;
   }
 
  private:
-  CoverageObserver observer_;
+  coverage::CoverageObserver observer_;
   std::vector<Vec2> live_;
 };
 
 }  // namespace
 
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
+RunResult run_scenario(const scenario::Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   Simulation sim(scenario);
   RunResult result = run_simulation(sim, options);
@@ -119,15 +119,16 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
 
 RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const Scenario& scenario = sim.scenario();
+  const scenario::Scenario& scenario = sim.scenario();
   MetricsRecorder recorder(scenario);
   RunResult result;
   result.initial_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   const bool keep_tracks = sim.size() <= options.track_limit;
   if (keep_tracks) result.tracks_W.resize(sim.size());
   if (options.trajectories_csv)
-    *options.trajectories_csv << (scenario.vehicle.model == VehicleModel::quadrotor ? "t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,f1,f2,f3,f4\n"
-                                                                                       : "t,id,x,y,z,vx,vy,vz\n");
+    *options.trajectories_csv << (scenario.vehicle.model == scenario::VehicleModel::quadrotor
+                                      ? "t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,f1,f2,f3,f4\n"
+                                      : "t,id,x,y,z,vx,vy,vz\n");
   if (options.commands_csv) *options.commands_csv << "t,id,phase,vx,vy,vz,yaw,target_x,target_y,mass,neighbours\n";
   if (options.cells_csv) *options.cells_csv << "t,id,cx,cy,r,piece,x,y,label\n";
   std::string line;
@@ -164,4 +165,4 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   return result;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -11,7 +11,7 @@
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 
 /// The observer's metrics at one instant (thesis 3.3, 5.14), over the live agents.
 struct MetricsSample {
@@ -49,9 +49,9 @@ struct RunResult {
 };
 
 /// Runs the scenario to its end. Throws ScenarioError when the team cannot be placed.
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
+RunResult run_scenario(const scenario::Scenario& scenario, const RunOptions& options = {});
 
 /// Runs a simulation already built (and so already validated) from its current step to its end.
 RunResult run_simulation(Simulation& sim, const RunOptions& options = {});
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -8,38 +8,39 @@
 #include "voroswarm/vehicle/quadrotor.hpp"
 #include "voroswarm/vehicle/single_integrator.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
-std::unique_ptr<Vehicle> make_vehicle(const Scenario& s, const std::optional<QuadrotorConfig>& flight, const Vec3& start_W) {
-  if (flight) return std::make_unique<Quadrotor>(*flight, start_W, 0.0);
-  return std::make_unique<SingleIntegrator>(start_W, vehicle_speed_cap(s));
+std::unique_ptr<vehicle::Vehicle> make_vehicle(const scenario::Scenario& s, const std::optional<vehicle::QuadrotorConfig>& flight,
+                                               const Vec3& start_W) {
+  if (flight) return std::make_unique<vehicle::Quadrotor>(*flight, start_W, 0.0);
+  return std::make_unique<vehicle::SingleIntegrator>(start_W, scenario::vehicle_speed_cap(s));
 }
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario, std::unique_ptr<SimulatedTransport> transport)
+Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<SimulatedTransport> transport)
     : scenario_(scenario), transport_(std::move(transport)) {
-  const Scenario& s = scenario_;
-  validate(s);
+  const scenario::Scenario& s = scenario_;
+  scenario::validate(s);
   if (!transport_) transport_ = std::make_unique<Radio>(s.radio, s.seed);
-  const AgentConfig config = agent_config(s);
+  const agent::AgentConfig config = agent_config(s);
   mission_ = config.mission;
   total_steps_ = static_cast<std::int64_t>(std::llround(s.duration_s / s.time_step_s));
-  control_period_ = steps_per_period(s.controller.rate_hz, s.time_step_s, "controller.rate");
-  beacon_period_ = steps_per_period(s.radio.rate_hz, s.time_step_s, "radio.rate");
-  log_period_ = steps_per_period(s.log_rate_hz, s.time_step_s, "log_rate");
-  metrics_period_ = steps_per_period(s.metrics_rate_hz, s.time_step_s, "metrics_rate");
+  control_period_ = scenario::steps_per_period(s.controller.rate_hz, s.time_step_s, "controller.rate");
+  beacon_period_ = scenario::steps_per_period(s.radio.rate_hz, s.time_step_s, "radio.rate");
+  log_period_ = scenario::steps_per_period(s.log_rate_hz, s.time_step_s, "log_rate");
+  metrics_period_ = scenario::steps_per_period(s.metrics_rate_hz, s.time_step_s, "metrics_rate");
   p_true_W_ = initial_positions(s);
   const std::size_t n = p_true_W_.size();
   alive_.assign(n, 1);
   gust_W_.assign(n, Vec3::Zero());
-  std::optional<QuadrotorConfig> flight;
-  if (s.vehicle.model == VehicleModel::quadrotor) flight = quadrotor_config(s);
-  const DensityBelief belief{s.coverage.density, 0.0};
+  std::optional<vehicle::QuadrotorConfig> flight;
+  if (s.vehicle.model == scenario::VehicleModel::quadrotor) flight = scenario::quadrotor_config(s);
+  const agent::DensityBelief belief{s.coverage.density, 0.0};
   agents_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const auto id = static_cast<AgentId>(i);
+    const auto id = static_cast<agent::AgentId>(i);
     ids_.push_back(id);
     slot_of_id_.push_back(static_cast<std::int32_t>(i));
     agents_.emplace_back(id, config, belief);
@@ -55,7 +56,7 @@ void Simulation::sense(double now_s) {
   for (std::size_t i = 0; i < size(); ++i) {
     if (!alive_[i]) continue;
     const Vec2 p_W = sigma > 0.0 ? Vec2(p_true_W_[i] + sigma * noise_[i].normal2()) : p_true_W_[i];
-    agents_[i].measure(Measurement{now_s, p_W, vehicles_[i]->state().p_W.z()});
+    agents_[i].measure(agent::Measurement{now_s, p_W, vehicles_[i]->state().p_W.z()});
   }
 }
 
@@ -68,14 +69,14 @@ void Simulation::broadcast(double now_s) {
 void Simulation::control(double now_s) {
   for (std::size_t i = 0; i < size(); ++i) {
     if (!alive_[i]) continue;
-    const SetPoint& set_point = agents_[i].tick(now_s);
+    const agent::SetPoint& set_point = agents_[i].tick(now_s);
     vehicles_[i]->set_velocity_reference(set_point.velocity_W);
     if (set_point.yaw_W_rad) vehicles_[i]->set_heading_reference(*set_point.yaw_W_rad);
   }
 }
 
 void Simulation::blow_wind() {
-  const WindConfig& w = scenario_.wind;
+  const scenario::WindConfig& w = scenario_.wind;
   // First-order Gauss–Markov gusts, exact discretisation: g ← φ g + σ √(1 − φ²) n.
   const double phi = std::exp(-scenario_.time_step_s / w.gust_time_constant_s);
   const double kick = w.gust_std_m_s * std::sqrt(1.0 - phi * phi);
@@ -95,7 +96,7 @@ void Simulation::step() {
   const bool control_tick = on_tick(step_, control_period_);
   if (control_tick) sense(now_s);
   if (on_tick(step_, beacon_period_)) broadcast(now_s);
-  transport_->deliver(now_s, [this](AgentId receiver, const Beacon& beacon) {
+  transport_->deliver(now_s, [this](agent::AgentId receiver, const agent::Beacon& beacon) {
     const auto id = static_cast<std::size_t>(receiver);
     if (id < slot_of_id_.size() && alive_[static_cast<std::size_t>(slot_of_id_[id])])
       agents_[static_cast<std::size_t>(slot_of_id_[id])].receive(beacon);
@@ -110,4 +111,4 @@ void Simulation::step() {
   ++step_;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -23,13 +23,13 @@
 #include "voroswarm/sim/random.hpp"
 #include "voroswarm/vehicle/vehicle.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 
 class Simulation {
  public:
   /// Validates the scenario and builds the team; throws ScenarioError. The transport carries the
   /// beacons; by default the scenario's radio.
-  explicit Simulation(const Scenario& scenario, std::unique_ptr<SimulatedTransport> transport = nullptr);
+  explicit Simulation(const scenario::Scenario& scenario, std::unique_ptr<SimulatedTransport> transport = nullptr);
 
   // A simulation owns its vehicles and its transport: it moves, it does not copy.
   Simulation(Simulation&&) noexcept = default;
@@ -38,7 +38,7 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
   ~Simulation() = default;
 
-  const Scenario& scenario() const { return scenario_; }
+  const scenario::Scenario& scenario() const { return scenario_; }
   std::int64_t step_index() const { return step_; }
   double time_s() const { return static_cast<double>(step_) * scenario_.time_step_s; }
   bool finished() const { return step_ >= total_steps_; }
@@ -47,10 +47,10 @@ class Simulation {
   std::size_t size() const { return agents_.size(); }
   std::span<const Vec2> true_positions_W() const { return p_true_W_; }
   std::span<const std::uint8_t> alive() const { return alive_; }
-  const VehicleState& vehicle_state(std::size_t i) const { return vehicles_[i]->state(); }
-  const Agent& agent(std::size_t i) const { return agents_[i]; }
+  const vehicle::VehicleState& vehicle_state(std::size_t i) const { return vehicles_[i]->state(); }
+  const agent::Agent& agent(std::size_t i) const { return agents_[i]; }
   const SimulatedTransport& transport() const { return *transport_; }
-  const MissionPlan& mission() const { return mission_; }
+  const agent::MissionPlan& mission() const { return mission_; }
 
   /// True when step k falls on a tick of the given period in steps.
   static bool on_tick(std::int64_t k, std::int64_t period) { return k % period == 0; }
@@ -63,13 +63,13 @@ class Simulation {
   void control(double now_s);
   void blow_wind();
 
-  Scenario scenario_;
-  MissionPlan mission_;
+  scenario::Scenario scenario_;
+  agent::MissionPlan mission_;
   std::int64_t step_ = 0, total_steps_ = 0;
   std::int64_t control_period_ = 1, beacon_period_ = 1, log_period_ = 1, metrics_period_ = 1;
-  std::vector<std::unique_ptr<Vehicle>> vehicles_;
-  std::vector<Agent> agents_;
-  std::vector<AgentId> ids_;
+  std::vector<std::unique_ptr<vehicle::Vehicle>> vehicles_;
+  std::vector<agent::Agent> agents_;
+  std::vector<agent::AgentId> ids_;
   std::vector<std::int32_t> slot_of_id_;
   std::vector<RandomStream> noise_, wind_noise_;
   std::vector<Vec3> gust_W_;
@@ -78,4 +78,4 @@ class Simulation {
   std::unique_ptr<SimulatedTransport> transport_;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -8,7 +8,7 @@
 
 #include "voroswarm/sim/random.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
 std::string shown(const Vec2& p) {
@@ -17,7 +17,7 @@ std::string shown(const Vec2& p) {
   return out.str();
 }
 
-Vec2 area_centroid(const ConvexPolygon& q) {
+Vec2 area_centroid(const geometry::ConvexPolygon& q) {
   Vec2 sum = Vec2::Zero();
   double twice_area = 0.0;
   for (std::size_t k = 0; k < q.size(); ++k) {
@@ -28,11 +28,11 @@ Vec2 area_centroid(const ConvexPolygon& q) {
   return sum / (3.0 * twice_area);
 }
 
-std::vector<Vec2> checked_explicit(const Scenario& s) {
+std::vector<Vec2> checked_explicit(const scenario::Scenario& s) {
   const auto& p = s.team.positions_W;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!s.coverage.domain.contains(p[i]))
-      throw ScenarioError("team.positions[" + std::to_string(i) + "]: " + shown(p[i]) + " lies outside the domain");
+      throw scenario::ScenarioError("team.positions[" + std::to_string(i) + "]: " + shown(p[i]) + " lies outside the domain");
   // Coincident pairs are neighbours in lexicographic order: O(n log n) for large teams.
   std::vector<std::size_t> order(p.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -42,18 +42,18 @@ std::vector<Vec2> checked_explicit(const Scenario& s) {
   std::sort(order.begin(), order.end(), before);
   for (std::size_t k = 1; k < order.size(); ++k)
     if (p[order[k]] == p[order[k - 1]])
-      throw ScenarioError("team.positions[" + std::to_string(order[k]) + "]: " + shown(p[order[k]]) +
+      throw scenario::ScenarioError("team.positions[" + std::to_string(order[k]) + "]: " + shown(p[order[k]]) +
                           " coincides with team.positions[" + std::to_string(order[k - 1]) + "]");
   return p;
 }
 
 }  // namespace
 
-std::vector<Vec2> initial_positions(const Scenario& s) {
+std::vector<Vec2> initial_positions(const scenario::Scenario& s) {
   if (!s.team.positions_W.empty()) return checked_explicit(s);
-  const ConvexPolygon& domain = s.coverage.domain;
+  const geometry::ConvexPolygon& domain = s.coverage.domain;
   const Vec2 center = s.team.spawn_center_W.value_or(area_centroid(domain));
-  if (!domain.contains(center)) throw ScenarioError("team.spawn.center: " + shown(center) + " lies outside the domain");
+  if (!domain.contains(center)) throw scenario::ScenarioError("team.spawn.center: " + shown(center) + " lies outside the domain");
   const double radius = s.team.spawn_radius_m, separation_sq = std::pow(s.team.spawn_min_separation_m, 2);
   RandomStream random(s.seed, RandomPurpose::spawn);
   std::vector<Vec2> placed;
@@ -66,7 +66,7 @@ std::vector<Vec2> initial_positions(const Scenario& s) {
       out << "team.spawn: could place only " << placed.size() << " of " << s.team.count << " agents "
           << s.team.spawn_min_separation_m << " m apart in the disk of radius " << radius << " m around " << shown(center)
           << " inside the domain; enlarge team.spawn.radius or lower team.spawn.min_separation";
-      throw ScenarioError(out.str());
+      throw scenario::ScenarioError(out.str());
     }
     // Uniform in the disk: radius ∝ sqrt(u) gives equal density per area.
     const double rho = radius * std::sqrt(random.uniform()), angle = 2.0 * std::numbers::pi * random.uniform();
@@ -79,4 +79,4 @@ std::vector<Vec2> initial_positions(const Scenario& s) {
   return placed;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -5,12 +5,12 @@
 
 #include "voroswarm/scenario/scenario.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 
 /// The start positions, in agent id order. Explicit positions must lie in Q and not coincide.
 /// Spawned ones are drawn uniformly in the disk (center, radius) ∩ Q from the run's seed and kept
 /// when at least min_separation from every agent placed before (rejection sampling). Throws
 /// ScenarioError naming the key when the centre is outside Q or the disk cannot hold the team.
-std::vector<Vec2> initial_positions(const Scenario& scenario);
+std::vector<Vec2> initial_positions(const scenario::Scenario& scenario);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 void GeometricControllerGains::validate() const {
   if (!(k_x > 0.0 && k_v > 0.0 && k_R > 0.0 && k_Omega > 0.0))
@@ -68,7 +68,7 @@ Wrench GeometricController::update(const RigidBodyState& s, const TrackingRefere
 
   const Mat3 RtRd = s.R_IB.transpose() * R_d_;
   const Eigen::Vector3d e_R = 0.5 * vee(R_d_.transpose() * s.R_IB - RtRd);
-  psi_ = voroswarm::attitude_error_function(s.R_IB, R_d_);
+  psi_ = vehicle::attitude_error_function(s.R_IB, R_d_);
   const Eigen::Vector3d e_Omega = s.Omega_B - RtRd * Omega_d;
   Wrench u;
   u.thrust_N = thrust;
@@ -77,4 +77,4 @@ Wrench GeometricController::update(const RigidBodyState& s, const TrackingRefere
   return u;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

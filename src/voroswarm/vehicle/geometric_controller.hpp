@@ -19,7 +19,7 @@
 
 #include "voroswarm/vehicle/rigid_body.hpp"
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 struct GeometricControllerGains {
   double k_x = 16.0 * 1.5;  ///< [N/m] (Lee et al.: 16 m)
@@ -64,4 +64,4 @@ class GeometricController {
   int calls_ = 0;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

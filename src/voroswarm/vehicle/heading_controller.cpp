@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 double wrap_angle(double a) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -33,4 +33,4 @@ double HeadingPid::update(double yaw_target, double yaw_measured, double dt_s) {
   return std::clamp(gains_.k_p * e + gains_.k_i * integral_ + gains_.k_d * de, -gains_.max_rate_rad_s, gains_.max_rate_rad_s);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

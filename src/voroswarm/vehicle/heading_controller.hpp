@@ -3,7 +3,7 @@
 // gives a yaw rate, for "face the centroid", "face a point" and "keep heading".
 #include <limits>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 /// The angle in (−π, π] equal to a modulo 2π.
 double wrap_angle(double a_rad);
@@ -31,4 +31,4 @@ class HeadingPid {
   bool first_ = true;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 namespace {
 
 const Mat3 kT = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();  // ENU/FLU ↔ z-down, both ways
@@ -26,7 +26,11 @@ void QuadrotorConfig::validate() const {
 double yaw_of(const Mat3& R_WB) { return std::atan2(R_WB(1, 0), R_WB(0, 0)); }
 
 Quadrotor::Quadrotor(const QuadrotorConfig& config, const Vec3& p_W, double yaw_W_rad)
-    : config_(config), allocation_(allocation_matrix(config.rotors)), controller_(config.body, config.gains), governor_(config.limits), heading_pid_(config.heading) {
+    : config_(config),
+      allocation_(allocation_matrix(config.rotors)),
+      controller_(config.body, config.gains),
+      governor_(config.limits),
+      heading_pid_(config.heading) {
   config_.validate();
   if (!p_W.allFinite()) throw std::invalid_argument("quadrotor: start position is not finite");
   body_.x_I = kT * p_W;
@@ -83,4 +87,4 @@ void Quadrotor::publish() {
   state_.rotor_thrust_N = rotor_thrust_N_;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

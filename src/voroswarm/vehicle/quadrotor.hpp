@@ -14,7 +14,7 @@
 #include "voroswarm/vehicle/rigid_body.hpp"
 #include "voroswarm/vehicle/vehicle.hpp"
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 struct QuadrotorConfig {
   RigidBodyParams body;
@@ -62,4 +62,4 @@ class Quadrotor final : public Vehicle {
 /// Yaw of a body-to-world rotation: the heading of its x axis in the world's x–y plane [rad].
 double yaw_of(const Mat3& R_WB);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

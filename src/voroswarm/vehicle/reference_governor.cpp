@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 namespace {
 
 Eigen::Vector3d capped(const Eigen::Vector3d& x, double cap) {
@@ -29,7 +29,8 @@ const TrajectoryPoint& ReferenceGovernor::step(const Eigen::Vector3d& velocity_c
                                                double dt_s) {
   const Eigen::Vector3d target = capped(velocity_command.allFinite() ? velocity_command : Eigen::Vector3d::Zero(),
                                         limits_.max_speed_m_s);
-  const Eigen::Vector3d wanted = capped((target - ref_.v) / std::max(limits_.time_constant_s, dt_s), limits_.max_acceleration_m_s2);
+  const Eigen::Vector3d wanted =
+      capped((target - ref_.v) / std::max(limits_.time_constant_s, dt_s), limits_.max_acceleration_m_s2);
   ref_.j = (wanted - ref_.a) / std::max(limits_.acceleration_time_constant_s, dt_s);
   ref_.a += ref_.j * dt_s;
   ref_.v = capped(ref_.v + ref_.a * dt_s, limits_.max_speed_m_s);
@@ -39,4 +40,4 @@ const TrajectoryPoint& ReferenceGovernor::step(const Eigen::Vector3d& velocity_c
   return ref_;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <limits>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 struct ReferenceLimits {
   double max_speed_m_s = std::numeric_limits<double>::infinity();
@@ -45,4 +45,4 @@ class ReferenceGovernor {
   TrajectoryPoint ref_;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 void RigidBodyParams::validate() const {
   if (!(mass_kg > 0.0)) throw std::invalid_argument("vehicle.mass: expected > 0, got " + std::to_string(mass_kg));
@@ -47,4 +47,4 @@ RigidBodyState rk4_step(const RigidBodyParams& p, const RigidBodyState& s, const
   return out;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

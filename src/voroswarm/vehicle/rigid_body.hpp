@@ -9,7 +9,7 @@
 #include "voroswarm/vehicle/rotor_allocation.hpp"
 #include "voroswarm/vehicle/so3.hpp"
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 struct RigidBodyParams {
   double mass_kg = 1.5;
@@ -48,4 +48,4 @@ RigidBodyRate rigid_body_rate(const RigidBodyParams& p, const RigidBodyState& s,
 RigidBodyState rk4_step(const RigidBodyParams& p, const RigidBodyState& s, const Wrench& u,
                         const Eigen::Vector3d& wind_I, double dt_s);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 void RotorGeometry::validate() const {
   if (!(arm_length_m > 0.0)) throw std::invalid_argument("vehicle.arm_length: expected > 0, got " + std::to_string(arm_length_m));
@@ -59,4 +59,4 @@ Vec4 saturated_rotor_thrusts(const RotorGeometry& g, double thrust_N, const Eige
   return ((tilt + s * yaw).array() + collective).cwiseMax(lo).cwiseMin(hi);
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

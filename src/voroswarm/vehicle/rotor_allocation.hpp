@@ -3,7 +3,7 @@
 // thrusts, its inverse, and the saturated inverse used when the rotors cannot deliver the wrench.
 #include <Eigen/Core>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 using Vec4 = Eigen::Vector4d;
 
@@ -30,4 +30,4 @@ Vec4 rotor_thrusts(const RotorGeometry& g, double thrust_N, const Eigen::Vector3
 /// rotor_thrusts() whenever that is feasible.
 Vec4 saturated_rotor_thrusts(const RotorGeometry& g, double thrust_N, const Eigen::Vector3d& moment_B);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

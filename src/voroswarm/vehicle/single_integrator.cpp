@@ -4,10 +4,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 SingleIntegrator::SingleIntegrator(const Vec3& p_W, double max_speed_m_s) : max_speed_m_s_(max_speed_m_s) {
-  if (!(max_speed_m_s > 0.0)) throw std::invalid_argument("single integrator: max speed must be > 0, got " + std::to_string(max_speed_m_s));
+  if (!(max_speed_m_s > 0.0))
+    throw std::invalid_argument("single integrator: max speed must be > 0, got " + std::to_string(max_speed_m_s));
   if (!p_W.allFinite()) throw std::invalid_argument("single integrator: start position is not finite");
   state_.p_W = p_W;
 }
@@ -22,4 +23,4 @@ void SingleIntegrator::set_velocity_reference(const Vec3& v_W) {
   state_.v_W = speed > max_speed_m_s_ ? Vec3(v_W * (max_speed_m_s_ / speed)) : v_W;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

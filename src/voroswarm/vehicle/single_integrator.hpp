@@ -5,7 +5,7 @@
 
 #include "voroswarm/vehicle/vehicle.hpp"
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 class SingleIntegrator final : public Vehicle {
  public:
@@ -21,4 +21,4 @@ class SingleIntegrator final : public Vehicle {
   double max_speed_m_s_;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

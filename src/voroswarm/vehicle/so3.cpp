@@ -1,6 +1,6 @@
 #include "voroswarm/vehicle/so3.hpp"
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 Mat3 project_to_so3(const Mat3& R) {
   Mat3 P = R;
@@ -8,4 +8,4 @@ Mat3 project_to_so3(const Mat3& R) {
   return P;
 }
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

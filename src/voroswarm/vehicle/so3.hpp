@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 using Mat3 = Eigen::Matrix3d;
 
@@ -27,4 +27,4 @@ inline double attitude_error_function(const Mat3& R, const Mat3& R_d) { return 0
 /// polar decomposition, R ← R (3I − RᵀR) / 2, which converge quadratically from there.
 Mat3 project_to_so3(const Mat3& R);
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

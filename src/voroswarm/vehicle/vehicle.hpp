@@ -6,7 +6,7 @@
 
 #include "voroswarm/geometry/vec2.hpp"
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 
 struct VehicleState {
   Vec3 p_W = Vec3::Zero();                                    ///< position [m]
@@ -29,4 +29,4 @@ class Vehicle {
   virtual const VehicleState& state() const = 0;
 };
 
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

@@ -5,19 +5,21 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::agent {
 namespace {
 
 // A 10 × 10 m square, uniform density, unlimited range, Lloyd with gain 0.5, no take-off.
 AgentConfig square_mission() {
   AgentConfig c;
-  c.domain = ConvexPolygon::rectangle(0, 0, 10, 10);
+  c.domain = geometry::ConvexPolygon::rectangle(0, 0, 10, 10);
   c.law.gain = 0.5;
   c.mission = MissionPlan::for_duration(100.0, 10.0, 1.0, false);
   return c;
 }
 
-Agent make_agent(AgentConfig config = square_mission()) { return Agent(7, std::move(config), DensityBelief{Density::uniform(), 0.0}); }
+Agent make_agent(AgentConfig config = square_mission()) {
+  return Agent(7, std::move(config), DensityBelief{density::Density::uniform(), 0.0});
+}
 
 TEST(Agent, AloneItSteersToTheCentreOfTheDomain) {
   Agent agent = make_agent();
@@ -108,4 +110,4 @@ TEST(Agent, ABadConfigurationIsRefusedNamingTheField) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

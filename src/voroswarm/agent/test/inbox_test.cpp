@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace voroswarm {
+namespace voroswarm::agent {
 namespace {
 
 TEST(Inbox, KeepsTheNewestBeaconPerSenderAndForgetsStaleOnes) {
@@ -23,4 +23,4 @@ TEST(Inbox, KeepsTheNewestBeaconPerSenderAndForgetsStaleOnes) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::agent

@@ -9,14 +9,15 @@
 #include <fstream>
 #include <sstream>
 
-namespace voroswarm {
+namespace voroswarm::batch {
 namespace {
 
 namespace fs = std::filesystem;
 
 struct TempDir {
   fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("voroswarm_" + name + "_" + std::to_string(::getpid()))) {
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("voroswarm_" + name + "_" + std::to_string(::getpid()))) {
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -61,14 +62,14 @@ TEST(Sweep, ExpandsTheGridLastKeyFastestAndSeedsInnermost) {
   EXPECT_EQ(r.point, 3u);
   EXPECT_EQ(r.seed, 8u);
   EXPECT_EQ(r.values, (std::vector<std::string>{"6", "10"}));
-  const Scenario s = sweep_scenario(plan, r);
+  const scenario::Scenario s = sweep_scenario(plan, r);
   EXPECT_EQ(s.team.count, 6);
   EXPECT_EQ(s.coverage.range_m, 10.0);
   EXPECT_EQ(s.metrics_rate_hz, 5.0);
   EXPECT_EQ(s.seed, 8u);
   EXPECT_EQ(plan.line_key, "team.count");
   EXPECT_EQ(plan.panel_keys, (std::vector<std::string>{"sensing.range"}));
-  EXPECT_THROW(sweep_run(plan, 12), ScenarioError);
+  EXPECT_THROW(sweep_run(plan, 12), scenario::ScenarioError);
 }
 
 TEST(Sweep, TablesAreTheSameBytesForAnyNumberOfThreadsOrRunByIndex) {
@@ -83,7 +84,7 @@ TEST(Sweep, TablesAreTheSameBytesForAnyNumberOfThreadsOrRunByIndex) {
   EXPECT_EQ(tables(dir.path / "one"), tables(dir.path / "three"));
   // A job array: each index alone, in any order, then collect.
   const fs::path array = dir.path / "array";
-  EXPECT_THROW(collect_sweep(plan, array), ScenarioError);
+  EXPECT_THROW(collect_sweep(plan, array), scenario::ScenarioError);
   for (std::size_t k = plan.run_count(); k-- > 0;) run_sweep_index(plan, k, array, false);
   collect_sweep(plan, array);
   EXPECT_EQ(tables(dir.path / "one"), tables(array));
@@ -99,7 +100,7 @@ TEST(Sweep, MissingRunsAreNamed) {
   try {
     collect_sweep(plan, dir.path);
     FAIL() << "collect should refuse";
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("11 of 12 runs have no metrics.csv"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("(0 1 2 3 5 6"), std::string::npos) << e.what();
   }
@@ -111,13 +112,13 @@ TEST(Sweep, BadGridValuesFailAtLoadNamingThePoint) {
   try {
     load_sweep(dir.write("sweep.yaml", "scenario: base.yaml\ngrid:\n  sensing.range: [10, -1]\n").string());
     FAIL() << "load should refuse";
-  } catch (const ScenarioError& e) {
+  } catch (const scenario::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("grid point 1: --set sensing.range=-1: sensing.range: expected a number > 0"),
               std::string::npos) << e.what();
   }
   EXPECT_THROW(load_sweep(dir.write("s2.yaml", "scenario: base.yaml\ngrid: {team.count: [2]}\nplot: {lines: seed}\n").string()),
-               ScenarioError);
-  EXPECT_THROW(load_sweep(dir.write("s3.yaml", "scenario: nothere.yaml\n").string()), ScenarioError);
+               scenario::ScenarioError);
+  EXPECT_THROW(load_sweep(dir.write("s3.yaml", "scenario: nothere.yaml\n").string()), scenario::ScenarioError);
 }
 
 TEST(Sweep, AMisspelledKeyInSetOrGridIsAnErrorNamingIt) {
@@ -126,13 +127,15 @@ TEST(Sweep, AMisspelledKeyInSetOrGridIsAnErrorNamingIt) {
   auto error = [&](const std::string& sweep) {
     try {
       load_sweep(dir.write("sweep.yaml", "scenario: base.yaml\n" + sweep).string());
-    } catch (const ScenarioError& e) {
+    } catch (const scenario::ScenarioError& e) {
       return std::string(e.what());
     }
     return std::string();
   };
-  EXPECT_EQ(error("set: {radio.rnage: 3}\n"), (dir.path / "sweep.yaml").string() + ":2: set.radio.rnage: not a scenario key (`voroswarm keys` lists them)");
-  EXPECT_EQ(error("grid:\n  sensing.rang: [10, 20]\n"), (dir.path / "sweep.yaml").string() + ":3: grid.sensing.rang: not a scenario key (`voroswarm keys` lists them)");
+  EXPECT_EQ(error("set: {radio.rnage: 3}\n"),
+            (dir.path / "sweep.yaml").string() + ":2: set.radio.rnage: not a scenario key (`voroswarm keys` lists them)");
+  EXPECT_EQ(error("grid:\n  sensing.rang: [10, 20]\n"),
+            (dir.path / "sweep.yaml").string() + ":3: grid.sensing.rang: not a scenario key (`voroswarm keys` lists them)");
   // A section set as a mapping is checked key by key when the grid points are parsed.
   EXPECT_NE(error("set: {radio: {rnage: 3}}\n").find("radio.rnage: unknown key"), std::string::npos);
   EXPECT_EQ(error("set: {radio: {range: 3}}\ngrid: {sensing.range: [10]}\n"), "");
@@ -141,9 +144,9 @@ TEST(Sweep, AMisspelledKeyInSetOrGridIsAnErrorNamingIt) {
 TEST(RunStats, ConvergenceTimeAndMeansFromAKnownCurve) {
   // H(t) = −(5 − t)² until t = 5, then 0; samples every 0.1 s to t = 10. H_end = 0 and the band
   // is 0.05 · 25 = 1.25, entered for good when (5 − t)² ≤ 1.25, i.e. t ≥ 5 − √1.25 = 3.882.
-  std::vector<MetricsSample> m;
+  std::vector<sim::MetricsSample> m;
   for (int k = 0; k <= 100; ++k) {
-    MetricsSample s;
+    sim::MetricsSample s;
     s.t_s = 0.1 * k;
     s.H = s.t_s < 5 ? -std::pow(5 - s.t_s, 2) : 0.0;
     s.A = 0.5;
@@ -159,4 +162,4 @@ TEST(RunStats, ConvergenceTimeAndMeansFromAKnownCurve) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::batch

@@ -7,10 +7,10 @@
 #include "voroswarm/coverage/agent_step.hpp"
 #include "voroswarm/coverage/metrics.hpp"
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 namespace {
 
-LocalView view_of(std::int32_t id, const Vec2& p_W, std::vector<NeighbourPosition> neighbours) {
+LocalView view_of(std::int32_t id, const Vec2& p_W, std::vector<geometry::NeighbourPosition> neighbours) {
   LocalView view;
   view.self_id = id;
   view.p_W = p_W;
@@ -59,14 +59,14 @@ TEST(ControlLaw, RejectsBadParametersByName) {
 }
 
 TEST(AgentStep, ZeroMassCellSteersToTheAreaCentroid) {
-  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
-  Density d;
+  const auto q = geometry::ConvexPolygon::rectangle(0, 0, 10, 10);
+  density::Density d;
   d.uniform_weight = 0.0;
-  d.gaussians = {Gaussian::isotropic({1e4, 1e4}, 1.0, 1.0)};  // underflows to 0 over Q
-  CoverageProblem problem{&q, &d, kUnlimitedRange, {}};
+  d.gaussians = {density::Gaussian::isotropic({1e4, 1e4}, 1.0, 1.0)};  // underflows to 0 over Q
+  CoverageProblem problem{&q, &d, geometry::kUnlimitedRange, {}};
   const LocalView view = view_of(0, {2, 3}, {});
-  CellWorkspace ws;
-  Cell cell;
+  geometry::CellWorkspace ws;
+  geometry::Cell cell;
   const CoverageCommand c = agent_step(problem, view, ws, cell);
   EXPECT_EQ(c.target, TargetKind::area_centroid);
   EXPECT_NEAR(c.target_W.x(), 5.0, 1e-12);
@@ -74,12 +74,12 @@ TEST(AgentStep, ZeroMassCellSteersToTheAreaCentroid) {
 }
 
 TEST(AgentStep, EmptyCellHoldsStill) {
-  const auto q = ConvexPolygon::rectangle(0, 0, 10, 10);
-  const Density d = Density::uniform();
-  CoverageProblem problem{&q, &d, kUnlimitedRange, {}};
+  const auto q = geometry::ConvexPolygon::rectangle(0, 0, 10, 10);
+  const density::Density d = density::Density::uniform();
+  CoverageProblem problem{&q, &d, geometry::kUnlimitedRange, {}};
   const LocalView view = view_of(0, {100, 5}, {{1, {9, 5}}});
-  CellWorkspace ws;
-  Cell cell;
+  geometry::CellWorkspace ws;
+  geometry::Cell cell;
   const CoverageCommand c = agent_step(problem, view, ws, cell);
   EXPECT_EQ(c.target, TargetKind::none);
   EXPECT_EQ(c.velocity_W, Vec2::Zero());
@@ -89,14 +89,14 @@ TEST(AgentStep, EmptyCellHoldsStill) {
 // pair of half-square centres, and H never decreases along the iteration (Lloyd is a descent on
 // the cost, thesis 2.2.2).
 TEST(AgentStep, LloydIterationReachesTheKnownCentroidalConfiguration) {
-  const auto q = ConvexPolygon::rectangle(0, 0, 2, 1);
-  const Density d = Density::uniform();
-  CoverageProblem problem{&q, &d, kUnlimitedRange, {}};
+  const auto q = geometry::ConvexPolygon::rectangle(0, 0, 2, 1);
+  const density::Density d = density::Density::uniform();
+  CoverageProblem problem{&q, &d, geometry::kUnlimitedRange, {}};
   std::vector<Vec2> team = {{0.2, 0.9}, {0.4, 0.1}};
-  CoverageObserver observer(q, d, kUnlimitedRange);
+  CoverageObserver observer(q, d, geometry::kUnlimitedRange);
   double previous_H = -1e300;
-  CellWorkspace ws;
-  Cell cell;
+  geometry::CellWorkspace ws;
+  geometry::Cell cell;
   for (int iteration = 0; iteration < 200; ++iteration) {
     const double H = observer.evaluate(team).H;
     EXPECT_GE(H, previous_H - 1e-12);
@@ -116,4 +116,4 @@ TEST(AgentStep, LloydIterationReachesTheKnownCentroidalConfiguration) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

@@ -4,15 +4,15 @@
 
 #include <numbers>
 
-namespace voroswarm {
+namespace voroswarm::coverage {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
 TEST(Metrics, SingleAgentAtTheCentreOfASquare) {
-  const auto q = ConvexPolygon::rectangle(0, 0, 4, 4);
-  const Density d = Density::uniform();
-  CoverageObserver observer(q, d, kUnlimitedRange);
+  const auto q = geometry::ConvexPolygon::rectangle(0, 0, 4, 4);
+  const density::Density d = density::Density::uniform();
+  CoverageObserver observer(q, d, geometry::kUnlimitedRange);
   const std::vector<Vec2> team = {{2, 2}};
   const CoverageMetrics& m = observer.evaluate(team);
   EXPECT_NEAR(m.H, -std::pow(4.0, 4) / 6.0, 1e-11);
@@ -23,8 +23,8 @@ TEST(Metrics, SingleAgentAtTheCentreOfASquare) {
 }
 
 TEST(Metrics, LimitedRangeCoverageAndEfficiency) {
-  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
-  const Density d = Density::uniform();
+  const auto q = geometry::ConvexPolygon::rectangle(0, 0, 50, 50);
+  const density::Density d = density::Density::uniform();
   CoverageObserver observer(q, d, 5.0);
   const std::vector<Vec2> team = {{10, 10}, {30, 30}, {40, 12}};
   const CoverageMetrics& m = observer.evaluate(team);
@@ -38,10 +38,10 @@ TEST(Metrics, LimitedRangeCoverageAndEfficiency) {
 }
 
 TEST(Metrics, GaussianCoverageOfTheWholeDomainIsOne) {
-  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
-  Density d;
+  const auto q = geometry::ConvexPolygon::rectangle(0, 0, 50, 50);
+  density::Density d;
   d.uniform_weight = 0.0;
-  d.gaussians = {Gaussian::isotropic({35, 35}, 5.0, 1.0)};
+  d.gaussians = {density::Gaussian::isotropic({35, 35}, 5.0, 1.0)};
   CoverageObserver observer(q, d, 1e4);
   const std::vector<Vec2> team = {{10, 10}, {20, 40}, {45, 5}};
   EXPECT_NEAR(observer.evaluate(team).A, 1.0, 1e-12);
@@ -52,11 +52,11 @@ TEST(Metrics, GaussianCoverageOfTheWholeDomainIsOne) {
 
 TEST(Metrics, HIsMinusTheSumOfPolarMoments) {
   // Two agents splitting [0,2]x[0,1] at x = 1, each at (0.5, 0.5) / (1.5, 0.5): H = −2/6.
-  const auto q = ConvexPolygon::rectangle(0, 0, 2, 1);
-  CoverageObserver observer(q, Density::uniform(), kUnlimitedRange);
+  const auto q = geometry::ConvexPolygon::rectangle(0, 0, 2, 1);
+  CoverageObserver observer(q, density::Density::uniform(), geometry::kUnlimitedRange);
   const std::vector<Vec2> team = {{0.5, 0.5}, {1.5, 0.5}};
   EXPECT_NEAR(observer.evaluate(team).H, -1.0 / 3.0, 1e-14);
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::coverage

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 
-namespace voroswarm::internal {
+namespace voroswarm::density::internal {
 
 template <int Dim, class Integrand>
 Eigen::Matrix<double, Dim, 1> integrate_gauss_kronrod(Integrand&& f, double a, double b, double rel_tol) {
@@ -53,4 +53,4 @@ Eigen::Matrix<double, Dim, 1> integrate_gauss_kronrod(Integrand&& f, double a, d
   }
 }
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::density::internal

@@ -12,7 +12,7 @@
 
 #include "voroswarm/geometry/cell.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm::density::internal {
 
 inline constexpr int kMaxMonomialDegree = 10;
 
@@ -32,6 +32,6 @@ inline constexpr auto kReciprocal = [] {
 using MonomialTable = std::array<double, monomial_count(kMaxMonomialDegree)>;
 
 /// M_ij for every i + j <= degree (<= kMaxMonomialDegree); entries above degree are left unset.
-void monomial_moments(const Cell& cell, int degree, MonomialTable& moments);
+void monomial_moments(const geometry::Cell& cell, int degree, MonomialTable& moments);
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::density::internal

@@ -21,7 +21,7 @@
 #include "voroswarm/density/internal/monomial_moments.hpp"
 #include "voroswarm/density/moments.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm::density::internal {
 
 inline constexpr int kMaxTaylorDegree = kMaxMonomialDegree - 2;
 inline constexpr double kTaylorTolerance = 1e-12;  ///< bound on the relative error it introduces
@@ -32,7 +32,7 @@ class TaylorMixture {
  public:
   /// Expands what it can of density's Gaussians over the cell (reach_m = cell_reach(cell)); the
   /// uniform part is not included.
-  TaylorMixture(const Cell& cell, double reach_m, const Density& density, bool with_polar);
+  TaylorMixture(const geometry::Cell& cell, double reach_m, const Density& density, bool with_polar);
 
   /// Gaussian k is accounted for in moments() (expanded, or negligible against the rest).
   bool covers(std::size_t k) const { return k < kMaxExpandedComponents && (covered_ >> k & 1u) != 0; }
@@ -55,4 +55,4 @@ class TaylorMixture {
   CellMoments moments_, area_;
 };
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::density::internal

@@ -12,12 +12,12 @@
 
 #include "voroswarm/density/moments.hpp"
 
-namespace voroswarm::testing {
+namespace voroswarm::density::testing {
 
 // Distance from the cell centre c to the boundary along direction angle θ. The cell is convex
 // and contains c, so it is the intersection of the half-planes left of its straight pieces and,
 // when it has arcs, the disk of radius r.
-inline double boundary_distance(const Cell& cell, double theta) {
+inline double boundary_distance(const geometry::Cell& cell, double theta) {
   const Vec2 e(std::cos(theta), std::sin(theta));
   double reach = cell.has_arcs() ? cell.radius_m : 1e300;
   for (std::size_t k = 0; k < cell.piece_count(); ++k) {
@@ -71,7 +71,7 @@ double adaptive_gk(const F& f, double a, double b, double tol, int depth) {
 
 /// ∫_cell f(q) dq by brute force in polar coordinates about the cell centre: adaptive
 /// Gauss–Kronrod over θ between vertex directions, and over ρ ∈ [0, R(θ)] inside.
-inline double integrate_over(const Cell& cell, const std::function<double(const Vec2&)>& integrand) {
+inline double integrate_over(const geometry::Cell& cell, const std::function<double(const Vec2&)>& integrand) {
   std::vector<double> angles = {0.0, 2 * std::numbers::pi};
   for (const Vec2& v : cell.vertices_W) {
     double a = std::atan2(v.y() - cell.center_W.y(), v.x() - cell.center_W.x());
@@ -91,7 +91,7 @@ inline double integrate_over(const Cell& cell, const std::function<double(const 
   return total;
 }
 
-inline CellMoments brute_force_moments(const Cell& cell, const std::function<double(const Vec2&)>& phi) {
+inline CellMoments brute_force_moments(const geometry::Cell& cell, const std::function<double(const Vec2&)>& phi) {
   CellMoments m;
   m.origin_W = cell.center_W;
   const Vec2 o = cell.center_W;
@@ -102,4 +102,4 @@ inline CellMoments brute_force_moments(const Cell& cell, const std::function<dou
   return m;
 }
 
-}  // namespace voroswarm::testing
+}  // namespace voroswarm::density::testing

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace voroswarm {
+namespace voroswarm::density {
 namespace {
 
 TEST(Gaussian, EvaluatesEquation2_9) {
@@ -47,4 +47,4 @@ TEST(Density, SumsUniformAndGaussians) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::density

@@ -10,32 +10,32 @@
 #include "voroswarm/density/test/brute_force.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
 
-namespace voroswarm {
+namespace voroswarm::density {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Cell make_cell(const std::vector<Vec2>& domain, const std::vector<Vec2>& team, double range, double scale) {
+geometry::Cell make_cell(const std::vector<Vec2>& domain, const std::vector<Vec2>& team, double range, double scale) {
   std::vector<Vec2> q_scaled, t_scaled;
   for (const Vec2& v : domain) q_scaled.push_back(scale * v);
   for (const Vec2& v : team) t_scaled.push_back(scale * v);
-  std::vector<NeighbourPosition> others;
+  std::vector<geometry::NeighbourPosition> others;
   for (std::size_t j = 1; j < t_scaled.size(); ++j) others.push_back({static_cast<std::int32_t>(j), t_scaled[j]});
-  CellWorkspace ws;
-  Cell cell;
-  build_cell(ConvexPolygon::from_vertices(q_scaled), 0, t_scaled[0], others, range * scale, ws, cell);
+  geometry::CellWorkspace ws;
+  geometry::Cell cell;
+  geometry::build_cell(geometry::ConvexPolygon::from_vertices(q_scaled), 0, t_scaled[0], others, range * scale, ws, cell);
   return cell;
 }
 
 // Unit-size shapes: a Voronoi polygon, a polygon cut by arcs, a full disk, a one-chord cell.
-std::vector<Cell> shapes(double scale) {
+std::vector<geometry::Cell> shapes(double scale) {
   const std::vector<Vec2> domain = {{-0.6, -0.5}, {0.7, -0.6}, {0.8, 0.4}, {0.1, 0.8}, {-0.7, 0.5}};
   const std::vector<Vec2> team = {{0, 0}, {0.9, 0.2}, {-0.3, 0.9}, {-0.8, -0.6}, {0.4, -0.8}};
-  return {make_cell(domain, team, kUnlimitedRange, scale), make_cell(domain, team, 0.5, scale),
+  return {make_cell(domain, team, geometry::kUnlimitedRange, scale), make_cell(domain, team, 0.5, scale),
           make_cell(domain, {{0, 0}}, 0.3, scale), make_cell(domain, {{0.1, 0.35}}, 0.5, scale)};
 }
 
-double diameter(const Cell& cell) {
+double diameter(const geometry::Cell& cell) {
   if (cell.full_disk) return 2 * cell.radius_m;
   double d = 0;
   for (const Vec2& a : cell.vertices_W)
@@ -53,15 +53,15 @@ void expect_moments_near(const CellMoments& got, const CellMoments& ref, double 
 
 TEST(UniformMoments, ClosedFormsOfSquareDiskAndSector) {
   const std::vector<Vec2> square = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  const Cell sq = make_cell(square, {{0, 0}}, kUnlimitedRange, 1.0);
+  const geometry::Cell sq = make_cell(square, {{0, 0}}, geometry::kUnlimitedRange, 1.0);
   const CellMoments m = uniform_moments(sq);
   EXPECT_NEAR(m.mass, 4.0, 1e-14);
   EXPECT_NEAR(m.second, 16.0 / 6.0, 1e-14);  // a⁴/6 for side a = 2
   EXPECT_NEAR(m.polar_moment_about({1, 1}), 16.0 / 6.0 + 4.0 * 2.0, 1e-13);  // parallel axis
-  const Cell disk = make_cell(square, {{0, 0}}, 0.5, 1.0);
+  const geometry::Cell disk = make_cell(square, {{0, 0}}, 0.5, 1.0);
   ASSERT_TRUE(disk.full_disk);
   EXPECT_NEAR(uniform_moments(disk, 3.0).mass, 3.0 * kPi * 0.25, 1e-14);
-  const Cell quarter = make_cell({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0}}, 1.0, 1.0);
+  const geometry::Cell quarter = make_cell({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 0}}, 1.0, 1.0);
   const CellMoments q = uniform_moments(quarter);
   EXPECT_NEAR(q.mass, kPi / 4, 1e-14);
   EXPECT_NEAR(q.centroid_W().x(), 4.0 / (3.0 * kPi), 1e-14);  // quarter-disk centroid 4r/3π
@@ -70,7 +70,7 @@ TEST(UniformMoments, ClosedFormsOfSquareDiskAndSector) {
 
 TEST(UniformMoments, AgreeWithBruteForceOnEveryShape) {
   for (const double scale : {0.03, 3.0}) {
-    for (const Cell& cell : shapes(scale)) {
+    for (const geometry::Cell& cell : shapes(scale)) {
       const auto ref = testing::brute_force_moments(cell, [](const Vec2&) { return 2.5; });
       expect_moments_near(uniform_moments(cell, 2.5), ref, diameter(cell), 1e-11, "uniform");
     }
@@ -85,7 +85,7 @@ TEST(GaussianMoments, AgreeWithBruteForceAcrossSizesAndPlacements) {
   for (const double scale : {0.03, 0.3, 3.0, 30.0}) {
     const auto cells = shapes(scale);
     for (std::size_t s = 0; s < cells.size(); ++s) {
-      const Cell& cell = cells[s];
+      const geometry::Cell& cell = cells[s];
       Vec2 mean_vertex = cell.center_W;
       for (const Vec2& v : cell.vertices_W) mean_vertex += v;
       mean_vertex /= static_cast<double>(cell.vertices_W.size() + 1);
@@ -117,7 +117,7 @@ TEST(GaussianMoments, AgreeWithBruteForceAcrossSizesAndPlacements) {
 }
 
 TEST(GaussianMoments, MixtureIsTheSumOfItsParts) {
-  const Cell cell = shapes(1.0)[1];
+  const geometry::Cell cell = shapes(1.0)[1];
   Density d;
   d.uniform_weight = 0.2;
   d.gaussians = {Gaussian::isotropic({0.1, 0.1}, 0.3, 1.0), Gaussian::isotropic({-0.2, 0.3}, 0.5, 0.4)};
@@ -127,7 +127,7 @@ TEST(GaussianMoments, MixtureIsTheSumOfItsParts) {
 
 TEST(GaussianMoments, WholePlaneLimitIsTheNormalisingConstant) {
   // A disk of radius 40σ around the mean holds all of 2πσ² w to double precision.
-  const Cell disk = make_cell({{-100, -100}, {100, -100}, {100, 100}, {-100, 100}}, {{0, 0}}, 40.0, 1.0);
+  const geometry::Cell disk = make_cell({{-100, -100}, {100, -100}, {100, 100}, {-100, 100}}, {{0, 0}}, 40.0, 1.0);
   const CellMoments m = gaussian_moments(disk, Gaussian::isotropic({0.3, -0.2}, 1.0, 1.0));
   EXPECT_NEAR(m.mass, 2 * kPi, 1e-12);
   EXPECT_NEAR(m.centroid_W().x(), 0.3, 1e-12);
@@ -135,11 +135,11 @@ TEST(GaussianMoments, WholePlaneLimitIsTheNormalisingConstant) {
 }
 
 TEST(GaussianMoments, UnderflowingComponentContributesZeroNotNaN) {
-  const Cell cell = shapes(1.0)[0];
+  const geometry::Cell cell = shapes(1.0)[0];
   const CellMoments m = gaussian_moments(cell, Gaussian::isotropic({500, 500}, 1.0, 1.0));
   EXPECT_EQ(m.mass, 0.0);
   EXPECT_TRUE(m.first.allFinite());
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::density

@@ -12,19 +12,19 @@
 #include "voroswarm/density/test/brute_force.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
 
-namespace voroswarm {
+namespace voroswarm::density {
 namespace {
 
 using internal::kMaxMonomialDegree;
 using internal::monomial_index;
 constexpr double kPi = std::numbers::pi;
 
-Cell cell_of(const std::vector<Vec2>& domain, const std::vector<Vec2>& team, double range) {
-  std::vector<NeighbourPosition> others;
+geometry::Cell cell_of(const std::vector<Vec2>& domain, const std::vector<Vec2>& team, double range) {
+  std::vector<geometry::NeighbourPosition> others;
   for (std::size_t j = 1; j < team.size(); ++j) others.push_back({static_cast<std::int32_t>(j), team[j]});
-  CellWorkspace ws;
-  Cell cell;
-  build_cell(ConvexPolygon::from_vertices(domain), 0, team[0], others, range, ws, cell);
+  geometry::CellWorkspace ws;
+  geometry::Cell cell;
+  geometry::build_cell(geometry::ConvexPolygon::from_vertices(domain), 0, team[0], others, range, ws, cell);
   return cell;
 }
 
@@ -33,7 +33,7 @@ std::vector<Vec2> square(double half, const Vec2& centre = Vec2::Zero()) {
           centre + Vec2(-half, half)};
 }
 
-internal::MonomialTable moments_of(const Cell& cell, int degree = kMaxMonomialDegree) {
+internal::MonomialTable moments_of(const geometry::Cell& cell, int degree = kMaxMonomialDegree) {
   internal::MonomialTable m;
   internal::monomial_moments(cell, degree, m);
   return m;
@@ -44,7 +44,7 @@ double power_integral(double lo, double hi, int n) { return (std::pow(hi, n + 1)
 
 TEST(MonomialMoments, RectangleAboutAnOffCentrePoint) {
   const Vec2 c(0.3, -0.2);
-  const auto m = moments_of(cell_of(square(1.0), {c}, kUnlimitedRange));
+  const auto m = moments_of(cell_of(square(1.0), {c}, geometry::kUnlimitedRange));
   for (int deg = 0; deg <= kMaxMonomialDegree; ++deg)
     for (int j = 0; j <= deg; ++j) {
       const int i = deg - j;
@@ -60,9 +60,9 @@ double quarter_turn(int i, int j) {
 
 TEST(MonomialMoments, FullDiskAndQuarterDiskInClosedForm) {
   const double r = 1.7;
-  const Cell disk = cell_of(square(10.0), {{0, 0}}, r);
+  const geometry::Cell disk = cell_of(square(10.0), {{0, 0}}, r);
   ASSERT_TRUE(disk.full_disk);
-  const Cell quarter = cell_of({{0, 0}, {5, 0}, {5, 5}, {0, 5}}, {{0, 0}}, r);  // arc from (r, 0) to (0, r)
+  const geometry::Cell quarter = cell_of({{0, 0}, {5, 0}, {5, 5}, {0, 5}}, {{0, 0}}, r);  // arc from (r, 0) to (0, r)
   const auto md = moments_of(disk), mq = moments_of(quarter);
   for (int deg = 0; deg <= kMaxMonomialDegree; ++deg)
     for (int j = 0; j <= deg; ++j) {
@@ -78,8 +78,8 @@ TEST(MonomialMoments, FullDiskAndQuarterDiskInClosedForm) {
 TEST(MonomialMoments, AgreeWithBruteForceOnCellsWithEdgesAndArcs) {
   const std::vector<Vec2> domain = {{-0.6, -0.5}, {0.7, -0.6}, {0.8, 0.4}, {0.1, 0.8}, {-0.7, 0.5}};
   const std::vector<Vec2> team = {{0, 0}, {0.9, 0.2}, {-0.3, 0.9}, {-0.8, -0.6}, {0.4, -0.8}};
-  for (const double range : {kUnlimitedRange, 0.5, 0.3}) {
-    const Cell cell = cell_of(domain, team, range);
+  for (const double range : {geometry::kUnlimitedRange, 0.5, 0.3}) {
+    const geometry::Cell cell = cell_of(domain, team, range);
     const auto m = moments_of(cell);
     const double reach = internal::cell_reach(cell);
     for (int deg = 0; deg <= kMaxMonomialDegree; ++deg)
@@ -96,7 +96,7 @@ TEST(MonomialMoments, AgreeWithBruteForceOnCellsWithEdgesAndArcs) {
 // Small cells, 10^lo … 10^hi of σ across, at random places within 2σ of an isotropic and a skewed
 // Gaussian.
 struct SmallCell {
-  Cell cell;
+  geometry::Cell cell;
   Density density;
 };
 
@@ -114,7 +114,7 @@ std::vector<SmallCell> small_cells(int count, double lo, double hi) {
       const double a = 2 * kPi * (j + unit(rng)) / 6;
       team.push_back(c + size * (0.6 + 0.4 * unit(rng)) * Vec2(std::cos(a), std::sin(a)));
     }
-    const double range = k % 3 == 0 ? kUnlimitedRange : size * (0.25 + 0.3 * unit(rng));
+    const double range = k % 3 == 0 ? geometry::kUnlimitedRange : size * (0.25 + 0.3 * unit(rng));
     Density d;
     d.uniform_weight = k % 2 == 0 ? 0.0 : 0.05;
     d.gaussians = {Gaussian::isotropic({0, 0}, 1.0, 1.0), Gaussian::with_covariance({1.5, -0.5}, skew, 0.6),
@@ -124,7 +124,7 @@ std::vector<SmallCell> small_cells(int count, double lo, double hi) {
   return out;
 }
 
-CellMoments exact_mixture(const Cell& cell, const Density& d, bool with_polar) {
+CellMoments exact_mixture(const geometry::Cell& cell, const Density& d, bool with_polar) {
   CellMoments total = uniform_moments(cell, d.uniform_weight);
   if (!with_polar) total.second = 0.0;
   for (const Gaussian& g : d.gaussians) total += internal::gaussian_moments(cell, internal::cell_reach(cell), g, with_polar);
@@ -173,7 +173,7 @@ TEST(TaylorMoments, TinyCellsAgreeWithBruteForce) {
 }
 
 TEST(TaylorMoments, CellsLargeAgainstSigmaGoToTheExactKernel) {
-  const Cell big = cell_of(square(3.0), {{0.2, 0.1}, {2.0, 0.5}}, kUnlimitedRange);  // several σ across
+  const geometry::Cell big = cell_of(square(3.0), {{0.2, 0.1}, {2.0, 0.5}}, geometry::kUnlimitedRange);  // several σ across
   Density d;
   d.uniform_weight = 0.0;
   d.gaussians = {Gaussian::isotropic({0.5, 0.5}, 1.0, 1.0)};
@@ -194,7 +194,7 @@ TEST(TaylorMoments, ErrorBoundHoldsAsTheCellGrows) {
   d.gaussians = {Gaussian::isotropic({0.7, -0.4}, 1.0, 2.0)};
   int used = 0;
   for (double half = 1e-3; half < 2.0; half *= 1.25) {
-    const Cell cell = cell_of(square(half, {0.1, 0.2}), {{0.1 + 0.3 * half, 0.2}}, kUnlimitedRange);
+    const geometry::Cell cell = cell_of(square(half, {0.1, 0.2}), {{0.1 + 0.3 * half, 0.2}}, geometry::kUnlimitedRange);
     const internal::TaylorMixture taylor(cell, internal::cell_reach(cell), d, false);
     if (taylor.degree() < 0) continue;
     ++used;
@@ -206,4 +206,4 @@ TEST(TaylorMoments, ErrorBoundHoldsAsTheCellGrows) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::density

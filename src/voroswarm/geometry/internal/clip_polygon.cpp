@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace voroswarm::internal {
+namespace voroswarm::geometry::internal {
 namespace {
 
 // Appends vertex v, which starts a piece labelled `label`, to vertices/labels[0, count). Of two
@@ -267,4 +267,4 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
   cell.full_disk = clearance >= r * (1.0 - 1e-9);
 }
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::geometry::internal

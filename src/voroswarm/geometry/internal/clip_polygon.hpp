@@ -12,7 +12,7 @@
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm::geometry::internal {
 
 class ClipPolygon {
  public:
@@ -70,4 +70,4 @@ class ClipPolygon {
   double farthest_sq_ = 0.0;
 };
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::geometry::internal

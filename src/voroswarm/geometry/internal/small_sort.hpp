@@ -10,7 +10,7 @@
 #include <span>
 #include <utility>
 
-namespace voroswarm::internal {
+namespace voroswarm::geometry::internal {
 
 namespace detail {
 
@@ -69,4 +69,4 @@ inline void sort_small(std::span<std::uint64_t> keys) {
   detail::sort_network_of_size(keys, std::integer_sequence<int, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16>());
 }
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::geometry::internal

@@ -6,7 +6,7 @@
 
 #include "voroswarm/geometry/team_cells.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm::geometry::internal {
 
 /// Announcements come in batches of this many agents, one batch ahead: a prefetch of a scattered
 /// address stalls on its page walk (4 KiB pages), and a batch in a row overlaps the walks.
@@ -18,4 +18,4 @@ void for_each_team_cell_announcing(const ConvexPolygon& domain, std::span<const 
                                    TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
                                    const std::function<void(std::size_t)>& upcoming);
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::geometry::internal

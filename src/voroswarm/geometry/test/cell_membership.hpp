@@ -7,7 +7,7 @@
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
 
-namespace voroswarm::testing {
+namespace voroswarm::geometry::testing {
 
 /// Membership by definition (2.1 with the range); nullopt when q is within `margin` of a
 /// boundary, where the two answers may honestly differ.
@@ -30,4 +30,4 @@ inline std::optional<bool> inside_by_definition(const ConvexPolygon& domain, std
   return inside;
 }
 
-}  // namespace voroswarm::testing
+}  // namespace voroswarm::geometry::testing

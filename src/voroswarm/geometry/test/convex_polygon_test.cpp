@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 namespace {
 
 std::string error_of(std::initializer_list<Vec2> vertices) {
@@ -59,4 +59,4 @@ TEST(ConvexPolygon, SignedDistanceOfSquare) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

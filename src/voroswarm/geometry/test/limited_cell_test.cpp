@@ -8,7 +8,7 @@
 
 #include "voroswarm/geometry/test/cell_membership.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 namespace {
 
 std::vector<NeighbourPosition> everyone_but(std::span<const Vec2> team, std::size_t self) {
@@ -254,4 +254,4 @@ TEST_P(RandomTeams, StoredCellMatchesTheDefinition) {
 INSTANTIATE_TEST_SUITE_P(Families, RandomTeams, ::testing::Values(0, 1, 2, 3));
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

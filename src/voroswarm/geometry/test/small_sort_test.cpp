@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace voroswarm::internal {
+namespace voroswarm::geometry::internal {
 namespace {
 
 // Every length through the network sizes and past them, keys with and without repeats, against
@@ -43,4 +43,4 @@ TEST(SmallSort, EachNetworkSortsEveryZeroOneInput) {
 }
 
 }  // namespace
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::geometry::internal

@@ -12,7 +12,7 @@
 #include "voroswarm/geometry/proximity_graph.hpp"
 #include "voroswarm/geometry/test/cell_membership.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 namespace {
 
 std::vector<Vec2> random_team(std::mt19937_64& rng, int n, double side) {
@@ -278,4 +278,4 @@ TEST(ProximityGraph, SquareOfFourHasItsSidesAsDelaunayEdges) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

@@ -10,7 +10,7 @@
 
 #include "voroswarm/geometry/team_cells.hpp"
 
-namespace voroswarm {
+namespace voroswarm::geometry {
 namespace {
 
 using Segment = std::pair<Vec2, Vec2>;
@@ -138,4 +138,4 @@ TEST(VoronoiCrossCheck, DegenerateSitesMatchBoostPolygon) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::geometry

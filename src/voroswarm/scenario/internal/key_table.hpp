@@ -14,7 +14,7 @@
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/scenario/yaml_reader.hpp"
 
-namespace voroswarm::internal {
+namespace voroswarm::scenario::internal {
 
 using ScenarioTest = std::function<bool(const Scenario&)>;
 /// What is wrong with a value of a scenario, or nothing.
@@ -59,4 +59,4 @@ std::optional<std::int64_t> whole_steps(double rate_hz, double step_s);
 void emit_number(YAML::Emitter& out, double v);
 void emit_point(YAML::Emitter& out, const Vec2& p);
 
-}  // namespace voroswarm::internal
+}  // namespace voroswarm::scenario::internal

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 namespace {
 
 std::string error_of(const std::string& yaml) {
@@ -52,7 +52,8 @@ TEST(Scenario, ErrorsNameFileLineKeyAndExpectation) {
             "s.yaml:5: density.gaussians[0].sigma: expected a number, got 'abc'");
   EXPECT_EQ(error_of(base + "sensing:\n  range: -3\n"), "s.yaml:4: sensing.range: expected a number > 0, got '-3'");
   EXPECT_NE(error_of(base + "sensing:\n  rnage: 3\n").find("s.yaml:4: sensing.rnage: unknown key"), std::string::npos);
-  EXPECT_NE(error_of("domain:\n  polygon: [[0, 0], [4, 0], [1, 1], [0, 4]]\n").find("s.yaml:2: domain.polygon: domain polygon: vertex 2"),
+  EXPECT_NE(error_of("domain:\n  polygon: [[0, 0], [4, 0], [1, 1], [0, 4]]\n")
+                .find("s.yaml:2: domain.polygon: domain polygon: vertex 2"),
             std::string::npos);
   EXPECT_NE(error_of("sensing: {range: 1}\n").find("domain: missing"), std::string::npos);
   EXPECT_NE(error_of(base + "density:\n  gaussians:\n    - {mean: [1, 2], sigma: 1, covariance: [[1,0],[0,1]]}\n")
@@ -130,7 +131,7 @@ TEST(SimulationScenario, OverridesReplaceAndCreateKeys) {
   EXPECT_EQ(s.controller.law.max_speed, 2.0);  // siblings kept
   EXPECT_EQ(s.coverage.range_m, 10.0);
   EXPECT_EQ(s.team.positions_W.size(), 3u);
-  EXPECT_EQ(s.controller.law.law, ControlLaw::smooth);
+  EXPECT_EQ(s.controller.law.law, coverage::ControlLaw::smooth);
   EXPECT_EQ(s.name, "renamed");
 }
 
@@ -138,17 +139,20 @@ TEST(SimulationScenario, ErrorsBlameTheFileLineOrTheOverride) {
   EXPECT_EQ(scenario_error(kFullScenario, {"controller.gain=fast"}),
             "--set controller.gain=fast: controller.gain: expected a number, got 'fast'");
   EXPECT_EQ(scenario_error(kFullScenario, {"controller"}), "--set controller: expected key=value, e.g. controller.gain=2");
-  EXPECT_NE(scenario_error(kFullScenario, {"radio.rnage=3"}).find("--set radio.rnage=3: radio.rnage: unknown key"), std::string::npos);
+  EXPECT_NE(scenario_error(kFullScenario, {"radio.rnage=3"}).find("--set radio.rnage=3: radio.rnage: unknown key"),
+            std::string::npos);
   EXPECT_EQ(scenario_error(std::string(kFullScenario) + "time_step: 0.03\n"),
             "s.yaml:13: controller.rate: a period of 1/10 s is not a whole number of time steps of 0.03 s");
   EXPECT_NE(scenario_error(kFullScenario, {"team.count=5"}).find("team.count: 5 disagrees with the 2 team.positions given"),
             std::string::npos);
   EXPECT_NE(scenario_error(kFullScenario, {"radio.loss=1.5"}).find("expected a probability in [0, 1]"), std::string::npos);
   EXPECT_NE(scenario_error(kFullScenario, {"controller.law=pid"}).find("controller.law"), std::string::npos);
-  EXPECT_NE(scenario_error(kFullScenario, {"vehicle.model=boat"}).find("expected single_integrator or quadrotor, got 'boat'"), std::string::npos);
+  EXPECT_NE(scenario_error(kFullScenario, {"vehicle.model=boat"}).find("expected single_integrator or quadrotor, got 'boat'"),
+            std::string::npos);
   EXPECT_NE(scenario_error("domain: {square: 5, polygon: [[0,0],[1,0],[0,1]]}\n").find("exactly one of 'polygon' and 'square'"),
             std::string::npos);
-  EXPECT_NE(scenario_error(kFullScenario, {"vehicle.mass=2"}).find("vehicle.mass: applies to model quadrotor only"), std::string::npos);
+  EXPECT_NE(scenario_error(kFullScenario, {"vehicle.mass=2"}).find("vehicle.mass: applies to model quadrotor only"),
+            std::string::npos);
   EXPECT_NE(scenario_error(kFullScenario, {"vehicle.model=quadrotor", "vehicle.max_rotor_thrust=3"})
                 .find("less than the weight"), std::string::npos);
   EXPECT_NE(scenario_error(kFullScenario, {"vehicle.model=quadrotor", "vehicle.controller_rate=300"})
@@ -194,14 +198,15 @@ TEST(SimulationScenario, QuadrotorDefaultsAndItsResolvedFileReadBackEqual) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario
 
-namespace voroswarm {
+namespace voroswarm::scenario {
 namespace {
 
 TEST(SimulationScenario, ASectionSetAsAMappingChangesOnlyTheKeysItNames) {
   const std::string file = std::string(kFullScenario) + "wind: {velocity: [1, 2, 0], gust_time_constant: 3}\n";
-  const Scenario s = parse_scenario(file, "s.yaml", std::vector<std::string>{"radio={range: 20, loss: 0.1}", "wind={gust_std: 0.5}"});
+  const Scenario s =
+      parse_scenario(file, "s.yaml", std::vector<std::string>{"radio={range: 20, loss: 0.1}", "wind={gust_std: 0.5}"});
   EXPECT_EQ(s.radio.range_m, 20.0);
   EXPECT_EQ(s.radio.loss, 0.1);
   EXPECT_EQ(s.radio.rate_hz, 10.0);      // from the file
@@ -209,7 +214,9 @@ TEST(SimulationScenario, ASectionSetAsAMappingChangesOnlyTheKeysItNames) {
   EXPECT_EQ(s.wind.velocity_W, Vec3(1, 2, 0));
   EXPECT_EQ(s.wind.gust_std_m_s, 0.5);
   // A plain value still replaces what was there, mapping or not.
-  EXPECT_EQ(parse_scenario(file, "s.yaml", std::vector<std::string>{"team.positions=[[5, 5]]", "team.count=1"}).team.positions_W.size(), 1u);
+  EXPECT_EQ(
+      parse_scenario(file, "s.yaml", std::vector<std::string>{"team.positions=[[5, 5]]", "team.count=1"}).team.positions_W.size(),
+      1u);
 }
 
 TEST(SimulationScenario, AScenarioBuiltInCodeIsCheckedLikeAFile) {
@@ -281,4 +288,4 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::scenario

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace voroswarm::testing {
+namespace voroswarm::sim::testing {
 
 inline std::vector<std::vector<double>> numeric_rows(const std::string& csv) {
   std::vector<std::vector<double>> rows;
@@ -19,4 +19,4 @@ inline std::vector<std::vector<double>> numeric_rows(const std::string& csv) {
   return rows;
 }
 
-}  // namespace voroswarm::testing
+}  // namespace voroswarm::sim::testing

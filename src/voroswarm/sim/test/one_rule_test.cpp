@@ -14,35 +14,35 @@
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
 struct Delivery {
-  AgentId receiver;
-  Beacon beacon;
+  agent::AgentId receiver;
+  agent::Beacon beacon;
 };
 
 /// The scenario's radio, with a log of every beacon sent and every delivery, by step.
 class RecordingTransport final : public SimulatedTransport {
  public:
-  explicit RecordingTransport(const Scenario& s) : radio_(s.radio, s.seed) {}
+  explicit RecordingTransport(const scenario::Scenario& s) : radio_(s.radio, s.seed) {}
 
-  void place_antennas(std::span<const AgentId> ids, std::span<const Vec2> p, std::span<const std::uint8_t> alive) override {
+  void place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p, std::span<const std::uint8_t> alive) override {
     radio_.place_antennas(ids, p, alive);
   }
-  void send(const Beacon& beacon) override {
+  void send(const agent::Beacon& beacon) override {
     sent.push_back(beacon);
     radio_.send(beacon);
   }
   void deliver(double now_s, const Receiver& receive) override {
-    radio_.deliver(now_s, [&](AgentId receiver, const Beacon& beacon) {
+    radio_.deliver(now_s, [&](agent::AgentId receiver, const agent::Beacon& beacon) {
       delivered.push_back(Delivery{receiver, beacon});
       receive(receiver, beacon);
     });
   }
-  TransportStats stats() const override { return radio_.stats(); }
+  agent::TransportStats stats() const override { return radio_.stats(); }
 
-  std::vector<Beacon> sent;          // cleared by the test each step
+  std::vector<agent::Beacon> sent;          // cleared by the test each step
   std::vector<Delivery> delivered;   // cleared by the test each step
 
  private:
@@ -51,8 +51,8 @@ class RecordingTransport final : public SimulatedTransport {
 
 // Quadrotors (so that flown and commanded velocities differ), 1 m of GPS noise, a lossy radio with
 // latency, take-off and landing, heading towards the centroid.
-Scenario noisy_quadrotors() {
-  return parse_scenario(R"(
+scenario::Scenario noisy_quadrotors() {
+  return scenario::parse_scenario(R"(
 seed: 3
 duration: 14
 domain: {square: 40}
@@ -66,22 +66,23 @@ vehicle: {model: quadrotor, altitude: 4, climb_rate: 2, heading: {mode: face_cen
                         "noisy.yaml");
 }
 
-bool same_bits(const SetPoint& a, const SetPoint& b) {
+bool same_bits(const agent::SetPoint& a, const agent::SetPoint& b) {
   return a.phase == b.phase && a.velocity_W == b.velocity_W && a.altitude_m == b.altitude_m && a.yaw_W_rad == b.yaw_W_rad;
 }
 
 TEST(OneRule, NoAgentReceivesATruePositionOrVelocityAndATwinFedWhatItHeardFliesTheSame) {
-  const Scenario s = noisy_quadrotors();
+  const scenario::Scenario s = noisy_quadrotors();
   auto owned = std::make_unique<RecordingTransport>(s);
   RecordingTransport& tap = *owned;
   Simulation sim(s, std::move(owned));
-  std::vector<Agent> twins;
-  for (std::size_t i = 0; i < sim.size(); ++i) twins.emplace_back(sim.agent(i).id(), agent_config(s), DensityBelief{s.coverage.density, 0.0});
+  std::vector<agent::Agent> twins;
+  for (std::size_t i = 0; i < sim.size(); ++i)
+    twins.emplace_back(sim.agent(i).id(), scenario::agent_config(s), agent::DensityBelief{s.coverage.density, 0.0});
 
   std::size_t deliveries = 0, ticks = 0, moving = 0;
   while (!sim.finished()) {
     const double now_s = sim.time_s();
-    std::map<AgentId, Vec3> true_p, true_v;  // the truth at send time, before the vehicles move
+    std::map<agent::AgentId, Vec3> true_p, true_v;  // the truth at send time, before the vehicles move
     for (std::size_t i = 0; i < sim.size(); ++i) {
       true_p[sim.agent(i).id()] = sim.vehicle_state(i).p_W;
       true_v[sim.agent(i).id()] = sim.vehicle_state(i).v_W;
@@ -90,7 +91,7 @@ TEST(OneRule, NoAgentReceivesATruePositionOrVelocityAndATwinFedWhatItHeardFliesT
     tap.delivered.clear();
     sim.step();
     for (const Delivery& d : tap.delivered) {
-      const Beacon& b = d.beacon;
+      const agent::Beacon& b = d.beacon;
       ASSERT_NE(b.sender_id, d.receiver);
       // A beacon sent at now_s was composed from this step's truth; older ones cannot match it either.
       EXPECT_NE(b.p_W, true_p[b.sender_id].head<2>()) << "a true position reached agent " << d.receiver;
@@ -101,13 +102,13 @@ TEST(OneRule, NoAgentReceivesATruePositionOrVelocityAndATwinFedWhatItHeardFliesT
       ++deliveries;
     }
     for (std::size_t i = 0; i < sim.size(); ++i) {
-      Agent& twin = twins[i];
-      const Agent& agent = sim.agent(i);
+      agent::Agent& twin = twins[i];
+      const agent::Agent& agent = sim.agent(i);
       const bool control_tick = agent.measurement().t_s == now_s;
       if (control_tick) twin.measure(agent.measurement());
-      for (const Beacon& b : tap.sent)
+      for (const agent::Beacon& b : tap.sent)
         if (b.sender_id == agent.id()) {
-          const Beacon mine = twin.beacon(now_s);
+          const agent::Beacon mine = twin.beacon(now_s);
           EXPECT_EQ(b.p_W, mine.p_W);
           EXPECT_EQ(b.v_W, mine.v_W);
         }
@@ -126,7 +127,7 @@ TEST(OneRule, NoAgentReceivesATruePositionOrVelocityAndATwinFedWhatItHeardFliesT
 
 TEST(OneRule, WithoutNoiseTheBeaconsCarryTheEstimateWhichIsThenTheTruth) {
   // The control: the instrumentation does see the truth when there is no noise.
-  Scenario s = noisy_quadrotors();
+  scenario::Scenario s = noisy_quadrotors();
   s.noise.position_m = 0.0;
   auto owned = std::make_unique<RecordingTransport>(s);
   RecordingTransport& tap = *owned;
@@ -147,7 +148,7 @@ std::string run_bytes(Simulation& sim) {
 TEST(Simulation, MovesButDoesNotCopyAndAMovedOneRunsTheSame) {
   static_assert(!std::is_copy_constructible_v<Simulation> && !std::is_copy_assignable_v<Simulation>);
   static_assert(std::is_nothrow_move_constructible_v<Simulation>);
-  Scenario s = noisy_quadrotors();
+  scenario::Scenario s = noisy_quadrotors();
   s.duration_s = 10.0;
   Simulation reference(s);
   const std::string expected = run_bytes(reference);
@@ -156,7 +157,7 @@ TEST(Simulation, MovesButDoesNotCopyAndAMovedOneRunsTheSame) {
   for (int k = 0; k < 1000; ++k) source->step();  // mid-take-off, beacons in flight
   Simulation moved(std::move(*source));
   source.reset();  // the source's storage is gone; the moved one must not point into it
-  Simulation assigned(parse_scenario("domain: {square: 5}\n", "tiny.yaml"));
+  Simulation assigned(scenario::parse_scenario("domain: {square: 5}\n", "tiny.yaml"));
   assigned = std::move(moved);
   Simulation replay(s);
   for (int k = 0; k < 1000; ++k) replay.step();
@@ -165,4 +166,4 @@ TEST(Simulation, MovesButDoesNotCopyAndAMovedOneRunsTheSame) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

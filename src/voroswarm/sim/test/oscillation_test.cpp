@@ -8,7 +8,7 @@
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/test/csv_rows.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
 const char* kFewDronesLargeArea = R"(
@@ -28,7 +28,8 @@ struct Late {
 
 Late late_behaviour(std::vector<std::string> sets) {
   std::ostringstream trajectories;
-  const RunResult r = run_scenario(parse_scenario(kFewDronesLargeArea, "oscillation.yaml", sets), RunOptions{.trajectories_csv = &trajectories});
+  const RunResult r = run_scenario(scenario::parse_scenario(kFewDronesLargeArea, "oscillation.yaml", sets),
+                                   RunOptions{.trajectories_csv = &trajectories});
   Late late;
   int n = 0;
   for (const MetricsSample& m : r.metrics)
@@ -53,4 +54,4 @@ TEST(Oscillation, LargeLloydGainOscillatesAndACapOrTheSmoothGainRemovesIt) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

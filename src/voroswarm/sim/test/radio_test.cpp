@@ -6,17 +6,17 @@
 #include <cmath>
 #include <map>
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
 // Antennas at p[k] with ids[k]; by default the ids are not the indices (the radio must not care).
 struct Net {
   std::vector<Vec2> p;
   std::vector<std::uint8_t> alive;
-  std::vector<AgentId> ids;
-  std::map<AgentId, Inbox> inboxes;
+  std::vector<agent::AgentId> ids;
+  std::map<agent::AgentId, agent::Inbox> inboxes;
 
-  static AgentId default_id(std::size_t k) { return static_cast<AgentId>(1000 - 3 * k); }
+  static agent::AgentId default_id(std::size_t k) { return static_cast<agent::AgentId>(1000 - 3 * k); }
   explicit Net(std::vector<Vec2> positions) : p(std::move(positions)), alive(p.size(), 1) {
     for (std::size_t k = 0; k < p.size(); ++k) ids.push_back(default_id(k));
   }
@@ -24,18 +24,19 @@ struct Net {
   void send_all(Radio& radio, double t) {
     radio.place_antennas(ids, p, alive);
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (alive[i]) radio.send(Beacon{ids[i], p[i], Vec2::Zero(), t});
+      if (alive[i]) radio.send(agent::Beacon{ids[i], p[i], Vec2::Zero(), t});
     deliver(radio, t);
   }
   void deliver(Radio& radio, double t) {
-    radio.deliver(t, [&](AgentId receiver, const Beacon& b) { inboxes[receiver].receive(b); });
+    radio.deliver(t, [&](agent::AgentId receiver, const agent::Beacon& b) { inboxes[receiver].receive(b); });
   }
   /// Indices of the antennas agent i has heard, in increasing order.
   std::vector<std::size_t> heard(std::size_t i, double oldest) {
-    Inbox& inbox = inboxes[ids[i]];
+    agent::Inbox& inbox = inboxes[ids[i]];
     inbox.refresh(oldest);
     std::vector<std::size_t> heard;
-    for (const Beacon& b : inbox.neighbours()) heard.push_back(static_cast<std::size_t>(std::find(ids.begin(), ids.end(), b.sender_id) - ids.begin()));
+    for (const agent::Beacon& b : inbox.neighbours())
+      heard.push_back(static_cast<std::size_t>(std::find(ids.begin(), ids.end(), b.sender_id) - ids.begin()));
     std::sort(heard.begin(), heard.end());
     return heard;
   }
@@ -44,7 +45,7 @@ struct Net {
 TEST(Radio, ReachesExactlyTheAgentsStrictlyWithinRangeAndDoesNotRelay) {
   // A line 0 — 1 — 2 — 3 with 10 m spacing, and a range of 10 m: 10 m is not strictly within.
   Net net({{0, 0}, {9.999, 0}, {19.998, 0}, {30, 0}});
-  Radio radio(RadioConfig{.range_m = 10.0}, 1);
+  Radio radio(scenario::RadioConfig{.range_m = 10.0}, 1);
   net.send_all(radio, 0.0);
   EXPECT_EQ(net.heard(0, 0), (std::vector<std::size_t>{1}));
   EXPECT_EQ(net.heard(1, 0), (std::vector<std::size_t>{0, 2}));
@@ -58,7 +59,7 @@ TEST(Radio, BruteForceAgreesOnARandomTeam) {
   Net net(p);
   net.alive[5] = 0;
   const double range = 12.5;
-  Radio radio(RadioConfig{.range_m = range}, 1);
+  Radio radio(scenario::RadioConfig{.range_m = range}, 1);
   net.send_all(radio, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     std::vector<std::size_t> expected;
@@ -72,13 +73,13 @@ TEST(Radio, LossDropsTheConfiguredFractionOfLinks) {
   std::vector<Vec2> p;
   for (int k = 0; k < 40; ++k) p.emplace_back(k, 0);
   Net net(p);
-  Radio radio(RadioConfig{.loss = 0.3}, 11);
+  Radio radio(scenario::RadioConfig{.loss = 0.3}, 11);
   const int rounds = 50;
   for (int r = 0; r < rounds; ++r) net.send_all(radio, r);
   const double links = rounds * 40.0 * 39.0, delivered = static_cast<double>(radio.stats().delivered);
   // Binomial(links, 0.7): within 5 standard deviations.
   EXPECT_NEAR(delivered / links, 0.7, 5 * std::sqrt(0.21 / links));
-  Radio silent(RadioConfig{.loss = 1.0}, 11);
+  Radio silent(scenario::RadioConfig{.loss = 1.0}, 11);
   Net quiet(p);
   quiet.send_all(silent, 0.0);
   EXPECT_EQ(silent.stats().delivered, 0u);
@@ -88,7 +89,7 @@ TEST(Radio, LossDropsTheConfiguredFractionOfLinks) {
 
 TEST(Radio, LatencyDelaysDelivery) {
   Net net({{0, 0}, {1, 0}});
-  Radio radio(RadioConfig{.latency_s = 0.25}, 1);
+  Radio radio(scenario::RadioConfig{.latency_s = 0.25}, 1);
   net.send_all(radio, 1.0);
   net.deliver(radio, 1.2);
   EXPECT_TRUE(net.heard(0, 0).empty());
@@ -98,4 +99,4 @@ TEST(Radio, LatencyDelaysDelivery) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

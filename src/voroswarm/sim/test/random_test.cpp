@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
 TEST(RandomStream, NormalDrawsHaveUnitMomentsAndIndependentAxes) {
@@ -60,4 +60,4 @@ TEST(UniformFromKeys, IsAPureFunctionAndUniform) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

@@ -7,7 +7,7 @@
 
 #include "voroswarm/sim/run.hpp"
 
-namespace voroswarm::testing {
+namespace voroswarm::sim::testing {
 
 inline std::string metrics_text(const std::vector<MetricsSample>& metrics) {
   std::ostringstream out;
@@ -17,4 +17,4 @@ inline std::string metrics_text(const std::vector<MetricsSample>& metrics) {
   return out.str();
 }
 
-}  // namespace voroswarm::testing
+}  // namespace voroswarm::sim::testing

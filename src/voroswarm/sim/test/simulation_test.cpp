@@ -10,10 +10,10 @@
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/test/csv_rows.hpp"
 
-namespace voroswarm {
+namespace voroswarm::sim {
 namespace {
 
-Scenario make(const std::string& yaml) { return parse_scenario(yaml, "s.yaml"); }
+scenario::Scenario make(const std::string& yaml) { return scenario::parse_scenario(yaml, "s.yaml"); }
 
 const char* kTwenty = R"(
 seed: 4
@@ -24,7 +24,7 @@ team: {count: 20, spawn: {radius: 20, min_separation: 2}}
 controller: {law: lloyd, gain: 1, max_speed: 3}
 )";
 
-bool same_cell(const Cell& a, const Cell& b) {
+bool same_cell(const geometry::Cell& a, const geometry::Cell& b) {
   if (a.full_disk != b.full_disk || a.vertices_W.size() != b.vertices_W.size() || a.labels != b.labels) return false;
   for (std::size_t k = 0; k < a.vertices_W.size(); ++k)
     if ((a.vertices_W[k] - b.vertices_W[k]).norm() > 1e-12) return false;
@@ -35,7 +35,7 @@ TEST(Simulation, WithAPerfectRadioEveryAgentsCellIsTheObserversLimitedCell) {
   // Radio range 2r, no loss, no latency, no noise: what each agent builds from its inbox must be
   // exactly the cell the observer builds from the truth, at every control tick.
   Simulation sim(make(std::string(kTwenty) + "radio: {range: 24}\n"));
-  std::vector<Cell> truth;
+  std::vector<geometry::Cell> truth;
   int ticks = 0;
   while (!sim.finished()) {
     const bool control_tick = Simulation::on_tick(sim.step_index(), 10);
@@ -43,21 +43,21 @@ TEST(Simulation, WithAPerfectRadioEveryAgentsCellIsTheObserversLimitedCell) {
     sim.step();
     if (!control_tick) continue;
     ++ticks;
-    build_team_cells(sim.scenario().coverage.domain, before, sim.scenario().coverage.range_m, truth);
+    geometry::build_team_cells(sim.scenario().coverage.domain, before, sim.scenario().coverage.range_m, truth);
     for (std::size_t i = 0; i < sim.size(); ++i) ASSERT_TRUE(same_cell(sim.agent(i).cell(), truth[i])) << "agent " << i;
   }
   EXPECT_EQ(ticks, 30);
 }
 
 TEST(Simulation, WithTotalRadioLossEachAgentCoversItsOwnDiskAndMetricsStillCome) {
-  Scenario s = make(std::string(kTwenty) + "radio: {loss: 1.0}\n");
+  scenario::Scenario s = make(std::string(kTwenty) + "radio: {loss: 1.0}\n");
   Simulation sim(s);
   for (int k = 0; k < 11; ++k) sim.step();
-  CellWorkspace ws;
-  Cell alone;
+  geometry::CellWorkspace ws;
+  geometry::Cell alone;
   for (std::size_t i = 0; i < sim.size(); ++i) {
     EXPECT_TRUE(sim.agent(i).view().neighbours.empty());
-    build_cell(s.coverage.domain, sim.agent(i).id(), sim.agent(i).view().p_W, {}, s.coverage.range_m, ws, alone);
+    geometry::build_cell(s.coverage.domain, sim.agent(i).id(), sim.agent(i).view().p_W, {}, s.coverage.range_m, ws, alone);
     EXPECT_TRUE(same_cell(sim.agent(i).cell(), alone)) << i;
   }
   const RunResult r = run_scenario(s);
@@ -94,8 +94,8 @@ TEST(Simulation, SpeedNeverExceedsTheCap) {
 }
 
 TEST(Simulation, SameScenarioAndSeedGiveTheSameBytes) {
-  const Scenario s = make(std::string(kTwenty) + "noise: {position: 1}\nradio: {range: 30, loss: 0.2, latency: 0.05}\n");
-  auto once = [&](const Scenario& scenario) {
+  const scenario::Scenario s = make(std::string(kTwenty) + "noise: {position: 1}\nradio: {range: 30, loss: 0.2, latency: 0.05}\n");
+  auto once = [&](const scenario::Scenario& scenario) {
     std::ostringstream traj, metrics;
     const RunResult r = run_scenario(scenario, RunOptions{.trajectories_csv = &traj});
     metrics << testing::metrics_text(r.metrics);
@@ -103,7 +103,7 @@ TEST(Simulation, SameScenarioAndSeedGiveTheSameBytes) {
   };
   const std::string first = once(s);
   EXPECT_EQ(first, once(s));
-  Scenario other = s;
+  scenario::Scenario other = s;
   other.seed = 5;
   EXPECT_NE(first, once(other));
 }
@@ -121,7 +121,7 @@ TEST(Simulation, ForgetsANeighbourThatFallsSilent) {
 
 
 TEST(Simulation, QuadrotorsTakeOffCoverAndLand) {
-  const Scenario s = make(R"(
+  const scenario::Scenario s = make(R"(
 duration: 40
 domain: {square: 60}
 sensing: {range: 20}
@@ -148,4 +148,4 @@ vehicle: {model: quadrotor, altitude: 8, climb_rate: 2}
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::sim

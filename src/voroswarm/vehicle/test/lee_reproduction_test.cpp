@@ -13,7 +13,7 @@
 
 #include "voroswarm/vehicle/geometric_controller.hpp"
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -114,4 +114,4 @@ TEST(LeeCdc2010, TracksTheEllipticHelix) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

@@ -23,7 +23,7 @@ void* operator new(std::size_t size) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -105,8 +105,9 @@ std::pair<double, double> rk4_errors(double dt) {
   }
   const double lambda = (0.05 - 0.02) * W3 / 0.02, T = duration;
   const Eigen::Vector3d Omega_exact(W_perp * std::cos(lambda * T), W_perp * std::sin(lambda * T), W3);
-  const Eigen::Vector3d x_exact = 0.5 * p.gravity_m_s2 * T * T * Eigen::Vector3d::UnitZ() -
-                                  (f / p.mass_kg) * Eigen::Vector3d(0, (std::sin(w * T) / w - T) / w, (1 - std::cos(w * T)) / (w * w));
+  const Eigen::Vector3d x_exact =
+      0.5 * p.gravity_m_s2 * T * T * Eigen::Vector3d::UnitZ() -
+      (f / p.mass_kg) * Eigen::Vector3d(0, (std::sin(w * T) / w - T) / w, (1 - std::cos(w * T)) / (w * w));
   return {(spin.Omega_B - Omega_exact).norm(), (roll.x_I - x_exact).norm()};
 }
 
@@ -214,4 +215,4 @@ TEST(Quadrotor, IntegralTermRemovesTheWindOffsetWithinItsLimit) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-namespace voroswarm {
+namespace voroswarm::vehicle {
 namespace {
 
 TEST(SingleIntegrator, FliesTheReferenceExactly) {
@@ -28,4 +28,4 @@ TEST(SingleIntegrator, CapsSpeedKeepingDirection) {
 }
 
 }  // namespace
-}  // namespace voroswarm
+}  // namespace voroswarm::vehicle
