@@ -4,3 +4,7 @@ target_link_libraries(architecture_test PRIVATE GTest::gtest_main)
 target_compile_definitions(architecture_test PRIVATE VOROSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 voroswarm_warnings(architecture_test)
 gtest_discover_tests(architecture_test DISCOVERY_TIMEOUT 60)
+
+# The example scenarios' outputs, byte for byte against recorded hashes.
+add_test(NAME ExampleOutputs.SameBytesAsRecorded
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/example_outputs_test.sh $<TARGET_FILE:voroswarm>)

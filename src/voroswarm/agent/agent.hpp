@@ -25,8 +25,8 @@ struct AgentConfig {
   double sensing_range_m = geometry::kUnlimitedRange;  ///< r of the limited cell (eq. 4.23) [m]
   coverage::ControlLawParams law;                      ///< the coverage law (eqs. 2.8, 4.1–4.2)
   double neighbour_timeout_s = 1.0;          ///< a neighbour not heard for this long is forgotten [s]
-  MissionPlan mission;
-  HeadingConfig heading;
+  MissionPlan mission;                       ///< phases and altitude (thesis 3.2.1)
+  HeadingConfig heading;                     ///< camera pointing (thesis 4.1.4)
 
   /// Throws std::invalid_argument naming the field of the first value out of range.
   void validate() const;
@@ -35,7 +35,7 @@ struct AgentConfig {
 /// The density φ the agent believes, as of stamp_s: given at start, later replaced by updates
 /// from an operator's uplink or from the agent's own perception.
 struct DensityBelief {
-  density::Density density;
+  density::Density density;  ///< φ(q) over the world frame (eq. 2.9)
   double stamp_s = 0.0;  ///< time the belief describes [s]
 };
 
@@ -48,7 +48,7 @@ struct Measurement {
 
 /// What the flight stack is asked to do until the next tick.
 struct SetPoint {
-  MissionPhase phase = MissionPhase::takeoff;
+  MissionPhase phase = MissionPhase::takeoff;  ///< the phase this set-point belongs to
   /// Velocity reference, world frame: horizontal from the coverage law in the coverage phase,
   /// vertical from the altitude hold (a unit-gain approach to the mission altitude at most the
   /// climb rate) or, when landing, the climb rate downwards [m/s].

@@ -11,7 +11,7 @@ namespace voroswarm::agent {
 using AgentId = std::int32_t;
 
 struct Beacon {
-  AgentId sender_id = 0;
+  AgentId sender_id = 0;    ///< who sent it
   Vec2 p_W = Vec2::Zero();  ///< the sender's own position estimate, world frame [m]
   Vec2 v_W = Vec2::Zero();  ///< the horizontal velocity the sender last commanded itself [m/s]
   double sent_s = 0.0;      ///< send time [s]

@@ -10,7 +10,7 @@ namespace voroswarm::agent {
 enum class HeadingMode { keep, face_centroid, face_point };
 
 struct HeadingConfig {
-  HeadingMode mode = HeadingMode::keep;
+  HeadingMode mode = HeadingMode::keep;  ///< what the nose points at
   Vec2 point_W = Vec2::Zero();  ///< the point faced in HeadingMode::face_point, world frame [m]
   /// Closer than this to the point faced, the bearing is mostly position noise (about 1 m of GPS
   /// error in the field): the heading is held rather than spun after the noise [m].

@@ -29,14 +29,14 @@ struct SweepAxis {
 };
 
 struct SweepPlan {
-  std::string base_yaml, base_source;
+  std::string base_yaml, base_source;        ///< the base scenario's text and where it came from
   std::vector<std::string> fixed_overrides;  ///< "key=value"
-  std::vector<SweepAxis> axes;
-  std::vector<std::uint64_t> seeds;
+  std::vector<SweepAxis> axes;               ///< the grid; the last axis varies fastest
+  std::vector<std::uint64_t> seeds;          ///< run with every grid point
   std::string line_key;                      ///< plot: one line per value of this axis
   std::vector<std::string> panel_keys;       ///< plot: panels per value of these (rows, columns)
-  std::vector<std::string> plot_metrics = {"H", "A", "E"};
-  double convergence_tolerance = 0.05;
+  std::vector<std::string> plot_metrics = {"H", "A", "E"};  ///< one figure each
+  double convergence_tolerance = 0.05;       ///< share of H's rise that counts as settled (run_stats)
 
   std::size_t point_count() const;
   std::size_t run_count() const { return point_count() * seeds.size(); }
@@ -45,7 +45,7 @@ struct SweepPlan {
 };
 
 struct SweepRun {
-  std::size_t index = 0, point = 0;
+  std::size_t index = 0, point = 0;  ///< run number, and the grid point it belongs to
   std::uint64_t seed = 1;
   std::vector<std::string> values;  ///< per axis
 };
@@ -67,8 +67,8 @@ void run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned
 
 /// Final and time-averaged metrics of one run, and when H settled.
 struct RunStats {
-  sim::MetricsSample final_sample;
-  double mean_H = 0, mean_A = 0, mean_E = 0, mean_cvt_error_m = 0;
+  sim::MetricsSample final_sample;  ///< the last sample of the run
+  double mean_H = 0, mean_A = 0, mean_E = 0, mean_cvt_error_m = 0;  ///< averages over the samples
   /// First time after which H stays within tolerance × |H_end − H(0)| of H_end, where H_end is
   /// the mean over the last 10 % of the run (robust to position noise) [s].
   double convergence_time_s = 0;

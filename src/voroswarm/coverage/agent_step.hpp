@@ -13,7 +13,7 @@ namespace voroswarm::coverage {
 /// Everything agent i knows at a tick: its own position estimate and the neighbours it heard,
 /// each with the velocity it announced and the time it said so (parallel arrays).
 struct LocalView {
-  std::int32_t self_id = 0;
+  std::int32_t self_id = 0;                    ///< the agent's own id
   Vec2 p_W = Vec2::Zero();                     ///< own position estimate, world frame [m]
   double t_s = 0.0;                            ///< time of that estimate [s]
   std::vector<geometry::NeighbourPosition> neighbours;   ///< last known neighbour positions, world frame [m]
@@ -28,19 +28,19 @@ enum class TargetKind : std::uint8_t {
 };
 
 struct CoverageCommand {
-  Vec2 velocity_W = Vec2::Zero();  ///< u [m/s]
-  Vec2 target_W = Vec2::Zero();    ///< the point steered to [m]
-  TargetKind target = TargetKind::none;
-  double mass = 0.0;               ///< M of the cell
-  double area_m2 = 0.0;
+  Vec2 velocity_W = Vec2::Zero();  ///< u, world frame (eqs. 2.8, 4.2) [m/s]
+  Vec2 target_W = Vec2::Zero();    ///< the point steered to, world frame [m]
+  TargetKind target = TargetKind::none;  ///< what target_W is
+  double mass = 0.0;               ///< M of the cell (eq. 2.7) [φ·m²]
+  double area_m2 = 0.0;            ///< area of the cell [m²]
 };
 
 /// The coverage mission as every agent knows it.
 struct CoverageProblem {
-  const geometry::ConvexPolygon* domain = nullptr;
-  const density::Density* density = nullptr;
-  double range_m = geometry::kUnlimitedRange;
-  ControlLawParams law;
+  const geometry::ConvexPolygon* domain = nullptr;  ///< Q, world frame [m]
+  const density::Density* density = nullptr;        ///< φ as the agent believes it
+  double range_m = geometry::kUnlimitedRange;        ///< sensing range r (eq. 4.23) [m]
+  ControlLawParams law;                              ///< eqs. (2.8), (4.1)–(4.2)
 };
 
 /// Target point of a cell: its density centroid when the density mass is a normal positive

@@ -17,17 +17,17 @@
 namespace voroswarm::coverage {
 
 struct AgentCellSummary {
-  double area_m2 = 0.0;
-  double mass = 0.0;
+  double area_m2 = 0.0;            ///< |V_i| [m²]
+  double mass = 0.0;               ///< ∫_{V_i} φ, M_i of eq. (2.7) [φ·m²]
   Vec2 centroid_W = Vec2::Zero();  ///< density centroid, or area centroid if the mass is 0 [m]
   bool empty = false;              ///< the cell is empty (agent outside Q, behind its neighbours)
 };
 
 struct CoverageMetrics {
-  double H = 0.0;
-  double A = 0.0;
-  std::optional<double> E;  ///< nullopt when the range is unlimited
-  double cvt_error_m = 0.0;
+  double H = 0.0;           ///< eq. (3.1), ≤ 0 [φ·m⁴]
+  double A = 0.0;           ///< eq. (3.2), the covered share of ∫_Q φ, in [0, 1]
+  std::optional<double> E;  ///< eq. (3.3), in [0, 1]; nullopt when the range is unlimited
+  double cvt_error_m = 0.0; ///< E_CVT of eq. (5.14) [m]
   std::vector<AgentCellSummary> agents;  ///< limited cells, in input order
 };
 

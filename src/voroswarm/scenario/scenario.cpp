@@ -44,6 +44,36 @@ std::string to_yaml(const Scenario& s) {
   return std::string(out.c_str()) + "\n";
 }
 
+namespace {
+
+// A section's own checks: its keys of the table, on a scenario that holds the section.
+template <class Section>
+void validate_section(const std::string& prefix, Section Scenario::*member, const Section& section) {
+  Scenario s(CoverageScenario{geometry::ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0), density::Density::uniform(),
+                              geometry::kUnlimitedRange});
+  s.*member = section;
+  for (const internal::Key& key : internal::scenario_keys()) {
+    if (key.path.compare(0, prefix.size() + 1, prefix + ".") != 0 || (key.applies && !key.applies(s))) continue;
+    if (key.check)
+      if (const auto problem = key.check(s)) throw ScenarioError(key.path + ": " + *problem);
+  }
+}
+
+}  // namespace
+
+void CoverageScenario::validate() const {
+  validate_section("sensing", &Scenario::coverage, *this);
+  validate_section("density", &Scenario::coverage, *this);
+  if (density.uniform_weight == 0.0 && density.gaussians.empty()) throw ScenarioError("density: is zero everywhere");
+}
+void TeamConfig::validate() const { validate_section("team", &Scenario::team, *this); }
+void ControllerConfig::validate() const { validate_section("controller", &Scenario::controller, *this); }
+void RadioConfig::validate() const { validate_section("radio", &Scenario::radio, *this); }
+void NoiseConfig::validate() const { validate_section("noise", &Scenario::noise, *this); }
+void VehicleConfig::validate() const { validate_section("vehicle", &Scenario::vehicle, *this); }
+void WindConfig::validate() const { validate_section("wind", &Scenario::wind, *this); }
+void Scenario::validate() const { scenario::validate(*this); }
+
 void validate(const Scenario& s) {
   for (const internal::Key& key : internal::scenario_keys()) {
     if (key.applies && !key.applies(s)) continue;

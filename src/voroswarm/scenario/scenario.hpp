@@ -36,23 +36,32 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct CoverageScenario {
-  geometry::ConvexPolygon domain;
-  density::Density density;
+  geometry::ConvexPolygon domain;  ///< Q, world frame [m]
+  density::Density density;        ///< the true φ (eq. 2.9)
   double range_m = geometry::kUnlimitedRange;  ///< sensing range r [m]
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
 };
 
 /// Where the team starts: explicit positions, or spawned near a centre (thesis 3.2.1).
 struct TeamConfig {
-  std::int32_t count = 7;
-  std::vector<Vec2> positions_W;             ///< explicit start positions [m]; empty: spawn
+  std::int32_t count = 7;                    ///< number of drones
+  std::vector<Vec2> positions_W;             ///< explicit start positions, world frame [m]; empty: spawn
   std::optional<Vec2> spawn_center_W;        ///< [m]; default: the domain's centroid
   double spawn_radius_m = 5.0;               ///< random displacement up to this distance [m]
   double spawn_min_separation_m = 0.5;       ///< every spawned agent at least this far from the others [m]
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
 };
 
 struct ControllerConfig {
-  coverage::ControlLawParams law;
+  coverage::ControlLawParams law;  ///< the coverage law (eqs. 2.8, 4.1–4.2) and its speed cap
   double rate_hz = 10.0;  ///< control ticks per second [Hz]
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
 };
 
 /// Single-hop broadcast radio (thesis 3.2.2: XBee mesh limited to one hop).
@@ -62,27 +71,36 @@ struct RadioConfig {
   double latency_s = 0.0;            ///< delay from send to delivery [s]
   double loss = 0.0;                 ///< probability that one beacon misses one receiver
   double timeout_s = 1.0;            ///< a neighbour not heard for this long is forgotten [s]
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
 };
 
 struct NoiseConfig {
   double position_m = 0.0;  ///< std of each axis of an agent's own position estimate [m] (thesis: 1)
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
 };
 
 enum class VehicleModel { single_integrator, quadrotor };
 
 struct VehicleConfig {
-  VehicleModel model = VehicleModel::single_integrator;
+  VehicleModel model = VehicleModel::single_integrator;  ///< kinematic point or rigid body (eqs. 2.12–2.15)
   double altitude_m = 10.0;  ///< flight altitude over the plane [m] (ENU, z up)
   /// Start on the ground, climb to the altitude before coverage starts and land at the end
   /// (thesis 3.2.1). Default: on for the quadrotor, off for the single integrator.
   bool takeoff = false;
-  double climb_rate_m_s = 1.0;
+  double climb_rate_m_s = 1.0;  ///< vertical speed limit in climb, hold and descent [m/s]
   double max_speed_m_s = std::numeric_limits<double>::infinity();  ///< the vehicle's own cap [m/s]
   double controller_rate_hz = 100.0;  ///< flight controller (quadrotor) [Hz]
   agent::HeadingConfig heading;  ///< where the drone points its nose (the agent's choice)
   /// Body, rotors, gains, reference limits and heading PID as the file gives them; the speed cap
   /// and the controller period follow from the rest of the scenario (quadrotor_config()).
   vehicle::QuadrotorConfig quadrotor;
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
 };
 
 /// Air velocity around every vehicle: a constant part plus per-vehicle gusts, a first-order
@@ -91,25 +109,31 @@ struct WindConfig {
   Vec3 velocity_W = Vec3::Zero();    ///< [m/s]
   double gust_std_m_s = 0.0;         ///< [m/s]
   double gust_time_constant_s = 2.0; ///< [s]
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
 };
 
 struct Scenario {
   explicit Scenario(CoverageScenario coverage_problem) : coverage(std::move(coverage_problem)) {}
 
-  std::string name;
-  std::string description;
-  CoverageScenario coverage;
-  std::uint64_t seed = 1;
-  double duration_s = 120.0;
+  std::string name;            ///< a label for plots and summaries
+  std::string description;     ///< free text
+  CoverageScenario coverage;   ///< Q, φ and r
+  std::uint64_t seed = 1;      ///< every random draw of a run derives from it
+  double duration_s = 120.0;   ///< simulated time [s]
   double time_step_s = 0.01;   ///< vehicle integration step [s]
   double log_rate_hz = 10.0;   ///< trajectory samples per second [Hz]
-  double metrics_rate_hz = 10.0;
+  double metrics_rate_hz = 10.0;  ///< observer samples per second [Hz]
   TeamConfig team;
   ControllerConfig controller;
   RadioConfig radio;
   NoiseConfig noise;
   VehicleConfig vehicle;
   WindConfig wind;
+
+  /// validate(*this).
+  void validate() const;
 };
 
 /// Parses YAML text; source_name is used in error messages.

@@ -116,6 +116,7 @@ Scenario read(const YamlReader& in, const YAML::Node& root) {
     if (!at.IsDefined() && !rule.fallback.empty()) at = find(root, rule.fallback);
     in.fail(at.IsDefined() ? at : root, rule.key, *problem);
   }
+  validate(s);  // what every scenario passes, however it was made; the checks above said where
   return s;
 }
 

@@ -8,7 +8,7 @@
 
 namespace voroswarm::sim {
 
-Radio::Radio(const scenario::RadioConfig& config, std::uint64_t seed) : config_(config), seed_(seed) {}
+Radio::Radio(const scenario::RadioConfig& config, std::uint64_t seed) : config_(config), seed_(seed) { config_.validate(); }
 
 void Radio::place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p_true_W,
                            std::span<const std::uint8_t> alive) {

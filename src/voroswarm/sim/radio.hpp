@@ -28,6 +28,7 @@ class SimulatedTransport : public agent::Transport {
 
 class Radio final : public SimulatedTransport {
  public:
+  /// Validates the configuration; throws scenario::ScenarioError naming the key.
   Radio(const scenario::RadioConfig& config, std::uint64_t seed);
 
   void place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p_true_W,

@@ -15,12 +15,12 @@ namespace voroswarm::sim {
 
 /// The observer's metrics at one instant (thesis 3.3, 5.14), over the live agents.
 struct MetricsSample {
-  double t_s = 0.0;
-  double H = 0.0;
-  double A = 0.0;
-  std::optional<double> E;
-  double cvt_error_m = 0.0;
-  std::int32_t alive = 0;
+  double t_s = 0.0;           ///< simulated time [s]
+  double H = 0.0;             ///< eq. (3.1) [φ·m⁴]
+  double A = 0.0;             ///< eq. (3.2), in [0, 1]
+  std::optional<double> E;    ///< eq. (3.3), in [0, 1]; empty for unlimited range
+  double cvt_error_m = 0.0;   ///< eq. (5.14) [m]
+  std::int32_t alive = 0;     ///< live agents the metrics are over
 };
 
 struct RunOptions {
@@ -39,12 +39,12 @@ struct RunOptions {
 };
 
 struct RunResult {
-  std::vector<MetricsSample> metrics;
+  std::vector<MetricsSample> metrics;             ///< at the metrics rate, and at the end
   std::vector<Vec2> initial_W, final_W;           ///< true positions at start and end [m]
   std::vector<std::vector<Vec2>> tracks_W;        ///< per agent at the log rate; empty for large teams
-  double simulated_s = 0.0;
-  double wall_s = 0.0;
-  std::uint64_t beacons_sent = 0, beacons_delivered = 0;
+  double simulated_s = 0.0;                       ///< [s]
+  double wall_s = 0.0;                            ///< wall-clock time of the run [s]
+  std::uint64_t beacons_sent = 0, beacons_delivered = 0;  ///< the transport's counts
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
 };
 

@@ -246,6 +246,19 @@ TEST(SimulationScenario, AScenarioBuiltInCodeIsCheckedLikeAFile) {
   s.vehicle.model = VehicleModel::quadrotor;  // with the 0.01 s step of a single integrator: 100 Hz divides, but
   s.vehicle.quadrotor.rotors.max_thrust_N = 1.0;  // four rotors of 1 N cannot lift 1.5 kg
   EXPECT_NE(error(s).find("vehicle: "), std::string::npos) << error(s);
+  scenario::RadioConfig radio;
+  radio.loss = -0.1;
+  try {
+    radio.validate();
+    ADD_FAILURE() << "a negative loss passed";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "radio.loss: expected a probability in [0, 1], got -0.1");
+  }
+  VehicleConfig vehicle;
+  vehicle.quadrotor.body.mass_kg = -1.0;  // a quadrotor-only key: checked only when it applies
+  EXPECT_NO_THROW(vehicle.validate());
+  vehicle.model = VehicleModel::quadrotor;
+  EXPECT_THROW(vehicle.validate(), ScenarioError);
   s = good;
   s.duration_s = 5.0;
   s.vehicle.takeoff = true;  // 10 m at 1 m/s + 2 s, twice: more than 5 s

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# example_runs.sh VOROSWARM OUT: runs every example (a few shortened or varied) into OUT, for the
+# byte comparison of tests/example_outputs_test.sh. The hashes in example_outputs.sha256 were
+# made by this script from the simulator as it was before the agent module existed; the files
+# left out are those whose bytes change on purpose (scenario.yaml gained vehicle.heading.min_distance)
+# or by nature (summary.json's wall time, kept without it).
+set -euo pipefail
+bin=$1
+out=$2
+ex=$(cd "$(dirname "$0")/../../examples" && pwd)
+rm -rf "$out"
+mkdir -p "$out"
+$bin run --out "$out/default" -q
+$bin run "$ex/field_test/field_test.yaml" --out "$out/field" -q
+$bin run "$ex/field_test/field_test.yaml" --out "$out/field_r10_noisy" -q --set sensing.range=10 \
+  --set radio.range=20 --set radio.loss=0.2 --set radio.latency=0.1
+$bin run "$ex/quadrotor/field_test.yaml" --out "$out/quad" -q
+$bin run "$ex/quadrotor/field_test.yaml" --out "$out/quad_face" -q --set duration=40 --set vehicle.heading.mode=face_centroid \
+  --set wind.velocity=[1,0,0] --set wind.gust_std=0.5 --set wind.gust_time_constant=2
+$bin run "$ex/ablation/base.yaml" --out "$out/ablation" -q
+$bin eval --scenario "$ex/gaussian_mixture.yaml" --positions "$ex/gaussian_mixture_positions.csv" > "$out/eval.json"
+$bin eval > "$out/eval_default.json"
+$bin sweep "$ex/field_test/speed_cap_sweep.yaml" --out "$out/speed_cap" -q
+for i in 0 17 100 359; do $bin sweep "$ex/ablation/sweep.yaml" --out "$out/ablation_sweep" --index $i; done
+find "$out" -name summary.json -exec sed -i '/wall_time\|real_time_factor/d' {} +
+find "$out" -name scenario.yaml -delete
