@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "apps/interrupt.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::apps {
@@ -11,6 +12,9 @@ void set_action(CLI::App& command, std::function<void()> body, const char* failu
     int status = 0;
     try {
       body();
+    } catch (const Interrupted& e) {
+      std::cerr << e.what() << "\n";
+      status = e.status;
     } catch (const scenario::ScenarioError& e) {
       std::cerr << "error: " << e.what() << "\n";
       status = kExitBadInput;

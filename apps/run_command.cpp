@@ -7,11 +7,14 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "apps/commands.hpp"
 #include "apps/default_scenario.hpp"
-#include "voroswarm/sim/run.hpp"
+#include "apps/interrupt.hpp"
+#include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"
+#include "voroswarm/sim/run.hpp"
 
 namespace voroswarm::apps {
 namespace {
@@ -23,6 +26,7 @@ struct RunCommandOptions {
   bool trajectories = true;
   bool commands = false;
   bool cells = false;
+  bool overwrite = false;
   bool quiet = false;
 };
 
@@ -38,23 +42,32 @@ void run_command(const RunCommandOptions& o) {
               : scenario::load_scenario(o.scenario_path, o.overrides);
   sim::Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
   const std::filesystem::path dir(o.out_dir);
-  std::filesystem::create_directories(dir);
-  std::ofstream trajectories, commands, cells;
+  report::prepare_run_folder(dir, scenario::to_yaml(scenario), o.overwrite);
+  std::optional<report::OutputFile> trajectories, commands, cells;
   sim::RunOptions options;
-  auto open = [&](bool wanted, std::ofstream& file, const char* name, std::ostream*& into) {
+  auto open = [&](bool wanted, std::optional<report::OutputFile>& file, const char* name, std::ostream*& into) {
     if (!wanted) return;
-    file.open(dir / name, std::ios::binary);
-    if (!file) throw std::runtime_error("cannot write " + (dir / name).string());
-    into = &file;
+    into = &file.emplace(dir / name).stream();
   };
   open(o.trajectories, trajectories, "trajectories.csv", options.trajectories_csv);
   open(o.commands, commands, "commands.csv", options.commands_csv);
   open(o.cells, cells, "cells.csv", options.cells_csv);
   const bool tty = isatty(STDERR_FILENO) != 0;
   if (!o.quiet && tty) options.progress = show_progress;
+  const InterruptGuard interrupt;
+  options.stop = &interrupt.stop_requested();
   const sim::RunResult result = run_simulation(sim, options);
   if (options.progress) std::fprintf(stderr, "\n");
+  for (auto* file : {&trajectories, &commands, &cells})
+    if (*file) (*file)->commit();
   report::write_run_outputs(dir, scenario, result);
+  if (result.interrupted) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f", result.simulated_s);
+    throw Interrupted("interrupted at t = " + std::string(t) + " s; " + dir.string() +
+                          "/ holds the run up to there (summary.json: \"status\": \"interrupted\")",
+                      interrupt.signal_number());
+  }
   if (!o.quiet) {
     const sim::MetricsSample& last = result.metrics.back();
     std::cout << (builtin ? "built-in default (thesis 3.2.2 field test)" : o.scenario_path) << ": " << result.initial_W.size()
@@ -80,6 +93,7 @@ void register_run(CLI::App& app) {
   run->add_flag("--commands", o->commands,
                 "Also write commands.csv: each agent's set-point, target and view size at the log rate");
   run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");
+  run->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   run->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   set_action(*run, [o] { run_command(*o); });
 }

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "apps/commands.hpp"
+#include "apps/interrupt.hpp"
 #include "voroswarm/batch/sweep.hpp"
 
 namespace voroswarm::apps {
@@ -22,8 +23,17 @@ struct SweepOptions {
   bool collect_only = false;
   bool list = false;
   bool trajectories = false;
+  bool overwrite = false;
   bool quiet = false;
 };
+
+// "3, 7, 12 and 2 more"
+std::string listed(const std::vector<std::size_t>& runs) {
+  std::string text;
+  for (std::size_t k = 0; k < runs.size() && k < 10; ++k) text += (k ? ", " : "") + std::to_string(runs[k]);
+  if (runs.size() > 10) text += " and " + std::to_string(runs.size() - 10) + " more";
+  return text;
+}
 
 void list_runs(const batch::SweepPlan& plan) {
   std::cout << plan.run_count() << " runs (" << plan.point_count() << " grid points x " << plan.seeds.size() << " seeds)\n";
@@ -41,8 +51,14 @@ void sweep_command(const SweepOptions& o) {
     list_runs(plan);
     return;
   }
+  const InterruptGuard interrupt;
+  batch::SweepRunOptions options{o.trajectories, o.overwrite, &interrupt.stop_requested()};
+  auto interrupted = [&](const std::string& what) {
+    return Interrupted("interrupted: " + what + "; interrupted runs say so in their summary.json, and --collect leaves them out",
+                       interrupt.signal_number());
+  };
   if (o.index) {
-    batch::run_sweep_index(plan, *o.index, o.out_dir, o.trajectories);
+    if (!batch::run_sweep_index(plan, *o.index, o.out_dir, options)) throw interrupted("run " + std::to_string(*o.index));
     return;
   }
   if (!o.collect_only) {
@@ -51,12 +67,24 @@ void sweep_command(const SweepOptions& o) {
     auto progress = [&](std::size_t done, std::size_t total) {
       if (tty && !o.quiet) std::fprintf(stderr, "\r  %zu / %zu runs", done, total);
     };
-    batch::run_sweep(plan, o.out_dir, jobs, o.trajectories, progress);
+    const std::size_t completed = batch::run_sweep(plan, o.out_dir, jobs, options, progress);
     if (tty && !o.quiet) std::fprintf(stderr, "\n");
+    if (interrupt.stop_requested())
+      throw interrupted(std::to_string(completed) + " of " + std::to_string(plan.run_count()) + " runs complete");
   }
-  batch::collect_sweep(plan, o.out_dir);
+  const batch::CollectReport found = batch::collect_sweep(plan, o.out_dir);
+  if (!found.missing.empty()) std::cerr << "collect: left out " << found.missing.size() << " runs never run: " << listed(found.missing) << "\n";
+  if (!found.incomplete.empty())
+    std::cerr << "collect: left out " << found.incomplete.size() << " incomplete runs: " << listed(found.incomplete) << "\n";
+  if (!found.foreign.empty())
+    std::cerr << "collect: ignored " << found.foreign.size() << " folders in " << o.out_dir << "/runs that are no run of this sweep\n";
   if (!o.quiet)
-    std::cout << plan.run_count() << " runs; wrote " << o.out_dir << "/{runs.csv, points.csv, runs/<index>/, *.svg}\n";
+    std::cout << found.collected << " of " << plan.run_count() << " runs collected; wrote " << o.out_dir
+              << "/{runs.csv, points.csv, " << [&] {
+                   std::string svgs;
+                   for (const std::string& m : plan.plot_metrics) svgs += m + ".svg, ";
+                   return svgs;
+                 }() << "runs/<index>/}\n";
 }
 
 }  // namespace
@@ -71,6 +99,7 @@ void register_sweep(CLI::App& app) {
   sweep->add_flag("--collect", o->collect_only, "Only collect OUT/runs/*/ into tables and plots");
   sweep->add_flag("--list", o->list, "List the runs and their parameters, run nothing");
   sweep->add_flag("--trajectories", o->trajectories, "Also write each run's trajectories.csv");
+  sweep->add_flag("--overwrite", o->overwrite, "Replace runs of other scenarios, and folders of another sweep, in the output directory");
   sweep->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   set_action(*sweep, [o] { sweep_command(*o); });
 }

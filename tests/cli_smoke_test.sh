@@ -41,7 +41,7 @@ cmp -s "$tmp/run/metrics.csv" "$tmp/rerun/metrics.csv" || fail "rerun metrics di
 for example in "$root"/examples/*/*.yaml "$root"/examples/*.yaml; do
   grep -q '^grid:' "$example" && continue
   grep -q '^team:' "$example" || continue
-  "$bin" run "$example" --out "$tmp/example" --set duration=30 --no-trajectories -q || fail "example $example failed"
+  "$bin" run "$example" --out "$tmp/example" --set duration=30 --no-trajectories --overwrite -q || fail "example $example failed"
 done
 
 # A quadrotor run carries attitude and rotor thrusts, takes off and lands.
@@ -57,6 +57,30 @@ set -e
 [ "$status" -eq 2 ] || fail "bad --set exited $status, expected 2"
 grep -q -- "--set controller.gain=fast: controller.gain: expected a number" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
 [ ! -e "$tmp/never" ] || fail "a failed run left an output directory"
+
+# A run folder belongs to one run: a rerun replaces it whole, another scenario is refused.
+"$bin" run --out "$tmp/run" --set duration=5 --no-trajectories -q || fail "rerun into its own folder failed"
+[ ! -e "$tmp/run/trajectories.csv" ] || fail "a rerun left the earlier run's trajectories.csv"
+set +e
+"$bin" run --out "$tmp/run" --set duration=6 -q 2> "$tmp/err.txt"
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "a run into another scenario's folder exited $status, expected 2"
+grep -q "holds a run of another scenario" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
+grep -q '"status": "complete"' "$tmp/run/summary.json" || fail "the refused run touched the earlier one"
+
+# SIGINT: the run stops promptly, its files whole, its summary marked, exit status 130.
+"$bin" run --out "$tmp/stopped" --set duration=100000 -q &
+pid=$!
+sleep 1
+kill -INT "$pid"
+set +e
+wait "$pid"
+status=$?
+set -e
+[ "$status" -eq 130 ] || fail "an interrupted run exited $status, expected 130"
+grep -q '"status": "interrupted"' "$tmp/stopped/summary.json" || fail "the interrupted run's summary is not marked"
+ls "$tmp/stopped" | grep -q partial && fail "an interrupted run left a partial file"
 
 # --- sweep -------------------------------------------------------------------------------------
 cat > "$tmp/sweep.yaml" <<EOF

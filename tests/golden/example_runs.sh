@@ -3,7 +3,8 @@
 # byte comparison of tests/example_outputs_test.sh. The hashes in example_outputs.sha256 were
 # made by this script from the simulator as it was before the agent module existed; the files
 # left out are those whose bytes change on purpose (scenario.yaml gained vehicle.heading.min_distance)
-# or by nature (summary.json's wall time, kept without it).
+# or by nature (summary.json's wall time, kept without it), and summary.json's status line, which
+# came later.
 set -euo pipefail
 bin=$1
 out=$2
@@ -22,5 +23,5 @@ $bin eval --scenario "$ex/gaussian_mixture.yaml" --positions "$ex/gaussian_mixtu
 $bin eval > "$out/eval_default.json"
 $bin sweep "$ex/field_test/speed_cap_sweep.yaml" --out "$out/speed_cap" -q
 for i in 0 17 100 359; do $bin sweep "$ex/ablation/sweep.yaml" --out "$out/ablation_sweep" --index $i; done
-find "$out" -name summary.json -exec sed -i '/wall_time\|real_time_factor/d' {} +
+find "$out" -name summary.json -exec sed -i '/wall_time\|real_time_factor\|"status"/d' {} +
 find "$out" -name scenario.yaml -delete

@@ -2,15 +2,18 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "voroswarm/scenario/yaml_reader.hpp"
+#include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/spawn.hpp"
 
@@ -164,29 +167,51 @@ scenario::Scenario sweep_scenario(const SweepPlan& plan, const SweepRun& run) {
   return scenario::parse_scenario(plan.base_yaml, plan.base_source, overrides_of(plan, run));
 }
 
-void run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesystem::path& dir, bool trajectories) {
+bool run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesystem::path& dir, const SweepRunOptions& o) {
   const scenario::Scenario scenario = sweep_scenario(plan, sweep_run(plan, index));
   sim::Simulation sim(scenario);
   const std::filesystem::path out = dir / "runs" / std::to_string(index);
-  std::filesystem::create_directories(out);
-  std::ofstream traj;
+  report::prepare_run_folder(out, scenario::to_yaml(scenario), o.overwrite);
+  std::optional<report::OutputFile> trajectories;
   sim::RunOptions options;
-  if (trajectories) {
-    traj.open(out / "trajectories.csv", std::ios::binary);
-    options.trajectories_csv = &traj;
-  }
-  report::write_run_outputs(out, scenario, sim::run_simulation(sim, options));
+  options.stop = o.stop;
+  if (o.trajectories) options.trajectories_csv = &trajectories.emplace(out / "trajectories.csv").stream();
+  const sim::RunResult result = sim::run_simulation(sim, options);
+  if (trajectories) trajectories->commit();
+  report::write_run_outputs(out, scenario, result);
+  return !result.interrupted;
 }
 
-void run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned jobs, bool trajectories,
-               const std::function<void(std::size_t, std::size_t)>& progress) {
-  std::atomic<std::size_t> next{0}, done{0};
+std::vector<std::string> foreign_run_folders(const SweepPlan& plan, const std::filesystem::path& dir) {
+  std::vector<std::string> foreign;
+  if (!std::filesystem::is_directory(dir / "runs")) return foreign;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "runs")) {
+    const std::string name = entry.path().filename().string();
+    const bool index = !name.empty() && name.size() < 12 && name.find_first_not_of("0123456789") == std::string::npos &&
+                       (name == "0" || name[0] != '0') && std::stoull(name) < plan.run_count();
+    if (!index) foreign.push_back(name);
+  }
+  std::sort(foreign.begin(), foreign.end());
+  return foreign;
+}
+
+std::size_t run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned jobs, const SweepRunOptions& o,
+                      const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::vector<std::string> foreign = foreign_run_folders(plan, dir);
+  if (!foreign.empty() && !o.overwrite)
+    throw scenario::ScenarioError((dir / "runs").string() + ": holds '" + foreign.front() + "'" +
+                                  (foreign.size() > 1 ? " and " + std::to_string(foreign.size() - 1) + " more" : "") +
+                                  ", which this sweep's " + std::to_string(plan.run_count()) +
+                                  " runs do not write (another sweep's?); pass --overwrite to remove them, or choose another --out");
+  for (const std::string& name : foreign) std::filesystem::remove_all(dir / "runs" / name);
+  std::atomic<std::size_t> next{0}, done{0}, completed{0};
   std::mutex report;
   std::exception_ptr failure;
+  auto stopped = [&] { return o.stop && o.stop->load(std::memory_order_relaxed); };
   auto worker = [&] {
-    for (std::size_t k; (k = next++) < plan.run_count();) {
+    for (std::size_t k; !stopped() && (k = next++) < plan.run_count();) {
       try {
-        run_sweep_index(plan, k, dir, trajectories);
+        if (run_sweep_index(plan, k, dir, o)) ++completed;
       } catch (...) {
         const std::lock_guard lock(report);
         if (!failure) failure = std::current_exception();
@@ -203,6 +228,7 @@ void run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned
   for (unsigned t = 0; t < std::max(1u, jobs); ++t) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
+  return completed;
 }
 
 RunStats run_stats(const std::vector<sim::MetricsSample>& m, double tolerance) {

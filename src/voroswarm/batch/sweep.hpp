@@ -12,6 +12,7 @@
 //   convergence: {tolerance: 0.05}
 // Run k lives in DIR/runs/<k>/; every table is a function of the runs' metrics only, so it is
 // byte-identical whatever the number of threads or machines.
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -58,12 +59,24 @@ SweepPlan load_sweep(const std::string& path);
 SweepRun sweep_run(const SweepPlan& plan, std::size_t index);
 scenario::Scenario sweep_scenario(const SweepPlan& plan, const SweepRun& run);
 
-/// Runs index `index` into dir/runs/<index>/ (metrics.csv, summary.json, scenario.yaml, ...).
-void run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesystem::path& dir, bool trajectories);
+/// How runs go into a sweep folder.
+struct SweepRunOptions {
+  bool trajectories = false;  ///< also write each run's trajectories.csv
+  bool overwrite = false;     ///< replace runs of other scenarios (and, for run_sweep, runs of no index)
+  const std::atomic<bool>* stop = nullptr;  ///< when true, runs stop (marked interrupted), no new one starts
+};
 
-/// Runs every index on `jobs` threads; progress(done, total) after each run.
-void run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned jobs, bool trajectories,
-               const std::function<void(std::size_t, std::size_t)>& progress = nullptr);
+/// Runs index `index` into dir/runs/<index>/ (metrics.csv, summary.json, scenario.yaml, ...), a
+/// run folder (report/run_folder.hpp): an earlier run of another scenario there is refused unless
+/// overwrite. Returns false when the run was interrupted.
+bool run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesystem::path& dir,
+                     const SweepRunOptions& options = {});
+
+/// Runs every index on `jobs` threads; progress(done, total) after each run. A folder in dir/runs
+/// that is no run index of this sweep is refused unless overwrite, which removes it. Returns the
+/// number of runs that completed.
+std::size_t run_sweep(const SweepPlan& plan, const std::filesystem::path& dir, unsigned jobs, const SweepRunOptions& options = {},
+                      const std::function<void(std::size_t, std::size_t)>& progress = nullptr);
 
 /// Final and time-averaged metrics of one run, and when H settled.
 struct RunStats {
@@ -75,9 +88,21 @@ struct RunStats {
 };
 RunStats run_stats(const std::vector<sim::MetricsSample>& metrics, double tolerance);
 
-/// Reads every run's metrics from dir/runs/ and writes dir/runs.csv (a row per run),
-/// dir/points.csv (mean and spread over seeds per grid point) and dir/<metric>.svg. Throws
-/// ScenarioError listing the missing runs if some have not been run.
-void collect_sweep(const SweepPlan& plan, const std::filesystem::path& dir);
+/// The entries of dir/runs that are no run index of the plan, sorted.
+std::vector<std::string> foreign_run_folders(const SweepPlan& plan, const std::filesystem::path& dir);
+
+/// What collect_sweep found.
+struct CollectReport {
+  std::size_t collected = 0;               ///< complete runs in the tables
+  std::vector<std::size_t> missing;        ///< run indices with no folder: never run
+  std::vector<std::size_t> incomplete;     ///< interrupted, or not finished (no summary.json)
+  std::vector<std::string> foreign;        ///< folders in dir/runs that are no run index of the sweep
+};
+
+/// Reads every complete run's metrics from dir/runs/ and writes dir/runs.csv (a row per run),
+/// dir/points.csv (mean and spread over seeds per grid point) and dir/<metric>.svg; missing and
+/// incomplete runs are left out and named in the report. Throws ScenarioError naming the run when
+/// a run folder holds a run of another scenario than its grid point's, and when no run is complete.
+CollectReport collect_sweep(const SweepPlan& plan, const std::filesystem::path& dir);
 
 }  // namespace voroswarm::batch

@@ -7,6 +7,7 @@
 
 #include "voroswarm/batch/sweep.hpp"
 #include "voroswarm/report/metrics_csv.hpp"
+#include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/report/svg.hpp"
 
@@ -72,19 +73,22 @@ std::string points_table(const SweepPlan& plan, const std::vector<Collected>& ru
   out += ",runs";
   for (const char* name : kStatNames) append(out, ",", name, "_mean,", name, "_std");
   out += "\n";
-  const std::size_t per_point = plan.seeds.size();
+  // The runs of each grid point that were collected (a point may have fewer than its seeds).
+  std::vector<std::vector<const Collected*>> by_point(plan.point_count());
+  for (const Collected& c : runs) by_point[c.run.point].push_back(&c);
   for (std::size_t p = 0; p < plan.point_count(); ++p) {
-    const std::size_t first = p * per_point;
+    const std::vector<const Collected*>& point = by_point[p];
+    const auto n = static_cast<double>(point.size());
     out += std::to_string(p);
-    for (const std::string& v : runs[first].run.values) append(out, ",", csv_field(v));
-    append(out, ",", std::to_string(per_point));
+    for (const std::string& v : sweep_run(plan, p * plan.seeds.size()).values) append(out, ",", csv_field(v));
+    append(out, ",", std::to_string(point.size()));
     for (std::size_t k = 0; k < std::size(kStatNames); ++k) {
       double sum = 0, sum_sq = 0;
-      for (std::size_t r = first; r < first + per_point; ++r) sum += runs[r].stats[k];
-      const double mean = sum / static_cast<double>(per_point);
-      for (std::size_t r = first; r < first + per_point; ++r) sum_sq += std::pow(runs[r].stats[k] - mean, 2);
+      for (const Collected* c : point) sum += c->stats[k];
+      const double mean = point.empty() ? std::nan("") : sum / n;
+      for (const Collected* c : point) sum_sq += std::pow(c->stats[k] - mean, 2);
       // Sample standard deviation over the seeds; 0 for a single seed.
-      const double spread = per_point > 1 ? std::sqrt(sum_sq / static_cast<double>(per_point - 1)) : 0.0;
+      const double spread = point.size() > 1 ? std::sqrt(sum_sq / (n - 1)) : point.empty() ? std::nan("") : 0.0;
       append(out, ",", number_or_empty(mean), ",", number_or_empty(spread));
     }
     out += "\n";
@@ -146,28 +150,39 @@ std::string metric_figure(const SweepPlan& plan, const std::vector<Collected>& r
 
 }  // namespace
 
-void collect_sweep(const SweepPlan& plan, const std::filesystem::path& dir) {
+CollectReport collect_sweep(const SweepPlan& plan, const std::filesystem::path& dir) {
+  CollectReport found;
   std::vector<Collected> runs;
-  std::string missing;
-  std::size_t missing_count = 0;
   for (std::size_t k = 0; k < plan.run_count(); ++k) {
-    const std::filesystem::path metrics = dir / "runs" / std::to_string(k) / "metrics.csv";
-    if (!std::filesystem::exists(metrics)) {
-      if (++missing_count <= 20) append(missing, missing.empty() ? "" : " ", std::to_string(k));
+    const std::filesystem::path run_dir = dir / "runs" / std::to_string(k);
+    if (!std::filesystem::is_directory(run_dir)) {
+      found.missing.push_back(k);
       continue;
     }
-    Collected c{sweep_run(plan, k), report::read_metrics_csv(metrics), {}};
+    const SweepRun run = sweep_run(plan, k);
+    const std::string difference = report::scenario_difference(run_dir, scenario::to_yaml(sweep_scenario(plan, run)));
+    if (!difference.empty())
+      throw scenario::ScenarioError("sweep: " + run_dir.string() + " holds a run of another scenario than run " +
+                                    std::to_string(k) + " of this sweep (" + difference +
+                                    "); run the sweep again with --overwrite, or collect into its own folder");
+    if (report::run_status(run_dir) != "complete") {
+      found.incomplete.push_back(k);
+      continue;
+    }
+    Collected c{run, report::read_metrics_csv(run_dir / "metrics.csv"), {}};
     c.stats = stat_values(run_stats(c.metrics, plan.convergence_tolerance));
     runs.push_back(std::move(c));
   }
-  if (missing_count > 0)
-    throw scenario::ScenarioError("sweep: " + std::to_string(missing_count) + " of " + std::to_string(plan.run_count()) +
-                        " runs have no metrics.csv in " + (dir / "runs").string() + " (" + missing +
-                        (missing_count > 20 ? " ..." : "") + "); run them with --index first");
+  found.foreign = foreign_run_folders(plan, dir);
+  found.collected = runs.size();
+  if (runs.empty())
+    throw scenario::ScenarioError("sweep: none of the " + std::to_string(plan.run_count()) + " runs in " + (dir / "runs").string() +
+                                  " is complete; run them first (or one at a time with --index)");
   report::write_text_file(dir / "runs.csv", runs_table(plan, runs));
   report::write_text_file(dir / "points.csv", points_table(plan, runs));
   for (const std::string& metric : plan.plot_metrics)
     report::write_text_file(dir / (metric + ".svg"), metric_figure(plan, runs, metric));
+  return found;
 }
 
 }  // namespace voroswarm::batch

@@ -8,6 +8,7 @@
 
 #include "voroswarm/report/metrics_csv.hpp"
 #include "voroswarm/report/plots.hpp"
+#include "voroswarm/report/run_folder.hpp"
 
 namespace voroswarm::report {
 namespace {
@@ -29,14 +30,15 @@ nlohmann::json sample_json(const sim::MetricsSample& m) {
 const char* version() { return VOROSWARM_VERSION; }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  OutputFile file(path);
+  file.stream() << text;
+  file.commit();
 }
 
 std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   nlohmann::json out;
   out["version"] = version();
+  out["status"] = r.interrupted ? "interrupted" : "complete";
   out["name"] = s.name;
   out["seed"] = s.seed;
   out["agents"] = r.initial_W.size();

@@ -142,6 +142,10 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
       for (std::size_t i = 0; keep_tracks && i < sim.size(); ++i) result.tracks_W[i].push_back(sim.true_positions_W()[i]);
     }
     if (last) break;
+    if (options.stop && options.stop->load(std::memory_order_relaxed)) {
+      result.interrupted = true;
+      break;
+    }
     const double t_s = sim.time_s();
     sim.step();
     if (Simulation::on_tick(k, sim.log_period())) {

@@ -1,6 +1,7 @@
 #pragma once
 // A whole run: the simulation, the observer sampling the metrics on the truth, and the recorder
 // streaming trajectories. Everything but the wall-clock figures is a function of the scenario.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -34,6 +35,9 @@ struct RunOptions {
   /// each agent built at its latest control tick at or before t, in the coverage phase.
   std::ostream* cells_csv = nullptr;
   std::size_t track_limit = 256;             ///< keep tracks for the plot only for teams up to this size
+  /// When set and true, the run stops at the next step (e.g. set from a signal handler); the
+  /// result is marked interrupted.
+  const std::atomic<bool>* stop = nullptr;
   /// Called now and then with (simulated time, total time) [s], e.g. for a progress bar.
   std::function<void(double, double)> progress = nullptr;
 };
@@ -43,6 +47,7 @@ struct RunResult {
   std::vector<Vec2> initial_W, final_W;           ///< true positions at start and end [m]
   std::vector<std::vector<Vec2>> tracks_W;        ///< per agent at the log rate; empty for large teams
   double simulated_s = 0.0;                       ///< [s]
+  bool interrupted = false;                       ///< stopped before the scenario's duration
   double wall_s = 0.0;                            ///< wall-clock time of the run [s]
   std::uint64_t beacons_sent = 0, beacons_delivered = 0;  ///< the transport's counts
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -77,33 +78,64 @@ TEST(Sweep, TablesAreTheSameBytesForAnyNumberOfThreadsOrRunByIndex) {
   dir.write("base.yaml", kBase);
   const SweepPlan plan = load_sweep(dir.write("sweep.yaml", kSweep).string());
   auto tables = [&](const fs::path& out) { return slurp(out / "runs.csv") + slurp(out / "points.csv") + slurp(out / "H.svg"); };
-  run_sweep(plan, dir.path / "one", 1, false);
+  run_sweep(plan, dir.path / "one", 1);
   collect_sweep(plan, dir.path / "one");
-  run_sweep(plan, dir.path / "three", 3, false);
+  run_sweep(plan, dir.path / "three", 3);
   collect_sweep(plan, dir.path / "three");
   EXPECT_EQ(tables(dir.path / "one"), tables(dir.path / "three"));
   // A job array: each index alone, in any order, then collect.
   const fs::path array = dir.path / "array";
   EXPECT_THROW(collect_sweep(plan, array), scenario::ScenarioError);
-  for (std::size_t k = plan.run_count(); k-- > 0;) run_sweep_index(plan, k, array, false);
+  for (std::size_t k = plan.run_count(); k-- > 0;) run_sweep_index(plan, k, array);
   collect_sweep(plan, array);
   EXPECT_EQ(tables(dir.path / "one"), tables(array));
   const std::string runs = slurp(array / "runs.csv");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 13);  // header + 12 runs
 }
 
-TEST(Sweep, MissingRunsAreNamed) {
+TEST(Sweep, MissingAndIncompleteRunsAreLeftOutAndNamed) {
   TempDir dir("missing");
   dir.write("base.yaml", kBase);
   const SweepPlan plan = load_sweep(dir.write("sweep.yaml", kSweep).string());
-  run_sweep_index(plan, 4, dir.path, false);
+  run_sweep_index(plan, 4, dir.path);
+  run_sweep_index(plan, 7, dir.path);
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(run_sweep_index(plan, 9, dir.path, SweepRunOptions{false, false, &stop}));  // interrupted at once
+  EXPECT_NE(slurp(dir.path / "runs/9/summary.json").find("\"status\": \"interrupted\""), std::string::npos);
+  fs::create_directories(dir.path / "runs/12");  // not an index of this 12-run sweep
+  const CollectReport found = collect_sweep(plan, dir.path);
+  EXPECT_EQ(found.collected, 2u);
+  EXPECT_EQ(found.missing, (std::vector<std::size_t>{0, 1, 2, 3, 5, 6, 8, 10, 11}));
+  EXPECT_EQ(found.incomplete, (std::vector<std::size_t>{9}));
+  EXPECT_EQ(found.foreign, (std::vector<std::string>{"12"}));
+  const std::string runs = slurp(dir.path / "runs.csv");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 3);  // header + runs 4 and 7
+  TempDir empty("none");
+  EXPECT_THROW(collect_sweep(plan, empty.path), scenario::ScenarioError);
+}
+
+TEST(Sweep, AFolderOfAnotherSweepIsRefusedUnlessOverwritten) {
+  TempDir dir("another");
+  dir.write("base.yaml", kBase);
+  const SweepPlan plan = load_sweep(dir.write("sweep.yaml", kSweep).string());
+  const SweepPlan other = load_sweep(dir.write("other.yaml", "scenario: base.yaml\nseeds: 2\ngrid: {sensing.range: [3, 4]}\n").string());
+  ASSERT_EQ(other.run_count(), 4u);
+  run_sweep(other, dir.path / "out", 2);
+  // Run 3 of `other` is not run 3 of `plan`: collecting would label it with the wrong parameters.
   try {
-    collect_sweep(plan, dir.path);
-    FAIL() << "collect should refuse";
+    collect_sweep(plan, dir.path / "out");
+    FAIL() << "collect took another sweep's runs";
   } catch (const scenario::ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("11 of 12 runs have no metrics.csv"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("(0 1 2 3 5 6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("holds a run of another scenario than run 0 of this sweep"), std::string::npos) << e.what();
   }
+  EXPECT_THROW(run_sweep_index(plan, 3, dir.path / "out"), scenario::ScenarioError);
+  EXPECT_TRUE(run_sweep_index(plan, 3, dir.path / "out", SweepRunOptions{false, true, nullptr}));
+  // The other way round: `plan` has 12 runs, `other` 4, so runs/4 … runs/11 are not `other`'s.
+  run_sweep(plan, dir.path / "big", 2);
+  EXPECT_THROW(run_sweep(other, dir.path / "big", 2), scenario::ScenarioError);
+  EXPECT_EQ(run_sweep(other, dir.path / "big", 2, SweepRunOptions{false, true, nullptr}), 4u);
+  EXPECT_FALSE(fs::exists(dir.path / "big/runs/4"));
+  EXPECT_EQ(collect_sweep(other, dir.path / "big").collected, 4u);
 }
 
 TEST(Sweep, BadGridValuesFailAtLoadNamingThePoint) {
