@@ -31,6 +31,7 @@ void AgentConfig::validate() const {
 Agent::Agent(AgentId id, AgentConfig config, DensityBelief belief) : config_(std::move(config)), belief_(std::move(belief)) {
   if (id < 0) throw std::invalid_argument("agent id: expected a number >= 0, got " + std::to_string(id));
   config_.validate();
+  if (!belief_.snapshot) throw std::invalid_argument("belief: expected a density, got none");
   view_.self_id = id;
   set_point_.altitude_m = config_.mission.altitude_m;
 }
@@ -66,7 +67,7 @@ const SetPoint& Agent::tick(double now_s) {
     command_.target_W = view_.p_W;
     return set_point_;
   }
-  const coverage::CoverageProblem problem{&config_.domain, &belief_.density, config_.sensing_range_m, config_.law};
+  const coverage::CoverageProblem problem{&config_.domain, &belief_.density(), config_.sensing_range_m, config_.law};
   command_ = coverage::agent_step(problem, view_, workspace_, cell_);
   set_point_.velocity_W.head<2>() = filter(command_.velocity_W);
   set_point_.yaw_W_rad = heading_to_face(config_.heading, view_.p_W, command_.target_W);

@@ -7,6 +7,7 @@
 // where the LocalView is the agent's own position estimate, the neighbours its inbox holds (with
 // their stamps and velocities) and the density it believes. The safety filter passes the
 // coverage command through unchanged.
+#include <memory>
 #include <optional>
 
 #include "voroswarm/agent/beacon.hpp"
@@ -33,10 +34,18 @@ struct AgentConfig {
 };
 
 /// The density φ the agent believes, as of stamp_s: given at start, later replaced by updates
-/// from an operator's uplink or from the agent's own perception.
+/// from an operator's uplink or from the agent's own perception. A belief is an immutable
+/// snapshot: agents given the same one (the mission's, one uplink message) share its storage, and
+/// a new belief replaces the snapshot rather than changing it. Never the world's density object.
 struct DensityBelief {
-  density::Density density;  ///< φ(q) over the world frame (eq. 2.9)
-  double stamp_s = 0.0;  ///< time the belief describes [s]
+  DensityBelief(density::Density phi, double as_of_s)
+      : snapshot(std::make_shared<const density::Density>(std::move(phi))), stamp_s(as_of_s) {}
+  DensityBelief(std::shared_ptr<const density::Density> shared, double as_of_s) : snapshot(std::move(shared)), stamp_s(as_of_s) {}
+
+  const density::Density& density() const { return *snapshot; }
+
+  std::shared_ptr<const density::Density> snapshot;  ///< φ(q) over the world frame (eq. 2.9); never null
+  double stamp_s = 0.0;                              ///< time the belief describes [s]
 };
 
 /// The agent's own state estimate.

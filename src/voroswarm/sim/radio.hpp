@@ -39,12 +39,13 @@ class Radio final : public SimulatedTransport {
   agent::TransportStats stats() const override { return stats_; }
 
  private:
+  // One beacon on its way to one receiver; the beacon itself is stored once, in sent_.
   struct InFlight {
     double due_s;
     agent::AgentId receiver;
-    agent::Beacon beacon;
+    std::uint64_t beacon;  // sent_[beacon - first_sent_]
   };
-  void hand_over(std::uint32_t receiver_slot, const agent::Beacon& beacon);
+  void hand_over(std::uint32_t receiver_slot, const agent::Beacon& beacon, std::uint64_t number);
 
   scenario::RadioConfig config_;
   std::uint64_t seed_;
@@ -57,6 +58,8 @@ class Radio final : public SimulatedTransport {
   geometry::SpatialGrid grid_;                      // of p_true_W_, for a finite range
   std::int64_t rings_ = 0;
   std::deque<InFlight> in_flight_;        // due times grow with push order: latency is constant
+  std::deque<agent::Beacon> sent_;         // beacons some receiver still waits for
+  std::uint64_t first_sent_ = 0;           // number of the beacon at sent_.front()
 };
 
 }  // namespace voroswarm::sim

@@ -37,6 +37,8 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   gust_W_.assign(n, Vec3::Zero());
   std::optional<vehicle::QuadrotorConfig> flight;
   if (s.vehicle.model == scenario::VehicleModel::quadrotor) flight = scenario::quadrotor_config(s);
+  // One snapshot of the mission's density, shared by every agent's belief (never the truth the
+  // observer measures on, which stays in the scenario).
   const agent::DensityBelief belief{s.coverage.density, 0.0};
   agents_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -106,7 +106,8 @@ TEST(Agent, ABadConfigurationIsRefusedNamingTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("neighbour_timeout"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(Agent(-1, square_mission(), DensityBelief{}), std::invalid_argument);
+  EXPECT_THROW(Agent(-1, square_mission(), DensityBelief{density::Density::uniform(), 0.0}), std::invalid_argument);
+  EXPECT_THROW(Agent(1, square_mission(), DensityBelief{std::shared_ptr<const density::Density>(), 0.0}), std::invalid_argument);
 }
 
 }  // namespace
