@@ -1,4 +1,4 @@
-// Simulator throughput (issue 3).
+// Simulator throughput.
 //   BM_Simulation/n    the world alone: n single-integrator agents, integration 100 Hz, controller
 //                      and beacons 10 Hz, position noise 1 m, radio range 2r; one simulated second
 //                      per iteration. Counter sim_s_per_s = real-time factor.
