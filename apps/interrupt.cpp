@@ -9,9 +9,15 @@ std::atomic<bool> stop_flag{false};
 std::atomic<int> arrived{0};
 struct sigaction previous_int, previous_term;
 
+// The first signal asks the work to stop; a second one, while it winds down, ends the process as
+// the signal would have without the guard.
 extern "C" void on_signal(int signal_number) {
+  if (stop_flag.exchange(true)) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+    return;
+  }
   arrived.store(signal_number);
-  stop_flag.store(true);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #pragma once
 // SIGINT and SIGTERM while a command runs: the first asks the work to stop (the flag), so that it
-// ends promptly with its outputs whole and marked interrupted; the handlers before are restored
-// when the guard goes.
+// ends promptly with its outputs whole and marked interrupted; a second ends the process at once.
+// The handlers before are restored when the guard goes.
 #include <atomic>
 #include <stdexcept>
 

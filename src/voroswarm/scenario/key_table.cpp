@@ -272,6 +272,16 @@ Key spawn_center_key() {
   return k;
 }
 
+Key heading_point_key() {
+  Key k = point("vehicle.heading.point", "(none)", "the point faced by face_point",
+                [](Scenario& s) -> auto& { return s.vehicle.heading.point_W; });
+  auto facing_point = [](const Scenario& s) { return s.vehicle.heading.mode == agent::HeadingMode::face_point; };
+  k.omitted = [facing_point](const Scenario& s) { return !facing_point(s); };
+  k.required = facing_point;
+  k.required_doc = "needed by face_point";
+  return k;
+}
+
 std::vector<Key> make_keys() {
   constexpr std::int64_t kMaxAgents = 10'000'000;
   constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
@@ -348,8 +358,7 @@ std::vector<Key> make_keys() {
       choice<agent::HeadingMode>("vehicle.heading.mode", {"keep", "face_centroid", "face_point"},
                           "where the nose points (thesis 4.1.4)",
                           [](Scenario& s) -> auto& { return s.vehicle.heading.mode; }),
-      point("vehicle.heading.point", "(none)", "the point faced by face_point",
-            [](Scenario& s) -> auto& { return s.vehicle.heading.point_W; }),
+      heading_point_key(),
       number("vehicle.heading.min_distance", kNonNegative, "m", "2",
              "closer than this to the point faced the heading is held: the bearing would be mostly position noise",
              [](Scenario& s) -> auto& { return s.vehicle.heading.min_distance_m; }),
@@ -407,12 +416,6 @@ std::vector<Key> make_keys() {
       number("wind.gust_time_constant", kPositive, "s", "2", "correlation time of the gusts",
              [](Scenario& s) -> auto& { return s.wind.gust_time_constant_s; }),
   };
-  for (Key& k : keys)
-    if (k.path == "vehicle.heading.point") {
-      k.omitted = [](const Scenario& s) { return s.vehicle.heading.mode != agent::HeadingMode::face_point; };
-      k.required = [](const Scenario& s) { return s.vehicle.heading.mode == agent::HeadingMode::face_point; };
-      k.required_doc = "needed by face_point";
-    }
   return keys;
 }
 

@@ -77,7 +77,7 @@ TEST(UniformMoments, AgreeWithBruteForceOnEveryShape) {
   }
 }
 
-// The target: relative error <= 1e-10 for cells of 1e-3 .. 1e3 σ², Gaussians centred
+// The target: relative error <= 1e-10 for cells of 1e-3 .. 1e3 σ², Gaussians centred
 // inside, on an edge, on a vertex, and far outside the cell.
 TEST(GaussianMoments, AgreeWithBruteForceAcrossSizesAndPlacements) {
   Eigen::Matrix2d skew;
