@@ -4,9 +4,11 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
+#include "voroswarm/report/run_output.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"voroswarm: decentralized Voronoi coverage control for drone swarms"};
+  app.set_version_flag("--version", std::string("voroswarm ") + voroswarm::report::version());
   app.require_subcommand(1);
   voroswarm::apps::register_eval(app);
   voroswarm::apps::register_run(app);

@@ -1,17 +1,18 @@
 // `voroswarm run [SCENARIO] [--out DIR] [--set key=value ...]`: one simulated mission, its
 // metrics, trajectories, summary and pictures.
-#include <unistd.h>
-
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "apps/commands.hpp"
 #include "apps/default_scenario.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/progress.hpp"
 #include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/run.hpp"
@@ -23,17 +24,12 @@ struct RunCommandOptions {
   std::string scenario_path;
   std::string out_dir = "voroswarm-run";
   std::vector<std::string> overrides;
-  bool trajectories = true;
+  bool no_trajectories = false;
   bool commands = false;
   bool cells = false;
   bool overwrite = false;
   bool quiet = false;
 };
-
-void show_progress(double t_s, double total_s) {
-  std::fprintf(stderr, "\r  simulated %7.1f / %.1f s  [%3.0f%%]", t_s, total_s, 100.0 * t_s / total_s);
-  std::fflush(stderr);
-}
 
 void run_command(const RunCommandOptions& o) {
   const bool builtin = o.scenario_path.empty();
@@ -49,15 +45,20 @@ void run_command(const RunCommandOptions& o) {
     if (!wanted) return;
     into = &file.emplace(dir / name).stream();
   };
-  open(o.trajectories, trajectories, "trajectories.csv", options.trajectories_csv);
+  open(!o.no_trajectories, trajectories, "trajectories.csv", options.trajectories_csv);
   open(o.commands, commands, "commands.csv", options.commands_csv);
   open(o.cells, cells, "cells.csv", options.cells_csv);
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  if (!o.quiet && tty) options.progress = show_progress;
   const InterruptGuard interrupt;
   options.stop = &interrupt.stop_requested();
-  const sim::RunResult result = run_simulation(sim, options);
-  if (options.progress) std::fprintf(stderr, "\n");
+  const sim::RunResult result = [&] {
+    Progress progress("s simulated", o.quiet);
+    const auto start = std::chrono::steady_clock::now();
+    options.progress = [&](double t_s, double total_s) {
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      progress.update(t_s, total_s, "real-time factor " + shown(t_s / wall_s) + "x");
+    };
+    return run_simulation(sim, options);
+  }();
   for (auto* file : {&trajectories, &commands, &cells})
     if (*file) (*file)->commit();
   report::write_run_outputs(dir, scenario, result);
@@ -70,14 +71,15 @@ void run_command(const RunCommandOptions& o) {
   }
   if (!o.quiet) {
     const sim::MetricsSample& last = result.metrics.back();
+    std::string files;
+    for (const std::string_view f : report::run_file_names())
+      if (std::filesystem::exists(dir / f)) files += (files.empty() ? "" : ", ") + std::string(f);
     std::cout << (builtin ? "built-in default (thesis 3.2.2 field test)" : o.scenario_path) << ": " << result.initial_W.size()
-              << " agents, " << result.simulated_s << " s simulated in " << result.wall_s << " s (real-time factor "
-              << result.real_time_factor() << ")\n"
-              << "final H = " << last.H << ", A = " << last.A << ", E = " << (last.E ? scenario::format_number(*last.E) : "n/a")
-              << ", cvt_error = " << last.cvt_error_m << " m\n"
-              << "wrote " << dir.string() << "/{scenario.yaml, metrics.csv, "
-              << (o.trajectories ? "trajectories.csv, " : "") << (o.commands ? "commands.csv, " : "")
-              << (o.cells ? "cells.csv, " : "") << "summary.json, metrics.svg, cells.svg}\n";
+              << " agents, " << shown(result.simulated_s) << " s simulated in " << shown(result.wall_s)
+              << " s (real-time factor " << shown(result.real_time_factor()) << ")\n"
+              << "final H = " << shown(last.H) << ", A = " << shown(last.A) << ", E = " << (last.E ? shown(*last.E) : "n/a")
+              << ", cvt_error = " << shown(last.cvt_error_m) << " m\n"
+              << "wrote " << dir.string() << "/{" << files << "}\n";
   }
 }
 
@@ -89,7 +91,7 @@ void register_run(CLI::App& app) {
   run->add_option("scenario", o->scenario_path, "Scenario YAML (default: the built-in thesis 3.2.2 field test)");
   run->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
   run->add_option("--set", o->overrides, "Override a scenario key, e.g. --set controller.gain=2 (repeatable)");
-  run->add_flag("!--no-trajectories", o->trajectories, "Do not write trajectories.csv");
+  run->add_flag("--no-trajectories", o->no_trajectories, "Do not write trajectories.csv");
   run->add_flag("--commands", o->commands,
                 "Also write commands.csv: each agent's set-point, target and view size at the log rate");
   run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");

@@ -1,8 +1,5 @@
 // `voroswarm sweep SWEEP.yaml`: a grid of overrides × seeds, run in parallel (or one index at a
 // time, e.g. from a cluster job array), collected into tables and plots.
-#include <unistd.h>
-
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,6 +7,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/progress.hpp"
 #include "voroswarm/batch/sweep.hpp"
 
 namespace voroswarm::apps {
@@ -63,12 +61,13 @@ void sweep_command(const SweepOptions& o) {
   }
   if (!o.collect_only) {
     const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-    const bool tty = isatty(STDERR_FILENO) != 0;
-    auto progress = [&](std::size_t done, std::size_t total) {
-      if (tty && !o.quiet) std::fprintf(stderr, "\r  %zu / %zu runs", done, total);
-    };
-    const std::size_t completed = batch::run_sweep(plan, o.out_dir, jobs, options, progress);
-    if (tty && !o.quiet) std::fprintf(stderr, "\n");
+    std::size_t completed = 0;
+    {
+      Progress progress("runs", o.quiet);
+      completed = batch::run_sweep(plan, o.out_dir, jobs, options, [&](std::size_t done, std::size_t total) {
+        progress.update(static_cast<double>(done), static_cast<double>(total), std::to_string(jobs) + " at a time");
+      });
+    }
     if (interrupt.stop_requested())
       throw interrupted(std::to_string(completed) + " of " + std::to_string(plan.run_count()) + " runs complete");
   }
