@@ -22,6 +22,7 @@ struct SweepOptions {
   bool list = false;
   bool trajectories = false;
   bool overwrite = false;
+  bool cells_figure = false;
   bool quiet = false;
 };
 
@@ -50,7 +51,7 @@ void sweep_command(const SweepOptions& o) {
     return;
   }
   const InterruptGuard interrupt;
-  batch::SweepRunOptions options{o.trajectories, o.overwrite, &interrupt.stop_requested()};
+  batch::SweepRunOptions options{o.trajectories, o.overwrite, o.cells_figure, &interrupt.stop_requested()};
   auto interrupted = [&](const std::string& what) {
     return Interrupted("interrupted: " + what + "; interrupted runs say so in their summary.json, and --collect leaves them out",
                        interrupt.signal_number());
@@ -98,6 +99,7 @@ void register_sweep(CLI::App& app) {
   sweep->add_flag("--collect", o->collect_only, "Only collect OUT/runs/*/ into tables and plots");
   sweep->add_flag("--list", o->list, "List the runs and their parameters, run nothing");
   sweep->add_flag("--trajectories", o->trajectories, "Also write each run's trajectories.csv");
+  sweep->add_flag("--cells-svg", o->cells_figure, "Also draw each run's final cells and trajectories (cells.svg)");
   sweep->add_flag("--overwrite", o->overwrite, "Replace runs of other scenarios, and folders of another sweep, in the output directory");
   sweep->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   set_action(*sweep, [o] { sweep_command(*o); });

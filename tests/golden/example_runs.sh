@@ -3,8 +3,8 @@
 # byte comparison of tests/example_outputs_test.sh. The hashes in example_outputs.sha256 were
 # made by this script from the simulator as it was before the agent module existed; the files
 # left out are those whose bytes change on purpose (scenario.yaml gained vehicle.heading.min_distance)
-# or by nature (summary.json's wall time, kept without it), and summary.json's status line, which
-# came later.
+# or by nature (summary.json's wall time, kept without it), summary.json's status line, which
+# came later, and the sweeps' per-run cells.svg, which a sweep now draws only with --cells-svg.
 set -euo pipefail
 bin=$1
 out=$2

@@ -178,7 +178,7 @@ bool run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesy
   if (o.trajectories) options.trajectories_csv = &trajectories.emplace(out / "trajectories.csv").stream();
   const sim::RunResult result = sim::run_simulation(sim, options);
   if (trajectories) trajectories->commit();
-  report::write_run_outputs(out, scenario, result);
+  report::write_run_outputs(out, scenario, result, o.cells_figure);
   return !result.interrupted;
 }
 

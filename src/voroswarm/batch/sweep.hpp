@@ -63,6 +63,7 @@ scenario::Scenario sweep_scenario(const SweepPlan& plan, const SweepRun& run);
 struct SweepRunOptions {
   bool trajectories = false;  ///< also write each run's trajectories.csv
   bool overwrite = false;     ///< replace runs of other scenarios (and, for run_sweep, runs of no index)
+  bool cells_figure = false;  ///< also draw each run's cells.svg
   const std::atomic<bool>* stop = nullptr;  ///< when true, runs stop (marked interrupted), no new one starts
 };
 

@@ -51,7 +51,7 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   return out.dump(2) + "\n";
 }
 
-void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& s, const sim::RunResult& r) {
+void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& s, const sim::RunResult& r, bool cells_figure) {
   write_text_file(dir / "scenario.yaml", scenario::to_yaml(s));
   std::ostringstream metrics;
   write_metrics_csv(metrics, r.metrics);
@@ -60,7 +60,7 @@ void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenari
   write_text_file(dir / "final_positions.csv", positions_csv(r.final_W));
   const std::string title = (s.name.empty() ? std::string("run") : s.name) + ", seed " + std::to_string(s.seed);
   write_text_file(dir / "metrics.svg", metrics_svg(r.metrics, title));
-  write_text_file(dir / "cells.svg", cells_svg(s, r, title + ": final cells and trajectories"));
+  if (cells_figure) write_text_file(dir / "cells.svg", cells_svg(s, r, title + ": final cells and trajectories"));
   write_text_file(dir / "summary.json", summary_json(s, r));
 }
 

@@ -18,8 +18,10 @@ namespace voroswarm::report {
 std::string summary_json(const scenario::Scenario& scenario, const sim::RunResult& result);
 
 /// Writes everything but the streamed files (trajectories, commands, cells) into dir, which must
-/// exist; summary.json last, with the run's status.
-void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& scenario, const sim::RunResult& result);
+/// exist; summary.json last, with the run's status. cells.svg only with cells_figure (it grows
+/// with the team and the trajectories: most of a large sweep's bytes).
+void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& scenario, const sim::RunResult& result,
+                       bool cells_figure = true);
 
 /// Writes text to path whole, under a temporary name renamed when done; throws
 /// std::runtime_error naming the path when it cannot.

@@ -91,6 +91,8 @@ TEST(Sweep, TablesAreTheSameBytesForAnyNumberOfThreadsOrRunByIndex) {
   EXPECT_EQ(tables(dir.path / "one"), tables(array));
   const std::string runs = slurp(array / "runs.csv");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 13);  // header + 12 runs
+  EXPECT_TRUE(fs::exists(array / "runs/0/metrics.svg"));
+  EXPECT_FALSE(fs::exists(array / "runs/0/cells.svg"));  // drawn only when asked
 }
 
 TEST(Sweep, MissingAndIncompleteRunsAreLeftOutAndNamed) {
@@ -100,7 +102,7 @@ TEST(Sweep, MissingAndIncompleteRunsAreLeftOutAndNamed) {
   run_sweep_index(plan, 4, dir.path);
   run_sweep_index(plan, 7, dir.path);
   const std::atomic<bool> stop{true};
-  EXPECT_FALSE(run_sweep_index(plan, 9, dir.path, SweepRunOptions{false, false, &stop}));  // interrupted at once
+  EXPECT_FALSE(run_sweep_index(plan, 9, dir.path, SweepRunOptions{false, false, false, &stop}));  // interrupted at once
   EXPECT_NE(slurp(dir.path / "runs/9/summary.json").find("\"status\": \"interrupted\""), std::string::npos);
   fs::create_directories(dir.path / "runs/12");  // not an index of this 12-run sweep
   const CollectReport found = collect_sweep(plan, dir.path);
@@ -129,11 +131,11 @@ TEST(Sweep, AFolderOfAnotherSweepIsRefusedUnlessOverwritten) {
     EXPECT_NE(std::string(e.what()).find("holds a run of another scenario than run 0 of this sweep"), std::string::npos) << e.what();
   }
   EXPECT_THROW(run_sweep_index(plan, 3, dir.path / "out"), scenario::ScenarioError);
-  EXPECT_TRUE(run_sweep_index(plan, 3, dir.path / "out", SweepRunOptions{false, true, nullptr}));
+  EXPECT_TRUE(run_sweep_index(plan, 3, dir.path / "out", SweepRunOptions{false, true, false, nullptr}));
   // The other way round: `plan` has 12 runs, `other` 4, so runs/4 … runs/11 are not `other`'s.
   run_sweep(plan, dir.path / "big", 2);
   EXPECT_THROW(run_sweep(other, dir.path / "big", 2), scenario::ScenarioError);
-  EXPECT_EQ(run_sweep(other, dir.path / "big", 2, SweepRunOptions{false, true, nullptr}), 4u);
+  EXPECT_EQ(run_sweep(other, dir.path / "big", 2, SweepRunOptions{false, true, false, nullptr}), 4u);
   EXPECT_FALSE(fs::exists(dir.path / "big/runs/4"));
   EXPECT_EQ(collect_sweep(other, dir.path / "big").collected, 4u);
 }
