@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "voroswarm/sim/random.hpp"
 
@@ -20,6 +21,7 @@ void Radio::place_antennas(std::span<const agent::AgentId> ids, std::span<const 
   alive_.assign(alive.begin(), alive.end());
   std::fill(slot_of_id_.begin(), slot_of_id_.end(), -1);
   for (std::size_t k = 0; k < ids_.size(); ++k) {
+    if (ids_[k] < 0) throw std::invalid_argument("Radio::place_antennas: agent id " + std::to_string(ids_[k]) + " is negative");
     const auto id = static_cast<std::size_t>(ids_[k]);
     if (id >= slot_of_id_.size()) slot_of_id_.resize(id + 1, -1);
     slot_of_id_[id] = static_cast<std::int32_t>(k);
