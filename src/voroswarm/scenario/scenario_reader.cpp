@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "voroswarm/scenario/internal/key_table.hpp"
@@ -73,7 +74,7 @@ YAML::Node find(const YAML::Node& root, const std::string& path) {
     const auto dot = path.find('.', begin);
     const std::string part = path.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
     if (!at.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node next = at[part];
+    const YAML::Node next = std::as_const(at)[part];  // const access: a lookup must not add the key
     if (!next.IsDefined() || next.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
     if (dot == std::string::npos) return next;
     if (left_out(next)) return YAML::Node(YAML::NodeType::Undefined);
