@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -23,32 +23,59 @@ std::string read(const fs::path& path) {
   return text.str();
 }
 
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> found;
+  std::string word;
+  for (const char c : text + " ") {
+    if ((c >= 'a' && c <= 'z') || c == '_') {
+      word += c;
+    } else if (!word.empty()) {
+      found.push_back(word);
+      word.clear();
+    }
+  }
+  return found;
+}
+
 /// The rows "| `module` | holds | may use |" of the table under "## Modules".
 Rules rules_of(const std::string& architecture_md) {
   Rules rules;
   std::istringstream lines(architecture_md);
-  const std::regex row(R"(^\| `([a-z_]+)` \|[^|]*\| ([^|]*) \|\s*$)");
   bool in_table = false;
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("| module | holds | may use |", 0) == 0) in_table = true;
     if (!in_table) continue;
     if (line.empty()) break;
-    std::smatch m;
-    if (!std::regex_match(line, m, row)) continue;
-    std::set<std::string>& allowed = rules[m[1]];
-    const std::regex name("[a-z_]+");
-    const std::string used = m[2];
-    for (auto it = std::sregex_iterator(used.begin(), used.end(), name); it != std::sregex_iterator(); ++it)
-      allowed.insert(it->str());
+    if (line.rfind("| `", 0) != 0) continue;
+    const auto name_end = line.find('`', 3);
+    const auto last_bar = line.find_last_of('|');  // the row's closing bar
+    const auto previous_bar = line.find_last_of('|', last_bar - 1);
+    if (name_end == std::string::npos || last_bar == std::string::npos || previous_bar == std::string::npos) continue;
+    std::set<std::string>& allowed = rules[line.substr(3, name_end - 3)];
+    for (const std::string& w : words(line.substr(previous_bar + 1, last_bar - previous_bar - 1))) allowed.insert(w);
   }
   return rules;
+}
+
+/// The module and whether the path is internal, of an include line "#include "voroswarm/<m>/...""; empty if none.
+std::pair<std::string, bool> included_module(const std::string& line) {
+  const auto hash = line.find_first_not_of(" \t");
+  if (hash == std::string::npos || line[hash] != '#') return {"", false};
+  const auto directive = line.find_first_not_of(" \t", hash + 1);
+  if (directive == std::string::npos || line.compare(directive, 7, "include") != 0) return {"", false};
+  const std::string prefix = "\"voroswarm/";
+  const auto start = line.find(prefix, directive);
+  if (start == std::string::npos) return {"", false};
+  const auto name = start + prefix.size();
+  const auto slash = line.find('/', name);
+  if (slash == std::string::npos) return {"", false};
+  return {line.substr(name, slash - name), line.compare(slash + 1, 9, "internal/") == 0};
 }
 
 /// "file:line: includes X" for every include under root/<module>/ that the rules do not allow, and
 /// "module: not in the table" for a module folder the table does not list.
 std::vector<std::string> violations(const fs::path& root, const Rules& rules) {
   std::vector<std::string> found;
-  const std::regex include(R"re(^\s*#\s*include\s+"voroswarm/([a-z_]+)/(internal/)?[^"]*")re");
   for (const auto& folder : fs::directory_iterator(root)) {
     if (!folder.is_directory()) continue;
     const std::string module = folder.path().filename().string();
@@ -64,11 +91,9 @@ std::vector<std::string> violations(const fs::path& root, const Rules& rules) {
       int number = 0;
       for (std::string line; std::getline(lines, line);) {
         ++number;
-        std::smatch m;
-        if (!std::regex_search(line, m, include)) continue;
-        const std::string used = m[1];
-        const bool own = used == module;
-        const bool allowed = own || (rule->second.count(used) > 0 && !m[2].matched);
+        const auto [used, internal] = included_module(line);
+        if (used.empty()) continue;
+        const bool allowed = used == module || (rule->second.count(used) > 0 && !internal);
         if (!allowed)
           found.push_back(fs::relative(entry.path(), root).string() + ":" + std::to_string(number) + ": includes " +
                           line.substr(line.find('"')));
