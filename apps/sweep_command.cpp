@@ -1,9 +1,13 @@
 // `voroswarm sweep SWEEP.yaml`: a grid of overrides × seeds, run in parallel (or one index at a
 // time, e.g. from a cluster job array), collected into tables and plots.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
@@ -32,6 +36,29 @@ std::string listed(const std::vector<std::size_t>& runs) {
   for (std::size_t k = 0; k < runs.size() && k < 10; ++k) text += (k ? ", " : "") + std::to_string(runs[k]);
   if (runs.size() > 10) text += " and " + std::to_string(runs.size() - 10) + " more";
   return text;
+}
+
+// The grid points' final metrics, averaged over their seeds, as a table on stdout.
+void print_points(const batch::SweepPlan& plan, const batch::CollectReport& found) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> header;
+  for (const batch::SweepAxis& a : plan.axes) header.push_back(a.key);
+  for (const char* h : {"runs", "final H", "final A", "final E"}) header.push_back(h);
+  rows.push_back(header);
+  for (const batch::PointSummary& p : found.points) {
+    std::vector<std::string> row = p.values;
+    row.push_back(std::to_string(p.runs));
+    for (const double v : {p.final_H, p.final_A, p.final_E}) row.push_back(std::isnan(v) ? "-" : shown(v));
+    rows.push_back(row);
+  }
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) line += (c ? "  " : "") + std::string(width[c] - row[c].size(), ' ') + row[c];
+    std::cout << line << "\n";
+  }
 }
 
 void list_runs(const batch::SweepPlan& plan) {
@@ -78,6 +105,7 @@ void sweep_command(const SweepOptions& o) {
     std::cerr << "collect: left out " << found.incomplete.size() << " incomplete runs: " << listed(found.incomplete) << "\n";
   if (!found.foreign.empty())
     std::cerr << "collect: ignored " << found.foreign.size() << " folders in " << o.out_dir << "/runs that are no run of this sweep\n";
+  if (!o.quiet) print_points(plan, found);
   if (!o.quiet)
     std::cout << found.collected << " of " << plan.run_count() << " runs collected; wrote " << o.out_dir
               << "/{runs.csv, points.csv, " << [&] {

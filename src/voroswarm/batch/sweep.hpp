@@ -92,12 +92,20 @@ RunStats run_stats(const std::vector<sim::MetricsSample>& metrics, double tolera
 /// The entries of dir/runs that are no run index of the plan, sorted.
 std::vector<std::string> foreign_run_folders(const SweepPlan& plan, const std::filesystem::path& dir);
 
+/// One grid point's results, as points.csv gives them.
+struct PointSummary {
+  std::vector<std::string> values;  ///< per axis (YAML text)
+  std::size_t runs = 0;             ///< complete runs collected
+  double final_H = 0, final_A = 0, final_E = 0;  ///< means over those runs; NaN without runs (E: or range)
+};
+
 /// What collect_sweep found.
 struct CollectReport {
   std::size_t collected = 0;               ///< complete runs in the tables
   std::vector<std::size_t> missing;        ///< run indices with no folder: never run
   std::vector<std::size_t> incomplete;     ///< interrupted, or not finished (no summary.json)
   std::vector<std::string> foreign;        ///< folders in dir/runs that are no run index of the sweep
+  std::vector<PointSummary> points;        ///< per grid point
 };
 
 /// Reads every complete run's metrics from dir/runs/ and writes dir/runs.csv (a row per run),

@@ -67,30 +67,42 @@ std::string runs_table(const SweepPlan& plan, const std::vector<Collected>& runs
   return out;
 }
 
-std::string points_table(const SweepPlan& plan, const std::vector<Collected>& runs) {
+// Mean and sample standard deviation over the seeds of each grid point's collected runs, per
+// statistic (kStatNames order); NaN for a point without runs, spread 0 for a single run.
+struct PointStats {
+  std::vector<const Collected*> runs;
+  std::vector<double> mean, spread;
+};
+
+std::vector<PointStats> point_stats(const SweepPlan& plan, const std::vector<Collected>& runs) {
+  std::vector<PointStats> points(plan.point_count());
+  for (const Collected& c : runs) points[c.run.point].runs.push_back(&c);
+  for (PointStats& point : points) {
+    const auto n = static_cast<double>(point.runs.size());
+    for (std::size_t k = 0; k < std::size(kStatNames); ++k) {
+      double sum = 0, sum_sq = 0;
+      for (const Collected* c : point.runs) sum += c->stats[k];
+      const double mean = point.runs.empty() ? std::nan("") : sum / n;
+      for (const Collected* c : point.runs) sum_sq += std::pow(c->stats[k] - mean, 2);
+      point.mean.push_back(mean);
+      point.spread.push_back(point.runs.size() > 1 ? std::sqrt(sum_sq / (n - 1)) : point.runs.empty() ? std::nan("") : 0.0);
+    }
+  }
+  return points;
+}
+
+std::string points_table(const SweepPlan& plan, const std::vector<PointStats>& points) {
   std::string out = "point";
   for (const SweepAxis& a : plan.axes) append(out, ",", csv_field(a.key));
   out += ",runs";
   for (const char* name : kStatNames) append(out, ",", name, "_mean,", name, "_std");
   out += "\n";
-  // The runs of each grid point that were collected (a point may have fewer than its seeds).
-  std::vector<std::vector<const Collected*>> by_point(plan.point_count());
-  for (const Collected& c : runs) by_point[c.run.point].push_back(&c);
-  for (std::size_t p = 0; p < plan.point_count(); ++p) {
-    const std::vector<const Collected*>& point = by_point[p];
-    const auto n = static_cast<double>(point.size());
+  for (std::size_t p = 0; p < points.size(); ++p) {
     out += std::to_string(p);
     for (const std::string& v : sweep_run(plan, p * plan.seeds.size()).values) append(out, ",", csv_field(v));
-    append(out, ",", std::to_string(point.size()));
-    for (std::size_t k = 0; k < std::size(kStatNames); ++k) {
-      double sum = 0, sum_sq = 0;
-      for (const Collected* c : point) sum += c->stats[k];
-      const double mean = point.empty() ? std::nan("") : sum / n;
-      for (const Collected* c : point) sum_sq += std::pow(c->stats[k] - mean, 2);
-      // Sample standard deviation over the seeds; 0 for a single seed.
-      const double spread = point.size() > 1 ? std::sqrt(sum_sq / (n - 1)) : point.empty() ? std::nan("") : 0.0;
-      append(out, ",", number_or_empty(mean), ",", number_or_empty(spread));
-    }
+    append(out, ",", std::to_string(points[p].runs.size()));
+    for (std::size_t k = 0; k < std::size(kStatNames); ++k)
+      append(out, ",", number_or_empty(points[p].mean[k]), ",", number_or_empty(points[p].spread[k]));
     out += "\n";
   }
   return out;
@@ -179,7 +191,11 @@ CollectReport collect_sweep(const SweepPlan& plan, const std::filesystem::path& 
     throw scenario::ScenarioError("sweep: none of the " + std::to_string(plan.run_count()) + " runs in " + (dir / "runs").string() +
                                   " is complete; run them first (or one at a time with --index)");
   report::write_text_file(dir / "runs.csv", runs_table(plan, runs));
-  report::write_text_file(dir / "points.csv", points_table(plan, runs));
+  const std::vector<PointStats> points = point_stats(plan, runs);
+  report::write_text_file(dir / "points.csv", points_table(plan, points));
+  for (std::size_t p = 0; p < points.size(); ++p)  // kStatNames: final_H, final_A, final_E first
+    found.points.push_back(PointSummary{sweep_run(plan, p * plan.seeds.size()).values, points[p].runs.size(), points[p].mean[0],
+                                        points[p].mean[1], points[p].mean[2]});
   for (const std::string& metric : plan.plot_metrics)
     report::write_text_file(dir / (metric + ".svg"), metric_figure(plan, runs, metric));
   return found;
