@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::agent {
 namespace {
 
@@ -20,9 +22,9 @@ void prefixed(const char* prefix, auto&& check) {
 
 void AgentConfig::validate() const {
   if (!(sensing_range_m > 0.0))
-    throw std::invalid_argument("sensing_range: expected a number > 0, got " + std::to_string(sensing_range_m));
+    throw std::invalid_argument("sensing_range: expected a number > 0, got " + format_number(sensing_range_m));
   if (!(neighbour_timeout_s > 0.0))
-    throw std::invalid_argument("neighbour_timeout: expected a number > 0, got " + std::to_string(neighbour_timeout_s));
+    throw std::invalid_argument("neighbour_timeout: expected a number > 0, got " + format_number(neighbour_timeout_s));
   prefixed("law.", [&] { law.validate(); });
   prefixed("mission.", [&] { mission.validate(); });
   prefixed("heading.", [&] { heading.validate(); });

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::agent {
 
 MissionPlan MissionPlan::for_duration(double duration_s, double altitude_m, double climb_rate_m_s, bool takeoff) {
@@ -23,12 +25,12 @@ MissionPhase MissionPlan::phase_at(double t_s) const {
 
 void MissionPlan::validate() const {
   if (!(std::isfinite(altitude_m) && altitude_m > 0.0))
-    throw std::invalid_argument("altitude: expected a finite number > 0, got " + std::to_string(altitude_m));
+    throw std::invalid_argument("altitude: expected a finite number > 0, got " + format_number(altitude_m));
   if (!(climb_rate_m_s > 0.0))
-    throw std::invalid_argument("climb_rate: expected a number > 0, got " + std::to_string(climb_rate_m_s));
+    throw std::invalid_argument("climb_rate: expected a number > 0, got " + format_number(climb_rate_m_s));
   if (!(coverage_start_s >= 0.0 && landing_start_s > coverage_start_s))
-    throw std::invalid_argument("coverage starts at " + std::to_string(coverage_start_s) + " s and landing at " +
-                                std::to_string(landing_start_s) + " s: no time is left for coverage");
+    throw std::invalid_argument("coverage starts at " + format_number(coverage_start_s) + " s and landing at " +
+                                format_number(landing_start_s) + " s: no time is left for coverage");
 }
 
 }  // namespace voroswarm::agent

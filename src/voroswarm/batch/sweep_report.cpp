@@ -27,7 +27,7 @@ std::string csv_field(const std::string& s) {
   return quoted;
 }
 
-std::string number_or_empty(double v) { return std::isfinite(v) ? scenario::format_number(v) : ""; }
+std::string number_or_empty(double v) { return std::isfinite(v) ? format_number(v) : ""; }
 
 constexpr const char* kStatNames[] = {"final_H", "final_A", "final_E", "final_cvt_error",
                                       "mean_H", "mean_A", "mean_E", "mean_cvt_error", "convergence_time"};

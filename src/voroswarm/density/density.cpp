@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::density {
 namespace {
 
@@ -15,7 +17,7 @@ void require(bool ok, const std::string& what) {
 }  // namespace
 
 Gaussian Gaussian::isotropic(const Vec2& mean_W, double sigma_m, double weight) {
-  require(std::isfinite(sigma_m) && sigma_m > 0.0, "sigma must be a positive finite number, got " + std::to_string(sigma_m));
+  require(std::isfinite(sigma_m) && sigma_m > 0.0, "sigma must be a positive finite number, got " + format_number(sigma_m));
   return Gaussian(mean_W, sigma_m * sigma_m * Eigen::Matrix2d::Identity(), weight);
 }
 
@@ -35,7 +37,7 @@ Gaussian Gaussian::with_covariance(const Vec2& mean_W, const Eigen::Matrix2d& co
 Gaussian::Gaussian(const Vec2& mean_W, const Eigen::Matrix2d& covariance_m2, double weight)
     : mean_W_(mean_W), covariance_m2_(covariance_m2), weight_(weight) {
   require(mean_W.allFinite(), "mean must be finite");
-  require(std::isfinite(weight) && weight >= 0.0, "weight must be a finite number >= 0, got " + std::to_string(weight));
+  require(std::isfinite(weight) && weight >= 0.0, "weight must be a finite number >= 0, got " + format_number(weight));
   const double a = covariance_m2(0, 0), b = 0.5 * (covariance_m2(0, 1) + covariance_m2(1, 0)), c = covariance_m2(1, 1);
   const double l00 = std::sqrt(a), l10 = b / l00, l11 = std::sqrt(c - l10 * l10);
   L_ << l00, 0.0, l10, l11;

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::geometry {
 namespace {
 
@@ -81,7 +83,7 @@ ConvexPolygon ConvexPolygon::from_vertices(std::span<const Vec2> vertices_W) {
     total_turn += std::atan2(cross(a, b), a.dot(b));
   }
   if (std::abs(std::abs(total_turn) - 2.0 * std::numbers::pi) > 1e-6)
-    reject("the boundary winds " + std::to_string(std::abs(total_turn) / (2.0 * std::numbers::pi)) +
+    reject("the boundary winds " + format_number(std::abs(total_turn) / (2.0 * std::numbers::pi)) +
            " times around its interior; it must be simple");
 
   if (turn_sign < 0.0) std::reverse(kept.begin(), kept.end());

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::report {
@@ -13,8 +13,8 @@ namespace voroswarm::report {
 void write_metrics_csv(std::ostream& out, const std::vector<sim::MetricsSample>& metrics) {
   out << "t,H,A,E,cvt_error,alive\n";
   for (const sim::MetricsSample& m : metrics)
-    out << scenario::format_number(m.t_s) << ',' << scenario::format_number(m.H) << ',' << scenario::format_number(m.A) << ','
-        << (m.E ? scenario::format_number(*m.E) : "") << ',' << scenario::format_number(m.cvt_error_m) << ',' << m.alive << '\n';
+    out << format_number(m.t_s) << ',' << format_number(m.H) << ',' << format_number(m.A) << ','
+        << (m.E ? format_number(*m.E) : "") << ',' << format_number(m.cvt_error_m) << ',' << m.alive << '\n';
 }
 
 std::vector<sim::MetricsSample> read_metrics_csv(const std::filesystem::path& path) {

@@ -16,7 +16,7 @@ namespace {
 std::string positions_csv(const std::vector<Vec2>& p) {
   std::string out = "id,x,y\n";
   for (std::size_t i = 0; i < p.size(); ++i)
-    out += std::to_string(i) + "," + scenario::format_number(p[i].x()) + "," + scenario::format_number(p[i].y()) + "\n";
+    out += std::to_string(i) + "," + format_number(p[i].x()) + "," + format_number(p[i].y()) + "\n";
   return out;
 }
 

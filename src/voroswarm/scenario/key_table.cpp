@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "voroswarm/scenario/internal/key_table.hpp"
-#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::scenario::internal {
 namespace {

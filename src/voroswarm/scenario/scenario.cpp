@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "voroswarm/scenario/internal/key_table.hpp"
-#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::scenario {
 namespace {

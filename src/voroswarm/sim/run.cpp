@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "voroswarm/coverage/metrics.hpp"
-#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
 namespace voroswarm::sim {
@@ -43,7 +43,7 @@ const char* phase_name(agent::MissionPhase phase) {
   return phase == agent::MissionPhase::takeoff ? "takeoff" : phase == agent::MissionPhase::coverage ? "coverage" : "landing";
 }
 
-void append_number(std::string& line, double v) { line += scenario::format_number(v); }
+void append_number(std::string& line, double v) { line += format_number(v); }
 
 void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, std::string& line) {
   line.clear();

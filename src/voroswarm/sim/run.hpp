@@ -8,7 +8,7 @@
 #include <ostream>
 #include <vector>
 
-#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/simulation.hpp"
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::vehicle {
 namespace {
 
@@ -19,8 +21,8 @@ void QuadrotorConfig::validate() const {
   if (controller_period_steps < 1) throw std::invalid_argument("vehicle.controller_rate: must give at least one step per update");
   const double weight = body.mass_kg * body.gravity_m_s2;
   if (!(4.0 * rotors.max_thrust_N > weight))
-    throw std::invalid_argument("vehicle.max_rotor_thrust: four rotors give " + std::to_string(4.0 * rotors.max_thrust_N) +
-                                " N, less than the weight " + std::to_string(weight) + " N");
+    throw std::invalid_argument("vehicle.max_rotor_thrust: four rotors give " + format_number(4.0 * rotors.max_thrust_N) +
+                                " N, less than the weight " + format_number(weight) + " N");
 }
 
 double yaw_of(const Mat3& R_WB) { return std::atan2(R_WB(1, 0), R_WB(0, 0)); }

@@ -3,12 +3,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::vehicle {
 
 void RigidBodyParams::validate() const {
-  if (!(mass_kg > 0.0)) throw std::invalid_argument("vehicle.mass: expected > 0, got " + std::to_string(mass_kg));
+  if (!(mass_kg > 0.0)) throw std::invalid_argument("vehicle.mass: expected > 0, got " + format_number(mass_kg));
   if (!(inertia_kg_m2.minCoeff() > 0.0)) throw std::invalid_argument("vehicle.inertia: expected three values > 0");
-  if (!(drag_N_s_m >= 0.0)) throw std::invalid_argument("vehicle.drag: expected >= 0, got " + std::to_string(drag_N_s_m));
+  if (!(drag_N_s_m >= 0.0)) throw std::invalid_argument("vehicle.drag: expected >= 0, got " + format_number(drag_N_s_m));
 }
 
 RigidBodyRate rigid_body_rate(const RigidBodyParams& p, const RigidBodyState& s, const Wrench& u,

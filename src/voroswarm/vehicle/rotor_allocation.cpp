@@ -4,12 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::vehicle {
 
 void RotorGeometry::validate() const {
-  if (!(arm_length_m > 0.0)) throw std::invalid_argument("vehicle.arm_length: expected > 0, got " + std::to_string(arm_length_m));
+  if (!(arm_length_m > 0.0)) throw std::invalid_argument("vehicle.arm_length: expected > 0, got " + format_number(arm_length_m));
   if (!(thrust_to_torque_m > 0.0))
-    throw std::invalid_argument("vehicle.thrust_to_torque: expected > 0, got " + std::to_string(thrust_to_torque_m));
+    throw std::invalid_argument("vehicle.thrust_to_torque: expected > 0, got " + format_number(thrust_to_torque_m));
   if (!(min_thrust_N >= 0.0 && max_thrust_N > min_thrust_N))
     throw std::invalid_argument("vehicle.max_rotor_thrust: expected 0 <= min_rotor_thrust < max_rotor_thrust");
 }

@@ -4,11 +4,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/geometry/number_text.hpp"
+
 namespace voroswarm::vehicle {
 
 SingleIntegrator::SingleIntegrator(const Vec3& p_W, double max_speed_m_s) : max_speed_m_s_(max_speed_m_s) {
   if (!(max_speed_m_s > 0.0))
-    throw std::invalid_argument("single integrator: max speed must be > 0, got " + std::to_string(max_speed_m_s));
+    throw std::invalid_argument("single integrator: max speed must be > 0, got " + format_number(max_speed_m_s));
   if (!p_W.allFinite()) throw std::invalid_argument("single integrator: start position is not finite");
   state_.p_W = p_W;
 }

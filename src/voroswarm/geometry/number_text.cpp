@@ -1,9 +1,9 @@
-#include "voroswarm/scenario/number_text.hpp"
+#include "voroswarm/geometry/number_text.hpp"
 
 #include <charconv>
 #include <cmath>
 
-namespace voroswarm::scenario {
+namespace voroswarm {
 
 std::string format_number(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -11,4 +11,4 @@ std::string format_number(double v) {
   return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
 }
 
-}  // namespace voroswarm::scenario
+}  // namespace voroswarm
