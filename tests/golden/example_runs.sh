@@ -6,7 +6,7 @@
 # or by nature (summary.json's wall time, kept without it), summary.json's status line, which
 # came later, and the sweeps' per-run cells.svg, which a sweep now draws only with --cells-svg.
 set -euo pipefail
-bin=$1
+bin=$(realpath "$1")
 out=$2
 ex=$(cd "$(dirname "$0")/../../examples" && pwd)
 rm -rf "$out"
@@ -19,7 +19,8 @@ $bin run "$ex/quadrotor/field_test.yaml" --out "$out/quad" -q
 $bin run "$ex/quadrotor/field_test.yaml" --out "$out/quad_face" -q --set duration=40 --set vehicle.heading.mode=face_centroid \
   --set wind.velocity=[1,0,0] --set wind.gust_std=0.5 --set wind.gust_time_constant=2
 $bin run "$ex/ablation/base.yaml" --out "$out/ablation" -q
-$bin eval --scenario "$ex/gaussian_mixture.yaml" --positions "$ex/gaussian_mixture_positions.csv" > "$out/eval.json"
+# Relative paths: eval prints the scenario's path, which must not depend on where the clone is.
+(cd "$ex" && $bin eval --scenario gaussian_mixture.yaml --positions gaussian_mixture_positions.csv) > "$out/eval.json"
 $bin eval > "$out/eval_default.json"
 $bin sweep "$ex/field_test/speed_cap_sweep.yaml" --out "$out/speed_cap" -q
 for i in 0 17 100 359; do $bin sweep "$ex/ablation/sweep.yaml" --out "$out/ablation_sweep" --index $i; done
