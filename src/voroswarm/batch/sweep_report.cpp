@@ -6,6 +6,7 @@
 #include <map>
 
 #include "voroswarm/batch/sweep.hpp"
+#include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/report/metrics_csv.hpp"
 #include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"

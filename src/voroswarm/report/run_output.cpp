@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/report/metrics_csv.hpp"
 #include "voroswarm/report/plots.hpp"
 #include "voroswarm/report/run_folder.hpp"

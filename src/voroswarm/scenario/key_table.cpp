@@ -14,6 +14,16 @@
 namespace voroswarm::scenario::internal {
 namespace {
 
+// Shortest text that reads back to the same double (YAML spells infinity .inf), and [x, y].
+void emit_number(YAML::Emitter& out, double v) { out << (std::isinf(v) ? (v > 0 ? ".inf" : "-.inf") : format_number(v)); }
+
+void emit_point(YAML::Emitter& out, const Vec2& p) {
+  out << YAML::Flow << YAML::BeginSeq;
+  emit_number(out, p.x());
+  emit_number(out, p.y());
+  out << YAML::EndSeq;
+}
+
 // Scenario members are reached through small functions; the const overloads of the builders
 // reuse them on a const Scenario (they never write through it).
 template <class T>
@@ -27,7 +37,6 @@ struct Range {
   const char* expected;  // "a number > 0"
   bool (*ok)(double);
 };
-constexpr Range kAnyNumber{"a number", [](double v) { return !std::isnan(v); }};
 constexpr Range kPositive{"a number > 0", [](double v) { return v > 0.0; }};
 constexpr Range kFinitePositive{"a finite number > 0", [](double v) { return v > 0.0 && std::isfinite(v); }};
 constexpr Range kNonNegative{"a finite number >= 0", [](double v) { return v >= 0.0 && std::isfinite(v); }};
@@ -421,13 +430,13 @@ std::vector<Key> make_keys() {
 
 // ---- checks across keys ----
 
-Rule divides_time_step(std::string key, Member<double> rate) {
-  return Rule{key, "time_step", "one period of " + key + " is a whole number of time steps",
-              [rate](const Scenario& s) -> std::optional<std::string> {
-                const double r = at(rate, s);
-                if (whole_steps(r, s.time_step_s)) return std::nullopt;
-                return "a period of 1/" + format_number(r) + " s is not a whole number of time steps of " +
-                       format_number(s.time_step_s) + " s";
+// `only_if`, when given, limits the rule to the scenarios where the rate is used.
+Rule divides_time_step(std::string key, Member<double> rate, bool (*only_if)(const Scenario&) = nullptr) {
+  return Rule{key, "time_step",
+              std::string(only_if ? "(quadrotor) " : "") + "one period of " + key + " is a whole number of time steps",
+              [rate, only_if](const Scenario& s) -> std::optional<std::string> {
+                if (only_if && !only_if(s)) return std::nullopt;
+                return period_problem(at(rate, s), s.time_step_s);
               }};
 }
 
@@ -465,13 +474,9 @@ std::vector<Rule> make_rules() {
              if (s.coverage.density.uniform_weight > 0.0 || !s.coverage.density.gaussians.empty()) return std::nullopt;
              return "is zero everywhere";
            }},
-      Rule{"vehicle.controller_rate", "time_step", "(quadrotor) one flight-controller period is a whole number of time steps",
-           [](const Scenario& s) -> std::optional<std::string> {
-             if (s.vehicle.model != VehicleModel::quadrotor || whole_steps(s.vehicle.controller_rate_hz, s.time_step_s))
-               return std::nullopt;
-             return "a period of 1/" + format_number(s.vehicle.controller_rate_hz) + " s is not a whole number of time steps of " +
-                    format_number(s.time_step_s) + " s";
-           }},
+      divides_time_step(
+          "vehicle.controller_rate", [](Scenario& s) -> auto& { return s.vehicle.controller_rate_hz; },
+          [](const Scenario& s) { return s.vehicle.model == VehicleModel::quadrotor; }),
       Rule{"vehicle", "", "(quadrotor) the body, rotors and gains make a flyable vehicle",
            [](const Scenario& s) -> std::optional<std::string> {
              if (s.vehicle.model != VehicleModel::quadrotor) return std::nullopt;
@@ -494,15 +499,9 @@ std::optional<std::int64_t> whole_steps(double rate_hz, double step_s) {
   return static_cast<std::int64_t>(whole);
 }
 
-void emit_number(YAML::Emitter& out, double v) {
-  out << (std::isinf(v) ? (v > 0 ? ".inf" : "-.inf") : format_number(v));  // YAML spells infinity .inf
-}
-
-void emit_point(YAML::Emitter& out, const Vec2& p) {
-  out << YAML::Flow << YAML::BeginSeq;
-  emit_number(out, p.x());
-  emit_number(out, p.y());
-  out << YAML::EndSeq;
+std::optional<std::string> period_problem(double rate_hz, double step_s) {
+  if (whole_steps(rate_hz, step_s)) return std::nullopt;
+  return "a period of 1/" + format_number(rate_hz) + " s is not a whole number of time steps of " + format_number(step_s) + " s";
 }
 
 std::span<const Key> scenario_keys() {

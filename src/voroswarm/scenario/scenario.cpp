@@ -86,8 +86,7 @@ void validate(const Scenario& s) {
 
 std::int64_t steps_per_period(double rate_hz, double step_s, const std::string& key) {
   if (const auto steps = internal::whole_steps(rate_hz, step_s)) return *steps;
-  throw ScenarioError(key + ": a period of 1/" + format_number(rate_hz) + " s is not a whole number of time steps of " +
-                      format_number(step_s) + " s");
+  throw ScenarioError(key + ": " + *internal::period_problem(rate_hz, step_s));
 }
 
 agent::AgentConfig agent_config(const Scenario& s) {

@@ -8,7 +8,6 @@
 #include <ostream>
 #include <vector>
 
-#include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/simulation.hpp"
 

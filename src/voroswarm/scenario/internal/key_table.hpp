@@ -55,8 +55,7 @@ std::span<const Rule> scenario_rules();
 /// Steps of step_s in one period of rate_hz, when that is a whole number (>= 1).
 std::optional<std::int64_t> whole_steps(double rate_hz, double step_s);
 
-/// Shortest text that reads back to the same double (".inf" for infinity), and [x, y] points.
-void emit_number(YAML::Emitter& out, double v);
-void emit_point(YAML::Emitter& out, const Vec2& p);
+/// Why a period of 1/rate_hz is no whole number of steps of step_s, or nothing when it is.
+std::optional<std::string> period_problem(double rate_hz, double step_s);
 
 }  // namespace voroswarm::scenario::internal
