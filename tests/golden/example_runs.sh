@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # example_runs.sh VOROSWARM OUT: runs every example (a few shortened or varied) into OUT, for the
-# byte comparison of tests/example_outputs_test.sh. The hashes in example_outputs.sha256 were
-# made by this script from the simulator as it was before the agent module existed; the files
-# left out are those whose bytes change on purpose (scenario.yaml gained vehicle.heading.min_distance)
-# or by nature (summary.json's wall time, kept without it), summary.json's status line, which
-# came later, and the sweeps' per-run cells.svg, which a sweep now draws only with --cells-svg.
+# byte comparison of tests/example_outputs_test.sh against golden/example_outputs.sha256. A
+# change of behaviour that is meant replaces the hashes it changes, and only those. Left out:
+# what changes by nature (summary.json's wall time and real-time factor), what the scenario and
+# run-folder tests check on their own (each scenario.yaml, summary.json's status) and the
+# sweeps' per-run cells.svg, which a sweep draws only with --cells-svg.
 set -euo pipefail
 bin=$(realpath "$1")
 out=$2

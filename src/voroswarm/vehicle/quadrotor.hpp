@@ -5,10 +5,16 @@
 // Lee et al. The one conversion T = diag(1, −1, −1) (a rotation by π about x, its own inverse)
 // happens here and only here: x_I = T p_W, v_I = T v_W, R_IB = T R_WB T.
 // The flight controller sees the true state (the low-level loop's estimator is not modelled);
-// the coverage layer above sees only its noisy estimate. The ground is the plane z = 0.
+// the coverage layer above sees only its noisy estimate.
+//
+// The ground is the plane z = 0 (ground_contact.hpp). The flight stack has a landed state, as
+// real ones do: a vehicle that rests on the ground and is not asked to climb is disarmed, its
+// rotors idle at their least thrust and its controllers are reset; a velocity command with an
+// upward part arms it, and it takes off from where it stands once its thrust exceeds its weight.
 #include <cstdint>
 
 #include "voroswarm/vehicle/geometric_controller.hpp"
+#include "voroswarm/vehicle/ground_contact.hpp"
 #include "voroswarm/vehicle/heading_controller.hpp"
 #include "voroswarm/vehicle/reference_governor.hpp"
 #include "voroswarm/vehicle/rigid_body.hpp"
@@ -22,6 +28,7 @@ struct QuadrotorConfig {
   GeometricControllerGains gains;
   ReferenceLimits limits;
   HeadingPidGains heading;
+  GroundContactParams ground;
   std::int64_t controller_period_steps = 5;  ///< physics steps per controller update (500 Hz / 100 Hz)
 
   /// Throws std::invalid_argument naming the field; also when the rotors cannot lift the vehicle.
@@ -30,7 +37,8 @@ struct QuadrotorConfig {
 
 class Quadrotor final : public Vehicle {
  public:
-  /// At rest at p_W with heading yaw_W_rad, rotors at hover thrust.
+  /// At rest at p_W with heading yaw_W_rad: hovering, rotors at hover thrust, above the
+  /// ground; landed and disarmed on it (p_W.z() = 0). Throws std::invalid_argument below it.
   Quadrotor(const QuadrotorConfig& config, const Vec3& p_W, double yaw_W_rad);
 
   void set_velocity_reference(const Vec3& v_W) override { velocity_command_W_ = v_W; }
@@ -43,6 +51,8 @@ class Quadrotor final : public Vehicle {
 
  private:
   void control(double dt_s);
+  void arm();
+  void disarm();
   void publish();
 
   QuadrotorConfig config_;
@@ -56,6 +66,7 @@ class Quadrotor final : public Vehicle {
   Wrench wrench_;
   Eigen::Vector4d rotor_thrust_N_ = Eigen::Vector4d::Zero();
   std::int64_t steps_ = 0;
+  bool on_ground_ = false, armed_ = true;
   VehicleState state_;
 };
 

@@ -29,14 +29,25 @@ const TrajectoryPoint& ReferenceGovernor::step(const Eigen::Vector3d& velocity_c
                                                double dt_s) {
   const Eigen::Vector3d target = capped(velocity_command.allFinite() ? velocity_command : Eigen::Vector3d::Zero(),
                                         limits_.max_speed_m_s);
-  const Eigen::Vector3d wanted =
-      capped((target - ref_.v) / std::max(limits_.time_constant_s, dt_s), limits_.max_acceleration_m_s2);
-  ref_.j = (wanted - ref_.a) / std::max(limits_.acceleration_time_constant_s, dt_s);
+  const double tau_a = std::max(limits_.acceleration_time_constant_s, dt_s);
+  const Eigen::Vector3d wanted = capped((target - ref_.v - tau_a * ref_.a) / std::max(limits_.time_constant_s, dt_s),
+                                        limits_.max_acceleration_m_s2);
+  ref_.j = (wanted - ref_.a) / tau_a;
   ref_.a += ref_.j * dt_s;
-  ref_.v = capped(ref_.v + ref_.a * dt_s, limits_.max_speed_m_s);
+  ref_.v += ref_.a * dt_s;
+  const double speed = ref_.v.norm();
+  if (speed > limits_.max_speed_m_s) {
+    ref_.v *= limits_.max_speed_m_s / speed;
+    const Eigen::Vector3d radial = ref_.v / limits_.max_speed_m_s;
+    ref_.a -= std::max(0.0, ref_.a.dot(radial)) * radial;
+  }
   ref_.p += ref_.v * dt_s;
   const Eigen::Vector3d offset = ref_.p - p_vehicle;
   if (offset.norm() > limits_.leash_m) ref_.p = p_vehicle + capped(offset, limits_.leash_m);
+  // The catch-up velocity v_d + λ (x_d − x), projected onto the speed cap, gives back x_d.
+  const Eigen::Vector3d catch_up = ref_.v + lambda_1_s_ * (ref_.p - p_vehicle);
+  if (catch_up.norm() > limits_.max_speed_m_s)
+    ref_.p = p_vehicle + (capped(catch_up, limits_.max_speed_m_s) - ref_.v) / lambda_1_s_;
   return ref_;
 }
 

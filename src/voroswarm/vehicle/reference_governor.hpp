@@ -1,11 +1,16 @@
 #pragma once
 // Turns the coverage layer's velocity command, which may jump at every tick, into a trajectory
-// the flight controller can track (thesis 2.3.4, 3.4.1). The reference velocity follows the
-// command as a first-order lag whose acceleration is capped; the acceleration itself is
-// low-passed so that it is continuous (the thrust direction b₃d, hence R_d, must not jump: the
-// controller differentiates R_d); the speed is capped; and the reference position is the
-// velocity's integral, kept on a leash around the vehicle so that it never runs away while the
-// vehicle is held back (wind, saturation).
+// the flight controller can track (thesis 2.3.4, 3.4.1). The reference acceleration a is
+// continuous (the thrust direction b₃d, hence R_d, must not jump: the controller differentiates
+// R_d): it follows a wanted acceleration with time constant τ_a, and that wanted acceleration
+// aims at the command from where the velocity will be once a has decayed, v + τ_a a:
+//   a_want = cap_amax((v_cmd − v − τ_a a) / τ),   ȧ = (a_want − a) / τ_a,   v̇ = a.
+// Unsaturated, the error e = v_cmd − v then obeys τ_a τ ë + (τ_a + τ) ė + e = 0, two real poles
+// −1/τ_a and −1/τ: the reference settles on a step without overshoot. (Aiming from v alone gives
+// τ_a τ s² + τ s + 1, damping ½√(τ/τ_a), 16 % overshoot at τ = τ_a.) The speed is capped, and
+// at the cap the acceleration keeps only its part along the sphere; the reference position is
+// the velocity's integral, kept on a leash around the vehicle so that it never runs away while
+// the vehicle is held back (wind, saturation).
 #include <Eigen/Core>
 #include <limits>
 
@@ -14,8 +19,8 @@ namespace voroswarm::vehicle {
 struct ReferenceLimits {
   double max_speed_m_s = std::numeric_limits<double>::infinity();
   double max_acceleration_m_s2 = 4.0;
-  double time_constant_s = 0.3;  ///< lag of the reference velocity behind the command [s]
-  double acceleration_time_constant_s = 0.3;  ///< smoothing of the reference acceleration (bounds the jerk) [s]
+  double time_constant_s = 0.3;  ///< τ, lag of the reference velocity behind the command [s]
+  double acceleration_time_constant_s = 0.15;  ///< τ_a, smoothing of the reference acceleration (bounds the jerk) [s]
   double leash_m = 2.0;          ///< largest distance of the reference point from the vehicle [m]
 
   void validate() const;
@@ -30,7 +35,9 @@ struct TrajectoryPoint {
 
 class ReferenceGovernor {
  public:
-  explicit ReferenceGovernor(const ReferenceLimits& limits) : limits_(limits) {}
+  /// tracking_bandwidth_1_s is the λ = k_x / k_v of the controller that flies the reference.
+  ReferenceGovernor(const ReferenceLimits& limits, double tracking_bandwidth_1_s)
+      : limits_(limits), lambda_1_s_(tracking_bandwidth_1_s) {}
 
   /// Restarts at rest at p.
   void reset(const Eigen::Vector3d& p);
@@ -42,6 +49,7 @@ class ReferenceGovernor {
 
  private:
   ReferenceLimits limits_;
+  double lambda_1_s_;
   TrajectoryPoint ref_;
 };
 

@@ -13,6 +13,7 @@ struct VehicleState {
   Vec3 v_W = Vec3::Zero();                                    ///< velocity [m/s]
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();   ///< attitude, body (FLU) to world
   Eigen::Vector4d rotor_thrust_N = Eigen::Vector4d::Zero();   ///< rotors 1–4; zero for kinematic models
+  bool landed = false;  ///< resting on the ground with the flight stack disarmed, rotors idle
 };
 
 class Vehicle {

@@ -2,7 +2,9 @@
 // centroids far away, and a large Lloyd gain asks for more acceleration than a quadrotor has:
 // the team oscillates around the centroidal configuration instead of settling. A speed cap, or
 // the smooth gain of eq. (4.1), removes the oscillation. Measured on the metric curves: the CVT
-// error over the last 40 s of a 100 s run.
+// error over the last 40 s of a 100 s run. Where the oscillation starts depends on the lag of
+// the flight stack; with this one's reference governor (no overshoot of its own) a Lloyd gain
+// of 2 still settles and 4 swings through the whole area.
 #include <gtest/gtest.h>
 
 #include "voroswarm/sim/run.hpp"
@@ -18,7 +20,7 @@ metrics_rate: 2
 domain: {square: 200}
 sensing: {range: 500}
 team: {count: 3, spawn: {center: [100, 100], radius: 5}}
-controller: {law: lloyd, gain: 2.0}
+controller: {law: lloyd, gain: 4.0}
 vehicle: {model: quadrotor, altitude: 10, heading: {mode: keep}}
 )";
 

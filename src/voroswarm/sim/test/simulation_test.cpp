@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "voroswarm/geometry/limited_cell.hpp"
@@ -9,6 +12,7 @@
 #include "voroswarm/sim/test/run_text.hpp"
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/test/csv_rows.hpp"
+#include "voroswarm/scenario/yaml_reader.hpp"
 
 namespace voroswarm::sim {
 namespace {
@@ -145,6 +149,42 @@ vehicle: {model: quadrotor, altitude: 8, climb_rate: 2}
   EXPECT_GT(spread, 20.0);  // coverage moved them apart
   while (!sim.finished()) sim.step();
   for (std::size_t i = 0; i < sim.size(); ++i) EXPECT_EQ(sim.vehicle_state(i).p_W.z(), 0.0) << i;  // landed
+}
+
+
+double tilt_rad(const vehicle::VehicleState& v) {
+  return std::acos(std::clamp((v.q_WB * Vec3::UnitZ()).z(), -1.0, 1.0));
+}
+
+// The quadrotor field test as shipped: seven vehicles in a gusty wind, 2 m/s cap, Lloyd at
+// r = 50 m, take-off, coverage, landing. Flight and landing are checked at every physics step.
+TEST(Simulation, TheQuadrotorFieldTestHoldsItsSpeedCapAndLandsLevel) {
+  const std::string path = VOROSWARM_SOURCE_DIR "/examples/quadrotor/field_test.yaml";
+  const scenario::Scenario s = scenario::parse_scenario(scenario::slurp(path), path);
+  ASSERT_EQ(scenario::quadrotor_config(s).limits.max_speed_m_s, 2.0);
+  Simulation sim(s);
+  const double touchdown_s = sim.mission().landing_start_s + s.vehicle.altitude_m / s.vehicle.climb_rate_m_s;
+  double top_speed = 0, top_tilt_in_flight = 0;
+  while (!sim.finished()) {
+    sim.step();
+    for (std::size_t i = 0; i < sim.size(); ++i) {
+      const vehicle::VehicleState& v = sim.vehicle_state(i);
+      top_speed = std::max(top_speed, v.v_W.head<2>().norm());
+      if (sim.time_s() < touchdown_s - 1.0) {
+        ASSERT_FALSE(v.landed) << "vehicle " << i << " at " << sim.time_s() << " s";
+        top_tilt_in_flight = std::max(top_tilt_in_flight, tilt_rad(v));
+      }
+      if (sim.time_s() > touchdown_s + 2.0) {
+        ASSERT_TRUE(v.landed) << "vehicle " << i << " at " << sim.time_s() << " s";
+        ASSERT_LT(tilt_rad(v), 5.0 * std::numbers::pi / 180.0) << i;
+        ASSERT_EQ(v.p_W.z(), 0.0) << i;
+        ASSERT_EQ(v.rotor_thrust_N.maxCoeff(), s.vehicle.quadrotor.rotors.min_thrust_N) << i;
+      }
+    }
+  }
+  EXPECT_LE(top_speed, 2.0 * 1.05);           // the cap holds for the true speed
+  EXPECT_GT(top_speed, 2.0 * 0.9);            // and is reached: the vehicles did fly at it
+  EXPECT_LT(top_tilt_in_flight, 30.0 * std::numbers::pi / 180.0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -177,8 +178,8 @@ TEST(Quadrotor, RespectsRotorLimitsAndTheSpeedCapUnderAHugeCommand) {
     ASSERT_LE(q.state().rotor_thrust_N.maxCoeff(), c.rotors.max_thrust_N + 1e-12);
     ASSERT_GE(q.state().rotor_thrust_N.minCoeff(), c.rotors.min_thrust_N - 1e-12);
   }
-  // The cap holds on the reference; catching up with it, the vehicle overshoots by about 10 %.
-  EXPECT_LT(top_speed, 2.0 * 1.15);
+  // The cap holds for the vehicle, not only for its reference.
+  EXPECT_LT(top_speed, 2.0 * 1.05);
   EXPECT_NEAR(q.state().v_W.head<2>().norm(), 2.0, 0.02);
 }
 
@@ -212,6 +213,107 @@ TEST(Quadrotor, IntegralTermRemovesTheWindOffsetWithinItsLimit) {
   EXPECT_NEAR(wind_offset(0.0, 0.0), 2.0 / c.gains.k_x, 2e-3);
   EXPECT_NEAR(wind_offset(4.0, 5.0), 0.0, 1e-3);
   EXPECT_NEAR(wind_offset(4.0, 1.0), (2.0 - 1.0) / c.gains.k_x, 2e-3);
+}
+
+
+double tilt_rad(const VehicleState& v) { return std::acos(std::clamp((v.q_WB * Vec3::UnitZ()).z(), -1.0, 1.0)); }
+
+// Coulomb friction in closed form: a body at rest on the ground under a horizontal force F
+// (here drag in a wind, F = c_d w) stays while F <= μN and otherwise slides with
+// acceleration (F − μN) / m, N = m g − f.
+TEST(GroundContact, StaticAndSlidingFrictionMatchCoulomb) {
+  RigidBodyParams body;
+  body.drag_N_s_m = 0.5;
+  GroundContactParams ground;
+  ground.friction_coefficient = 0.2;
+  Wrench u;
+  u.thrust_N = 10.0;  // N = 1.5 × 9.81 − 10 = 4.715 N, μN = 0.943 N
+  const double mu_N = 0.2 * (1.5 * 9.81 - 10.0);
+  RigidBodyState s;
+  const RigidBodyState held = ground_step(body, ground, s, u, Eigen::Vector3d(1.8, 0, 0), 0.01);  // F = 0.9 N
+  EXPECT_EQ(held.v_I, Eigen::Vector3d::Zero());
+  EXPECT_EQ(held.x_I, Eigen::Vector3d::Zero());
+  RigidBodyState sliding = s;
+  const double dt = 1e-4;
+  for (int k = 0; k < 100; ++k) sliding = ground_step(body, ground, sliding, u, Eigen::Vector3d(0, 4.0, 0), dt);  // F = 2 N
+  // Over 10 ms the drag changes by c_d Δv ≈ 0.5 × 0.0071 N: the acceleration is (F − μN)/m to 0.3 %.
+  EXPECT_NEAR(sliding.v_I.y() / (100 * dt), (2.0 - mu_N) / 1.5, 3e-3 * (2.0 - mu_N) / 1.5);
+  EXPECT_EQ(sliding.v_I.x(), 0.0);
+  EXPECT_EQ(sliding.x_I.z(), 0.0);
+  // Left to itself, sliding friction stops the body and never pushes it back.
+  RigidBodyState coasting = sliding;
+  for (int k = 0; k < 1000; ++k) coasting = ground_step(body, ground, coasting, u, Eigen::Vector3d::Zero(), 0.002);
+  EXPECT_EQ(coasting.v_I, Eigen::Vector3d::Zero());
+  EXPECT_GE(coasting.x_I.y(), sliding.x_I.y());
+}
+
+TEST(GroundContact, TouchdownSetsTheBodyLevelWithItsHeading) {
+  RigidBodyState s;
+  s.x_I = Eigen::Vector3d(3, 4, 0.01);
+  s.v_I = Eigen::Vector3d(1, 0, 2);
+  s.Omega_B = Eigen::Vector3d(1, 2, 3);
+  // Yawed by 0.7 rad, then rolled over by 170°: upside down, heading still defined.
+  s.R_IB = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+           Eigen::AngleAxisd(170 * kPi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const RigidBodyState t = touch_down(s);
+  EXPECT_EQ(t.x_I, Eigen::Vector3d(3, 4, 0));
+  EXPECT_EQ(t.v_I, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(t.Omega_B, Eigen::Vector3d::Zero());
+  EXPECT_NEAR((t.R_IB * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+  // 170° about y flips x into −x: the heading of the body's x axis is 0.7 + π.
+  EXPECT_NEAR(std::abs(wrap_angle(std::atan2(t.R_IB(1, 0), t.R_IB(0, 0)) - (0.7 + kPi))), 0.0, 1e-9);
+}
+
+// A landing in a gusty crosswind, a rest, and a take-off: level and idle on the ground, held by
+// friction, and lifted off smoothly, the climb never faster than commanded.
+TEST(Quadrotor, LandsLevelDisarmsAndTakesOffWithoutAJump) {
+  QuadrotorConfig c = default_quadrotor();
+  c.body.drag_N_s_m = 0.3;
+  c.gains.k_I = 1.0;
+  c.gains.integral_limit_N = 3.0;
+  Quadrotor q(c, Vec3(0, 0, 3), 0.4);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gust(0.0, 0.5);
+  auto fly = [&](const Vec3& command, int steps, auto&& check) {
+    q.set_velocity_reference(command);
+    for (int k = 0; k < steps; ++k) {
+      q.set_wind(Vec3(1.5 + gust(rng), 0.5 + gust(rng), 0.0));
+      q.step(0.002);
+      check(q.state());
+    }
+  };
+  fly(Vec3(0.3, 0, -1.0), 3000, [](const VehicleState&) {});  // 6 s down from 3 m, drifting east
+  ASSERT_TRUE(q.state().landed);
+  const Vec3 resting = q.state().p_W;
+  EXPECT_EQ(resting.z(), 0.0);
+  fly(Vec3(0.3, 0, -1.0), 5000, [&](const VehicleState& v) {  // 10 s on the ground, still told to descend
+    ASSERT_TRUE(v.landed);
+    ASSERT_EQ(v.p_W, resting);  // μN ≈ 7 N against a drag under 1 N: friction holds
+    ASSERT_LT(tilt_rad(v), 5 * kPi / 180);
+    ASSERT_EQ(v.rotor_thrust_N, Eigen::Vector4d::Constant(c.rotors.min_thrust_N));
+  });
+  double fastest_climb = 0, lift_off_speed = 0;
+  bool lifted = false;
+  fly(Vec3(0, 0, 1.0), 3000, [&](const VehicleState& v) {  // 6 s of climb at 1 m/s
+    ASSERT_FALSE(v.landed);
+    ASSERT_GE(v.p_W.z(), 0.0);
+    fastest_climb = std::max(fastest_climb, v.v_W.z());
+    if (!lifted && v.p_W.z() > 0) lifted = true, lift_off_speed = v.v_W.z();
+  });
+  EXPECT_TRUE(lifted);
+  EXPECT_LT(lift_off_speed, 0.05);   // leaves the ground at walking pace, no hop
+  EXPECT_LT(fastest_climb, 1.0 * 1.05);     // and never climbs faster than commanded
+  EXPECT_NEAR(q.state().p_W.z(), 6.0 - (0.3 + 0.15), 0.05);  // 6 s at 1 m/s, behind by the lag τ + τ_a
+  EXPECT_LT((q.state().p_W.head<2>() - resting.head<2>()).norm(), 0.3);  // straight up, despite the wind
+}
+
+TEST(Quadrotor, StartsLandedOnTheGroundAndRefusesToStartBelowIt) {
+  Quadrotor q(default_quadrotor(), Vec3(1, 2, 0), 0.0);
+  EXPECT_TRUE(q.state().landed);
+  EXPECT_EQ(q.state().rotor_thrust_N.sum(), 0.0);
+  for (int k = 0; k < 500; ++k) q.step(0.002);
+  EXPECT_EQ(q.state().p_W, Vec3(1, 2, 0));
+  EXPECT_THROW(Quadrotor(default_quadrotor(), Vec3(0, 0, -0.1), 0.0), std::invalid_argument);
 }
 
 }  // namespace
