@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include "voroswarm/batch/sweep.hpp"
@@ -109,36 +110,80 @@ std::string points_table(const SweepPlan& plan, const std::vector<PointStats>& p
   return out;
 }
 
-// One line: the mean over its runs of the metric at each sample time.
+// How a figure names a grid value: "side 50 m", "range ∞", "8 drones"; keys without words of
+// their own read "key = value".
+std::string in_words(const std::string& key, const std::string& value) {
+  struct Words {
+    const char* key;
+    const char* before;
+    const char* unit;
+  };
+  static const Words words[] = {
+      {"domain.square", "side ", " m"},          {"sensing.range", "range ", " m"},
+      {"team.count", "", " drones"},             {"controller.max_speed", "speed cap ", " m/s"},
+      {"vehicle.max_speed", "speed cap ", " m/s"}, {"controller.gain", "gain ", ""},
+      {"controller.smoothness", "smoothness ", ""}, {"controller.law", "", " law"},
+      {"controller.rate", "control at ", " Hz"}, {"radio.range", "radio range ", " m"},
+      {"radio.loss", "beacon loss ", ""},        {"radio.latency", "latency ", " s"},
+      {"radio.rate", "beacons at ", " Hz"},      {"noise.position", "GPS noise ", " m"},
+  };
+  const bool infinite = value == ".inf" || value == "inf";
+  for (const Words& w : words)
+    if (key == w.key) {
+      if (infinite && std::string(w.before).starts_with("speed cap")) return "no speed cap";
+      return std::string(w.before).append(infinite ? "∞" : value).append(infinite ? "" : w.unit);
+    }
+  return std::string(key).append(" = ").append(value);
+}
+
+// One line: the mean over its runs of the metric at each sample time, and with more than one
+// run a band of ± one sample standard deviation.
 report::Series mean_curve(const std::vector<const Collected*>& group, const std::string& metric, std::string label) {
-  report::Series s{std::move(label), {}, {}, ""};
+  report::Series s;
+  s.label = std::move(label);
   std::size_t samples = group.front()->metrics.size();
   for (const Collected* c : group) samples = std::min(samples, c->metrics.size());
+  const auto n = static_cast<double>(group.size());
   for (std::size_t k : report::thinned_indices(samples, 300)) {
-    double sum = 0;
+    double sum = 0, sum_sq = 0;
     for (const Collected* c : group) sum += metric_value(c->metrics[k], metric);
+    const double mean = sum / n;
+    for (const Collected* c : group) sum_sq += std::pow(metric_value(c->metrics[k], metric) - mean, 2);
     s.x.push_back(group.front()->metrics[k].t_s);
-    s.y.push_back(sum / static_cast<double>(group.size()));
+    s.y.push_back(mean);
+    if (group.size() > 1) {
+      const double std_dev = std::sqrt(sum_sq / (n - 1));
+      s.band_lo.push_back(mean - std_dev);
+      s.band_hi.push_back(mean + std_dev);
+    }
   }
   return s;
 }
 
-std::string metric_figure(const SweepPlan& plan, const std::vector<Collected>& runs, const std::string& metric) {
+std::string metric_label(const std::string& metric) {
+  if (metric == "H") return "H [φ·m⁴]";
+  if (metric == "cvt_error") return "CVT error [m]";
+  return metric;
+}
+
+// The charts of a figure, row by row: panel (r, c) holds the runs at the r-th value of the
+// first panel key and the c-th of the second, one line per value of the line key.
+std::vector<std::vector<report::Chart>> panel_charts(const SweepPlan& plan, const std::vector<Collected>& runs,
+                                                     const std::string& metric) {
   const std::size_t line_axis = plan.axis_index(plan.line_key);
+  const bool has_lines = line_axis < plan.axes.size();
   std::vector<std::size_t> panel_axes;
   for (const std::string& key : plan.panel_keys) panel_axes.push_back(plan.axis_index(key));
   const std::size_t rows = panel_axes.size() > 0 ? plan.axes[panel_axes[0]].values.size() : 1;
   const std::size_t cols = panel_axes.size() > 1 ? plan.axes[panel_axes[1]].values.size() : 1;
-  const double w = 330, h = 240;
-  report::SvgDocument doc(w * static_cast<double>(cols), h * static_cast<double>(rows) + 30);
-  doc.text(w * static_cast<double>(cols) / 2, 20,
-           metric + " against time, mean over " + std::to_string(plan.seeds.size()) + " seeds", 15, "middle");
+  std::vector<std::vector<report::Chart>> charts(rows, std::vector<report::Chart>(cols));
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t c = 0; c < cols; ++c) {
-      report::Chart chart{"", "t [s]", metric, {}};
+      report::Chart& chart = charts[r][c];
+      chart.x_label = "t [s]", chart.y_label = metric_label(metric), chart.legend = false;
       for (std::size_t k = 0; k < panel_axes.size(); ++k) {
         const SweepAxis& axis = plan.axes[panel_axes[k]];
-        append(chart.title, k ? ", " : "", axis.key, " = ", axis.values[k == 0 ? r : c]);
+        append(chart.title, k ? ", " : "", in_words(axis.key, axis.values[k == 0 ? r : c]));
       }
       // Group the panel's runs by their line value; other axes, if any, are averaged over.
       std::map<std::size_t, std::vector<const Collected*>> lines;
@@ -148,16 +193,47 @@ std::string metric_figure(const SweepPlan& plan, const std::vector<Collected>& r
           in_panel = in_panel && run.run.values[panel_axes[k]] == plan.axes[panel_axes[k]].values[k == 0 ? r : c];
         if (!in_panel) continue;
         std::size_t line = 0;
-        if (line_axis < plan.axes.size())
+        if (has_lines)
           while (plan.axes[line_axis].values[line] != run.run.values[line_axis]) ++line;
         lines[line].push_back(&run);
       }
       for (const auto& [line, group] : lines)
-        chart.series.push_back(mean_curve(group, metric, line_axis < plan.axes.size()
-                                                             ? plan.axes[line_axis].key + " = " + plan.axes[line_axis].values[line]
-                                                             : ""));
-      doc.chart(chart, w * static_cast<double>(c), 30 + h * static_cast<double>(r), w, h);
+        chart.series.push_back(
+            mean_curve(group, metric, has_lines ? in_words(plan.line_key, plan.axes[line_axis].values[line]) : ""));
     }
+  return charts;
+}
+
+std::string metric_figure(const SweepPlan& plan, const std::vector<Collected>& runs, const std::string& metric) {
+  std::vector<std::vector<report::Chart>> charts = panel_charts(plan, runs, metric);
+  const std::size_t rows = charts.size(), cols = charts.front().size();
+  const bool single = rows == 1 && cols == 1;
+  const double w = single ? 520 : 330, h = single ? 340 : 240, width = w * static_cast<double>(cols);
+  // One legend for the figure: every line value, in its colour, dash and marker.
+  std::vector<report::Series> legend;
+  const std::size_t line_axis = plan.axis_index(plan.line_key);
+  if (line_axis < plan.axes.size())
+    for (const std::string& v : plan.axes[line_axis].values) legend.push_back(report::Series{in_words(plan.line_key, v), {}, {}, "", {}, {}});
+  if (legend.size() == 1) legend.clear();  // one line needs no legend
+  const double top = 30 + report::legend_height(legend, width - 40) + 4;
+  report::SvgDocument doc(width, top + h * static_cast<double>(rows));
+  std::string title = metric_label(metric);
+  append(title, " against time, mean", plan.seeds.size() > 1 ? " ± std" : "", " over ", std::to_string(plan.seeds.size()),
+         plan.seeds.size() > 1 ? " seeds" : " seed");
+  doc.text(width / 2, 20, title, 15, "middle");
+  if (!legend.empty()) doc.legend(legend, 20, 26, width - 40);
+  for (std::size_t r = 0; r < rows; ++r) {
+    // One y-scale per row: the panels of a row compare across the second panel key.
+    std::pair<double, double> range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const report::Chart& chart : charts[r]) {
+      const auto [lo, hi] = report::fitted_y_range(chart);
+      range = {std::min(range.first, lo), std::max(range.second, hi)};
+    }
+    for (std::size_t c = 0; c < cols; ++c) {
+      charts[r][c].y_range = range;
+      doc.chart(charts[r][c], w * static_cast<double>(c), top + h * static_cast<double>(r), w, h);
+    }
+  }
   return doc.str();
 }
 

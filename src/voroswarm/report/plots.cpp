@@ -18,7 +18,10 @@ Chart metric_chart(const std::vector<sim::MetricsSample>& metrics, const char* t
     s.x.push_back(metrics[k].t_s);
     s.y.push_back(value(metrics[k]));
   }
-  return Chart{title, "t [s]", y_label, {s}};
+  Chart c;
+  c.title = title, c.x_label = "t [s]", c.y_label = y_label;
+  c.series.push_back(std::move(s));
+  return c;
 }
 
 // World → picture: equal scale on both axes, y up.
