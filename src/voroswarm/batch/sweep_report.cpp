@@ -208,7 +208,9 @@ std::string metric_figure(const SweepPlan& plan, const std::vector<Collected>& r
   std::vector<std::vector<report::Chart>> charts = panel_charts(plan, runs, metric);
   const std::size_t rows = charts.size(), cols = charts.front().size();
   const bool single = rows == 1 && cols == 1;
-  const double w = single ? 520 : 330, h = single ? 340 : 240, width = w * static_cast<double>(cols);
+  // Panels 330 px wide, a figure at least 520 px so that its title and legend fit.
+  const double w = single ? 520 : std::max(330.0, 520.0 / static_cast<double>(cols)), h = single ? 340 : 240;
+  const double width = w * static_cast<double>(cols);
   // One legend for the figure: every line value, in its colour, dash and marker.
   std::vector<report::Series> legend;
   const std::size_t line_axis = plan.axis_index(plan.line_key);

@@ -1,5 +1,6 @@
 #pragma once
-// Pictures of a run: the metric curves, and the final cells with the trajectories that led there.
+// Pictures of a run: the metric curves, the final cells over the density with the trajectories
+// that led there, and a quadrotor team's flight.
 #include <string>
 
 #include "voroswarm/sim/run.hpp"
@@ -12,5 +13,9 @@ std::string metrics_svg(const std::vector<sim::MetricsSample>& metrics, const st
 /// The domain, each agent's final limited cell (arcs drawn as arcs), its trajectory, start
 /// (hollow) and end (filled) positions.
 std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
+
+/// Quadrotor runs: altitude, tilt and rotor thrust against time, per vehicle (the team's mean and
+/// range for more than eight), with the mission's phases, altitude, hover thrust and rotor limit.
+std::string flight_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
 
 }  // namespace voroswarm::report

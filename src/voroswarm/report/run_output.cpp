@@ -62,6 +62,7 @@ void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenari
   const std::string title = (s.name.empty() ? std::string("run") : s.name) + ", seed " + std::to_string(s.seed);
   write_text_file(dir / "metrics.svg", metrics_svg(r.metrics, title));
   if (cells_figure) write_text_file(dir / "cells.svg", cells_svg(s, r, title + ": final cells and trajectories"));
+  if (!r.flight.empty()) write_text_file(dir / "flight.svg", flight_svg(s, r, title + ": flight"));
   write_text_file(dir / "summary.json", summary_json(s, r));
 }
 

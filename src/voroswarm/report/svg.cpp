@@ -196,6 +196,13 @@ double SvgDocument::legend(const std::vector<Series>& series, double x, double y
     if (s.label.empty()) continue;
     if (row < 0 || row_x + legend_entry_width(s) > width) row += 1, row_x = 0;
     const double lx = x + row_x, ly = y + 14.0 * row + 10.0;
+    if (!s.band_lo.empty() && s.y.empty()) {  // a band alone: a swatch of it
+      add("<rect x=\"" + px(lx) + "\" y=\"" + px(ly - 9) + "\" width=\"26\" height=\"10\" fill=\"" + series_color(s, k) +
+          "\" fill-opacity=\"0.3\"/>");
+      text(lx + 31, ly, s.label, 10);
+      row_x += legend_entry_width(s);
+      continue;
+    }
     add("<line x1=\"" + px(lx) + "\" y1=\"" + px(ly - 4) + "\" x2=\"" + px(lx + 26) + "\" y2=\"" + px(ly - 4) + "\" " +
         stroke(s, k, series.size(), 2.0) + "/>");
     if (series.size() > 1) add(marker(k, lx + 13, ly - 4, series_color(s, k)));
@@ -235,7 +242,7 @@ void SvgDocument::chart(const Chart& c, double x, double y, double w, double h) 
   const std::string clip = std::string("c").append(std::to_string(++charts_));
   add("<clipPath id=\"" + clip + "\"><rect x=\"" + px(left) + "\" y=\"" + px(top) + "\" width=\"" + px(right - left) +
       "\" height=\"" + px(bottom - top) + "\"/></clipPath>");
-  for (double t : nice_ticks(rx.lo, rx.hi)) {
+  for (double t : nice_ticks(rx.lo, rx.hi, std::max(4, static_cast<int>((right - left) / 110)))) {
     add("<line x1=\"" + px(X(t)) + "\" y1=\"" + px(top) + "\" x2=\"" + px(X(t)) + "\" y2=\"" + px(bottom) + "\" stroke=\"#ddd\"/>");
     text(X(t), bottom + 14, tick_label(t), 10, "middle");
   }
@@ -258,7 +265,7 @@ void SvgDocument::chart(const Chart& c, double x, double y, double w, double h) 
   for (const RuleLine& r : c.y_rules) {
     add("<line x1=\"" + px(left) + "\" y1=\"" + px(Y(r.value)) + "\" x2=\"" + px(right) + "\" y2=\"" + px(Y(r.value)) +
         "\" stroke=\"#888\" stroke-dasharray=\"3 3\"/>");
-    text(right - 3, Y(r.value) - 3, r.label, 9, "end");
+    text(left + 3, Y(r.value) - 3, r.label, 9);
   }
   for (std::size_t k = 0; k < c.series.size(); ++k)
     if (std::string band = band_element(c.series[k], k, f); !band.empty()) add(band);

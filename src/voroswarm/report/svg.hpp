@@ -13,7 +13,8 @@ struct Series {
   std::string label;
   std::vector<double> x, y;  ///< non-finite y values break the line
   std::string color;         ///< empty: the palette colour of the series' index
-  /// A shaded band from band_lo to band_hi at each x (e.g. mean ± std), when both are given.
+  /// A shaded band from band_lo to band_hi at each x (e.g. mean ± std), when both are given;
+  /// a series may be a band alone (no y).
   std::vector<double> band_lo, band_hi;
 };
 

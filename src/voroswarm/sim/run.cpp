@@ -2,7 +2,10 @@
 
 #include <charconv>
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include "voroswarm/coverage/metrics.hpp"
 #include "voroswarm/geometry/number_text.hpp"
@@ -85,6 +88,23 @@ void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, std::
   out << line;
 }
 
+std::vector<FlightState> flight_states(const Simulation& sim) {
+  std::vector<FlightState> out(sim.size());
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const vehicle::VehicleState& v = sim.vehicle_state(i);
+    if (!sim.alive()[i]) {
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      out[i] = FlightState{nan, nan, nan, nan, nan};
+      continue;
+    }
+    const double up = std::clamp((v.q_WB * Vec3::UnitZ()).z(), -1.0, 1.0);
+    out[i] = FlightState{static_cast<float>(v.p_W.z()), static_cast<float>(std::acos(up) * 180.0 / std::numbers::pi),
+                         static_cast<float>(v.rotor_thrust_N.mean()), static_cast<float>(v.rotor_thrust_N.minCoeff()),
+                         static_cast<float>(v.rotor_thrust_N.maxCoeff())};
+  }
+  return out;
+}
+
 class MetricsRecorder {
  public:
   explicit MetricsRecorder(const scenario::Scenario& s) : observer_(s.coverage.domain, s.coverage.density, s.coverage.range_m) {}
@@ -124,6 +144,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   RunResult result;
   result.initial_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   const bool keep_tracks = sim.size() <= options.track_limit;
+  const bool keep_flight = keep_tracks && scenario.vehicle.model == scenario::VehicleModel::quadrotor;
   if (keep_tracks) result.tracks_W.resize(sim.size());
   if (options.trajectories_csv)
     *options.trajectories_csv << (scenario.vehicle.model == scenario::VehicleModel::quadrotor
@@ -140,6 +161,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
     if (Simulation::on_tick(k, sim.log_period()) || last) {
       if (options.trajectories_csv) write_trajectory_rows(*options.trajectories_csv, sim, line);
       for (std::size_t i = 0; keep_tracks && i < sim.size(); ++i) result.tracks_W[i].push_back(sim.true_positions_W()[i]);
+      if (keep_flight) result.flight_t_s.push_back(sim.time_s()), result.flight.push_back(flight_states(sim));
     }
     if (last) break;
     if (options.stop && options.stop->load(std::memory_order_relaxed)) {

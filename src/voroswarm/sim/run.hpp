@@ -23,6 +23,14 @@ struct MetricsSample {
   std::int32_t alive = 0;     ///< live agents the metrics are over
 };
 
+/// One quadrotor's flight at one instant, for the flight figure; NaN for a vehicle that is gone.
+struct FlightState {
+  float altitude_m = 0.0f;      ///< z [m]
+  float tilt_deg = 0.0f;        ///< angle between the body's z axis and the world's [°]
+  float mean_thrust_N = 0.0f;   ///< f / 4, the mean of the four rotors [N]
+  float min_thrust_N = 0.0f, max_thrust_N = 0.0f;  ///< the least and the most loaded rotor [N]
+};
+
 struct RunOptions {
   /// t,id,x,y,z,vx,vy,vz rows at the log rate, if set; a quadrotor adds its attitude
   /// quaternion qw,qx,qy,qz (body FLU to world ENU) and rotor thrusts f1..f4 [N].
@@ -45,6 +53,10 @@ struct RunResult {
   std::vector<MetricsSample> metrics;             ///< at the metrics rate, and at the end
   std::vector<Vec2> initial_W, final_W;           ///< true positions at start and end [m]
   std::vector<std::vector<Vec2>> tracks_W;        ///< per agent at the log rate; empty for large teams
+  /// Quadrotors, at the log rate: the sample times [s] and each agent's FlightState; empty for
+  /// other vehicles and for large teams.
+  std::vector<double> flight_t_s;
+  std::vector<std::vector<FlightState>> flight;
   double simulated_s = 0.0;                       ///< [s]
   bool interrupted = false;                       ///< stopped before the scenario's duration
   double wall_s = 0.0;                            ///< wall-clock time of the run [s]
