@@ -67,7 +67,10 @@ void register_eval(CLI::App& app) {
   CLI::App* eval = app.add_subcommand("eval", "Coverage metrics H, A, E, CVT error and per-agent cells of a configuration");
   eval->add_option("--scenario", options->scenario_path, "Scenario YAML (domain, density, sensing range)");
   eval->add_option("--positions", options->positions_path, "CSV with header id,x,y");
-  eval->add_option("--indent", options->indent, "JSON indentation (-1: one line)")->capture_default_str();
+  // Bounded: nlohmann::json writes past its indentation buffer for large widths.
+  eval->add_option("--indent", options->indent, "JSON indentation, -1 to 16 (-1: one line)")
+      ->capture_default_str()
+      ->check(CLI::Range(-1, 16));
   set_action(*eval, [options] { run_eval(*options); }, "internal error");
 }
 

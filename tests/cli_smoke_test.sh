@@ -25,6 +25,14 @@ set -e
 [ "$status" -eq 2 ] || fail "bad scenario exited $status, expected 2"
 grep -q "bad.yaml:4: sensing.range: expected a number" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
 
+set +e
+"$bin" eval --indent 1100 > "$tmp/wide.json" 2> "$tmp/err.txt"
+status=$?
+set -e
+[ "$status" -ne 0 ] || fail "eval --indent 1100 was accepted"
+grep -q -- "--indent" "$tmp/err.txt" || fail "unexpected message for --indent 1100: $(cat "$tmp/err.txt")"
+"$bin" eval --indent 16 > "$tmp/wide.json" || fail "eval --indent 16 failed"
+
 # --- run -------------------------------------------------------------------------------------
 "$bin" run --out "$tmp/run" --set duration=5 -q || fail "default run failed"
 for f in scenario.yaml metrics.csv trajectories.csv summary.json metrics.svg cells.svg initial_positions.csv final_positions.csv; do
