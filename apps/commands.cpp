@@ -1,5 +1,7 @@
 #include "apps/commands.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 #include "apps/interrupt.hpp"
@@ -15,6 +17,9 @@ void set_action(CLI::App& command, std::function<void()> body, const char* failu
     } catch (const Interrupted& e) {
       std::cerr << e.what() << "\n";
       status = e.status;
+    } catch (const RunFailed& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      status = kExitRunFailed;
     } catch (const scenario::ScenarioError& e) {
       std::cerr << "error: " << e.what() << "\n";
       status = kExitBadInput;
@@ -24,6 +29,17 @@ void set_action(CLI::App& command, std::function<void()> body, const char* failu
     }
     if (status != 0) throw CLI::RuntimeError(status);  // main() turns it into the exit status
   });
+}
+
+void warn_crashes(std::span<const sim::Crash> crashes, const std::string& where) {
+  constexpr std::size_t kShown = 10;
+  for (std::size_t k = 0; k < std::min(crashes.size(), kShown); ++k) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f", crashes[k].t_s);
+    std::cerr << "warning: " << where << "drone " << crashes[k].id << " crashed at t = " << t << " s: " << crashes[k].reason << "\n";
+  }
+  if (crashes.size() > kShown)
+    std::cerr << "warning: " << where << "and " << crashes.size() - kShown << " more crashed (summary.json lists them all)\n";
 }
 
 }  // namespace voroswarm::apps

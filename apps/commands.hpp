@@ -3,11 +3,28 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "voroswarm/sim/simulation.hpp"
 
 namespace voroswarm::apps {
 
 /// Exit status for bad input (files, values), as for a usage error.
 inline constexpr int kExitBadInput = 2;
+/// Exit status for a run that could not go on (every vehicle crashed).
+inline constexpr int kExitRunFailed = 3;
+
+/// A run that stopped because nothing was left to simulate; its outputs say so.
+class RunFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Prints "warning: drone ID crashed at t = T s: REASON" for each crash (the first ten, then a count).
+/// `where` prefixes each line (e.g. a sweep's run folder).
+void warn_crashes(std::span<const sim::Crash> crashes, const std::string& where = "");
 
 /// Makes `body` the command's action. A ScenarioError (bad input) prints "error: ..." and exits
 /// with kExitBadInput; any other exception prints "<failure_prefix>: ..." and exits with 1.

@@ -35,6 +35,8 @@ void run_command(const RunCommandOptions& o) {
   const scenario::Scenario scenario =
       builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
               : scenario::load_scenario(o.scenario_path, o.overrides);
+  for (const std::string& w : scenario::scenario_warnings(scenario))
+    std::cerr << "warning: " << (builtin ? "(built-in default scenario)" : o.scenario_path) << ": " << w << "\n";
   sim::Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
   const std::filesystem::path dir(o.out_dir);
   report::prepare_run_folder(dir, scenario::to_yaml(scenario), o.overwrite);
@@ -61,6 +63,13 @@ void run_command(const RunCommandOptions& o) {
   for (auto* file : {&trajectories, &commands, &cells})
     if (*file) (*file)->commit();
   report::write_run_outputs(dir, scenario, result);
+  warn_crashes(result.crashes);
+  if (result.failed()) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f", result.simulated_s);
+    throw RunFailed("every drone crashed by t = " + std::string(t) + " s; " + dir.string() +
+                    "/ holds the run up to there (summary.json: \"status\": \"failed\")");
+  }
   if (result.interrupted) {
     char t[32];
     std::snprintf(t, sizeof t, "%.3f", result.simulated_s);

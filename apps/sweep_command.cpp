@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -71,12 +72,27 @@ void list_runs(const batch::SweepPlan& plan) {
   }
 }
 
+// The scenario warnings of every grid point, each text once, with the first point it holds for.
+void warn_grid_points(const batch::SweepPlan& plan) {
+  std::set<std::string> said;
+  for (std::size_t p = 0; p < plan.point_count(); ++p) {
+    const batch::SweepRun run = sweep_run(plan, p * plan.seeds.size());
+    for (const std::string& w : scenario::scenario_warnings(batch::sweep_scenario(plan, run))) {
+      if (!said.insert(w).second) continue;
+      std::cerr << "warning: " << plan.base_source << ", grid point " << p << ":";
+      for (std::size_t a = 0; a < plan.axes.size(); ++a) std::cerr << " " << plan.axes[a].key << "=" << run.values[a];
+      std::cerr << ": " << w << "\n";
+    }
+  }
+}
+
 void sweep_command(const SweepOptions& o) {
   const batch::SweepPlan plan = batch::load_sweep(o.sweep_path);
   if (o.list) {
     list_runs(plan);
     return;
   }
+  warn_grid_points(plan);
   const InterruptGuard interrupt;
   batch::SweepRunOptions options{o.trajectories, o.overwrite, o.cells_figure, &interrupt.stop_requested()};
   auto interrupted = [&](const std::string& what) {
@@ -102,7 +118,8 @@ void sweep_command(const SweepOptions& o) {
   const batch::CollectReport found = batch::collect_sweep(plan, o.out_dir);
   if (!found.missing.empty()) std::cerr << "collect: left out " << found.missing.size() << " runs never run: " << listed(found.missing) << "\n";
   if (!found.incomplete.empty())
-    std::cerr << "collect: left out " << found.incomplete.size() << " incomplete runs: " << listed(found.incomplete) << "\n";
+    std::cerr << "collect: left out " << found.incomplete.size() << " runs that did not complete (interrupted, or every drone crashed): "
+              << listed(found.incomplete) << "\n";
   if (!found.foreign.empty())
     std::cerr << "collect: ignored " << found.foreign.size() << " folders in " << o.out_dir << "/runs that are no run of this sweep\n";
   if (!o.quiet) print_points(plan, found);

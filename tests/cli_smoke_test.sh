@@ -90,6 +90,17 @@ set -e
 grep -q '"status": "interrupted"' "$tmp/stopped/summary.json" || fail "the interrupted run's summary is not marked"
 ls "$tmp/stopped" | grep -q partial && fail "an interrupted run left a partial file"
 
+# A diverging vehicle crashes where it diverges; with every one gone the run stops, exit status 3,
+# and no NaN reaches a file.
+set +e
+"$bin" run "$root/examples/quadrotor/field_test.yaml" --set vehicle.mass=1e-9 --out "$tmp/diverged" -q 2> "$tmp/err.txt"
+status=$?
+set -e
+[ "$status" -eq 3 ] || fail "a run whose drones all diverged exited $status, expected 3"
+grep -q "warning: drone 0 crashed at t = 0.002 s" "$tmp/err.txt" || fail "no crash warning: $(cat "$tmp/err.txt")"
+grep -q '"status": "failed"' "$tmp/diverged/summary.json" || fail "the failed run's summary is not marked"
+grep -qi nan "$tmp/diverged"/*.csv "$tmp/diverged"/*.json && fail "a diverged run wrote NaN"
+
 # --- sweep -------------------------------------------------------------------------------------
 cat > "$tmp/sweep.yaml" <<EOF
 scenario: $root/examples/field_test/field_test.yaml

@@ -39,12 +39,14 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
 std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   nlohmann::json out;
   out["version"] = version();
-  out["status"] = r.interrupted ? "interrupted" : "complete";
+  out["status"] = r.failed() ? "failed" : r.interrupted ? "interrupted" : "complete";
   out["name"] = s.name;
   out["seed"] = s.seed;
   out["agents"] = r.initial_W.size();
   out["simulated_time"] = r.simulated_s;
   out["final"] = r.metrics.empty() ? nlohmann::json(nullptr) : sample_json(r.metrics.back());
+  out["crashed"] = nlohmann::json::array();
+  for (const sim::Crash& c : r.crashes) out["crashed"].push_back({{"id", c.id}, {"t", c.t_s}, {"reason", c.reason}});
   out["beacons_sent"] = r.beacons_sent;
   out["beacons_delivered"] = r.beacons_delivered;
   out["wall_time"] = r.wall_s;

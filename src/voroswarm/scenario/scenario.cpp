@@ -100,6 +100,20 @@ agent::AgentConfig agent_config(const Scenario& s) {
   return a;
 }
 
+std::vector<std::string> scenario_warnings(const Scenario& s) {
+  std::vector<std::string> out;
+  // The held command moves p by k T (C − p) per tick: e ← (1 − k T) e, stable for k T < 2.
+  const double step = s.controller.law.gain / s.controller.rate_hz;
+  if (s.vehicle.model == VehicleModel::single_integrator && step >= 2.0) {
+    const bool capped = std::isfinite(vehicle_speed_cap(s));
+    out.push_back("controller.gain = " + format_number(s.controller.law.gain) + " at controller.rate = " +
+                  format_number(s.controller.rate_hz) + " Hz gives a Lloyd step k T = " + format_number(step) +
+                  " >= 2: each tick overshoots the centroid by at least as much as it closes, so the agents " +
+                  (capped ? "swing around their centroids at the speed cap" : "diverge") + "; keep k T below 1 for a monotone approach");
+  }
+  return out;
+}
+
 double vehicle_speed_cap(const Scenario& s) { return std::min(s.vehicle.max_speed_m_s, s.controller.law.max_speed); }
 
 vehicle::QuadrotorConfig quadrotor_config(const Scenario& s) {

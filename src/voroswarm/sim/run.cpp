@@ -164,6 +164,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
       if (keep_flight) result.flight_t_s.push_back(sim.time_s()), result.flight.push_back(flight_states(sim));
     }
     if (last) break;
+    if (sim.crashes().size() == sim.size()) break;  // nobody left to fly
     if (options.stop && options.stop->load(std::memory_order_relaxed)) {
       result.interrupted = true;
       break;
@@ -184,6 +185,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   }
   if (options.progress) options.progress(sim.time_s(), scenario.duration_s);
   result.final_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
+  result.crashes.assign(sim.crashes().begin(), sim.crashes().end());
   result.simulated_s = sim.time_s();
   result.beacons_sent = sim.transport().stats().sent;
   result.beacons_delivered = sim.transport().stats().delivered;

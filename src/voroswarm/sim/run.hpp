@@ -59,6 +59,9 @@ struct RunResult {
   std::vector<std::vector<FlightState>> flight;
   double simulated_s = 0.0;                       ///< [s]
   bool interrupted = false;                       ///< stopped before the scenario's duration
+  std::vector<Crash> crashes;                     ///< vehicles whose state diverged, in the order found
+  /// Every vehicle crashed, and the run stopped there.
+  bool failed() const { return !initial_W.empty() && crashes.size() == initial_W.size(); }
   double wall_s = 0.0;                            ///< wall-clock time of the run [s]
   std::uint64_t beacons_sent = 0, beacons_delivered = 0;  ///< the transport's counts
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }

@@ -1,9 +1,11 @@
 #include "voroswarm/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 
+#include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/sim/spawn.hpp"
 #include "voroswarm/vehicle/quadrotor.hpp"
 #include "voroswarm/vehicle/single_integrator.hpp"
@@ -17,7 +19,26 @@ std::unique_ptr<vehicle::Vehicle> make_vehicle(const scenario::Scenario& s, cons
   return std::make_unique<vehicle::SingleIntegrator>(start_W, scenario::vehicle_speed_cap(s));
 }
 
+const char* divergence_hint(const scenario::Scenario& s) {
+  return s.vehicle.model == scenario::VehicleModel::quadrotor
+             ? "the flight stack diverged; check vehicle.mass, vehicle.inertia, vehicle.drag and vehicle.gains"
+             : "the coverage loop diverged; check controller.gain against controller.rate";
+}
+
 }  // namespace
+
+std::optional<std::string> divergence(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m,
+                                      double ceiling_m) {
+  if (!s.p_W.allFinite()) return "position is not finite";
+  if (!s.v_W.allFinite()) return "velocity is not finite";
+  if (!s.q_WB.coeffs().allFinite()) return "attitude is not finite";
+  if (!s.rotor_thrust_N.allFinite()) return "rotor thrust is not finite";
+  const double outside = (lo - s.p_W.head<2>()).cwiseMax(s.p_W.head<2>() - hi).maxCoeff();
+  if (outside > margin_m || s.p_W.z() > ceiling_m || s.p_W.z() < -margin_m)
+    return "ran away to (" + format_number(s.p_W.x()) + ", " + format_number(s.p_W.y()) + ", " + format_number(s.p_W.z()) +
+           ") m, more than " + format_number(margin_m) + " m outside the domain";
+  return std::nullopt;
+}
 
 Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<SimulatedTransport> transport)
     : scenario_(scenario), transport_(std::move(transport)) {
@@ -32,6 +53,11 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   log_period_ = scenario::steps_per_period(s.log_rate_hz, s.time_step_s, "log_rate");
   metrics_period_ = scenario::steps_per_period(s.metrics_rate_hz, s.time_step_s, "metrics_rate");
   p_true_W_ = initial_positions(s);
+  // A vehicle this far from the domain has run away: a domain's diagonal, and at least 100 m.
+  box_lo_W_ = box_hi_W_ = s.coverage.domain.vertex(0);
+  for (const Vec2& v : s.coverage.domain.vertices()) box_lo_W_ = box_lo_W_.cwiseMin(v), box_hi_W_ = box_hi_W_.cwiseMax(v);
+  runaway_margin_m_ = std::max(100.0, (box_hi_W_ - box_lo_W_).norm());
+  ceiling_m_ = s.vehicle.altitude_m + runaway_margin_m_;
   const std::size_t n = p_true_W_.size();
   alive_.assign(n, 1);
   gust_W_.assign(n, Vec3::Zero());
@@ -92,6 +118,20 @@ void Simulation::blow_wind() {
   }
 }
 
+void Simulation::fly_vehicles() {
+  const double after_s = static_cast<double>(step_ + 1) * scenario_.time_step_s;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (!alive_[i]) continue;
+    vehicles_[i]->step(scenario_.time_step_s);
+    if (auto why = divergence(vehicles_[i]->state(), box_lo_W_, box_hi_W_, runaway_margin_m_, ceiling_m_)) {
+      alive_[i] = 0;  // p_true_W_ keeps the last sound position
+      crashes_.push_back(Crash{ids_[i], after_s, *why + " (" + divergence_hint(scenario_) + ")"});
+      continue;
+    }
+    p_true_W_[i] = vehicles_[i]->state().p_W.head<2>();
+  }
+}
+
 void Simulation::step() {
   if (finished()) return;
   const double now_s = time_s();
@@ -105,11 +145,7 @@ void Simulation::step() {
   });
   if (control_tick) control(now_s);
   if (scenario_.wind.gust_std_m_s > 0.0 || !scenario_.wind.velocity_W.isZero()) blow_wind();
-  for (std::size_t i = 0; i < size(); ++i) {
-    if (!alive_[i]) continue;
-    vehicles_[i]->step(scenario_.time_step_s);
-    p_true_W_[i] = vehicles_[i]->state().p_W.head<2>();
-  }
+  fly_vehicles();
   ++step_;
 }
 

@@ -9,11 +9,16 @@
 //   3. the transport hands over every beacon due by t;
 //   4. on control ticks each live agent ticks (docs/architecture.md, "one tick") and its
 //      set-point goes to its flight stack;
-//   5. every vehicle integrates dt under its held set-point (and the wind).
+//   5. every vehicle integrates dt under its held set-point (and the wind), and a vehicle whose
+//      state is no longer finite or that has run far from the domain is declared crashed: it
+//      leaves the mission at that step, before any NaN or runaway value reaches a sensor, the
+//      radio, the observer or a file.
 // With equal control and beacon rates, no latency and no loss, an agent's neighbours are then the
 // other agents' estimates of this same tick.
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -24,6 +29,18 @@
 #include "voroswarm/vehicle/vehicle.hpp"
 
 namespace voroswarm::sim {
+
+/// A vehicle that left the mission because its simulated state diverged.
+struct Crash {
+  agent::AgentId id = 0;
+  double t_s = 0.0;     ///< the time of the step at which it was found [s]
+  std::string reason;   ///< what diverged, and which keys to look at
+};
+
+/// Why a vehicle state cannot go on, or nothing: a non-finite quantity, or a position more than
+/// `margin_m` outside the box [lo, hi] (z: above `ceiling_m` or below −margin_m).
+std::optional<std::string> divergence(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m,
+                                      double ceiling_m);
 
 class Simulation {
  public:
@@ -51,6 +68,8 @@ class Simulation {
   const agent::Agent& agent(std::size_t i) const { return agents_[i]; }
   const SimulatedTransport& transport() const { return *transport_; }
   const agent::MissionPlan& mission() const { return mission_; }
+  /// The vehicles that crashed so far, in the order found.
+  std::span<const Crash> crashes() const { return crashes_; }
 
   /// True when step k falls on a tick of the given period in steps.
   static bool on_tick(std::int64_t k, std::int64_t period) { return k % period == 0; }
@@ -62,6 +81,7 @@ class Simulation {
   void broadcast(double now_s);
   void control(double now_s);
   void blow_wind();
+  void fly_vehicles();
 
   scenario::Scenario scenario_;
   agent::MissionPlan mission_;
@@ -75,6 +95,9 @@ class Simulation {
   std::vector<Vec3> gust_W_;
   std::vector<Vec2> p_true_W_;
   std::vector<std::uint8_t> alive_;
+  std::vector<Crash> crashes_;
+  Vec2 box_lo_W_ = Vec2::Zero(), box_hi_W_ = Vec2::Zero();
+  double runaway_margin_m_ = 0.0, ceiling_m_ = 0.0;
   std::unique_ptr<SimulatedTransport> transport_;
 };
 

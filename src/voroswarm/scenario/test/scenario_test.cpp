@@ -92,7 +92,7 @@ std::string scenario_error(const std::string& yaml, std::vector<std::string> set
 }
 
 const char* kFullScenario = R"(
-name: issue example
+name: full example
 seed: 1
 duration: 120
 domain: {square: 50}
@@ -105,9 +105,9 @@ radio: {range: 50, rate: 10, latency: 0.0, loss: 0.0}
 noise: {position: 1.0}
 )";
 
-TEST(SimulationScenario, ReadsTheIssueKeysAndDefaultsTheRest) {
+TEST(SimulationScenario, ReadsEveryGivenKeyAndDefaultsTheRest) {
   const Scenario s = parse_scenario(kFullScenario, "s.yaml");
-  EXPECT_EQ(s.name, "issue example");
+  EXPECT_EQ(s.name, "full example");
   EXPECT_EQ(s.seed, 1u);
   EXPECT_EQ(s.duration_s, 120.0);
   EXPECT_EQ(s.coverage.domain.area(), 2500.0);
@@ -272,6 +272,23 @@ void leaf_paths(const YAML::Node& n, const std::string& prefix, std::vector<std:
     if (entry.second.IsMap()) leaf_paths(entry.second, path, out);
     else out.push_back(path);
   }
+}
+
+// Lloyd's held step moves an agent by k T (C − p): e ← (1 − k T) e diverges for k T >= 2.
+TEST(SimulationScenario, WarnsOfALloydStepThatCannotConverge) {
+  const std::string base = "domain: {square: 50}\nteam: {count: 3}\n";
+  EXPECT_TRUE(scenario_warnings(parse_scenario(base, "s.yaml", std::vector<std::string>{"controller.gain=19"})).empty());
+  const std::vector<std::string> w = scenario_warnings(parse_scenario(base, "s.yaml", std::vector<std::string>{"controller.gain=150"}));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("controller.gain = 150"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("k T = 15"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("diverge"), std::string::npos) << w[0];
+  // At 20 Hz the same gain takes half the step: 7.5, still too large; gain 39 at 20 Hz is fine.
+  EXPECT_EQ(scenario_warnings(parse_scenario(base, "s.yaml", std::vector<std::string>{"controller.gain=39", "controller.rate=20"})).size(), 0u);
+  // Quadrotors fly the command through their own dynamics; the bound is not theirs.
+  EXPECT_TRUE(scenario_warnings(parse_scenario(base + "vehicle: {model: quadrotor}\n", "s.yaml",
+                                               std::vector<std::string>{"controller.gain=150"}))
+                  .empty());
 }
 
 TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenarioHolds) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -185,6 +186,42 @@ TEST(Simulation, TheQuadrotorFieldTestHoldsItsSpeedCapAndLandsLevel) {
   EXPECT_LE(top_speed, 2.0 * 1.05);           // the cap holds for the true speed
   EXPECT_GT(top_speed, 2.0 * 0.9);            // and is reached: the vehicles did fly at it
   EXPECT_LT(top_tilt_in_flight, 30.0 * std::numbers::pi / 180.0);
+}
+
+TEST(Divergence, NamesWhatIsNotFiniteOrHowFarAVehicleRanAway) {
+  vehicle::VehicleState v;
+  v.p_W = Vec3(10, 10, 5);
+  const Vec2 lo(0, 0), hi(50, 50);
+  EXPECT_FALSE(divergence(v, lo, hi, 100, 110));
+  v.p_W.x() = -99.0;  // 99 m outside: still in bounds
+  EXPECT_FALSE(divergence(v, lo, hi, 100, 110));
+  v.p_W.x() = -101.0;
+  EXPECT_NE(divergence(v, lo, hi, 100, 110).value_or("").find("ran away"), std::string::npos);
+  v.p_W = Vec3(10, 10, 111.0);
+  EXPECT_TRUE(divergence(v, lo, hi, 100, 110));
+  v.p_W = Vec3(10, 10, 5);
+  v.v_W.y() = std::nan("");
+  EXPECT_EQ(divergence(v, lo, hi, 100, 110).value_or(""), "velocity is not finite");
+  v.v_W.y() = 0;
+  v.rotor_thrust_N[2] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(divergence(v, lo, hi, 100, 110).value_or(""), "rotor thrust is not finite");
+}
+
+// A quadrotor of almost no mass under the default gains: every vehicle diverges in its first
+// step. They crash there, the run stops, and no NaN or runaway value reaches the outputs.
+TEST(Simulation, DivergingVehiclesCrashAndNothingNonFiniteIsRecorded) {
+  const std::string path = VOROSWARM_SOURCE_DIR "/examples/quadrotor/field_test.yaml";
+  const scenario::Scenario s = scenario::parse_scenario(scenario::slurp(path), path, std::vector<std::string>{"vehicle.mass=1e-9"});
+  std::ostringstream trajectories;
+  const RunResult r = run_scenario(s, RunOptions{.trajectories_csv = &trajectories});
+  ASSERT_EQ(r.crashes.size(), 7u);
+  EXPECT_TRUE(r.failed());
+  EXPECT_LT(r.simulated_s, 0.1);
+  EXPECT_NE(r.crashes[0].reason.find("vehicle.mass"), std::string::npos) << r.crashes[0].reason;
+  for (const std::vector<double>& row : testing::numeric_rows(trajectories.str()))
+    for (double v : row) ASSERT_TRUE(std::isfinite(v));
+  for (const Vec2& p : r.final_W) EXPECT_LT((p - Vec2(25, 25)).norm(), 30.0);  // the last sound positions
+  for (const MetricsSample& m : r.metrics) EXPECT_TRUE(std::isfinite(m.H) && std::isfinite(m.A));
 }
 
 }  // namespace
