@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 namespace voroswarm::geometry {
 namespace {
@@ -33,6 +34,10 @@ double SpatialGrid::default_bucket_size(std::span<const Vec2> points_W) {
 
 void SpatialGrid::rebuild(std::span<const Vec2> points_W, double bucket_size_m) {
   const Box box = bounds(points_W);
+  // A NaN compares false and drops out of min/max; the sum catches it, and infinities too.
+  if (!(box.lo.allFinite() && box.hi.allFinite()) ||
+      !std::isfinite(std::accumulate(points_W.begin(), points_W.end(), 0.0, [](double a, const Vec2& p) { return a + p.x() + p.y(); })))
+    throw std::invalid_argument("spatial grid: a point is not finite");
   origin_W_ = box.lo;
   const Vec2 size = box.hi - box.lo;
   // Never more than ~4n buckets, whatever the caller asks for.
@@ -62,14 +67,20 @@ void SpatialGrid::rebuild(std::span<const Vec2> points_W, double bucket_size_m) 
   start_[0] = 0;
 }
 
-std::int64_t SpatialGrid::column_of(const Vec2& q_W) const {
-  const auto c = static_cast<std::int64_t>(std::floor((q_W.x() - origin_W_.x()) / bucket_m_));
-  return std::clamp<std::int64_t>(c, 0, columns_ - 1);
+namespace {
+
+// floor(offset / bucket) clamped to [0, count − 1] before it becomes an integer (a far or NaN
+// query point must not overflow the cast).
+std::int64_t clamped_index(double offset_m, double bucket_m, std::int64_t count) {
+  const double k = std::floor(offset_m / bucket_m);
+  if (!(k > 0.0)) return 0;
+  return k >= static_cast<double>(count - 1) ? count - 1 : static_cast<std::int64_t>(k);
 }
 
-std::int64_t SpatialGrid::row_of(const Vec2& q_W) const {
-  const auto r = static_cast<std::int64_t>(std::floor((q_W.y() - origin_W_.y()) / bucket_m_));
-  return std::clamp<std::int64_t>(r, 0, rows_ - 1);
-}
+}  // namespace
+
+std::int64_t SpatialGrid::column_of(const Vec2& q_W) const { return clamped_index(q_W.x() - origin_W_.x(), bucket_m_, columns_); }
+
+std::int64_t SpatialGrid::row_of(const Vec2& q_W) const { return clamped_index(q_W.y() - origin_W_.y(), bucket_m_, rows_); }
 
 }  // namespace voroswarm::geometry

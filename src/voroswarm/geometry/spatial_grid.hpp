@@ -21,6 +21,7 @@ class SpatialGrid {
 
   /// The grid of a new point set, in the storage of the old one: a caller that rebuilds every step
   /// allocates (and the kernel maps and zeroes) nothing after the first.
+  /// Throws std::invalid_argument if a point is not finite.
   void rebuild(std::span<const Vec2> points_W, double bucket_size_m);
 
   /// Bucket side chosen for about two points per bucket.

@@ -10,6 +10,7 @@
 #include "voroswarm/geometry/internal/team_traversal.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/proximity_graph.hpp"
+#include "voroswarm/geometry/spatial_grid.hpp"
 #include "voroswarm/geometry/test/cell_membership.hpp"
 
 namespace voroswarm::geometry {
@@ -236,6 +237,20 @@ TEST(TeamCells, PartitionTheDomainWhenUnlimited) {
 }
 
 // G_LD ⊆ G_D, and G_LD(R) grows to G_D as R grows (thesis 2.1.1).
+TEST(SpatialGrid, RefusesNonFinitePointsAndClampsFarQueries) {
+  const std::vector<Vec2> good = {Vec2(0, 0), Vec2(1, 2), Vec2(3, 1)};
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    std::vector<Vec2> points = good;
+    points[1].y() = bad;
+    EXPECT_THROW(SpatialGrid(points, 1.0), std::invalid_argument);
+  }
+  const SpatialGrid grid(good, 1.0);
+  // Far and NaN queries land on the edge buckets instead of overflowing an integer cast.
+  EXPECT_EQ(grid.column_of(Vec2(-1e300, 0)), 0);
+  EXPECT_EQ(grid.column_of(Vec2(1e300, 0)), grid.column_of(Vec2(3, 0)));
+  EXPECT_EQ(grid.row_of(Vec2(0, std::nan(""))), 0);
+}
+
 TEST(ProximityGraph, LimitedDelaunayIsTheDelaunayGraphCutByRange) {
   std::mt19937_64 rng(17);
   const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
