@@ -25,6 +25,9 @@ void AgentConfig::validate() const {
     throw std::invalid_argument("sensing_range: expected a number > 0, got " + format_number(sensing_range_m));
   if (!(neighbour_timeout_s > 0.0))
     throw std::invalid_argument("neighbour_timeout: expected a number > 0, got " + format_number(neighbour_timeout_s));
+  if (!(max_speed_m_s > 0.0)) throw std::invalid_argument("max_speed: expected a number > 0, got " + format_number(max_speed_m_s));
+  if (!(position_sigma_m >= 0.0 && std::isfinite(position_sigma_m)))
+    throw std::invalid_argument("position_sigma: expected a finite number >= 0, got " + format_number(position_sigma_m));
   prefixed("law.", [&] { law.validate(); });
   prefixed("mission.", [&] { mission.validate(); });
   prefixed("heading.", [&] { heading.validate(); });
@@ -36,6 +39,9 @@ Agent::Agent(AgentId id, AgentConfig config, DensityBelief belief) : config_(std
   if (!belief_.snapshot) throw std::invalid_argument("belief: expected a density, got none");
   view_.self_id = id;
   set_point_.altitude_m = config_.mission.altitude_m;
+  const double speed_m_s = std::min(config_.max_speed_m_s, config_.law.max_speed);
+  relevance_m_ = 2.0 * config_.sensing_range_m + 1.1 * speed_m_s * config_.neighbour_timeout_s +
+                 8.0 * std::sqrt(2.0) * config_.position_sigma_m;
 }
 
 void Agent::update_view(double now_s) {

@@ -8,6 +8,7 @@
 // their stamps and velocities) and the density it believes. The safety filter passes the
 // coverage command through unchanged.
 #include <memory>
+#include <limits>
 #include <optional>
 
 #include "voroswarm/agent/beacon.hpp"
@@ -26,6 +27,10 @@ struct AgentConfig {
   double sensing_range_m = geometry::kUnlimitedRange;  ///< r of the limited cell (eq. 4.23) [m]
   coverage::ControlLawParams law;                      ///< the coverage law (eqs. 2.8, 4.1–4.2)
   double neighbour_timeout_s = 1.0;          ///< a neighbour not heard for this long is forgotten [s]
+  /// The drone's own limits as its specification gives them, for what it may ignore: its speed
+  /// cap [m/s] and the 1σ error per axis of its position fix [m].
+  double max_speed_m_s = std::numeric_limits<double>::infinity();
+  double position_sigma_m = 0.0;
   MissionPlan mission;                       ///< phases and altitude (thesis 3.2.1)
   HeadingConfig heading;                     ///< camera pointing (thesis 4.1.4)
 
@@ -74,10 +79,21 @@ class Agent {
 
   AgentId id() const { return view_.self_id; }
 
-  /// A beacon a neighbour sent; folded in at the next tick.
-  void receive(const Beacon& beacon) { inbox_.receive(beacon); }
+  /// A beacon a neighbour sent; folded in at the next tick. A beacon from farther than
+  /// relevance_range_m() is dropped at once: it cannot shape this agent's cell.
+  void receive(const Beacon& beacon) {
+    if (!(relevance_m_ < std::numeric_limits<double>::infinity()) || !measured_ ||
+        (beacon.p_W - measurement_.p_W).squaredNorm() <= relevance_m_ * relevance_m_)
+      inbox_.receive(beacon);
+  }
+  /// How far a neighbour may be and still bound the limited cell before the beacon times out:
+  /// 2r (eq. 4.23: a bisector farther than r from p misses the disk), plus the way the agent
+  /// itself can fly in a neighbour timeout (its cap, +10 % for a flight stack's overshoot), plus
+  /// 8√2 σ for the difference of two position fixes.
+  /// Infinite for an unlimited range or an uncapped speed: then every beacon is kept.
+  double relevance_range_m() const { return relevance_m_; }
   /// The agent's own state estimate, kept until the next one.
-  void measure(const Measurement& measurement) { measurement_ = measurement; }
+  void measure(const Measurement& measurement) { measurement_ = measurement, measured_ = true; }
   /// Replaces the density the agent believes.
   void update_belief(DensityBelief belief) { belief_ = std::move(belief); }
 
@@ -104,9 +120,11 @@ class Agent {
   double vertical_velocity(MissionPhase phase) const;
 
   AgentConfig config_;
+  double relevance_m_ = std::numeric_limits<double>::infinity();
   DensityBelief belief_;
   Inbox inbox_;
   Measurement measurement_;
+  bool measured_ = false;
   coverage::LocalView view_;
   geometry::CellWorkspace workspace_;
   geometry::Cell cell_;

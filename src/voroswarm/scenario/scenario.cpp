@@ -95,6 +95,8 @@ agent::AgentConfig agent_config(const Scenario& s) {
   a.sensing_range_m = s.coverage.range_m;
   a.law = s.controller.law;
   a.neighbour_timeout_s = s.radio.timeout_s;
+  a.max_speed_m_s = vehicle_speed_cap(s);
+  a.position_sigma_m = s.noise.position_m;
   a.mission = agent::MissionPlan::for_duration(s.duration_s, s.vehicle.altitude_m, s.vehicle.climb_rate_m_s, s.vehicle.takeoff);
   a.heading = s.vehicle.heading;
   return a;

@@ -11,58 +11,70 @@ namespace voroswarm::sim {
 
 Radio::Radio(const scenario::RadioConfig& config, std::uint64_t seed) : config_(config), seed_(seed) { config_.validate(); }
 
+// Rounds no beacon waits for any more go to spare_, whose storage the next rounds reuse: after
+// the first rounds, placing antennas allocates nothing.
+Radio::Round& Radio::fresh_round() {
+  const std::uint64_t number = rounds_.empty() ? 1 : rounds_.back().number + 1;
+  const std::uint64_t oldest_needed = in_flight_.empty() ? number : in_flight_.front().round;
+  while (!rounds_.empty() && rounds_.front().number < oldest_needed) {
+    spare_.push_back(std::move(rounds_.front()));
+    rounds_.pop_front();
+  }
+  if (spare_.empty()) {
+    rounds_.emplace_back();
+  } else {
+    rounds_.push_back(std::move(spare_.back()));
+    spare_.pop_back();
+  }
+  rounds_.back().number = number;
+  return rounds_.back();
+}
+
 void Radio::place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p_true_W,
                            std::span<const std::uint8_t> alive) {
   if (ids.size() != p_true_W.size() || ids.size() != alive.size())
     throw std::invalid_argument("Radio::place_antennas: ids, positions and alive flags differ in length");
-  ++round_;
-  ids_.assign(ids.begin(), ids.end());
-  p_true_W_.assign(p_true_W.begin(), p_true_W.end());
-  alive_.assign(alive.begin(), alive.end());
+  Round& r = fresh_round();
+  r.ids.assign(ids.begin(), ids.end());
+  r.p_true_W.assign(p_true_W.begin(), p_true_W.end());
+  r.alive.assign(alive.begin(), alive.end());
   std::fill(slot_of_id_.begin(), slot_of_id_.end(), -1);
-  for (std::size_t k = 0; k < ids_.size(); ++k) {
-    if (ids_[k] < 0) throw std::invalid_argument("Radio::place_antennas: agent id " + std::to_string(ids_[k]) + " is negative");
-    const auto id = static_cast<std::size_t>(ids_[k]);
+  for (std::size_t k = 0; k < r.ids.size(); ++k) {
+    if (r.ids[k] < 0) throw std::invalid_argument("Radio::place_antennas: agent id " + std::to_string(r.ids[k]) + " is negative");
+    const auto id = static_cast<std::size_t>(r.ids[k]);
     if (id >= slot_of_id_.size()) slot_of_id_.resize(id + 1, -1);
     slot_of_id_[id] = static_cast<std::int32_t>(k);
   }
   if (!std::isfinite(config_.range_m)) return;
-  grid_.rebuild(p_true_W_, std::max(config_.range_m, geometry::SpatialGrid::default_bucket_size(p_true_W_)));
+  r.grid.rebuild(r.p_true_W, std::max(config_.range_m, geometry::SpatialGrid::default_bucket_size(r.p_true_W)));
   // Points in ring k lie at least (k − 1)·bucket away, so rings up to ceil(range / bucket) hold
   // every point strictly closer than the range.
-  rings_ = static_cast<std::int64_t>(std::ceil(config_.range_m / grid_.bucket_size()));
-}
-
-void Radio::hand_over(std::uint32_t receiver_slot, const agent::Beacon& beacon, std::uint64_t number) {
-  const agent::AgentId receiver = ids_[receiver_slot];
-  // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.
-  if (config_.loss > 0.0 &&
-      uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(beacon.sender_id),
-                        static_cast<std::uint64_t>(receiver), round_) < config_.loss)
-    return;
-  in_flight_.push_back(InFlight{beacon.sent_s + config_.latency_s, receiver, number});
+  r.rings = static_cast<std::int64_t>(std::ceil(config_.range_m / r.grid.bucket_size()));
 }
 
 void Radio::send(const agent::Beacon& beacon) {
   ++stats_.sent;
   const auto sender_id = static_cast<std::size_t>(beacon.sender_id);
-  if (beacon.sender_id < 0 || sender_id >= slot_of_id_.size() || slot_of_id_[sender_id] < 0) return;
+  if (rounds_.empty() || beacon.sender_id < 0 || sender_id >= slot_of_id_.size() || slot_of_id_[sender_id] < 0) return;
   const auto sender = static_cast<std::uint32_t>(slot_of_id_[sender_id]);
-  if (!alive_[sender]) return;
-  const std::uint64_t number = first_sent_ + sent_.size();
-  sent_.push_back(beacon);
+  if (!rounds_.back().alive[sender]) return;
+  in_flight_.push_back(InFlight{beacon.sent_s + config_.latency_s, sender, rounds_.back().number, beacon});
+}
+
+template <class Hear>
+void Radio::for_each_in_range(const Round& round, std::uint32_t sender, Hear&& hear) const {
   if (!std::isfinite(config_.range_m)) {
-    for (std::uint32_t r = 0; r < ids_.size(); ++r)
-      if (alive_[r] && r != sender) hand_over(r, beacon, number);
+    for (std::uint32_t r = 0; r < round.ids.size(); ++r)
+      if (round.alive[r] && r != sender) hear(r);
     return;
   }
   const double range_sq = config_.range_m * config_.range_m;
-  const Vec2& p = p_true_W_[sender];
-  const std::int64_t column = grid_.column_of(p), row = grid_.row_of(p);
+  const Vec2& p = round.p_true_W[sender];
+  const std::int64_t column = round.grid.column_of(p), row = round.grid.row_of(p);
   // Grid order is fine: loss draws are keyed by the link, and the receiver's inbox sorts arrivals.
-  for (std::int64_t ring = 0; ring <= rings_; ++ring)
-    grid_.for_each_in_ring(column, row, ring, [&](std::uint32_t r, const Vec2& q) {
-      if (r != sender && alive_[r] && (q - p).squaredNorm() < range_sq) hand_over(r, beacon, number);
+  for (std::int64_t ring = 0; ring <= round.rings; ++ring)
+    round.grid.for_each_in_ring(column, row, ring, [&](std::uint32_t r, const Vec2& q) {
+      if (r != sender && round.alive[r] && (q - p).squaredNorm() < range_sq) hear(r);
     });
 }
 
@@ -70,13 +82,19 @@ void Radio::deliver(double now_s, const Receiver& receive) {
   // A tolerance of a nanosecond keeps a beacon due exactly now from slipping to the next step.
   while (!in_flight_.empty() && in_flight_.front().due_s <= now_s + 1e-9) {
     const InFlight& f = in_flight_.front();
-    receive(f.receiver, sent_[f.beacon - first_sent_]);
-    ++stats_.delivered;
+    const Round& round = rounds_[f.round - rounds_.front().number];
+    for_each_in_range(round, f.sender_slot, [&](std::uint32_t r) {
+      const agent::AgentId receiver = round.ids[r];
+      // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.
+      if (config_.loss > 0.0 &&
+          uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(f.beacon.sender_id),
+                            static_cast<std::uint64_t>(receiver), f.round) < config_.loss)
+        return;
+      receive(receiver, f.beacon);
+      ++stats_.delivered;
+    });
     in_flight_.pop_front();
   }
-  // Beacons are numbered in send order and delivered in it: those before the next one due are done.
-  const std::uint64_t waited_for = in_flight_.empty() ? first_sent_ + sent_.size() : in_flight_.front().beacon;
-  for (; first_sent_ < waited_for; ++first_sent_) sent_.pop_front();
 }
 
 }  // namespace voroswarm::sim

@@ -39,27 +39,37 @@ class Radio final : public SimulatedTransport {
   agent::TransportStats stats() const override { return stats_; }
 
  private:
-  // One beacon on its way to one receiver; the beacon itself is stored once, in sent_.
+  // Where the antennas were for one round of sends; kept while a beacon of it is on its way, so
+  // that who hears a beacon is decided on the positions at send time.
+  struct Round {
+    std::uint64_t number = 0;
+    std::vector<agent::AgentId> ids;
+    std::vector<Vec2> p_true_W;
+    std::vector<std::uint8_t> alive;
+    geometry::SpatialGrid grid;  // of p_true_W, for a finite range
+    std::int64_t rings = 0;
+  };
+  // One beacon on its way to everyone who will hear it: memory grows with the beacons sent, not
+  // with the links.
   struct InFlight {
     double due_s;
-    agent::AgentId receiver;
-    std::uint64_t beacon;  // sent_[beacon - first_sent_]
+    std::uint32_t sender_slot;  // in its round
+    std::uint64_t round;        // rounds_[round − rounds_.front().number]
+    agent::Beacon beacon;
   };
-  void hand_over(std::uint32_t receiver_slot, const agent::Beacon& beacon, std::uint64_t number);
+  // Calls hear(receiver slot) for each live antenna of the round in range of the sender, in a
+  // fixed order; the loss draws are made by the caller.
+  template <class Hear>
+  void for_each_in_range(const Round& round, std::uint32_t sender, Hear&& hear) const;
+  Round& fresh_round();
 
   scenario::RadioConfig config_;
   std::uint64_t seed_;
-  std::uint64_t round_ = 0;  // beacon rounds so far: one per place_antennas()
   agent::TransportStats stats_;
-  std::vector<agent::AgentId> ids_;
-  std::vector<Vec2> p_true_W_;
-  std::vector<std::uint8_t> alive_;
-  std::vector<std::int32_t> slot_of_id_;  // −1: no antenna with that id
-  geometry::SpatialGrid grid_;                      // of p_true_W_, for a finite range
-  std::int64_t rings_ = 0;
-  std::deque<InFlight> in_flight_;        // due times grow with push order: latency is constant
-  std::deque<agent::Beacon> sent_;         // beacons some receiver still waits for
-  std::uint64_t first_sent_ = 0;           // number of the beacon at sent_.front()
+  std::deque<Round> rounds_;               // the newest at the back; older ones while in use
+  std::vector<Round> spare_;               // rounds done with, kept for their storage
+  std::vector<std::int32_t> slot_of_id_;   // of the newest round; −1: no antenna with that id
+  std::deque<InFlight> in_flight_;         // due times grow with push order: latency is constant
 };
 
 }  // namespace voroswarm::sim

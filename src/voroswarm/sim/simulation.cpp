@@ -1,7 +1,12 @@
 #include "voroswarm/sim/simulation.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -25,7 +30,49 @@ const char* divergence_hint(const scenario::Scenario& s) {
              : "the coverage loop diverged; check controller.gain against controller.rate";
 }
 
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : std::numeric_limits<double>::infinity();
+}
+
+std::string gigabytes(double bytes) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f GB", bytes / 1e9);
+  return b;
+}
+
+// Each agent's neighbours at the start, when the team is most crowded: those within reach (the
+// lesser of radio.range and what can bound its cell) in the area the team starts in.
+double neighbours_per_agent(const scenario::Scenario& s, double relevance_m) {
+  const double reach = std::min(s.radio.range_m, relevance_m);
+  double area = s.coverage.domain.area();
+  if (s.team.positions_W.empty()) area = std::min(area, std::numbers::pi * s.team.spawn_radius_m * s.team.spawn_radius_m);
+  const double share = std::isfinite(reach) && area > 0.0 ? std::min(1.0, std::numbers::pi * reach * reach / area) : 1.0;
+  return (s.team.count - 1.0) * share;
+}
+
+double relevance_of(const scenario::Scenario& s) {
+  return agent::Agent(0, scenario::agent_config(s), agent::DensityBelief{s.coverage.density, 0.0}).relevance_range_m();
+}
+
+// Refuses, before anything is allocated, a team whose views of each other cannot fit.
+void check_memory(const scenario::Scenario& s) {
+  const double need = estimated_view_bytes(s), have = physical_memory_bytes();
+  if (need <= 0.8 * have) return;
+  const double relevance_m = relevance_of(s);
+  const auto shown = [](double v) { return std::isfinite(v) ? format_number(std::round(v)) : std::string(".inf"); };
+  throw scenario::ScenarioError("team.count: " + std::to_string(s.team.count) + " agents would each hold about " +
+                                shown(neighbours_per_agent(s, relevance_m)) + " neighbours (radio.range = " +
+                                shown(s.radio.range_m) + " m; a cell can be bounded by neighbours " + shown(relevance_m) +
+                                " m away): about " + gigabytes(need) + ", more than the " + gigabytes(have) +
+                                " of this machine can hold; give a finite radio.range or sensing.range, a speed cap, or fewer agents");
+}
+
 }  // namespace
+
+double estimated_view_bytes(const scenario::Scenario& s) {
+  return 400.0 * s.team.count * neighbours_per_agent(s, relevance_of(s)) + 20e3 * s.team.count;
+}
 
 std::optional<std::string> divergence(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m,
                                       double ceiling_m) {
@@ -44,6 +91,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
     : scenario_(scenario), transport_(std::move(transport)) {
   const scenario::Scenario& s = scenario_;
   scenario::validate(s);
+  check_memory(s);
   if (!transport_) transport_ = std::make_unique<Radio>(s.radio, s.seed);
   const agent::AgentConfig config = agent_config(s);
   mission_ = config.mission;

@@ -42,9 +42,16 @@ struct Crash {
 std::optional<std::string> divergence(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m,
                                       double ceiling_m);
 
+/// About how many bytes the agents' views of each other take at the start, when the team is most
+/// crowded: each agent holds every neighbour within reach (the lesser of radio.range and what can
+/// bound its cell, Agent::relevance_range_m), at about 400 bytes a link (inbox and view, with
+/// growth), plus 20 kB an agent.
+double estimated_view_bytes(const scenario::Scenario& scenario);
+
 class Simulation {
  public:
-  /// Validates the scenario and builds the team; throws ScenarioError. The transport carries the
+  /// Validates the scenario and builds the team; throws ScenarioError, also when the agents' views
+  /// would not fit in this machine's memory (estimated_view_bytes). The transport carries the
   /// beacons; by default the scenario's radio.
   explicit Simulation(const scenario::Scenario& scenario, std::unique_ptr<SimulatedTransport> transport = nullptr);
 

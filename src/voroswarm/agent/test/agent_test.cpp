@@ -50,6 +50,33 @@ TEST(Agent, ANeighbourItHeardHalvesItsCellUntilTheTimeoutForgetsIt) {
   EXPECT_NEAR(later.x(), 0.5 * 3.0, 1e-12);
 }
 
+// With r = 3 m, a 2 m/s cap, a 1 s timeout and σ = 0.5 m, a neighbour can bound the cell from
+// up to 2·3 + 1.1·2·1 + 8√2·0.5 = 13.857 m away; a beacon from farther is dropped on arrival.
+TEST(Agent, KeepsOnlyTheBeaconsThatCanShapeItsCell) {
+  AgentConfig c = square_mission();
+  c.domain = geometry::ConvexPolygon::rectangle(0, 0, 100, 100);
+  c.sensing_range_m = 3.0;
+  c.max_speed_m_s = 2.0;
+  c.position_sigma_m = 0.5;
+  Agent agent = make_agent(c);
+  EXPECT_NEAR(agent.relevance_range_m(), 6.0 + 2.2 + 8.0 * std::sqrt(2.0) * 0.5, 1e-12);
+  agent.receive(Beacon{1, Vec2(90, 90), Vec2::Zero(), 0.0});  // before any fix of its own: kept
+  agent.measure(Measurement{0.0, Vec2(50, 50), 10.0});
+  agent.receive(Beacon{2, Vec2(50 + 13.8, 50), Vec2::Zero(), 0.0});
+  agent.receive(Beacon{3, Vec2(50, 50 - 13.9), Vec2::Zero(), 0.0});
+  agent.tick(0.1);
+  ASSERT_EQ(agent.view().neighbours.size(), 2u);
+  EXPECT_EQ(agent.view().neighbours[0].id, 1);
+  EXPECT_EQ(agent.view().neighbours[1].id, 2);
+  // Unlimited range: every beacon counts.
+  Agent everyone = make_agent();
+  everyone.measure(Measurement{0.0, Vec2(2, 5), 10.0});
+  everyone.receive(Beacon{3, Vec2(1e6, 5), Vec2::Zero(), 0.0});
+  everyone.tick(0.1);
+  EXPECT_EQ(everyone.view().neighbours.size(), 1u);
+  EXPECT_TRUE(std::isinf(everyone.relevance_range_m()));
+}
+
 TEST(Agent, ClimbsHoldsTheAltitudeAndLandsByThePlan) {
   AgentConfig c = square_mission();
   c.mission = MissionPlan::for_duration(40.0, 8.0, 2.0, true);  // transit 8 / 2 + 2 = 6 s

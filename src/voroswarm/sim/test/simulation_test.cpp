@@ -224,5 +224,25 @@ TEST(Simulation, DivergingVehiclesCrashAndNothingNonFiniteIsRecorded) {
   for (const MetricsSample& m : r.metrics) EXPECT_TRUE(std::isfinite(m.H) && std::isfinite(m.A));
 }
 
+TEST(Simulation, ATeamWhoseViewsCannotFitIsRefusedBeforeAnythingIsBuilt) {
+  // Unlimited radio and sensing: each of n agents holds the other n − 1, 400 bytes a link.
+  const scenario::Scenario hundred = make("domain: {square: 50}\nteam: {count: 100, spawn: {radius: 25, min_separation: 0}}\n");
+  EXPECT_DOUBLE_EQ(estimated_view_bytes(hundred), 400.0 * 100 * 99 + 20e3 * 100);
+  // A finite sensing range and a speed cap bound the view: r = 1 m, no noise, cap 2 m/s,
+  // timeout 1 s: reach 2 + 2.2 m over a spawn disk of radius 25 m.
+  const scenario::Scenario bounded = make(
+      "domain: {square: 50}\nsensing: {range: 1}\ncontroller: {max_speed: 2}\n"
+      "team: {count: 100, spawn: {radius: 25, min_separation: 0}}\n");
+  EXPECT_NEAR(estimated_view_bytes(bounded), 400.0 * 100 * 99 * (4.2 * 4.2 / (25.0 * 25.0)) + 20e3 * 100, 1e-6);
+  const scenario::Scenario crowd = make("domain: {square: 50}\nteam: {count: 100000, spawn: {radius: 25, min_separation: 0}}\n");
+  try {
+    Simulation sim(crowd);
+    FAIL() << "a 4 PB team was built";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("team.count: 100000 agents would each hold about 99999 neighbours"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace voroswarm::sim
