@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 #include "apps/commands.hpp"
 #include "voroswarm/report/run_output.hpp"
@@ -14,6 +15,19 @@ int main(int argc, char** argv) {
   voroswarm::apps::register_run(app);
   voroswarm::apps::register_sweep(app);
   voroswarm::apps::register_keys(app);
+  // A first word that is no command would otherwise read as "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* command : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + command->get_name();
+      found = found || command->get_name() == argv[1];
+    }
+    if (!found) {
+      std::cerr << "error: unknown command '" << argv[1] << "' (expected one of: " << known << ")\n";
+      return voroswarm::apps::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -140,7 +140,10 @@ void register_sweep(CLI::App& app) {
   sweep->add_option("sweep", o->sweep_path, "Sweep YAML (scenario, seeds, set, grid, plot)")->required();
   sweep->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
   sweep->add_option("--jobs,-j", o->jobs, "Parallel runs (default: all cores)");
-  sweep->add_option("--index", o->index, "Run only this run index into OUT/runs/<index>/ (for job arrays)");
+  sweep->add_option("--index", o->index, "Run only this run index into OUT/runs/<index>/ (for job arrays)")
+      ->check(CLI::Validator(
+          [](std::string& v) { return !v.empty() && v[0] == '-' ? "expected a run index, 0 or more, got " + v : std::string(); },
+          "INDEX"));
   sweep->add_flag("--collect", o->collect_only, "Only collect OUT/runs/*/ into tables and plots");
   sweep->add_flag("--list", o->list, "List the runs and their parameters, run nothing");
   sweep->add_flag("--trajectories", o->trajectories, "Also write each run's trajectories.csv");

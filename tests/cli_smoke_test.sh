@@ -33,6 +33,13 @@ set -e
 grep -q -- "--indent" "$tmp/err.txt" || fail "unexpected message for --indent 1100: $(cat "$tmp/err.txt")"
 "$bin" eval --indent 16 > "$tmp/wide.json" || fail "eval --indent 16 failed"
 
+set +e
+"$bin" frob 2> "$tmp/err.txt"
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "an unknown command exited $status, expected 2"
+grep -q "unknown command 'frob' (expected one of: eval, run, sweep, keys)" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
+
 # --- run -------------------------------------------------------------------------------------
 "$bin" run --out "$tmp/run" --set duration=5 -q || fail "default run failed"
 for f in scenario.yaml metrics.csv trajectories.csv summary.json metrics.svg cells.svg initial_positions.csv final_positions.csv; do
@@ -114,6 +121,12 @@ EOF
 "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/s1" --jobs 1 -q || fail "sweep with 1 job failed"
 "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/s2" --jobs 2 -q || fail "sweep with 2 jobs failed"
 for k in 7 6 5 4 3 2 1 0; do "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/s3" --index "$k" || fail "sweep --index $k"; done
+set +e
+"$bin" sweep "$tmp/sweep.yaml" --out "$tmp/s3" --index -1 2> "$tmp/err.txt"
+status=$?
+set -e
+[ "$status" -eq 2 ] || fail "sweep --index -1 exited $status, expected 2"
+grep -q "expected a run index, 0 or more, got -1" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
 "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/s3" --collect -q || fail "sweep --collect"
 for f in runs.csv points.csv H.svg; do
   cmp -s "$tmp/s1/$f" "$tmp/s2/$f" || fail "$f differs between 1 and 2 jobs"

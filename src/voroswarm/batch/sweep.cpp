@@ -114,6 +114,8 @@ SweepPlan load_sweep(const std::string& path) {
     for (const auto& kv : set) {
       const std::string key = kv.first.as<std::string>();
       if (!scenario::is_scenario_key(key)) in.fail(kv.first, "set." + key, kNotAKey);
+      for (const std::string& earlier : plan.fixed_overrides)
+        if (earlier.compare(0, key.size() + 1, key + "=") == 0) in.fail(kv.first, "set." + key, "given twice");
       plan.fixed_overrides.push_back(key + "=" + flow_text(kv.second));
     }
   }
@@ -121,7 +123,11 @@ SweepPlan load_sweep(const std::string& path) {
     if (!grid.IsMap()) in.fail(grid, "grid", "expected a mapping of key: [values]");
     for (const auto& kv : grid) {
       SweepAxis axis{kv.first.as<std::string>(), {}};
+      if (axis.key == "seed")
+        in.fail(kv.first, "grid.seed", "the seeds are not a grid key: give them as seeds (a count or a list)");
       if (!scenario::is_scenario_key(axis.key)) in.fail(kv.first, "grid." + axis.key, kNotAKey);
+      for (const SweepAxis& other : plan.axes)
+        if (other.key == axis.key) in.fail(kv.first, "grid." + axis.key, "given twice");
       if (!kv.second.IsSequence() || kv.second.size() == 0)
         in.fail(kv.second, "grid." + axis.key, "expected a non-empty list of values");
       for (const auto& v : kv.second) axis.values.push_back(flow_text(v));

@@ -4,7 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -161,6 +163,12 @@ Key quadrotor_only(Key k) {
   return k;
 }
 
+Key spawned_only(Key k) {
+  k.applies = [](const Scenario& s) { return s.team.positions_W.empty(); };
+  k.applies_doc = "applies to a spawned team only, not with team.positions";
+  return k;
+}
+
 Key derived(Key k, std::function<void(Scenario&)> derive) {
   k.derive_default = std::move(derive);
   return k;
@@ -204,9 +212,10 @@ density::Gaussian read_gaussian(const YamlReader& in, const YAML::Node& n, const
   if (!n["mean"]) in.fail(n, key + ".mean", "missing");
   const Vec2 mean = in.point(n["mean"], key + ".mean");
   const double weight = n["weight"] ? in.non_negative(n["weight"], key + ".weight") : 1.0;
+  if (!std::isfinite(weight)) in.fail(n["weight"], key + ".weight", "expected a finite number >= 0, got " + YamlReader::shown(n["weight"]));
   const bool has_sigma = bool(n["sigma"]), has_cov = bool(n["covariance"]);
   if (has_sigma == has_cov) in.fail(n, key, "expected exactly one of 'sigma' and 'covariance'");
-  if (has_sigma) return density::Gaussian::isotropic(mean, in.positive(n["sigma"], key + ".sigma"), weight);
+  if (has_sigma) return density::Gaussian::isotropic(mean, in.finite_positive(n["sigma"], key + ".sigma"), weight);
   const YAML::Node c = n["covariance"];
   if (!c.IsSequence() || c.size() != 2) in.fail(c, key + ".covariance", "expected [[a, b], [b, c]]");
   Eigen::Matrix2d cov;
@@ -323,12 +332,12 @@ std::vector<Key> make_keys() {
                 if (!s.team.positions_W.empty()) s.team.count = static_cast<std::int32_t>(s.team.positions_W.size());
               }),
       positions_key(),
-      spawn_center_key(),
-      number("team.spawn.radius", kNonNegative, "m", "5", "spawned drones start uniformly in this disk ∩ Q",
-             [](Scenario& s) -> auto& { return s.team.spawn_radius_m; }),
-      number("team.spawn.min_separation", kNonNegative, "m", "0.5",
-             "each spawned drone at least this far from those placed before",
-             [](Scenario& s) -> auto& { return s.team.spawn_min_separation_m; }),
+      spawned_only(spawn_center_key()),
+      spawned_only(number("team.spawn.radius", kNonNegative, "m", "5", "spawned drones start uniformly in this disk ∩ Q",
+                          [](Scenario& s) -> auto& { return s.team.spawn_radius_m; })),
+      spawned_only(number("team.spawn.min_separation", kNonNegative, "m", "0.5",
+                          "each spawned drone at least this far from those placed before",
+                          [](Scenario& s) -> auto& { return s.team.spawn_min_separation_m; })),
       choice<coverage::ControlLaw>("controller.law", {"lloyd", "smooth"},
                          "Lloyd's u = k (C − p) (eq. 2.8) or the smooth gain (eqs. 4.1–4.2)",
                          [](Scenario& s) -> auto& { return s.controller.law.law; }),
@@ -431,6 +440,24 @@ std::vector<Key> make_keys() {
   return keys;
 }
 
+// Every position inside Q and no two the same; coincident pairs are neighbours in
+// lexicographic order, so this is O(n log n) for large teams.
+std::optional<std::string> positions_problem(const geometry::ConvexPolygon& q, const std::vector<Vec2>& p) {
+  auto at = [&](std::size_t i) {
+    return "[" + std::to_string(i) + "] = (" + format_number(p[i].x()) + ", " + format_number(p[i].y()) + ")";
+  };
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!q.contains(p[i])) return at(i) + " lies outside the domain";
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return p[a].x() != p[b].x() ? p[a].x() < p[b].x() : p[a].y() != p[b].y() ? p[a].y() < p[b].y() : a < b;
+  });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (p[order[k]] == p[order[k - 1]]) return at(order[k]) + " coincides with [" + std::to_string(order[k - 1]) + "]";
+  return std::nullopt;
+}
+
 // ---- checks across keys ----
 
 // `only_if`, when given, limits the rule to the scenarios where the rate is used.
@@ -458,6 +485,33 @@ std::vector<Rule> make_rules() {
              if (s.duration_s >= s.time_step_s) return std::nullopt;
              return "is shorter than one time_step";
            }},
+      Rule{"duration", "time_step", "the duration is a whole number of time steps",
+           [](const Scenario& s) -> std::optional<std::string> {
+             const double steps = s.duration_s / s.time_step_s;
+             if (std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps)) return std::nullopt;
+             return format_number(s.duration_s) + " s is not a whole number of time steps of " + format_number(s.time_step_s) +
+                    " s (" + format_number(steps) + ")";
+           }},
+      Rule{"team.positions", "team.count", "explicit start positions lie in the domain and are distinct",
+           [](const Scenario& s) -> std::optional<std::string> { return positions_problem(s.coverage.domain, s.team.positions_W); }},
+      Rule{"team.spawn.center", "", "the spawn centre lies in the domain",
+           [](const Scenario& s) -> std::optional<std::string> {
+             if (!s.team.positions_W.empty() || !s.team.spawn_center_W || s.coverage.domain.contains(*s.team.spawn_center_W))
+               return std::nullopt;
+             return "(" + format_number(s.team.spawn_center_W->x()) + ", " + format_number(s.team.spawn_center_W->y()) +
+                    ") lies outside the domain";
+           }},
+      Rule{"team.spawn.radius", "team.count", "a spawned team of two or more has room: a spawn radius > 0",
+           [](const Scenario& s) -> std::optional<std::string> {
+             if (!s.team.positions_W.empty() || s.team.count < 2 || s.team.spawn_radius_m > 0.0) return std::nullopt;
+             return "0 puts every drone on one point; give a radius > 0";
+           }},
+      Rule{"wind", "", "wind is given only for a vehicle model that feels it (quadrotor)",
+           [](const Scenario& s) -> std::optional<std::string> {
+             const bool windy = !s.wind.velocity_W.isZero() || s.wind.gust_std_m_s > 0.0;
+             if (!windy || s.vehicle.model == VehicleModel::quadrotor) return std::nullopt;
+             return "has no effect on single integrators (vehicle.model: single_integrator); set vehicle.model: quadrotor or leave wind out";
+           }},
       Rule{"duration", "vehicle.climb_rate", "with take-off, the duration leaves time for coverage between climb and descent",
            [](const Scenario& s) -> std::optional<std::string> {
              const agent::MissionPlan m = agent_config(s).mission;
@@ -474,8 +528,11 @@ std::vector<Rule> make_rules() {
            }},
       Rule{"density", "", "the density is not zero everywhere",
            [](const Scenario& s) -> std::optional<std::string> {
-             if (s.coverage.density.uniform_weight > 0.0 || !s.coverage.density.gaussians.empty()) return std::nullopt;
-             return "is zero everywhere";
+             const density::Density& d = s.coverage.density;
+             if (d.uniform_weight > 0.0) return std::nullopt;
+             for (const density::Gaussian& g : d.gaussians)
+               if (g.weight() > 0.0) return std::nullopt;
+             return d.gaussians.empty() ? std::string("is zero everywhere") : std::string("is zero everywhere: uniform 0 and every Gaussian of weight 0");
            }},
       divides_time_step(
           "vehicle.controller_rate", [](Scenario& s) -> auto& { return s.vehicle.controller_rate_hz; },

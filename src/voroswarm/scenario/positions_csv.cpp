@@ -16,6 +16,8 @@ std::vector<AgentPosition> parse_positions_csv(std::string_view text, const std:
   };
   std::vector<AgentPosition> agents;
   std::set<std::int32_t> seen;
+  // A UTF-8 byte-order mark (spreadsheets write one) is no part of the header.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   std::istringstream lines{std::string(text)};
   std::string line;
   std::size_t number = 0;

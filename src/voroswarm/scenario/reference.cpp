@@ -19,8 +19,9 @@ std::string scenario_reference_markdown() {
   std::string md =
       "# Scenario keys\n\n"
       "Every key a scenario file may hold, with its unit and default. Sections are YAML mappings;\n"
-      "`radio.range` is `range` inside `radio:`. A key left out takes its default, and so does a key\n"
-      "set to nothing (`~`). Unknown keys are errors. `voroswarm run --set key=value` sets any key or\n"
+      "`radio.range` is `range` inside `radio:`. A key left out takes its default; a key or section\n"
+      "given as nothing (`duration:`, `~`) is an error, as are unknown and repeated keys.\n"
+      "`voroswarm run --set key=value` sets any key or\n"
       "section; a section given as a mapping (`--set \"radio={range: 20, loss: 0.1}\"`) changes only\n"
       "the keys it names. The resolved scenario that `voroswarm run` writes lists every key that\n"
       "applies, defaults included, and reads back to the same run.\n\n"

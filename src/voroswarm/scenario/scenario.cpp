@@ -64,7 +64,9 @@ void validate_section(const std::string& prefix, Section Scenario::*member, cons
 void CoverageScenario::validate() const {
   validate_section("sensing", &Scenario::coverage, *this);
   validate_section("density", &Scenario::coverage, *this);
-  if (density.uniform_weight == 0.0 && density.gaussians.empty()) throw ScenarioError("density: is zero everywhere");
+  const bool some_mass = density.uniform_weight > 0.0 ||
+                         std::any_of(density.gaussians.begin(), density.gaussians.end(), [](const density::Gaussian& g) { return g.weight() > 0.0; });
+  if (!some_mass) throw ScenarioError("density: is zero everywhere");
 }
 void TeamConfig::validate() const { validate_section("team", &Scenario::team, *this); }
 void ControllerConfig::validate() const { validate_section("controller", &Scenario::controller, *this); }

@@ -52,9 +52,16 @@ bool left_out(const YAML::Node& n) { return !n.IsDefined() || n.IsNull() || (n.I
 
 void check_section(const YamlReader& in, const YAML::Node& map, const std::string& section) {
   if (!map.IsMap()) in.fail(map, section.empty() ? "(top level)" : section, "expected a mapping, got " + YamlReader::shown(map));
+  std::vector<std::pair<std::string, int>> seen;  // name, line
   for (const auto& entry : map) {
     const std::string name = entry.first.as<std::string>();
     const std::string path = section.empty() ? name : section + "." + name;
+    for (const auto& [other, line] : seen)
+      if (other == name) in.fail(entry.first, path, "given twice (first at line " + std::to_string(line + 1) + ")");
+    seen.emplace_back(name, entry.first.Mark().line);
+    const bool known = is_key(path) || is_section(path);
+    if (known && entry.second.IsNull())
+      in.fail(entry.first, path, "expected a value, got nothing (leave the key out for its default)");
     if (is_key(path)) continue;
     if (is_section(path)) {
       if (!left_out(entry.second)) check_section(in, entry.second, path);

@@ -4,18 +4,24 @@
 #include <limits>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::scenario {
 
 YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name) {
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(std::string(yaml_text));
+    documents = YAML::LoadAll(std::string(yaml_text));
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
+  // A second document would be ignored without a word: refuse it where it starts.
+  if (documents.size() > 1)
+    throw ScenarioError(source_name + ":" + std::to_string(documents[1].Mark().line + 1) +
+                        ": a second YAML document; a scenario file holds one");
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
   if (!root.IsMap()) YamlReader(source_name).fail(root, "(top level)", "expected a mapping of scenario keys");
   return root;
 }
@@ -85,6 +91,10 @@ void YamlReader::fail(const YAML::Node& at, const std::string& key, const std::s
   for (const Override& o : overrides_) {
     const bool under = key == o.key || (key.size() > o.key.size() && key.compare(0, o.key.size(), o.key) == 0 &&
                                         (key[o.key.size()] == '.' || key[o.key.size()] == '['));
+    // An override also made every section on its way: an unknown one is its doing.
+    const bool made = o.key.size() > key.size() && o.key.compare(0, key.size(), key) == 0 && o.key[key.size()] == '.';
+    if (made && !at.IsDefined()) blamed = &o;
+    if (made && at.IsDefined() && at.Mark().line < 0) blamed = &o;
     if (under) blamed = &o;
   }
   if (blamed) {

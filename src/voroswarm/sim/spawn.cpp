@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <numbers>
 #include <sstream>
 
@@ -28,34 +27,32 @@ Vec2 area_centroid(const geometry::ConvexPolygon& q) {
   return sum / (3.0 * twice_area);
 }
 
-std::vector<Vec2> checked_explicit(const scenario::Scenario& s) {
-  const auto& p = s.team.positions_W;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!s.coverage.domain.contains(p[i]))
-      throw scenario::ScenarioError("team.positions[" + std::to_string(i) + "]: " + shown(p[i]) + " lies outside the domain");
-  // Coincident pairs are neighbours in lexicographic order: O(n log n) for large teams.
-  std::vector<std::size_t> order(p.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  auto before = [&](std::size_t a, std::size_t b) {
-    return p[a].x() != p[b].x() ? p[a].x() < p[b].x() : p[a].y() != p[b].y() ? p[a].y() < p[b].y() : a < b;
-  };
-  std::sort(order.begin(), order.end(), before);
-  for (std::size_t k = 1; k < order.size(); ++k)
-    if (p[order[k]] == p[order[k - 1]])
-      throw scenario::ScenarioError("team.positions[" + std::to_string(order[k]) + "]: " + shown(p[order[k]]) +
-                          " coincides with team.positions[" + std::to_string(order[k - 1]) + "]");
-  return p;
+// Uniform in the disk: radius ∝ sqrt(u) gives equal density per area.
+Vec2 in_disk(RandomStream& random, const Vec2& center, double radius) {
+  const double rho = radius * std::sqrt(random.uniform()), angle = 2.0 * std::numbers::pi * random.uniform();
+  return center + rho * Vec2(std::cos(angle), std::sin(angle));
+}
+
+Vec2 in_box(RandomStream& random, const Vec2& lo, const Vec2& size) {
+  const double x = random.uniform();  // one draw per statement: the order is fixed
+  const double y = random.uniform();
+  return lo + Vec2(x * size.x(), y * size.y());
 }
 
 }  // namespace
 
 std::vector<Vec2> initial_positions(const scenario::Scenario& s) {
-  if (!s.team.positions_W.empty()) return checked_explicit(s);
+  if (!s.team.positions_W.empty()) return s.team.positions_W;  // in Q and distinct: scenario::validate
   const geometry::ConvexPolygon& domain = s.coverage.domain;
-  const Vec2 center = s.team.spawn_center_W.value_or(area_centroid(domain));
-  if (!domain.contains(center)) throw scenario::ScenarioError("team.spawn.center: " + shown(center) + " lies outside the domain");
+  const Vec2 center = s.team.spawn_center_W.value_or(area_centroid(domain));  // in Q: scenario::validate
   const double radius = s.team.spawn_radius_m, separation_sq = std::pow(s.team.spawn_min_separation_m, 2);
   RandomStream random(s.seed, RandomPurpose::spawn);
+  // A disk much larger than Q is sampled through Q's box instead: uniform on disk ∩ Q either
+  // way, but without drawing mostly outside Q.
+  Vec2 box_lo = domain.vertex(0), box_hi = domain.vertex(0);
+  for (const Vec2& v : domain.vertices()) box_lo = box_lo.cwiseMin(v), box_hi = box_hi.cwiseMax(v);
+  const Vec2 box = box_hi - box_lo;
+  const bool huge = std::numbers::pi * radius * radius > 16.0 * box.x() * box.y();
   std::vector<Vec2> placed;
   placed.reserve(s.team.count);
   // Generous for any packing a disk can hold; a hopeless request fails in well under a second.
@@ -68,10 +65,8 @@ std::vector<Vec2> initial_positions(const scenario::Scenario& s) {
           << " inside the domain; enlarge team.spawn.radius or lower team.spawn.min_separation";
       throw scenario::ScenarioError(out.str());
     }
-    // Uniform in the disk: radius ∝ sqrt(u) gives equal density per area.
-    const double rho = radius * std::sqrt(random.uniform()), angle = 2.0 * std::numbers::pi * random.uniform();
-    const Vec2 q = center + rho * Vec2(std::cos(angle), std::sin(angle));
-    if (!domain.contains(q)) continue;
+    const Vec2 q = huge ? in_box(random, box_lo, box) : in_disk(random, center, radius);
+    if (!domain.contains(q) || (huge && (q - center).squaredNorm() > radius * radius)) continue;
     bool clear = true;
     for (const Vec2& other : placed) clear = clear && (q - other).squaredNorm() >= separation_sq;
     if (clear) placed.push_back(q);

@@ -173,6 +173,11 @@ TEST(Sweep, AMisspelledKeyInSetOrGridIsAnErrorNamingIt) {
   // A section set as a mapping is checked key by key when the grid points are parsed.
   EXPECT_NE(error("set: {radio: {rnage: 3}}\n").find("radio.rnage: unknown key"), std::string::npos);
   EXPECT_EQ(error("set: {radio: {range: 3}}\ngrid: {sensing.range: [10]}\n"), "");
+  // A key twice, or the seed as a grid key, would make columns that mean nothing.
+  EXPECT_EQ(error("grid:\n  sensing.range: [10]\n  sensing.range: [20]\n"),
+            (dir.path / "sweep.yaml").string() + ":4: grid.sensing.range: given twice");
+  EXPECT_EQ(error("set: {radio.range: 3, radio.range: 4}\n"), (dir.path / "sweep.yaml").string() + ":2: set.radio.range: given twice");
+  EXPECT_NE(error("grid: {seed: [1, 2]}\n").find("grid.seed: the seeds are not a grid key"), std::string::npos);
 }
 
 TEST(RunStats, ConvergenceTimeAndMeansFromAKnownCurve) {

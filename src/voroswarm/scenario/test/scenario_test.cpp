@@ -99,7 +99,6 @@ domain: {square: 50}
 team:
   count: 2
   positions: [[20, 20], [22, 21]]
-  spawn: {center: [25, 25], radius: 5, min_separation: 0.5}
 controller: {law: lloyd, gain: 1.0, max_speed: 2.0}
 radio: {range: 50, rate: 10, latency: 0.0, loss: 0.0}
 noise: {position: 1.0}
@@ -113,7 +112,6 @@ TEST(SimulationScenario, ReadsEveryGivenKeyAndDefaultsTheRest) {
   EXPECT_EQ(s.coverage.domain.area(), 2500.0);
   EXPECT_EQ(s.team.count, 2);
   EXPECT_EQ(s.team.positions_W[1], Vec2(22, 21));
-  EXPECT_EQ(*s.team.spawn_center_W, Vec2(25, 25));
   EXPECT_EQ(s.controller.law.max_speed, 2.0);
   EXPECT_EQ(s.radio.range_m, 50.0);
   EXPECT_EQ(s.noise.position_m, 1.0);
@@ -142,7 +140,7 @@ TEST(SimulationScenario, ErrorsBlameTheFileLineOrTheOverride) {
   EXPECT_NE(scenario_error(kFullScenario, {"radio.rnage=3"}).find("--set radio.rnage=3: radio.rnage: unknown key"),
             std::string::npos);
   EXPECT_EQ(scenario_error(std::string(kFullScenario) + "time_step: 0.03\n"),
-            "s.yaml:13: controller.rate: a period of 1/10 s is not a whole number of time steps of 0.03 s");
+            "s.yaml:12: controller.rate: a period of 1/10 s is not a whole number of time steps of 0.03 s");
   EXPECT_NE(scenario_error(kFullScenario, {"team.count=5"}).find("team.count: 5 disagrees with the 2 team.positions given"),
             std::string::npos);
   EXPECT_NE(scenario_error(kFullScenario, {"radio.loss=1.5"}).find("expected a probability in [0, 1]"), std::string::npos);
@@ -204,7 +202,7 @@ namespace voroswarm::scenario {
 namespace {
 
 TEST(SimulationScenario, ASectionSetAsAMappingChangesOnlyTheKeysItNames) {
-  const std::string file = std::string(kFullScenario) + "wind: {velocity: [1, 2, 0], gust_time_constant: 3}\n";
+  const std::string file = std::string(kFullScenario) + "vehicle: {model: quadrotor}\nwind: {velocity: [1, 2, 0], gust_time_constant: 3}\n";
   const Scenario s =
       parse_scenario(file, "s.yaml", std::vector<std::string>{"radio={range: 20, loss: 0.1}", "wind={gust_std: 0.5}"});
   EXPECT_EQ(s.radio.range_m, 20.0);
@@ -291,20 +289,54 @@ TEST(SimulationScenario, WarnsOfALloydStepThatCannotConverge) {
                   .empty());
 }
 
+// What a file or an override gives but cannot mean: each an error at its line (or override).
+TEST(SimulationScenario, InputThatWouldBeIgnoredOrGuessedIsRefusedWhereItIs) {
+  const std::string q = "domain: {square: 50}\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {q + "duration:\n", "s.yaml:2: duration: expected a value, got nothing (leave the key out for its default)"},
+      {q + "sensing: {range: }\n", "s.yaml:2: sensing.range: expected a value, got nothing (leave the key out for its default)"},
+      {q + "duration: 5\nduration: 6\n", "s.yaml:3: duration: given twice (first at line 2)"},
+      {q + "density: {gaussians: [{mean: [1, 1], sigma: .inf}]}\n",
+       "s.yaml:2: density.gaussians[0].sigma: expected a finite number > 0, got '.inf'"},
+      {q + "density: {uniform: 0, gaussians: [{mean: [1, 1], sigma: 1, weight: 0}]}\n",
+       "s.yaml:2: density: is zero everywhere: uniform 0 and every Gaussian of weight 0"},
+      {q + "wind: {velocity: [1, 0, 0]}\n",
+       "s.yaml:2: wind: has no effect on single integrators (vehicle.model: single_integrator); set vehicle.model: quadrotor or "
+       "leave wind out"},
+      {q + "team: {positions: [[1, 1], [2, 2]], spawn: {radius: 3}}\n",
+       "s.yaml:2: team.spawn.radius: applies to a spawned team only, not with team.positions"},
+      {q + "duration: 5\n---\nduration: 6\n", "s.yaml:4: a second YAML document; a scenario file holds one"},
+      {q + "duration: 5.005\n", "s.yaml:2: duration: 5.005 s is not a whole number of time steps of 0.01 s (500.5)"},
+  };
+  for (const auto& [yaml, message] : cases) EXPECT_EQ(scenario_error(yaml), message) << yaml;
+  EXPECT_EQ(scenario_error(q, {"foo.bar=1"}).substr(0, 32), "--set foo.bar=1: foo: unknown ke");
+  EXPECT_EQ(scenario_error(q, {"duration="}), "--set duration=: duration: expected a value, got nothing (leave the key out for its default)");
+  EXPECT_EQ(scenario_error(q, {"team="}), "--set team=: team: expected a value, got nothing (leave the key out for its default)");
+}
+
+TEST(PositionsCsv, AByteOrderMarkIsNoPartOfTheHeader) {
+  const std::vector<AgentPosition> p = parse_positions_csv("\xEF\xBB\xBFid,x,y\n0,1,2\n", "p.csv");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].p_W, Vec2(1, 2));
+}
+
 TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenarioHolds) {
   std::ifstream file(std::string(VOROSWARM_SOURCE_DIR) + "/docs/scenario.md", std::ios::binary);
   ASSERT_TRUE(file) << "docs/scenario.md is missing";
   std::ostringstream text;
   text << file.rdbuf();
   EXPECT_EQ(text.str(), scenario_reference_markdown()) << "regenerate it: build/release/apps/voroswarm keys > docs/scenario.md";
-  // A quadrotor facing a point with a spawn centre and a name writes every key there is.
+  // A spawned quadrotor team facing a point, with a spawn centre and a name, writes every key
+  // there is but team.positions, which excludes team.spawn.
   const Scenario s = parse_scenario(std::string(kFullScenario) + "description: d\n", "s.yaml", std::vector<std::string>{
-      "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}"});
+      "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}", "team={count: 2, spawn: {center: [25, 25]}}",
+      "team.positions=[]"});
   std::vector<std::string> paths;
   leaf_paths(YAML::Load(to_yaml(s)), "", paths);
   std::size_t rows = 0;  // the reference's table rows, one per key
   for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
-  EXPECT_EQ(paths.size(), rows);
+  EXPECT_EQ(paths.size() + 1, rows);
+  EXPECT_EQ(std::count(paths.begin(), paths.end(), "team.positions"), 0);
   EXPECT_EQ(rows, 61u);  // 8 at the top level, 53 in the sections (counted by hand in docs/scenario.md)
   for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
     const std::string key = path == "domain.polygon" ? "domain" : path;

@@ -11,9 +11,10 @@ scenario::Scenario square_scenario(const std::string& team_yaml, std::uint64_t s
   return s;
 }
 
-std::string error_of(const scenario::Scenario& s) {
+// The error of reading the team and placing it, whichever finds it.
+std::string error_of(const std::string& team_yaml) {
   try {
-    initial_positions(s);
+    initial_positions(square_scenario(team_yaml));
   } catch (const scenario::ScenarioError& e) {
     return e.what();
   }
@@ -42,13 +43,22 @@ TEST(Spawn, IsAFunctionOfTheSeed) {
 
 TEST(Spawn, RefusesWhatCannotBeDone) {
   // 60 agents 1 m apart need about 52 m² at the densest packing; a disk of radius 2 has 12.6.
-  EXPECT_NE(error_of(square_scenario("{count: 60, spawn: {radius: 2, min_separation: 1}}"))
-                .find("team.spawn: could place only"), std::string::npos);
-  EXPECT_EQ(error_of(square_scenario("{count: 3, spawn: {center: [60, 5]}}")),
-            "team.spawn.center: (60, 5) lies outside the domain");
-  EXPECT_EQ(error_of(square_scenario("{positions: [[1, 1], [51, 2]]}")), "team.positions[1]: (51, 2) lies outside the domain");
-  EXPECT_EQ(error_of(square_scenario("{positions: [[1, 1], [3, 2], [1, 1]]}")),
-            "team.positions[2]: (1, 1) coincides with team.positions[0]");
+  EXPECT_NE(error_of("{count: 60, spawn: {radius: 2, min_separation: 1}}").find("team.spawn: could place only"), std::string::npos);
+  // What the file alone shows to be impossible is found when it is read, at its line.
+  EXPECT_EQ(error_of("{count: 3, spawn: {center: [60, 5]}}"), "s.yaml:2: team.spawn.center: (60, 5) lies outside the domain");
+  EXPECT_EQ(error_of("{positions: [[1, 1], [51, 2]]}"), "s.yaml:2: team.positions: [1] = (51, 2) lies outside the domain");
+  EXPECT_EQ(error_of("{positions: [[1, 1], [3, 2], [1, 1]]}"), "s.yaml:2: team.positions: [2] = (1, 1) coincides with [0]");
+  EXPECT_EQ(error_of("{count: 3, spawn: {radius: 0, min_separation: 0}}"),
+            "s.yaml:2: team.spawn.radius: 0 puts every drone on one point; give a radius > 0");
+}
+
+// A disk far larger than Q still places the team quickly, uniformly over Q.
+TEST(Spawn, AHugeDiskPlacesTheTeamAllOverTheDomain) {
+  const std::vector<Vec2> p = initial_positions(square_scenario("{count: 200, spawn: {radius: 1e12, min_separation: 0.5}}"));
+  ASSERT_EQ(p.size(), 200u);
+  int left = 0;
+  for (const Vec2& q : p) left += q.x() < 25.0;
+  EXPECT_NEAR(left, 100, 30);  // binomial(200, 1/2): within 4 standard deviations
 }
 
 }  // namespace
