@@ -53,6 +53,20 @@ void ClipPolygon::reset(const ConvexPolygon& domain, const Vec2& centre_W, doubl
   measure_farthest();
 }
 
+namespace {
+
+// A pseudo-random direction that depends only on the id (splitmix64 of it).
+Vec2 id_direction(std::int32_t id) {
+  std::uint64_t z = static_cast<std::uint64_t>(id) + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  const double angle = static_cast<double>(z >> 11) * (2.0 * std::numbers::pi / 9007199254740992.0);
+  return Vec2(std::cos(angle), std::sin(angle));
+}
+
+}  // namespace
+
 bool ClipPolygon::clip_bisector(std::int32_t self_id, const Vec2& p_self, std::int32_t other_id,
                                 const Vec2& p_other) {
   const Vec2 towards_other = p_other - p_self;
@@ -60,15 +74,17 @@ bool ClipPolygon::clip_bisector(std::int32_t self_id, const Vec2& p_self, std::i
     // Bisector half-plane (q − m)·(p_j − p_i) <= 0 with m the midpoint (eq. 2.1).
     return clip_half_plane(towards_other, towards_other.dot(0.5 * (p_self + p_other)), other_id);
   }
-  // Coincident agents: a deterministic pseudo-random direction shared by both (it depends only on
-  // the unordered id pair), oriented from the lower id to the higher.
-  const auto lo = static_cast<std::uint64_t>(std::min(self_id, other_id));
-  const auto hi = static_cast<std::uint64_t>(std::max(self_id, other_id));
-  const std::uint64_t hash = (lo * 0x9E3779B97F4A7C15ull) ^ (hi + 0x632BE59BD9B4E019ull + (lo << 6));
-  const double angle = static_cast<double>(hash % 1000003ull) * (2.0 * std::numbers::pi / 1000003.0);
-  Vec2 direction(std::cos(angle), std::sin(angle));
-  if (self_id > other_id) direction = -direction;
-  return clip_half_plane(direction, direction.dot(p_self), other_id);
+  // Coincident agents have no bisector. Each id has a direction a(id) on the unit circle, and of
+  // two coincident agents i keeps {q : (q − p)·(a_j − a_i) <= 0}. In every direction u the
+  // winner is then the agent with the largest u·a, so any number of coincident agents tile the
+  // plane around their point in wedges, the normal cones of the a's (pairwise rules that are
+  // not of this form leave gaps for three or more).
+  Vec2 normal = id_direction(other_id) - id_direction(self_id);
+  if (normal.squaredNorm() < 1e-24) {  // two ids on one direction: order them by id instead
+    normal = Vec2(std::cos(0.5), std::sin(0.5));
+    if (self_id > other_id) normal = -normal;
+  }
+  return clip_half_plane(normal, normal.dot(p_self), other_id);
 }
 
 bool ClipPolygon::clip_half_plane(const Vec2& normal, double offset, std::int32_t label) {

@@ -236,6 +236,28 @@ TEST(TeamCells, PartitionTheDomainWhenUnlimited) {
   }
 }
 
+// k agents on one point, for k up to 8, among others: the unlimited cells still tile Q (the
+// areas, by the shoelace formula, sum to |Q|), and each of the coincident agents keeps a wedge.
+TEST(TeamCells, CoincidentAgentsTileTheirCellInWedges) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
+  for (int k = 2; k <= 8; ++k) {
+    std::vector<Vec2> team(static_cast<std::size_t>(k), Vec2(10, 10));
+    team.push_back(Vec2(30, 30));
+    team.push_back(Vec2(40, 12));
+    std::vector<Cell> cells;
+    build_team_cells(q, team, kUnlimitedRange, cells);
+    double total = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const std::vector<Vec2>& v = cells[i].vertices_W;
+      double twice = 0;
+      for (std::size_t a = 0; a < v.size(); ++a) twice += cross(v[a], v[(a + 1) % v.size()]);
+      if (i < static_cast<std::size_t>(k)) EXPECT_GT(0.5 * twice, 0.0) << "k = " << k << ", agent " << i;
+      total += 0.5 * twice;
+    }
+    EXPECT_NEAR(total, 2500.0, 2500.0 * 1e-12) << "k = " << k;
+  }
+}
+
 // G_LD ⊆ G_D, and G_LD(R) grows to G_D as R grows (thesis 2.1.1).
 TEST(SpatialGrid, RefusesNonFinitePointsAndClampsFarQueries) {
   const std::vector<Vec2> good = {Vec2(0, 0), Vec2(1, 2), Vec2(3, 1)};
