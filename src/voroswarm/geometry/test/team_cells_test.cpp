@@ -251,7 +251,9 @@ TEST(TeamCells, CoincidentAgentsTileTheirCellInWedges) {
       const std::vector<Vec2>& v = cells[i].vertices_W;
       double twice = 0;
       for (std::size_t a = 0; a < v.size(); ++a) twice += cross(v[a], v[(a + 1) % v.size()]);
-      if (i < static_cast<std::size_t>(k)) EXPECT_GT(0.5 * twice, 0.0) << "k = " << k << ", agent " << i;
+      if (i < static_cast<std::size_t>(k)) {
+        EXPECT_GT(0.5 * twice, 0.0) << "k = " << k << ", agent " << i;
+      }
       total += 0.5 * twice;
     }
     EXPECT_NEAR(total, 2500.0, 2500.0 * 1e-12) << "k = " << k;
