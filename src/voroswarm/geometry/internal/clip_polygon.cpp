@@ -247,7 +247,11 @@ void ClipPolygon::emit_intersection_with_disk(const Vec2& c, double r, Cell& cel
       const double qa = d.squaredNorm();
       const double qb = f.dot(d);
       const double qc = f.squaredNorm() - r_sq;
-      const double raw_disc = qb * qb - qa * qc;
+      // qb² − qa·qc cancels when the disk is tiny against its distance to the edge's start (an
+      // agent on an edge with r = 1e-7 of a 50 m domain lost its half disk). Lagrange's identity
+      // gives the same value as qa·r² − (d × f)², free of that cancellation; it is used where
+      // the first form would have lost more than a millionth.
+      const double raw_disc = qa * r_sq < 1e-6 * qb * qb ? qa * r_sq - cross(d, f) * cross(d, f) : qb * qb - qa * qc;
       const double disc = std::max(raw_disc, 0.0);
       const double root = -(qb + std::copysign(std::sqrt(disc), qb));
       // The roots are qc/root and root/qa, the larger being root/qa when qb < 0 (then root > 0):

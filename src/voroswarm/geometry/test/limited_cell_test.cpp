@@ -181,6 +181,34 @@ TEST(LimitedCell, AgentsOnTheBoundaryAndAtCornersHaveValidCells) {
   }
 }
 
+// Area of a limited cell: the polygon through its vertices plus a circular segment
+// (r²/2)(θ − sin θ) for each arc of sweep θ.
+double cell_area(const Cell& cell) {
+  if (cell.full_disk) return std::numbers::pi * cell.radius_m * cell.radius_m;
+  double twice = 0, segments = 0;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    twice += cross(cell.piece_start(k) - cell.center_W, cell.piece_end(k) - cell.center_W);
+    if (cell.is_arc(k)) {
+      const double theta = arc_sweep(cell, k);
+      segments += 0.5 * cell.radius_m * cell.radius_m * (theta - std::sin(theta));
+    }
+  }
+  return 0.5 * twice + segments;
+}
+
+// An agent on an edge of a 50 m square keeps half its disk and one on a corner a quarter, down
+// to ranges far below the domain's size (the chord's discriminant must not cancel away).
+TEST(LimitedCell, TinyRangesOnAnEdgeOrACornerKeepTheirHalfOrQuarterDisk) {
+  const auto q = ConvexPolygon::rectangle(0, 0, 50, 50);
+  const std::vector<Vec2> team = {{0, 25}, {0, 0}, {25, 25}};
+  for (const double r : {1e-3, 1e-6, 1e-7, 1e-9}) {
+    const double disk = std::numbers::pi * r * r;
+    EXPECT_NEAR(cell_area(cell_of(q, team, 0, r)) / disk, 0.5, 1e-9) << "edge, r = " << r;
+    EXPECT_NEAR(cell_area(cell_of(q, team, 1, r)) / disk, 0.25, 1e-9) << "corner, r = " << r;
+    EXPECT_NEAR(cell_area(cell_of(q, team, 2, r)) / disk, 1.0, 1e-9) << "inside, r = " << r;
+  }
+}
+
 // A domain of 200 vertices (beyond the 64 of the clipper's one-run path, so its edge-by-edge path
 // runs): the unlimited cells partition it, and each agrees with the definition.
 TEST(LimitedCell, CellsOfAManySidedDomainPartitionIt) {
