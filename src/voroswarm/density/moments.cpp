@@ -1,5 +1,7 @@
 #include "voroswarm/density/moments.hpp"
 
+#include <algorithm>
+
 #include "voroswarm/density/internal/gaussian_moments.hpp"
 #include "voroswarm/density/internal/taylor_moments.hpp"
 
@@ -28,7 +30,30 @@ CellMoments cell_moments(const geometry::Cell& cell, const Density& density, boo
   return density_and_area_moments(cell, density, with_polar).density;
 }
 
+namespace {
+
+// A cell without arcs far from its centre: the agent is outside Q, beyond its own cell. The fans
+// from the centre then cancel (a 1e-9 m square seen from 1 m away summed to 0, or to 1e4 times
+// its area); a vertex of the cell is as valid an origin and keeps them exact. The centre matters
+// for arcs only.
+bool far_from_its_centre(const geometry::Cell& cell) {
+  if (cell.full_disk || cell.vertices_W.empty()) return false;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k)
+    if (cell.is_arc(k)) return false;
+  const Vec2& v0 = cell.vertices_W[0];
+  double extent_sq = 0.0;
+  for (const Vec2& v : cell.vertices_W) extent_sq = std::max(extent_sq, (v - v0).squaredNorm());
+  return (cell.center_W - v0).squaredNorm() > 64.0 * extent_sq;
+}
+
+}  // namespace
+
 DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Density& density, bool with_polar) {
+  if (far_from_its_centre(cell)) {
+    geometry::Cell near = cell;
+    near.center_W = cell.vertices_W[0];
+    return density_and_area_moments(near, density, with_polar);
+  }
   if (density.gaussians.empty() || cell.empty()) {
     DensityAndArea out{.density = {}, .area = uniform_moments(cell)};
     out.density = out.area;

@@ -51,6 +51,28 @@ void expect_moments_near(const CellMoments& got, const CellMoments& ref, double 
   EXPECT_LE(std::abs(got.second - ref.second), rel * ref.second) << what << " polar " << got.second << " vs " << ref.second;
 }
 
+// An agent far outside a tiny domain: its unlimited cell is the whole 1e-9 m square, seen from
+// 1 m away. Its moments are those of the square (closed form: area a², centroid the centre,
+// polar moment about the agent a² |c − p|² + a⁴/6), uniform and with a Gaussian on it.
+TEST(CellMoments, ACellFarFromItsAgentKeepsItsMoments) {
+  const double a = 1e-9;
+  const std::vector<Vec2> square = {{0, 0}, {a, 0}, {a, a}, {0, a}};
+  const geometry::Cell cell = make_cell(square, {{1.0, 1.0}, {-3.0, 2.0}}, geometry::kUnlimitedRange, 1.0);
+  ASSERT_FALSE(cell.empty());
+  const Vec2 c(0.5 * a, 0.5 * a), p(1.0, 1.0);
+  const CellMoments m = cell_moments(cell, Density::uniform(), true);
+  EXPECT_NEAR(m.mass, a * a, 1e-12 * a * a);
+  EXPECT_LE((m.centroid_W() - c).norm(), 1e-12 * a);
+  const double polar = a * a * (c - p).squaredNorm() + a * a * a * a / 6.0;
+  EXPECT_NEAR(m.polar_moment_about(p), polar, 1e-12 * polar);
+  Density peaked;
+  peaked.uniform_weight = 0.0;
+  peaked.gaussians.push_back(Gaussian::isotropic(c, 10.0 * a, 1.0));  // nearly flat over the square
+  const CellMoments g = cell_moments(cell, peaked, true);
+  EXPECT_NEAR(g.mass, a * a * std::exp(-0.5 * 0.0), 0.01 * a * a);  // φ within 0.5 % of 1 on the square
+  EXPECT_LE((g.centroid_W() - c).norm(), 1e-6 * a);                   // symmetric about the centre
+}
+
 TEST(UniformMoments, ClosedFormsOfSquareDiskAndSector) {
   const std::vector<Vec2> square = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const geometry::Cell sq = make_cell(square, {{0, 0}}, geometry::kUnlimitedRange, 1.0);
