@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: warnings-as-errors release build and the address+undefined sanitizer
-# build, each running every GoogleTest suite through ctest, then a smoke run of the CLI.
+# build, each running every GoogleTest suite through ctest, then a smoke run of the CLI and a
+# short run of each libFuzzer harness (scripts/fuzz.sh).
 # Run scripts/setup.sh once before (it installs the dependencies).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,4 +17,5 @@ done
 
 echo "== CLI smoke test"
 ./tests/cli_smoke_test.sh build/release/apps/voroswarm
+./scripts/fuzz.sh 10
 echo "all tests passed"

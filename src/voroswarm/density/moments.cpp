@@ -21,6 +21,16 @@ CellMoments& CellMoments::operator*=(double weight) {
   return *this;
 }
 
+Vec2 moments_origin(const geometry::Cell& cell) {
+  if (cell.full_disk || cell.vertices_W.empty()) return cell.center_W;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k)
+    if (cell.is_arc(k)) return cell.center_W;
+  const Vec2& v0 = cell.vertices_W[0];
+  double extent_sq = 0.0;
+  for (const Vec2& v : cell.vertices_W) extent_sq = std::max(extent_sq, (v - v0).squaredNorm());
+  return (cell.center_W - v0).squaredNorm() > 64.0 * extent_sq ? v0 : cell.center_W;
+}
+
 double CellMoments::polar_moment_about(const Vec2& z_W) const {
   const Vec2 shift = z_W - origin_W;
   return second - 2.0 * shift.dot(first) + shift.squaredNorm() * mass;
@@ -30,26 +40,8 @@ CellMoments cell_moments(const geometry::Cell& cell, const Density& density, boo
   return density_and_area_moments(cell, density, with_polar).density;
 }
 
-namespace {
-
-// A cell without arcs far from its centre: the agent is outside Q, beyond its own cell. The fans
-// from the centre then cancel (a 1e-9 m square seen from 1 m away summed to 0, or to 1e4 times
-// its area); a vertex of the cell is as valid an origin and keeps them exact. The centre matters
-// for arcs only.
-bool far_from_its_centre(const geometry::Cell& cell) {
-  if (cell.full_disk || cell.vertices_W.empty()) return false;
-  for (std::size_t k = 0; k < cell.piece_count(); ++k)
-    if (cell.is_arc(k)) return false;
-  const Vec2& v0 = cell.vertices_W[0];
-  double extent_sq = 0.0;
-  for (const Vec2& v : cell.vertices_W) extent_sq = std::max(extent_sq, (v - v0).squaredNorm());
-  return (cell.center_W - v0).squaredNorm() > 64.0 * extent_sq;
-}
-
-}  // namespace
-
 DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Density& density, bool with_polar) {
-  if (far_from_its_centre(cell)) {
+  if (moments_origin(cell) != cell.center_W) {  // the other paths fan from the centre: give them a near one
     geometry::Cell near = cell;
     near.center_W = cell.vertices_W[0];
     return density_and_area_moments(near, density, with_polar);

@@ -24,6 +24,11 @@ struct CellMoments {
   double polar_moment_about(const Vec2& z_W) const;
 };
 
+/// Where a cell's moments are taken: its centre, or for a cell without arcs whose centre is far
+/// from it (more than 8 of its extents: an agent outside Q, beyond its own cell) its first
+/// vertex, since fans from a far centre cancel (a 1e-9 m square seen from 1 m summed to 0).
+Vec2 moments_origin(const geometry::Cell& cell);
+
 /// φ ≡ weight over the cell, in closed form.
 CellMoments uniform_moments(const geometry::Cell& cell, double weight = 1.0);
 /// One Gaussian component over the cell (edges exact with erf and Owen's T, arcs by adaptive

@@ -10,7 +10,9 @@ namespace voroswarm::density {
 
 CellMoments uniform_moments(const geometry::Cell& cell, double weight) {
   CellMoments m;
-  m.origin_W = cell.center_W;
+  // The fan may start anywhere for a cell without arcs: from a vertex when the centre is far
+  // (moments_origin), where fans from the centre would cancel.
+  m.origin_W = moments_origin(cell);
   if (cell.full_disk) {
     const double r2 = cell.radius_m * cell.radius_m;
     m.mass = weight * std::numbers::pi * r2;
@@ -19,8 +21,8 @@ CellMoments uniform_moments(const geometry::Cell& cell, double weight) {
   }
   if (cell.empty()) return m;
   for (std::size_t k = 0; k < cell.piece_count(); ++k) {
-    const Vec2 a = cell.piece_start(k) - cell.center_W;
-    const Vec2 b = cell.piece_end(k) - cell.center_W;
+    const Vec2 a = cell.piece_start(k) - m.origin_W;
+    const Vec2 b = cell.piece_end(k) - m.origin_W;
     if (cell.is_arc(k)) {
       const double r2 = cell.radius_m * cell.radius_m;
       const double sweep = geometry::arc_sweep(cell, k);

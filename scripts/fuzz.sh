@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (the fuzz preset: clang, address + undefined) and runs each for
+# SECONDS (default 10) on its committed corpus and regression inputs. A crash, a sanitizer report
+# or a broken property fails, with the input that did it. Long runs: fuzz/README.md.
+#   scripts/fuzz.sh [SECONDS] [HARNESS ...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-10}
+shift || true
+harnesses=("$@")
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(positions cells sim_tick)
+targets=()
+for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
+cmake --preset fuzz > /dev/null
+cmake --build --preset fuzz -j "$(nproc)" --target "${targets[@]}"
+for h in "${harnesses[@]}"; do
+  work=$(mktemp -d)
+  echo "== fuzz $h: ${seconds} s"
+  if ! ASAN_OPTIONS=quarantine_size_mb=16 "build/fuzz/fuzz/fuzz_$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -artifact_prefix="$work/" "$work" "fuzz/corpus/$h" "fuzz/regressions/$h" > "$work/log" 2>&1; then
+    tail -n 40 "$work/log"
+    echo "fuzz $h failed; the input is in $work" >&2
+    exit 1
+  fi
+  grep -E "DONE" "$work/log" | tail -n 1
+  rm -rf "$work"
+done
