@@ -15,9 +15,11 @@ cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz -j "$(nproc)" --target "${targets[@]}"
 for h in "${harnesses[@]}"; do
   work=$(mktemp -d)
+  inputs=("fuzz/corpus/$h")
+  [ -d "fuzz/regressions/$h" ] && inputs+=("fuzz/regressions/$h")  # git keeps no empty folder
   echo "== fuzz $h: ${seconds} s"
   if ! ASAN_OPTIONS=quarantine_size_mb=16 "build/fuzz/fuzz/fuzz_$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -artifact_prefix="$work/" "$work" "fuzz/corpus/$h" "fuzz/regressions/$h" > "$work/log" 2>&1; then
+      -artifact_prefix="$work/" "$work" "${inputs[@]}" > "$work/log" 2>&1; then
     tail -n 40 "$work/log"
     echo "fuzz $h failed; the input is in $work" >&2
     exit 1
