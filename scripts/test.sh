@@ -17,5 +17,5 @@ done
 
 echo "== CLI smoke test"
 ./tests/cli_smoke_test.sh build/release/apps/voroswarm
-./scripts/fuzz.sh 10
+./scripts/fuzz.sh
 echo "all tests passed"
