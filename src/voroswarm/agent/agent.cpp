@@ -33,15 +33,18 @@ void AgentConfig::validate() const {
   prefixed("heading.", [&] { heading.validate(); });
 }
 
+double relevance_range_m(const AgentConfig& c) {
+  const double speed_m_s = std::min(c.max_speed_m_s, c.law.max_speed);
+  return 2.0 * c.sensing_range_m + 1.1 * speed_m_s * c.neighbour_timeout_s + 8.0 * std::sqrt(2.0) * c.position_sigma_m;
+}
+
 Agent::Agent(AgentId id, AgentConfig config, DensityBelief belief) : config_(std::move(config)), belief_(std::move(belief)) {
   if (id < 0) throw std::invalid_argument("agent id: expected a number >= 0, got " + std::to_string(id));
   config_.validate();
   if (!belief_.snapshot) throw std::invalid_argument("belief: expected a density, got none");
   view_.self_id = id;
   set_point_.altitude_m = config_.mission.altitude_m;
-  const double speed_m_s = std::min(config_.max_speed_m_s, config_.law.max_speed);
-  relevance_m_ = 2.0 * config_.sensing_range_m + 1.1 * speed_m_s * config_.neighbour_timeout_s +
-                 8.0 * std::sqrt(2.0) * config_.position_sigma_m;
+  relevance_m_ = agent::relevance_range_m(config_);
 }
 
 void Agent::update_view(double now_s) {

@@ -72,6 +72,13 @@ struct SetPoint {
   std::optional<double> yaw_W_rad;
 };
 
+/// How far a neighbour may be and still bound the agent's limited cell before its beacon times
+/// out: 2r (eq. 4.23: a bisector farther than r from p misses the disk), plus the way the agent
+/// itself can fly in a neighbour timeout (its cap, +10 % for a flight stack's overshoot), plus
+/// 8√2 σ for the difference of two position fixes. Infinite for an unlimited range or an
+/// uncapped speed: then every beacon is kept.
+double relevance_range_m(const AgentConfig& config);
+
 class Agent {
  public:
   /// Validates the configuration; throws std::invalid_argument naming the field.
@@ -86,11 +93,7 @@ class Agent {
         (beacon.p_W - measurement_.p_W).squaredNorm() <= relevance_m_ * relevance_m_)
       inbox_.receive(beacon);
   }
-  /// How far a neighbour may be and still bound the limited cell before the beacon times out:
-  /// 2r (eq. 4.23: a bisector farther than r from p misses the disk), plus the way the agent
-  /// itself can fly in a neighbour timeout (its cap, +10 % for a flight stack's overshoot), plus
-  /// 8√2 σ for the difference of two position fixes.
-  /// Infinite for an unlimited range or an uncapped speed: then every beacon is kept.
+  /// agent::relevance_range_m of its configuration.
   double relevance_range_m() const { return relevance_m_; }
   /// The agent's own state estimate, kept until the next one.
   void measure(const Measurement& measurement) { measurement_ = measurement, measured_ = true; }

@@ -104,6 +104,8 @@ ConvexPolygon::ConvexPolygon(std::vector<Vec2> ccw_vertices_W) : vertices_W_(std
   }
   mean /= static_cast<double>(size());
   for (const Vec2& v : vertices_W_) extent_m_ = std::max(extent_m_, (v - mean).norm());
+  box_lo_W_ = box_hi_W_ = vertices_W_[0];
+  for (const Vec2& v : vertices_W_) box_lo_W_ = box_lo_W_.cwiseMin(v), box_hi_W_ = box_hi_W_.cwiseMax(v);
 }
 
 double ConvexPolygon::signed_distance(const Vec2& q_W) const {

@@ -27,6 +27,9 @@ class ConvexPolygon {
   double area() const { return area_m2_; }
   /// Largest distance between a vertex and the centroid of the vertices [m]; sets tolerances.
   double extent() const { return extent_m_; }
+  /// Corners of the axis-aligned bounding box [m].
+  const Vec2& box_lo() const { return box_lo_W_; }
+  const Vec2& box_hi() const { return box_hi_W_; }
   /// Squared length of the shortest edge [m²].
   double shortest_edge_sq() const { return shortest_edge_sq_m2_; }
 
@@ -41,6 +44,7 @@ class ConvexPolygon {
   std::vector<Vec2> vertices_W_;
   double area_m2_ = 0.0;
   double extent_m_ = 0.0;
+  Vec2 box_lo_W_ = Vec2::Zero(), box_hi_W_ = Vec2::Zero();
   double shortest_edge_sq_m2_ = std::numeric_limits<double>::infinity();
 };
 

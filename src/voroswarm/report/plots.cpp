@@ -204,8 +204,7 @@ void draw_map_legend(SvgDocument& doc, double x, double y, double dot, double ra
 
 std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title) {
   const geometry::ConvexPolygon& q = scenario.coverage.domain;
-  Vec2 lo = q.vertex(0), hi = q.vertex(0);
-  for (const Vec2& v : q.vertices()) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const Vec2 &lo = q.box_lo(), &hi = q.box_hi();
   const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y());
   MapFrame f{.scale = 640.0 / span, .x0 = lo.x(), .y1 = hi.y()};
   const HeatMap map = density_heat_map(scenario.coverage.density, lo, hi, f);

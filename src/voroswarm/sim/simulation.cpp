@@ -51,15 +51,17 @@ double neighbours_per_agent(const scenario::Scenario& s, double relevance_m) {
   return (s.team.count - 1.0) * share;
 }
 
-double relevance_of(const scenario::Scenario& s) {
-  return agent::Agent(0, scenario::agent_config(s), agent::DensityBelief{s.coverage.density, 0.0}).relevance_range_m();
+double relevance_of(const scenario::Scenario& s) { return agent::relevance_range_m(scenario::agent_config(s)); }
+
+double view_bytes(const scenario::Scenario& s, double relevance_m) {
+  return 400.0 * s.team.count * neighbours_per_agent(s, relevance_m) + 20e3 * s.team.count;
 }
 
 // Refuses, before anything is allocated, a team whose views of each other cannot fit.
 void check_memory(const scenario::Scenario& s) {
-  const double need = estimated_view_bytes(s), have = physical_memory_bytes();
-  if (need <= 0.8 * have) return;
   const double relevance_m = relevance_of(s);
+  const double need = view_bytes(s, relevance_m), have = physical_memory_bytes();
+  if (need <= 0.8 * have) return;
   const auto shown = [](double v) { return std::isfinite(v) ? format_number(std::round(v)) : std::string(".inf"); };
   throw scenario::ScenarioError("team.count: " + std::to_string(s.team.count) + " agents would each hold about " +
                                 shown(neighbours_per_agent(s, relevance_m)) + " neighbours (radio.range = " +
@@ -70,9 +72,7 @@ void check_memory(const scenario::Scenario& s) {
 
 }  // namespace
 
-double estimated_view_bytes(const scenario::Scenario& s) {
-  return 400.0 * s.team.count * neighbours_per_agent(s, relevance_of(s)) + 20e3 * s.team.count;
-}
+double estimated_view_bytes(const scenario::Scenario& s) { return view_bytes(s, relevance_of(s)); }
 
 std::optional<std::string> divergence(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m,
                                       double ceiling_m) {
@@ -102,9 +102,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   metrics_period_ = scenario::steps_per_period(s.metrics_rate_hz, s.time_step_s, "metrics_rate");
   p_true_W_ = initial_positions(s);
   // A vehicle this far from the domain has run away: a domain's diagonal, and at least 100 m.
-  box_lo_W_ = box_hi_W_ = s.coverage.domain.vertex(0);
-  for (const Vec2& v : s.coverage.domain.vertices()) box_lo_W_ = box_lo_W_.cwiseMin(v), box_hi_W_ = box_hi_W_.cwiseMax(v);
-  runaway_margin_m_ = std::max(100.0, (box_hi_W_ - box_lo_W_).norm());
+  runaway_margin_m_ = std::max(100.0, (s.coverage.domain.box_hi() - s.coverage.domain.box_lo()).norm());
   ceiling_m_ = s.vehicle.altitude_m + runaway_margin_m_;
   const std::size_t n = p_true_W_.size();
   alive_.assign(n, 1);
@@ -171,7 +169,8 @@ void Simulation::fly_vehicles() {
   for (std::size_t i = 0; i < size(); ++i) {
     if (!alive_[i]) continue;
     vehicles_[i]->step(scenario_.time_step_s);
-    if (auto why = divergence(vehicles_[i]->state(), box_lo_W_, box_hi_W_, runaway_margin_m_, ceiling_m_)) {
+    const geometry::ConvexPolygon& q = scenario_.coverage.domain;
+    if (auto why = divergence(vehicles_[i]->state(), q.box_lo(), q.box_hi(), runaway_margin_m_, ceiling_m_)) {
       alive_[i] = 0;  // p_true_W_ keeps the last sound position
       crashes_.push_back(Crash{ids_[i], after_s, *why + " (" + divergence_hint(scenario_) + ")"});
       continue;

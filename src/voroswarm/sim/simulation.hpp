@@ -103,7 +103,6 @@ class Simulation {
   std::vector<Vec2> p_true_W_;
   std::vector<std::uint8_t> alive_;
   std::vector<Crash> crashes_;
-  Vec2 box_lo_W_ = Vec2::Zero(), box_hi_W_ = Vec2::Zero();
   double runaway_margin_m_ = 0.0, ceiling_m_ = 0.0;
   std::unique_ptr<SimulatedTransport> transport_;
 };

@@ -49,9 +49,8 @@ std::vector<Vec2> initial_positions(const scenario::Scenario& s) {
   RandomStream random(s.seed, RandomPurpose::spawn);
   // A disk much larger than Q is sampled through Q's box instead: uniform on disk ∩ Q either
   // way, but without drawing mostly outside Q.
-  Vec2 box_lo = domain.vertex(0), box_hi = domain.vertex(0);
-  for (const Vec2& v : domain.vertices()) box_lo = box_lo.cwiseMin(v), box_hi = box_hi.cwiseMax(v);
-  const Vec2 box = box_hi - box_lo;
+  const Vec2& box_lo = domain.box_lo();
+  const Vec2 box = domain.box_hi() - box_lo;
   const bool huge = std::numbers::pi * radius * radius > 16.0 * box.x() * box.y();
   std::vector<Vec2> placed;
   placed.reserve(s.team.count);
