@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-}
 [ $# -gt 0 ] && shift
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(positions cells sim_tick)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(positions cells sim_tick scenario)
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --preset fuzz > /dev/null
@@ -22,11 +22,11 @@ for h in "${harnesses[@]}"; do
   if [ -n "$seconds" ]; then
     budget=(-max_total_time="$seconds")
   else
-    case $h in positions) runs=200000 ;; cells) runs=7000 ;; *) runs=4000 ;; esac
+    case $h in positions) runs=200000 ;; scenario) runs=20000 ;; cells) runs=7000 ;; *) runs=4000 ;; esac
     budget=(-seed=1 -runs="$runs")
   fi
   echo "== fuzz $h: ${budget[*]}"
-  if ! ASAN_OPTIONS=quarantine_size_mb=16 "build/fuzz/fuzz/fuzz_$h" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
+  if ! ASAN_OPTIONS=quarantine_size_mb=16 "build/fuzz/fuzz/fuzz_$h" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
       -artifact_prefix="$work/" "$work" "${inputs[@]}" > "$work/log" 2>&1; then
     tail -n 40 "$work/log"
     echo "fuzz $h failed; the input is in $work" >&2

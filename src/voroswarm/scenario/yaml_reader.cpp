@@ -1,5 +1,7 @@
 #include "voroswarm/scenario/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cmath>
 #include <limits>
 #include <fstream>
@@ -10,18 +12,51 @@
 
 namespace voroswarm::scenario {
 
-YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name) {
-  std::vector<YAML::Node> documents;
+namespace {
+
+// Sees only where each document starts; the tree is built by YAML::Load afterwards.
+struct DocumentStarts final : YAML::EventHandler {
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
+YAML::Node load_one_document(const std::string& text, const std::string& where) {
+  // yaml-cpp skips a ',' outside any [ ] or { } without consuming it: YAML::Load drops it and
+  // what follows in silence, YAML::LoadAll loops on it forever. A document that starts where the
+  // previous one did is that token; a second document that makes progress is refused too.
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentStarts starts;
   try {
-    documents = YAML::LoadAll(std::string(yaml_text));
+    while (starts.marks.size() < 3 && parser.HandleNextDocument(starts)) {
+      const auto& m = starts.marks;
+      if (m.size() >= 2 && m[m.size() - 1].pos == m[m.size() - 2].pos) {
+        const auto at = static_cast<std::size_t>(m.back().pos);
+        throw ScenarioError(where + std::to_string(m.back().line + 1) + ": unexpected '" +
+                            text.substr(at, 1) + "' outside a [ ] or { } collection");
+      }
+    }
+    if (starts.marks.size() > 1)
+      throw ScenarioError(where + std::to_string(starts.marks[1].line + 1) +
+                          ": a second YAML document; a scenario file holds one");
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw ScenarioError(where + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  // A second document would be ignored without a word: refuse it where it starts.
-  if (documents.size() > 1)
-    throw ScenarioError(source_name + ":" + std::to_string(documents[1].Mark().line + 1) +
-                        ": a second YAML document; a scenario file holds one");
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
+}
+
+YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name) {
+  const YAML::Node root = load_one_document(std::string(yaml_text), source_name + ":");
   if (!root.IsMap()) YamlReader(source_name).fail(root, "(top level)", "expected a mapping of scenario keys");
   return root;
 }
@@ -44,34 +79,33 @@ Override parse_override(const std::string& text) {
 namespace {
 
 // A mapping written onto a mapping changes only the keys it names, recursively; anything else
-// replaces what was there.
-void merge_into(YAML::Node& parent, const std::string& key, const YAML::Node& value) {
+// replaces what was there. `blame` starts any error.
+void merge_into(YAML::Node& parent, const std::string& key, const YAML::Node& value, const std::string& blame) {
   YAML::Node existing = parent[key];
   if (!value.IsMap() || !existing.IsMap()) {
     parent[key] = value;
     return;
   }
-  for (const auto& entry : value) merge_into(existing, entry.first.as<std::string>(), entry.second);
+  for (const auto& entry : value) {
+    if (!entry.first.IsScalar()) throw ScenarioError(blame + "a key must be a name, not a mapping or a list");
+    merge_into(existing, entry.first.Scalar(), entry.second, blame);
+  }
 }
 
 }  // namespace
 
 void apply_overrides(YAML::Node& root, std::span<const Override> overrides) {
   for (const Override& o : overrides) {
-    YAML::Node value;
-    try {
-      value = YAML::Load(o.value);
-    } catch (const YAML::Exception& e) {
-      throw ScenarioError("--set " + o.key + "=" + o.value + ": not a valid YAML value: " + e.msg);
-    }
+    const std::string blame = "--set " + o.key + "=" + o.value + ": ";
+    const YAML::Node value = load_one_document(o.value, blame + "line ");
     YAML::Node at = root;
     std::size_t begin = 0;
     while (true) {
       const auto dot = o.key.find('.', begin);
       const std::string part = o.key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
-      if (part.empty()) throw ScenarioError("--set " + o.key + "=" + o.value + ": empty part in the key");
+      if (part.empty()) throw ScenarioError(blame + "empty part in the key");
       if (dot == std::string::npos) {
-        merge_into(at, part, value);
+        merge_into(at, part, value, blame);
         break;
       }
       YAML::Node next = at[part];
@@ -85,8 +119,7 @@ void apply_overrides(YAML::Node& root, std::span<const Override> overrides) {
   }
 }
 
-void YamlReader::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-  std::ostringstream out;
+std::string YamlReader::origin(const YAML::Node& at, const std::string& key) const {
   const Override* blamed = nullptr;
   for (const Override& o : overrides_) {
     const bool under = key == o.key || (key.size() > o.key.size() && key.compare(0, o.key.size(), o.key) == 0 &&
@@ -97,14 +130,15 @@ void YamlReader::fail(const YAML::Node& at, const std::string& key, const std::s
     if (made && at.IsDefined() && at.Mark().line < 0) blamed = &o;
     if (under) blamed = &o;
   }
-  if (blamed) {
-    out << "--set " << blamed->key << "=" << blamed->value;
-  } else {
-    out << source_;
-    if (at.IsDefined() && at.Mark().line >= 0) out << ":" << at.Mark().line + 1;
-  }
-  out << ": " << key << ": " << what;
-  throw ScenarioError(out.str());
+  if (blamed) return "--set " + blamed->key + "=" + blamed->value;
+  if (at.IsDefined() && at.Mark().line >= 0) return source_ + ":" + std::to_string(at.Mark().line + 1);
+  return source_;
+}
+
+void YamlReader::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
+  std::string message = origin(at, key);
+  message.append(": ").append(key).append(": ").append(what);
+  throw ScenarioError(message);
 }
 
 std::string YamlReader::shown(const YAML::Node& n) {

@@ -15,6 +15,10 @@
 
 namespace voroswarm::scenario {
 
+/// Parses text that holds one YAML document; throws ScenarioError starting with `where` and the
+/// line on a syntax error, a second document or a stray ','.
+YAML::Node load_one_document(const std::string& text, const std::string& where);
+
 /// Parses the text; throws ScenarioError with the line on a YAML syntax error or a non-mapping.
 YAML::Node load_yaml(std::string_view yaml_text, const std::string& source_name);
 
@@ -40,6 +44,10 @@ class YamlReader {
       : source_(std::move(source)), overrides_(std::move(overrides)) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const;
+
+  /// Where the value at `key` came from: "--set key=value" when an override gave it, else
+  /// "file:line" (or the file alone for a node without a line).
+  std::string origin(const YAML::Node& at, const std::string& key) const;
 
   static std::string shown(const YAML::Node& n);
 
