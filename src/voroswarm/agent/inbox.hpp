@@ -20,7 +20,9 @@ class Inbox {
   std::span<const Beacon> neighbours() const { return latest_; }
 
  private:
-  std::vector<Beacon> latest_, arrived_, merged_;
+  void fold_in_arrived();
+
+  std::vector<Beacon> latest_, arrived_;
 };
 
 }  // namespace voroswarm::agent

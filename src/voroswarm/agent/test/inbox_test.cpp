@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
+
 namespace voroswarm::agent {
 namespace {
 
@@ -20,6 +23,34 @@ TEST(Inbox, KeepsTheNewestBeaconPerSenderAndForgetsStaleOnes) {
   EXPECT_EQ(inbox.neighbours()[0].p_W, Vec2(3, 3));
   inbox.refresh(2.0);
   EXPECT_TRUE(inbox.neighbours().empty());
+}
+
+// Against a map of each sender's newest beacon: arrivals in any order, repeats, late and early
+// beacons, senders appearing and timing out over many refreshes.
+TEST(Inbox, HoldsWhatAMapOfEachSendersNewestBeaconHolds) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> sender(0, 40), count(0, 30);
+  std::uniform_real_distribution<double> age(0.0, 1.5);
+  Inbox inbox;
+  std::map<AgentId, Beacon> newest;
+  for (int round = 0; round < 300; ++round) {
+    const double now = 0.1 * round;
+    for (int k = count(rng); k > 0; --k) {
+      const Beacon b{sender(rng), Vec2(now, k), Vec2(round, 0), now - age(rng)};
+      inbox.receive(b);
+      auto [at, inserted] = newest.try_emplace(b.sender_id, b);
+      if (!inserted && b.sent_s >= at->second.sent_s) at->second = b;
+    }
+    inbox.refresh(now - 1.0);
+    std::erase_if(newest, [&](const auto& entry) { return entry.second.sent_s < now - 1.0; });
+    ASSERT_EQ(inbox.neighbours().size(), newest.size()) << "round " << round;
+    std::size_t k = 0;
+    for (const auto& [id, b] : newest) {
+      const Beacon& got = inbox.neighbours()[k++];
+      EXPECT_EQ(got.sender_id, id);
+      EXPECT_EQ(got.sent_s, b.sent_s);
+    }
+  }
 }
 
 }  // namespace
