@@ -24,6 +24,12 @@ std::vector<std::string> split_path(const std::string& path) {
 
 }  // namespace
 
+std::string blame(const Scenario& s, const std::string& key, std::initializer_list<const char*> given_as) {
+  for (const char* k : given_as)
+    if (const auto at = s.origins.find(k); at != s.origins.end()) return at->second + ": " + key + ": ";
+  return key + ": ";
+}
+
 std::string to_yaml(const Scenario& s) {
   YAML::Emitter out;
   out << YAML::BeginMap;

@@ -11,7 +11,9 @@
 // Errors name the file, line, key and what was expected (ScenarioError); a value set with
 // `--set key=value` is blamed on that override instead.
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
+#include <map>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -131,10 +133,18 @@ struct Scenario {
   NoiseConfig noise;
   VehicleConfig vehicle;
   WindConfig wind;
+  /// Where each key given in text was given ("file:line", or "--set key=value"), so that what is
+  /// found wrong only when the run starts (a spawn that cannot be placed, a team too large for
+  /// memory) names it too. Empty for a scenario built in code; not part of the scenario's YAML.
+  std::map<std::string, std::string> origins;
 
   /// validate(*this).
   void validate() const;
 };
+
+/// The start of an error message about `key`: "origin: key: ", the origin being that of the first
+/// of `given_as` (keys that set it) the scenario has one for; "key: " when none has.
+std::string blame(const Scenario& scenario, const std::string& key, std::initializer_list<const char*> given_as);
 
 /// Parses YAML text; source_name is used in error messages.
 CoverageScenario parse_coverage_scenario(std::string_view yaml_text, const std::string& source_name);

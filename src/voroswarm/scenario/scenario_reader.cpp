@@ -107,8 +107,11 @@ Scenario read(const YamlReader& in, const YAML::Node& root) {
                               geometry::kUnlimitedRange});
   std::vector<YAML::Node> given(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k) given[k] = find(root, keys[k].path);
-  for (std::size_t k = 0; k < keys.size(); ++k)
-    if (given[k].IsDefined()) keys[k].read(in, given[k], s);
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (!given[k].IsDefined()) continue;
+    keys[k].read(in, given[k], s);
+    s.origins[keys[k].path] = in.origin(given[k], keys[k].path);
+  }
   for (std::size_t k = 0; k < keys.size(); ++k)
     if (!given[k].IsDefined() && keys[k].derive_default) keys[k].derive_default(s);
   for (std::size_t k = 0; k < keys.size(); ++k) {

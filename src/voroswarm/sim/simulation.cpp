@@ -63,7 +63,7 @@ void check_memory(const scenario::Scenario& s) {
   const double need = view_bytes(s, relevance_m), have = physical_memory_bytes();
   if (need <= 0.8 * have) return;
   const auto shown = [](double v) { return std::isfinite(v) ? format_number(std::round(v)) : std::string(".inf"); };
-  throw scenario::ScenarioError("team.count: " + std::to_string(s.team.count) + " agents would each hold about " +
+  throw scenario::ScenarioError(scenario::blame(s, "team.count", {"team.count"}) + std::to_string(s.team.count) + " agents would each hold about " +
                                 shown(neighbours_per_agent(s, relevance_m)) + " neighbours (radio.range = " +
                                 shown(s.radio.range_m) + " m; a cell can be bounded by neighbours " + shown(relevance_m) +
                                 " m away): about " + gigabytes(need) + ", more than the " + gigabytes(have) +

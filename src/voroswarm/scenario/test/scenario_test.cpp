@@ -305,12 +305,18 @@ TEST(SimulationScenario, InputThatWouldBeIgnoredOrGuessedIsRefusedWhereItIs) {
        "leave wind out"},
       {q + "team: {positions: [[1, 1], [2, 2]], spawn: {radius: 3}}\n",
        "s.yaml:2: team.spawn.radius: applies to a spawned team only, not with team.positions"},
-      {q + "duration: 5\n---\nduration: 6\n", "s.yaml:4: a second YAML document; a scenario file holds one"},
+      {q + "duration: 5\n---\nduration: 6\n", "s.yaml:3: a second YAML document; a scenario file holds one"},
+      {",\n" + q, "s.yaml:1: unexpected ',' outside a [ ] or { } collection"},
+      {q + "...\n,\n", "s.yaml:3: unexpected ',' outside a [ ] or { } collection"},
       {q + "duration: 5.005\n", "s.yaml:2: duration: 5.005 s is not a whole number of time steps of 0.01 s (500.5)"},
   };
   for (const auto& [yaml, message] : cases) EXPECT_EQ(scenario_error(yaml), message) << yaml;
   EXPECT_EQ(scenario_error(q, {"foo.bar=1"}).substr(0, 32), "--set foo.bar=1: foo: unknown ke");
   EXPECT_EQ(scenario_error(q, {"duration="}), "--set duration=: duration: expected a value, got nothing (leave the key out for its default)");
+  EXPECT_EQ(scenario_error(q, {"team.positions=[[1, 1]],"}),
+            "--set team.positions=[[1, 1]],: line 1: unexpected ',' outside a [ ] or { } collection");
+  EXPECT_EQ(scenario_error(q + "radio: {range: 20}\n", {"radio={{range: 20}: 50}"}),
+            "--set radio={{range: 20}: 50}: a key must be a name, not a mapping or a list");
   EXPECT_EQ(scenario_error(q, {"team="}), "--set team=: team: expected a value, got nothing (leave the key out for its default)");
 }
 

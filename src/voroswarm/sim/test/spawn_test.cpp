@@ -33,6 +33,19 @@ TEST(Spawn, PlacesTheTeamInTheDiskAndInsideQAtTheMinimumSeparation) {
   }
 }
 
+// Thousands of agents packed near the limit of random placement: no pair closer than the
+// separation, checked pair by pair.
+TEST(Spawn, ADenseTeamKeepsEveryPairApart) {
+  const scenario::Scenario s = square_scenario("{count: 1500, spawn: {radius: 30, min_separation: 1}}");
+  const std::vector<Vec2> p = initial_positions(s);
+  ASSERT_EQ(p.size(), 1500u);
+  double closest_sq = 1e300;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) closest_sq = std::min(closest_sq, (p[i] - p[j]).squaredNorm());
+  EXPECT_GE(closest_sq, 1.0);
+  EXPECT_LT(closest_sq, 1.01);  // the disk is crowded: some pair sits near the separation
+}
+
 TEST(Spawn, IsAFunctionOfTheSeed) {
   const auto a = initial_positions(square_scenario("{count: 8}", 3));
   EXPECT_EQ(a, initial_positions(square_scenario("{count: 8}", 3)));
@@ -43,7 +56,7 @@ TEST(Spawn, IsAFunctionOfTheSeed) {
 
 TEST(Spawn, RefusesWhatCannotBeDone) {
   // 60 agents 1 m apart need about 52 m² at the densest packing; a disk of radius 2 has 12.6.
-  EXPECT_NE(error_of("{count: 60, spawn: {radius: 2, min_separation: 1}}").find("team.spawn: could place only"), std::string::npos);
+  EXPECT_EQ(error_of("{count: 60, spawn: {radius: 2, min_separation: 1}}").substr(0, 40), "s.yaml:2: team.spawn: could place only 1");
   // What the file alone shows to be impossible is found when it is read, at its line.
   EXPECT_EQ(error_of("{count: 3, spawn: {center: [60, 5]}}"), "s.yaml:2: team.spawn.center: (60, 5) lies outside the domain");
   EXPECT_EQ(error_of("{positions: [[1, 1], [51, 2]]}"), "s.yaml:2: team.positions: [1] = (51, 2) lies outside the domain");
