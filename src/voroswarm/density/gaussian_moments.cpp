@@ -9,9 +9,12 @@
 //   near form  F = (1 − e^{−ρ²/2}) u/ρ²  (smooth; per edge [atan x − 2π T(|h|, x)], x = s/|h|),
 //   far form   F = −e^{−ρ²/2} u/ρ²       (singular at 0; per edge −2π sign(h) [T(|h|, x)]),
 // with T Owen's T function. The far form is used when the Gaussian centre lies outside the cell and
-// at least one standard deviation from its boundary: there it avoids summing O(1) angles that
-// cancel to a tiny mass, so the relative accuracy holds far into the tails. Arcs (ellipses in
-// u-space) are integrated with adaptive Gauss–Kronrod on the same integrands.
+// at least one unit of u (one Mahalanobis unit, whatever the covariance's shape) from its
+// boundary: there it avoids summing O(1) angles that cancel to a tiny mass, so the relative
+// accuracy holds far into the tails. There every term also carries e^{shift}, shift <= c²/2 for a
+// clearance c, and the weight e^{−shift}: a heavy component keeps its mass where e^{−ρ²/2} alone
+// would underflow. Arcs (ellipses in u-space) are integrated with adaptive Gauss–Kronrod on the
+// same integrands.
 // Owen's T calls erf without forwarding its policy; by default Boost would then promote that erf
 // to long double, which costs a sixth of the step for no digits we keep. Double it is.
 #define BOOST_MATH_PROMOTE_DOUBLE_POLICY false
@@ -34,8 +37,8 @@ using NoPromotion = boost::math::policies::policy<boost::math::policies::promote
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kSqrtHalfPi = 1.2533141373155002512;  // √(π/2)
 constexpr double kInvSqrt2 = 0.70710678118654752440;
-constexpr double kFarBoundary = 1.0;   // [σ] boundary clearance that selects the far form
-constexpr double kUnderflow = 38.7;    // [σ] beyond this exp(−ρ²/2) is 0 in double
+constexpr double kFarBoundary = 1.0;  // [u] boundary clearance that selects the far form
+constexpr double kLogNegligible = -760.0;  // log of a mass bound below which a moment rounds to 0
 constexpr double kArcRelTol = 1e-13;
 
 double owens_t(double h, double a) { return boost::math::owens_t(h, a, NoPromotion()); }
@@ -45,6 +48,25 @@ double gauss_line(double sa, double sb) {
   if (sa >= 1.0) return kSqrtHalfPi * (std::erfc(sa * kInvSqrt2) - std::erfc(sb * kInvSqrt2));
   if (sb <= -1.0) return kSqrtHalfPi * (std::erfc(-sb * kInvSqrt2) - std::erfc(-sa * kInvSqrt2));
   return kSqrtHalfPi * (std::erf(sb * kInvSqrt2) - std::erf(sa * kInvSqrt2));
+}
+
+// e^{x²} erfc(x) for x >= 0.7: directly while erfc(x) is a normal number, then the asymptotic
+// series 1/(x√π) Σ (−1)^k (2k − 1)!! / (2x²)^k, whose terms shrink by at least 1/40 each for x >= 25.
+double erfcx(double x) {
+  if (x < 25.0) return std::exp(x * x) * std::erfc(x);
+  const double r = 0.5 / (x * x);
+  double term = 1.0, sum = 1.0;
+  for (int k = 1; k <= 10; ++k) sum += (term *= -(2 * k - 1) * r);
+  return sum / (x * 1.7724538509055160273);  // √π
+}
+
+// e^{shift} ∫_{sa}^{sb} e^{−(h² + s²)/2} ds, without forming either factor alone: in the
+// shifted far form e^{−h²/2} may underflow where the product with e^{shift} does not.
+double shifted_gauss_line(double h, double sa, double sb, double shift) {
+  const double lo = sa >= 1.0 ? sa : -sb, hi = sa >= 1.0 ? sb : -sa;
+  if (lo < 1.0) return std::exp(shift - 0.5 * h * h) * gauss_line(sa, sb);  // shift <= (h² + 1)/2 here
+  const double tail = erfcx(lo * kInvSqrt2) - std::exp(-0.5 * (hi - lo) * (hi + lo)) * erfcx(hi * kInvSqrt2);
+  return kSqrtHalfPi * std::exp(shift - 0.5 * (h * h + lo * lo)) * tail;
 }
 
 // Gauss–Legendre nodes on [−1, 1] (non-negative half of each symmetric rule) and weights.
@@ -85,26 +107,45 @@ double near_edge_m0(double h, double sa, double sb) {
   return std::copysign((std::atan(xb) - std::atan(xa)) - kTwoPi * (owens_t(ah, xb) - owens_t(ah, xa)), h);
 }
 
-// Far-form flux through a long edge: −h ∫ e^{−(h² + s²)/2} / (h² + s²) ds.
-double far_edge_m0(double h, double sa, double sb) {
+// Far-form flux through a long edge: −h ∫ e^{shift − (h² + s²)/2} / (h² + s²) ds.
+double far_edge_m0(double h, double sa, double sb, double shift) {
   if (h == 0.0) return 0.0;
   const double ah = std::abs(h);
   const bool straddles = sa < 0.0 && sb > 0.0;
   const double lo = sa >= 0.0 ? sa : -sb, hi = sa >= 0.0 ? sb : -sa;
-  if (straddles || lo <= 2.0) return -std::copysign(kTwoPi * (owens_t(ah, sb / ah) - owens_t(ah, sa / ah)), h);
+  if ((straddles || lo <= 2.0) && ah < 36.0) {
+    const double owen = owens_t(ah, sb / ah) - owens_t(ah, sa / ah);  // ~e^{−h²/2}: a normal number
+    return -std::copysign(kTwoPi * (shift == 0.0 ? owen : std::exp(shift) * owen), h);
+  }
+  if (straddles || lo <= 2.0) {
+    // |h| >= 36: 1/(h² + s²) is all but constant where e^{−s²/2} lives, so unit Gauss–Legendre
+    // panels over [sa, sb] ∩ [−12, 12] are exact to rounding (the rest is below e^{−72}).
+    const auto& x = Legendre<10>::x();
+    const auto& w = Legendre<10>::w();
+    const double from = std::max(sa, -12.0), to = std::min(sb, 12.0);
+    const int panels = std::max(1, static_cast<int>(std::ceil(to - from)));
+    const double half = 0.5 * (to - from) / panels;
+    double sum = 0.0;
+    for (int p = 0; p < panels; ++p) {
+      const double c = from + (2 * p + 1) * half;
+      for (std::size_t j = 0; j < x.size(); ++j)
+        for (const double s : {c - half * x[j], c + half * x[j]}) sum += w[j] * std::exp(-0.5 * s * s) / (h * h + s * s);
+    }
+    return -h * std::exp(shift - 0.5 * h * h) * half * sum;
+  }
   // Both ends beyond s = 2 on one side of the foot point: T(h, ·) is flat there and its
   // difference would cancel; integrate the tail directly instead.
-  return -h * std::exp(-0.5 * (h * h + lo * lo)) * far_edge_tail(h * h, lo, hi);
+  return -h * std::exp(shift - 0.5 * (h * h + lo * lo)) * far_edge_tail(h * h, lo, hi);
 }
 
-// At squared radius z = ρ²: the Gaussian g = e^{−z/2}, and the radial flux density f with
-// F = f·u the near form (f = (1 − g)/z, smooth) or the far form (f = −g/z, z >= 1 there).
+// At squared radius z = ρ²: the Gaussian g = e^{shift − z/2}, and the radial flux density f with
+// F = f·u the near form (f = (1 − g)/z, smooth; shift = 0) or the far form (f = −g/z, z >= 1 there).
 struct RadialTerms {
   double g, f;
 };
-inline RadialTerms radial_terms(double z, bool far) {
+inline RadialTerms radial_terms(double z, bool far, double shift) {
   if (far) {
-    const double g = std::exp(-0.5 * z);
+    const double g = std::exp(shift - 0.5 * z);
     return {g, -g / z};
   }
   const double em1 = std::expm1(-0.5 * z);  // one call gives both terms to full precision
@@ -118,13 +159,13 @@ inline RadialTerms radial_terms(double z, bool far) {
 // or 7 nodes are exact to rounding (Gauss–Legendre error for e^{cx}, |c| <= p/2: below 1e-17)
 // and, unlike a difference of Owen's T values, keep every digit of the tiny flux of a tiny edge.
 template <int N>
-void short_edge(double h, double sa, double sb, bool far, double& m0, double& e0, double& e1) {
+void short_edge(double h, double sa, double sb, bool far, double shift, double& m0, double& e0, double& e1) {
   const auto& x = Legendre<N>::x();
   const auto& w = Legendre<N>::w();
   const double c = 0.5 * (sa + sb), half = 0.5 * (sb - sa);
   double flux = 0.0, mass = 0.0, moment = 0.0;
   auto node = [&](double s, double weight) {
-    const RadialTerms r = radial_terms(h * h + s * s, far);
+    const RadialTerms r = radial_terms(h * h + s * s, far, shift);
     flux += weight * r.f;
     mass += weight * r.g;
     moment += weight * s * r.g;
@@ -142,7 +183,7 @@ void short_edge(double h, double sa, double sb, bool far, double& m0, double& e0
   e1 = half * moment;
 }
 
-void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
+void add_segment(const Vec2& a, const Vec2& b, bool far, double shift, Vec6& acc) {
   const Vec2 d = b - a;
   const double len = d.norm();
   if (len == 0.0) return;
@@ -152,18 +193,24 @@ void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
   const double p = len * std::max(1.0, std::sqrt(h * h + std::max(sa * sa, sb * sb)));
   double m0, e0, e1;  // flux, ∫ g ds, ∫ s g ds
   if (p <= 0.3) {
-    short_edge<5>(h, sa, sb, far, m0, e0, e1);
+    short_edge<5>(h, sa, sb, far, shift, m0, e0, e1);
   } else if (p <= 1.0) {
-    short_edge<7>(h, sa, sb, far, m0, e0, e1);
+    short_edge<7>(h, sa, sb, far, shift, m0, e0, e1);
   } else {
-    m0 = far ? far_edge_m0(h, sa, sb) : near_edge_m0(h, sa, sb);
-    const double eh = std::exp(-0.5 * h * h);
-    e0 = eh * gauss_line(sa, sb);
+    m0 = far ? far_edge_m0(h, sa, sb, shift) : near_edge_m0(h, sa, sb);
     // e^{−h²/2} (e^{−sa²/2} − e^{−sb²/2}), factored on the end nearer the foot so the exponent
     // handed to expm1 is never positive (no overflow, no lost digits).
     const double spread = 0.5 * len * (sa + sb);  // (sb² − sa²) / 2
-    e1 = spread >= 0.0 ? -eh * std::exp(-0.5 * sa * sa) * std::expm1(-spread)
-                       : eh * std::exp(-0.5 * sb * sb) * std::expm1(spread);
+    if (shift == 0.0) {
+      const double eh = std::exp(-0.5 * h * h);
+      e0 = eh * gauss_line(sa, sb);
+      e1 = spread >= 0.0 ? -eh * std::exp(-0.5 * sa * sa) * std::expm1(-spread)
+                         : eh * std::exp(-0.5 * sb * sb) * std::expm1(spread);
+    } else {  // one exponential each: e^{shift − z/2} <= 1 on the boundary, its factors need not be
+      e0 = shifted_gauss_line(h, sa, sb, shift);
+      e1 = spread >= 0.0 ? -std::exp(shift - 0.5 * (h * h + sa * sa)) * std::expm1(-spread)
+                         : std::exp(shift - 0.5 * (h * h + sb * sb)) * std::expm1(spread);
+    }
   }
   const Vec2 ug = h * e0 * n + e1 * t;  // ∫ u g ds
   acc(0) += m0;
@@ -178,11 +225,11 @@ void add_segment(const Vec2& a, const Vec2& b, bool far, Vec6& acc) {
 // A short arc (length_u · max(1, ρ_max) <= 1) takes fixed 8-point panels of at most π/4, on which
 // both the Gaussian and cos/sin are polynomial to rounding; a long one adaptive Gauss–Kronrod.
 void add_arc(const Vec2& u_centre, const Vec2& e0, const Vec2& e1, double theta0, double sweep, bool far,
-             double length_u, double rho_max, Vec6& acc) {
+             double shift, double length_u, double rho_max, Vec6& acc) {
   auto integrand = [&](double c, double s) {  // at the angle with cosine c and sine s
     const Vec2 u = u_centre + c * e0 + s * e1;
     const Vec2 du = -s * e0 + c * e1;
-    const auto [g, f] = radial_terms(u.squaredNorm(), far);  // F·n ds / dθ = f · u×du
+    const auto [g, f] = radial_terms(u.squaredNorm(), far, shift);  // F·n ds / dθ = f · u×du
     Vec6 v;
     v << f * cross(u, du), -g * du.y(), g * du.x(), u.x() * g * du.y(), u.y() * g * du.x(), u.y() * g * du.y();
     return v;
@@ -221,17 +268,49 @@ double distance_to_segment(const Vec2& q, const Vec2& a, const Vec2& b) {
   return (a + t * d - q).norm();
 }
 
-// Lower bound on the distance, in standard deviations, from the Gaussian centre to the boundary.
-double boundary_clearance_sigmas(const geometry::Cell& cell, const Gaussian& gaussian) {
+// Distance from the origin to the triangle (a, b, c).
+double distance_to_triangle(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double ab = cross(b - a, -a), bc = cross(c - b, -b), ca = cross(a - c, -c);
+  if ((ab >= 0.0 && bc >= 0.0 && ca >= 0.0) || (ab <= 0.0 && bc <= 0.0 && ca <= 0.0)) return 0.0;
+  return std::min({distance_to_segment(Vec2::Zero(), a, b), distance_to_segment(Vec2::Zero(), b, c),
+                   distance_to_segment(Vec2::Zero(), c, a)});
+}
+
+// Lower bound on the distance from the origin of u-space to the arc u(θ) = u_c + e0 cos θ + e1 sin θ,
+// θ from theta0 over sweep. Each sub-arc of angle δ lies in the triangle of its ends and the
+// point where its end tangents meet, and an affine map keeps that; the triangles stray at most
+// radius_u (1/cos(δ/2) − 1) ≈ radius_u δ²/8 from the arc, so δ <= √(0.4 / radius_u) keeps the
+// bound within 0.05 of the distance.
+double arc_clearance_u(const Vec2& u_c, const Vec2& e0, const Vec2& e1, double theta0, double sweep, double radius_u) {
+  const double widest = std::min(0.25 * std::numbers::pi, std::sqrt(0.4 / std::max(radius_u, 1e-300)));
+  const int parts = std::min(512, std::max(1, static_cast<int>(std::ceil(sweep / widest))));
+  const double delta = sweep / parts, apex = 1.0 / std::cos(0.5 * delta);
+  auto at = [&](double theta, double scale) { return u_c + scale * (std::cos(theta) * e0 + std::sin(theta) * e1); };
+  double clearance = std::numeric_limits<double>::infinity();
+  Vec2 start = at(theta0, 1.0);
+  for (int k = 0; k < parts; ++k) {
+    const Vec2 end = at(theta0 + (k + 1) * delta, 1.0);
+    clearance = std::min(clearance, distance_to_triangle(start, at(theta0 + (k + 0.5) * delta, apex), end));
+    start = end;
+  }
+  return clearance;
+}
+
+// Lower bound on the distance in u-space (Mahalanobis units) from the Gaussian centre to the
+// boundary: exact for straight pieces, within 0.05 for arcs.
+double boundary_clearance_u(const geometry::Cell& cell, const Gaussian& gaussian) {
   const Eigen::Matrix2d& L_inv = gaussian.cholesky_inverse();
   const Vec2& mu = gaussian.mean_W();
-  if (cell.full_disk) return std::abs((mu - cell.center_W).norm() - cell.radius_m) / gaussian.sigma_max();
+  const Vec2 u_c = L_inv * (cell.center_W - mu);
+  const double r = cell.radius_m, radius_u = r / gaussian.sigma_min();
+  const Vec2 e0 = r * L_inv.col(0), e1 = r * L_inv.col(1);
+  if (cell.full_disk) return arc_clearance_u(u_c, e0, e1, 0.0, kTwoPi, radius_u);
   double clearance = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < cell.piece_count(); ++k) {
     if (cell.is_arc(k)) {
-      // Distance to the whole circle: a lower bound for the arc, and free of trigonometry.
-      const double d = std::abs((mu - cell.center_W).norm() - cell.radius_m);
-      clearance = std::min(clearance, d / gaussian.sigma_max());
+      const Vec2 from = cell.piece_start(k) - cell.center_W;
+      clearance = std::min(clearance, arc_clearance_u(u_c, e0, e1, std::atan2(from.y(), from.x()),
+                                                      geometry::arc_sweep(cell, k), radius_u));
     } else {
       const Vec2 ua = L_inv * (cell.piece_start(k) - mu), ub = L_inv * (cell.piece_end(k) - mu);
       clearance = std::min(clearance, distance_to_segment(Vec2::Zero(), ua, ub));
@@ -247,7 +326,7 @@ double boundary_clearance_sigmas(const geometry::Cell& cell, const Gaussian& gau
 // panels >= diam_u · max(1, ρ_max) the integrand varies by at most e-fold across a panel and the
 // rule is exact to rounding.
 double fan_polar_moment(const geometry::Cell& cell, const Vec2& w, const Eigen::Matrix2d& L_inv, const Eigen::Matrix2d& LtL,
-                        int panels) {
+                        int panels, double shift) {
   const auto& x = Legendre<8>::x();
   const auto& wt = Legendre<8>::w();
   std::array<double, 8> node, weight;  // on [0, 1]
@@ -268,7 +347,7 @@ double fan_polar_moment(const geometry::Cell& cell, const Vec2& w, const Eigen::
   };
   auto integrand = [&](const Vec2& q) {
     const Vec2 v = L_inv * q;
-    return v.dot(LtL * v) * std::exp(-0.5 * (w + v).squaredNorm());
+    return v.dot(LtL * v) * std::exp(shift - 0.5 * (w + v).squaredNorm());
   };
   auto sector = [&](double theta0, double sweep) {
     const double r = cell.radius_m;
@@ -308,17 +387,26 @@ CellMoments gaussian_moments(const geometry::Cell& cell, double reach_m, const G
   CellMoments out;
   out.origin_W = cell.center_W;
   if (cell.empty() || gaussian.weight() == 0.0) return out;
-  // Near or far form: first a cheap bound from the cell's reach around its centre, the exact
-  // clearance only when that bound is not decisive.
-  const double coarse_clearance = ((gaussian.mean_W() - cell.center_W).norm() - reach_m) / gaussian.sigma_max();
-  bool far = coarse_clearance >= kFarBoundary;  // centre outside the reach, hence outside the cell
-  if (coarse_clearance > kUnderflow) return out;
-  if (!far) {
-    const double clearance = boundary_clearance_sigmas(cell, gaussian);
-    const bool centre_inside = geometry::cell_contains(cell, gaussian.mean_W());
-    if (!centre_inside && clearance > kUnderflow) return out;
-    far = !centre_inside && clearance >= kFarBoundary;
+  // Near or far form: first a cheap bound from the cell's reach around its centre (in units of
+  // the widest σ, a lower bound on the Mahalanobis distance), the exact clearance only when that
+  // bound is not decisive. A cell is skipped when w e^{−c²/2} π reach², a bound on its mass,
+  // rounds to zero.
+  const double log_weight = gaussian.log_weight();
+  const double log_area = std::log(std::numbers::pi * std::max(reach_m * reach_m, 1e-300));
+  const auto negligible = [&](double c) { return log_weight - 0.5 * c * c + log_area < kLogNegligible; };
+  double clearance = ((gaussian.mean_W() - cell.center_W).norm() - reach_m) / gaussian.sigma_max();
+  bool far = clearance >= kFarBoundary;  // centre outside the reach, hence outside the cell
+  if (far && negligible(clearance)) return out;
+  if (!far || log_weight > 0.0) {  // a heavy component earns the exact clearance for its shift
+    const double exact = boundary_clearance_u(cell, gaussian);
+    const bool centre_inside = !far && geometry::cell_contains(cell, gaussian.mean_W());
+    if (!centre_inside && negligible(exact)) return out;
+    far = !centre_inside && exact >= kFarBoundary;
+    if (!centre_inside) clearance = std::max(clearance, exact);
   }
+  // e^{shift} on every far-form term, at most e^{c²/2} so that nothing overflows; taken back
+  // from the weight. Only a weight above 1 needs one.
+  const double shift = far ? std::clamp(log_weight, 0.0, 0.5 * clearance * clearance) : 0.0;
 
   const Eigen::Matrix2d& L = gaussian.cholesky();
   const Eigen::Matrix2d& L_inv = gaussian.cholesky_inverse();
@@ -330,18 +418,18 @@ CellMoments gaussian_moments(const geometry::Cell& cell, double reach_m, const G
   const double radius_u = arc_radius / gaussian.sigma_min();  // bounds on the arcs in u-space
   const double rho_max = u_centre.norm() + radius_u;
   if (cell.full_disk) {
-    add_arc(u_centre, e0, e1, 0.0, kTwoPi, far, radius_u * kTwoPi, rho_max, acc);
+    add_arc(u_centre, e0, e1, 0.0, kTwoPi, far, shift, radius_u * kTwoPi, rho_max, acc);
   } else {
     for (std::size_t k = 0; k < cell.piece_count(); ++k) {
       if (cell.is_arc(k)) {
         const Vec2 from = cell.piece_start(k) - cell.center_W;
         const double sweep = geometry::arc_sweep(cell, k);
-        add_arc(u_centre, e0, e1, std::atan2(from.y(), from.x()), sweep, far, radius_u * sweep, rho_max, acc);
+        add_arc(u_centre, e0, e1, std::atan2(from.y(), from.x()), sweep, far, shift, radius_u * sweep, rho_max, acc);
       } else {
         // Vertices as u_centre + L⁻¹(q − o): every vertex shares the one rounding of u_centre
         // (a rigid shift), so the cell's shape keeps its digits even far out in the tails.
         add_segment(u_centre + L_inv * (cell.piece_start(k) - cell.center_W),
-                    u_centre + L_inv * (cell.piece_end(k) - cell.center_W), far, acc);
+                    u_centre + L_inv * (cell.piece_end(k) - cell.center_W), far, shift, acc);
       }
     }
   }
@@ -351,7 +439,8 @@ CellMoments gaussian_moments(const geometry::Cell& cell, double reach_m, const G
   Eigen::Matrix2d m2;
   m2 << m0 - acc(3), -acc(5), -acc(5), m0 + acc(4);
 
-  const double jacobian = gaussian.weight() * gaussian.cholesky_determinant();
+  const double weight = shift == 0.0 ? gaussian.weight() : std::exp(log_weight - shift);
+  const double jacobian = weight * gaussian.cholesky_determinant();
   const Vec2 delta = mu - out.origin_W;
   const Vec2 L_m1 = L * m1;
   out.mass = jacobian * m0;
@@ -368,7 +457,7 @@ CellMoments gaussian_moments(const geometry::Cell& cell, double reach_m, const G
   const double cancellation = (1.0 + u_centre.squaredNorm()) / std::max(extent_u * extent_u, 1e-300);
   const double panels = std::ceil(extent_u * std::max(1.0, reach_u));
   if (cancellation > 100.0 && panels <= 16.0) {
-    out.second = gaussian.weight() * fan_polar_moment(cell, u_centre, L_inv, L.transpose() * L, static_cast<int>(panels));
+    out.second = weight * fan_polar_moment(cell, u_centre, L_inv, L.transpose() * L, static_cast<int>(panels), shift);
   } else {
     out.second = jacobian * (delta.squaredNorm() * m0 + 2.0 * delta.dot(L_m1) + (L * m2 * L.transpose()).trace());
   }

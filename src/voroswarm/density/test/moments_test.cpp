@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <sstream>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
@@ -43,12 +46,18 @@ double diameter(const geometry::Cell& cell) {
   return std::max(d, 1e-300);
 }
 
-void expect_moments_near(const CellMoments& got, const CellMoments& ref, double diam, double rel, const std::string& what) {
+// Mass and polar moment to relative tolerances, the centroid to a fraction of the cell's diameter.
+void expect_moments_near(const CellMoments& got, const CellMoments& ref, double diam, double rel_mass, double rel_centroid,
+                         double rel_polar, const std::string& what) {
   ASSERT_GT(ref.mass, 0.0) << what;
-  EXPECT_LE(std::abs(got.mass - ref.mass), rel * ref.mass) << what << " mass " << got.mass << " vs " << ref.mass;
-  EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), rel * diam)
+  EXPECT_LE(std::abs(got.mass - ref.mass), rel_mass * ref.mass) << what << " mass " << got.mass << " vs " << ref.mass;
+  EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), rel_centroid * diam)
       << what << " centroid " << got.centroid_W().transpose() << " vs " << ref.centroid_W().transpose();
-  EXPECT_LE(std::abs(got.second - ref.second), rel * ref.second) << what << " polar " << got.second << " vs " << ref.second;
+  EXPECT_LE(std::abs(got.second - ref.second), rel_polar * ref.second) << what << " polar " << got.second << " vs " << ref.second;
+}
+
+void expect_moments_near(const CellMoments& got, const CellMoments& ref, double diam, double rel, const std::string& what) {
+  expect_moments_near(got, ref, diam, rel, rel, rel, what);
 }
 
 // An agent far outside a tiny domain: its unlimited cell is the whole 1e-9 m square, seen from
@@ -154,6 +163,67 @@ TEST(GaussianMoments, WholePlaneLimitIsTheNormalisingConstant) {
   EXPECT_NEAR(m.mass, 2 * kPi, 1e-12);
   EXPECT_NEAR(m.centroid_W().x(), 0.3, 1e-12);
   EXPECT_NEAR(m.polar_moment_about({0.3, -0.2}), 2 * 2 * kPi, 1e-11);  // ∫|u|² g = 2·2π
+}
+
+// Elongated Gaussians (correlation up to ±0.999) placed 0 to 45 Mahalanobis units from the
+// agent along their narrow and their wide axis, with weights from 1e-200 to 1e200, on a full
+// disk, a limited cell with arcs and edges, and an unlimited polygon. The reference is the brute
+// force on e^{c₀ − ρ²/2} (c₀ = ρ²/2 at the agent, so it neither underflows nor overflows), scaled
+// by w e^{−c₀} in logarithms.
+TEST(GaussianMoments, ElongatedGaussiansKeepTheirDigitsAtAnyMahalanobisDistanceAndWeight) {
+  const std::vector<Vec2> domain = {{-2000, -2000}, {2000, -2000}, {2000, 2000}, {-2000, 2000}};
+  const std::vector<geometry::Cell> cells = {
+      make_cell(domain, {{0, 0}}, 1.0, 1.0),
+      make_cell(domain, {{0, 0}, {1.2, 0.3}, {-0.4, -1.5}}, 1.0, 1.0),
+      make_cell(domain, {{0, 0}, {2, 0.1}, {-0.2, 2}, {-2, -0.3}, {0.1, -2}}, geometry::kUnlimitedRange, 1.0)};
+  int compared = 0;
+  for (const double rho : {0.99, 0.999, -0.999}) {
+    Eigen::Matrix2d cov;
+    cov << 36.0, 36.0 * rho, 36.0 * rho, 36.0;
+    const double sign = rho > 0 ? 1.0 : -1.0;
+    const std::array<std::pair<Vec2, double>, 2> axes = {{{Vec2(1, -sign) / std::sqrt(2.0), 6.0 * std::sqrt(1 - std::abs(rho))},
+                                                          {Vec2(1, sign) / std::sqrt(2.0), 6.0 * std::sqrt(1 + std::abs(rho))}}};
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const geometry::Cell& cell = cells[c];
+      for (const auto& [axis, sigma] : axes) {
+        for (const double distance : {0.0, 2.0, 5.0, 8.0, 14.0, 25.0, 40.0, 45.0}) {
+          const Vec2 mu = cell.center_W + axis * (sigma * distance);
+          const Gaussian unit = Gaussian::with_covariance(mu, cov, 1.0);
+          const double c0 = 0.5 * distance * distance;
+          const CellMoments ref0 = testing::brute_force_moments(cell, [&](const Vec2& q) {
+            return std::exp(c0 - 0.5 * (unit.cholesky_inverse() * (q - mu)).squaredNorm());
+          });
+          for (const double weight : {1e-200, 1.0, 1e200}) {
+            const Gaussian g = Gaussian::with_covariance(mu, cov, weight);
+            std::ostringstream what;
+            what << "rho " << rho << " cell " << c << " axis sigma " << sigma << " distance " << distance << " weight " << weight;
+            const double log_scale = std::log(weight) - c0;
+            for (const bool mixture : {false, true}) {
+              const CellMoments got = mixture ? cell_moments(cell, Density{0.0, {g}}) : gaussian_moments(cell, g);
+              ASSERT_TRUE(std::isfinite(got.mass) && got.first.allFinite() && std::isfinite(got.second)) << what.str();
+              EXPECT_GE(got.mass, 0.0) << what.str();
+              if (log_scale + std::log(ref0.mass) < -690.0) {  // the truth is below 1e-300: rounding to 0 is right
+                EXPECT_LE(got.mass, 1e-290) << what.str();
+                continue;
+              }
+              CellMoments ref = ref0;
+              ref.mass = std::exp(log_scale + std::log(ref0.mass));
+              ref.first = ref0.centroid_W() - ref0.origin_W;
+              ref.first *= ref.mass;
+              ref.second = std::exp(log_scale + std::log(ref0.second));
+              // Far in the tails the first and polar moments are differences of terms |δ|/diam and
+              // |δ|²/diam² larger (δ: mean to cell, up to 4 cell diameters here): at 45 units they
+              // keep 8 and 7.7 digits, the mass 10.
+              expect_moments_near(got, ref, 2.0, 1e-10, 5e-9, 2e-8, what.str() + (mixture ? " mixture" : " kernel"));
+              EXPECT_TRUE(geometry::cell_contains(cell, got.centroid_W())) << what.str() << " centroid " << got.centroid_W().transpose();
+              ++compared;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 300);
 }
 
 TEST(GaussianMoments, UnderflowingComponentContributesZeroNotNaN) {
