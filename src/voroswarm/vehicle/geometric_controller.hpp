@@ -7,13 +7,15 @@
 //   b₂d = b₃d × b₁d / ‖b₃d × b₁d‖,   R_d = [b₂d × b₃d, b₂d, b₃d]                      (2.17)
 //   e_R = ½ (R_dᵀR − RᵀR_d)^∨,   e_Ω = Ω − RᵀR_d Ω_d                               (2.18–2.19)
 //   f = −A · R e₃,   M = −k_R e_R − k_Ω e_Ω + Ω × JΩ − J (Ω̂ RᵀR_d Ω_d − RᵀR_d Ω̇_d)   (2.20–2.21)
-// Ω_d comes in closed form from the derivative of R_d: Ȧ from the reference jerk and from ė_v,
-// taken as the measured change of velocity over the last period (the model's g e₃ − (f/m) R e₃
-// would be biased by any unmodelled force), then ḃ₃d, ḃ₂d, ḃ₁d by the quotient rule and
-// Ω̂_d = R_dᵀ Ṙ_d. (A numerical derivative
-// of R_d lags by half a controller period, which at 100 Hz destabilises the attitude loop under
-// a fast-turning thrust direction.) Ω̇_d needs the snap and is left out unless asked for; then
-// it is the difference of successive Ω_d, sound only for smooth references (Lee et al.'s).
+// Ω_d and Ω̇_d come in closed form from the derivatives of R_d, as Lee et al. derive them: Ȧ and
+// Ä from the reference's jerk and snap and from ė_v, ë_v through the model
+//   v̇ = g e₃ − (f/m) R e₃ + d̂,   v̈ = −(ḟ/m) R e₃ − (f/m) R Ω̂ e₃,
+// then b₃d, b₂d, b₁d and their rates by the quotient rule, Ω̂_d = R_dᵀ Ṙ_d and Ω̇_d the skew part
+// of R_dᵀ R̈_d. d̂ is what the model misses (drag in a steady wind, thrust the rotors could not
+// give): the measured change of velocity over the last period less the model's trapezoidal
+// prediction, low-passed. Without it a steady unmodelled force, fed forward as Ω_d, would hold
+// the vehicle at a tilt error; with a difference of velocities alone Ω_d lags by half a period
+// and the tracking error stalls instead of decaying. Ω̇_d is left out unless asked for.
 // The integral e_I = ∫ e_x dt is clamped so that ‖k_I e_I‖ never exceeds integral_limit (anti-windup).
 #include <Eigen/Core>
 
@@ -28,7 +30,8 @@ struct GeometricControllerGains {
   double k_Omega = 0.37;    ///< [N·m·s] (2.54 scaled likewise)
   double k_I = 0.0;         ///< [N/(m·s)]; 0 disables the integral term
   double integral_limit_N = 2.0;  ///< largest force the integral term may contribute [N]
-  bool angular_acceleration_feedforward = false;  ///< include Ω̇_d (finite differences of Ω_d)
+  bool angular_acceleration_feedforward = false;  ///< include Ω̇_d (needs the reference's snap)
+  double disturbance_time_constant_s = 0.05;     ///< low-pass of the model's residual d̂ [s]
 
   void validate() const;
 };
@@ -39,8 +42,10 @@ struct TrackingReference {
   Eigen::Vector3d v_I = Eigen::Vector3d::Zero();   ///< ẋ_d [m/s]
   Eigen::Vector3d a_I = Eigen::Vector3d::Zero();   ///< ẍ_d [m/s²]
   Eigen::Vector3d j_I = Eigen::Vector3d::Zero();   ///< x⃛_d [m/s³]
+  Eigen::Vector3d s_I = Eigen::Vector3d::Zero();   ///< x⁗_d [m/s⁴]; used for Ω̇_d only
   Eigen::Vector3d b1_I = Eigen::Vector3d::UnitX(); ///< desired heading b₁d (need not be unit or ⊥ b₃d)
   Eigen::Vector3d b1_dot_I = Eigen::Vector3d::Zero();  ///< its rate [1/s]
+  Eigen::Vector3d b1_ddot_I = Eigen::Vector3d::Zero(); ///< its second rate [1/s²]; used for Ω̇_d only
 };
 
 class GeometricController {
@@ -57,8 +62,11 @@ class GeometricController {
   RigidBodyParams body_;
   GeometricControllerGains gains_;
   Mat3 R_d_ = Mat3::Identity();
-  Eigen::Vector3d b3d_prev_ = Eigen::Vector3d::UnitZ(), Omega_d_prev_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b3d_prev_ = Eigen::Vector3d::UnitZ();
+  // For d̂: the last call's velocity, thrust axis and thrust, and the estimate.
+  Eigen::Vector3d v_prev_ = Eigen::Vector3d::Zero(), Re3_prev_ = Eigen::Vector3d::UnitZ();
+  double thrust_prev_N_ = 0.0;
+  Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d e_x_ = Eigen::Vector3d::Zero(), e_I_ = Eigen::Vector3d::Zero();
   double psi_ = 0.0;
   int calls_ = 0;
