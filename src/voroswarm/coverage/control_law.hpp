@@ -3,6 +3,8 @@
 //   Lloyd (eq. 2.8):        u = k (C − p)
 //   smooth gain (eq. 4.1):  k_s(e) = 1 / (1 + e^{e/s + s}) + 1 / (1 + e^{−(e/s − s)}),  e = ‖C − p‖
 //   smooth law (eq. 4.2):   u = k · k_s(e) (C − p)
+// Eq. (4.2) has no k: it is the smooth law at k = 1, the default. The gain is kept so that the two
+// laws can be compared at one k.
 // then saturation to the vehicle's speed cap (thesis 3.2.2, 3.4.1).
 #include <limits>
 #include <string_view>
