@@ -9,3 +9,7 @@ target_compile_options(coverage_bench PRIVATE -Wno-conversion -Wno-shadow)
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE voroswarm::report benchmark::benchmark)
 voroswarm_warnings(sim_bench)
+
+add_executable(mixture_bench mixture_bench.cpp)
+target_link_libraries(mixture_bench PRIVATE voroswarm::coverage benchmark::benchmark)
+voroswarm_warnings(mixture_bench)
