@@ -322,9 +322,10 @@ double boundary_clearance_u(const geometry::Cell& cell, const Gaussian& gaussian
 // ∫‖q − o‖² g over the cell by tensor Gauss–Legendre on the fan from o: triangles (o, a, b) by
 // the Duffy map q = s((1 − t) a + t b), sectors in polar coordinates, each split into
 // panels of 8 × 8 nodes. Used for the polar moment when the Green's-theorem
-// route would subtract terms of size (1 + ‖u_o‖²)·m0 to leave one of size diam_u²·m0; with
-// panels >= diam_u · max(1, ρ_max) the integrand varies by at most e-fold across a panel and the
-// rule is exact to rounding.
+// route would subtract terms of size (1 + ‖u_o‖²)·m0 to leave one of size diam_u²·m0. With
+// panels >= diam_u · max(1, ρ_max) / 4 the exponent changes by at most 4 across a panel, where
+// 8-point Gauss–Legendre integrates e^{cx}, |c| <= 2 on [−1, 1], to 2e-13 (error term
+// c¹⁶/16! · 2¹⁷(8!)⁴/(17 (16!)²)); the panels' errors do not add up beyond that relative bound.
 double fan_polar_moment(const geometry::Cell& cell, const Vec2& w, const Eigen::Matrix2d& L_inv, const Eigen::Matrix2d& LtL,
                         int panels, double shift) {
   const auto& x = Legendre<8>::x();
@@ -455,7 +456,7 @@ CellMoments gaussian_moments(const geometry::Cell& cell, double reach_m, const G
   if (cell.has_arcs()) extent_u = std::max(extent_u, cell.radius_m / gaussian.sigma_min());
   const double reach_u = u_centre.norm() + extent_u;
   const double cancellation = (1.0 + u_centre.squaredNorm()) / std::max(extent_u * extent_u, 1e-300);
-  const double panels = std::ceil(extent_u * std::max(1.0, reach_u));
+  const double panels = std::ceil(extent_u * std::max(1.0, reach_u) / 4.0);  // see fan_polar_moment
   if (cancellation > 100.0 && panels <= 16.0) {
     out.second = weight * fan_polar_moment(cell, u_centre, L_inv, L.transpose() * L, static_cast<int>(panels), shift);
   } else {

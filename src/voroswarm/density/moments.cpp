@@ -1,6 +1,9 @@
 #include "voroswarm/density/moments.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 #include "voroswarm/density/internal/gaussian_moments.hpp"
 #include "voroswarm/density/internal/taylor_moments.hpp"
@@ -40,6 +43,42 @@ CellMoments cell_moments(const geometry::Cell& cell, const Density& density, boo
   return density_and_area_moments(cell, density, with_polar).density;
 }
 
+namespace {
+
+// Bounds, in logarithms and without an exponential, on each component over the cell (|δ| <= R
+// about the centre c, so |u − u_c| <= R/σ_min):
+//   log φ_k <= log w_k − ½ max(0, |u_c| − R/σ_min)²,   log φ_k >= log w_k − ½ (|u_c| + R/σ_min)².
+// A component whose upper bound lies below kLogNegligibleShare + log(K) under the mixture's lower
+// bound (the largest component lower bound, or w₀) is below 1e-15 of φ at every point of the
+// cell, so below 1e-15 of each moment (centroid: within 1e-15 of the reach): it is skipped.
+constexpr double kLogNegligibleShare = -34.538776394910684;  // log 1e-15
+
+class NegligibleComponents {
+ public:
+  NegligibleComponents(const geometry::Cell& cell, double reach_m, const Density& density) {
+    const std::size_t count = density.gaussians.size();
+    log_upper_.resize(count);
+    double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight) : -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < count; ++k) {
+      const Gaussian& g = density.gaussians[k];
+      const double centre_u = (g.cholesky_inverse() * (cell.center_W - g.mean_W())).norm();
+      const double reach_u = reach_m / g.sigma_min();
+      const double clearance = std::max(0.0, centre_u - reach_u), farthest = centre_u + reach_u;
+      log_upper_[k] = g.log_weight() - 0.5 * clearance * clearance;
+      log_floor = std::max(log_floor, g.log_weight() - 0.5 * farthest * farthest);
+    }
+    threshold_ = log_floor + kLogNegligibleShare - std::log(static_cast<double>(std::max<std::size_t>(count, 1)));
+  }
+
+  bool skipped(std::size_t k) const { return log_upper_[k] < threshold_; }
+
+ private:
+  std::vector<double> log_upper_;
+  double threshold_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
 DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Density& density, bool with_polar) {
   if (moments_origin(cell) != cell.center_W) {  // the other paths fan from the centre: give them a near one
     geometry::Cell near = cell;
@@ -62,8 +101,10 @@ DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Densit
   uniform *= density.uniform_weight;
   out.density = taylor.moments();
   out.density += uniform;
+  const NegligibleComponents negligible(cell, reach_m, density);
   for (std::size_t k = 0; k < density.gaussians.size(); ++k)
-    if (!taylor.covers(k)) out.density += internal::gaussian_moments(cell, reach_m, density.gaussians[k], with_polar);
+    if (!taylor.covers(k) && !negligible.skipped(k))
+      out.density += internal::gaussian_moments(cell, reach_m, density.gaussians[k], with_polar);
   return out;
 }
 

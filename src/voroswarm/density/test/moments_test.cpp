@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <random>
+#include <utility>
 
 #include "voroswarm/density/test/brute_force.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
@@ -224,6 +226,39 @@ TEST(GaussianMoments, ElongatedGaussiansKeepTheirDigitsAtAnyMahalanobisDistanceA
     }
   }
   EXPECT_GT(compared, 300);
+}
+
+// Mixtures of many narrow components, as coverage maps have them: 32 of σ in [40, 50] m and 256
+// of σ in [10, 20] m on a 1024 m square, plus heavy components far outside it; unlimited cells
+// (with the polar moment, as the observer's H needs) and limited cells of r = 128 m, from teams
+// of 32 and 512 (cells from about 5σ down to under 1σ across), against brute force.
+TEST(MixtureMoments, ManyNarrowComponentsAgreeWithBruteForce) {
+  const std::vector<Vec2> square = {{0, 0}, {1024, 0}, {1024, 1024}, {0, 1024}};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> in_map(0.0, 1024.0), unit(0.0, 1.0);
+  for (const auto& [count, sigma_lo] : {std::pair{32, 40.0}, std::pair{256, 10.0}}) {
+    Density d{0.0, {}};
+    for (int k = 0; k < count; ++k)
+      d.gaussians.push_back(Gaussian::isotropic({in_map(rng), in_map(rng)}, sigma_lo + sigma_lo / 4 * unit(rng), 0.5 + unit(rng)));
+    for (const Vec2& far : {Vec2(-3000, 500), Vec2(512, 5000)}) d.gaussians.push_back(Gaussian::isotropic(far, 50.0, 1e6));
+    for (const int n : {32, 512}) {
+      std::vector<Vec2> team(static_cast<std::size_t>(n));
+      for (Vec2& p : team) p = {in_map(rng), in_map(rng)};
+      for (int sample = 0; sample < 2; ++sample) {
+        std::swap(team[0], team[static_cast<std::size_t>(sample) * (team.size() / 2)]);
+        for (const double range : {geometry::kUnlimitedRange, 128.0}) {
+          const geometry::Cell cell = make_cell(square, team, range, 1.0);
+          const bool polar = !std::isfinite(range);
+          const CellMoments ref = testing::brute_force_moments(cell, [&](const Vec2& q) { return d(q); });
+          CellMoments got = density_and_area_moments(cell, d, polar).density;
+          if (!polar) got.second = ref.second;  // not asked for
+          std::ostringstream what;
+          what << count << " components, n " << n << " sample " << sample << " range " << range;
+          expect_moments_near(got, ref, diameter(cell), 1e-10, what.str());
+        }
+      }
+    }
+  }
 }
 
 TEST(GaussianMoments, UnderflowingComponentContributesZeroNotNaN) {
