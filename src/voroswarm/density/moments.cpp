@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 #include "voroswarm/density/internal/gaussian_moments.hpp"
 #include "voroswarm/density/internal/taylor_moments.hpp"
@@ -55,25 +54,27 @@ constexpr double kLogNegligibleShare = -34.538776394910684;  // log 1e-15
 
 class NegligibleComponents {
  public:
-  NegligibleComponents(const geometry::Cell& cell, double reach_m, const Density& density) {
-    const std::size_t count = density.gaussians.size();
-    log_upper_.resize(count);
+  NegligibleComponents(const geometry::Cell& cell, double reach_m, const Density& density)
+      : centre_W_(cell.center_W), reach_m_(reach_m) {
     double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight) : -std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < count; ++k) {
-      const Gaussian& g = density.gaussians[k];
-      const double centre_u = (g.cholesky_inverse() * (cell.center_W - g.mean_W())).norm();
-      const double reach_u = reach_m / g.sigma_min();
-      const double clearance = std::max(0.0, centre_u - reach_u), farthest = centre_u + reach_u;
-      log_upper_[k] = g.log_weight() - 0.5 * clearance * clearance;
+    for (const Gaussian& g : density.gaussians) {
+      const double farthest = centre_u(g) + reach_m_ / g.sigma_min();
       log_floor = std::max(log_floor, g.log_weight() - 0.5 * farthest * farthest);
     }
-    threshold_ = log_floor + kLogNegligibleShare - std::log(static_cast<double>(std::max<std::size_t>(count, 1)));
+    const auto count = static_cast<double>(std::max<std::size_t>(density.gaussians.size(), 1));
+    threshold_ = log_floor + kLogNegligibleShare - std::log(count);
   }
 
-  bool skipped(std::size_t k) const { return log_upper_[k] < threshold_; }
+  bool skipped(const Gaussian& g) const {
+    const double clearance = std::max(0.0, centre_u(g) - reach_m_ / g.sigma_min());
+    return g.log_weight() - 0.5 * clearance * clearance < threshold_;
+  }
 
  private:
-  std::vector<double> log_upper_;
+  double centre_u(const Gaussian& g) const { return (g.cholesky_inverse() * (centre_W_ - g.mean_W())).norm(); }
+
+  Vec2 centre_W_;
+  double reach_m_;
   double threshold_ = -std::numeric_limits<double>::infinity();
 };
 
@@ -103,7 +104,7 @@ DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Densit
   out.density += uniform;
   const NegligibleComponents negligible(cell, reach_m, density);
   for (std::size_t k = 0; k < density.gaussians.size(); ++k)
-    if (!taylor.covers(k) && !negligible.skipped(k))
+    if (!taylor.covers(k) && !negligible.skipped(density.gaussians[k]))
       out.density += internal::gaussian_moments(cell, reach_m, density.gaussians[k], with_polar);
   return out;
 }

@@ -7,14 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "voroswarm/geometry/internal/clip_polygon.hpp"
+#include "voroswarm/geometry/internal/cell_buffers.hpp"
 
 namespace voroswarm::geometry {
-
-struct CellWorkspace::Buffers {
-  internal::ClipPolygon polygon;
-  std::vector<std::pair<double, std::uint32_t>> by_distance;
-};
 
 CellWorkspace::CellWorkspace() : buffers_(std::make_unique<Buffers>()) {}
 CellWorkspace::~CellWorkspace() = default;

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 
+#include "voroswarm/geometry/internal/cell_buffers.hpp"
 #include "voroswarm/geometry/internal/clip_polygon.hpp"
 #include "voroswarm/geometry/internal/small_sort.hpp"
 #include "voroswarm/geometry/internal/team_traversal.hpp"
@@ -23,8 +24,9 @@ namespace {
 // each other may come in grid order, which only changes the rounding of the cell.
 class Candidates {
  public:
-  explicit Candidates(const SpatialGrid& grid)
-      : ids_(grid.indices_in_bucket_order()), points_W_(grid.points_in_bucket_order()) {}
+  /// keys: storage kept from call to call.
+  Candidates(const SpatialGrid& grid, std::vector<std::uint64_t>& keys)
+      : ids_(grid.indices_in_bucket_order()), points_W_(grid.points_in_bucket_order()), keys_(keys) {}
 
   void clear() { size_ = 0; }
 
@@ -59,7 +61,7 @@ class Candidates {
   std::span<const std::uint32_t> ids_;
   std::span<const Vec2> points_W_;
   std::size_t size_ = 0;
-  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint64_t>& keys_;
 };
 
 // Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kBatch to
@@ -79,8 +81,9 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   const SpatialGrid& grid = workspace.grid;
   const double h = grid.bucket_size();
 
-  internal::ClipPolygon polygon;
-  Candidates candidates(grid);
+  CellWorkspace::Buffers& buffers = workspace.cell.buffers();
+  internal::ClipPolygon& polygon = buffers.polygon;
+  Candidates candidates(grid, buffers.candidate_keys);
   // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
   auto announce = [&](std::size_t from) {
@@ -126,7 +129,7 @@ namespace internal {
 void for_each_team_cell_announcing(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                                    TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
                                    const std::function<void(std::size_t)>& upcoming) {
-  Cell buffer;
+  Cell& buffer = workspace.cell.buffers().cell;
   team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
              [&](std::size_t i) { visit(i, buffer); }, upcoming);
 }
@@ -154,7 +157,7 @@ void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> posit
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit) {
-  Cell buffer;
+  Cell& buffer = workspace.cell.buffers().cell;
   team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
                        [&](std::size_t i) { visit(i, buffer); }, [](std::size_t) {});
 }
@@ -162,7 +165,7 @@ void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> posit
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
                         PerAgentResults results) {
-  Cell buffer;
+  Cell& buffer = workspace.cell.buffers().cell;
   auto* const base = static_cast<char*>(results.data);
   team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
                        [&](std::size_t i) { visit(i, buffer); },

@@ -8,6 +8,7 @@
 
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
+#include "voroswarm/geometry/limited_cell.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
 
 namespace voroswarm::geometry {
@@ -16,6 +17,7 @@ namespace voroswarm::geometry {
 /// A loop that passes the same workspace every step maps no new memory after the first.
 struct TeamCellsWorkspace {
   SpatialGrid grid;
+  CellWorkspace cell;  ///< the clipper and the candidates, reused for every agent
 };
 
 /// cells[i] = V_i ∩ Q ∩ B(p_i, r) with agent ids equal to indices; range_m may be kUnlimitedRange.

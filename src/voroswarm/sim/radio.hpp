@@ -6,13 +6,13 @@
 // latency later. Nothing is relayed. Delivery is decided on true positions (the physics of the
 // link); the beacon itself carries only what the sender knows.
 #include <cstdint>
-#include <deque>
 #include <span>
 #include <vector>
 
 #include "voroswarm/agent/transport.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
 #include "voroswarm/scenario/scenario.hpp"
+#include "voroswarm/sim/internal/fifo.hpp"
 
 namespace voroswarm::sim {
 
@@ -66,10 +66,10 @@ class Radio final : public SimulatedTransport {
   scenario::RadioConfig config_;
   std::uint64_t seed_;
   agent::TransportStats stats_;
-  std::deque<Round> rounds_;               // the newest at the back; older ones while in use
+  internal::Fifo<Round> rounds_;           // the newest at the back; older ones while in use
   std::vector<Round> spare_;               // rounds done with, kept for their storage
   std::vector<std::int32_t> slot_of_id_;   // of the newest round; −1: no antenna with that id
-  std::deque<InFlight> in_flight_;         // due times grow with push order: latency is constant
+  internal::Fifo<InFlight> in_flight_;     // due times grow with push order: latency is constant
 };
 
 }  // namespace voroswarm::sim
