@@ -132,8 +132,9 @@ CellMoments exact_mixture(const geometry::Cell& cell, const Density& d, bool wit
 }
 
 // Cells of 0.03 … 0.5 σ across (areas about 1e-3 … 0.2 σ², where the exact kernel meets 1e-10;
-// it is the less accurate of the two here, by up to 3e-11 in the centroid): the two algorithms
-// agree, and the smaller of these cells take the expansion.
+// it is the less accurate of the two here, by up to 3e-11 in the centroid and 6e-11 in the polar
+// moment, whose Green's route cancels): the two algorithms agree, and the smaller of these cells
+// take the expansion.
 TEST(TaylorMoments, SmallCellsAgreeWithTheExactKernel) {
   int expanded = 0;
   const auto cells = small_cells(300, -1.5, -0.3);
@@ -151,7 +152,7 @@ TEST(TaylorMoments, SmallCellsAgreeWithTheExactKernel) {
     EXPECT_NEAR((area.first - closed.first).norm(), 0.0, 1e-13 * closed.mass * reach);
     EXPECT_LE(std::abs(got.mass - ref.mass), 5e-11 * ref.mass);
     EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), 5e-11 * reach);
-    EXPECT_LE(std::abs(got.second - ref.second), 5e-11 * ref.second);
+    EXPECT_LE(std::abs(got.second - ref.second), 1e-10 * ref.second);
   }
   EXPECT_GT(expanded, 60);
 }
