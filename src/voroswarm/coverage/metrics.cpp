@@ -36,7 +36,7 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
   m.agents.assign(n, AgentCellSummary{});  // keeps its capacity between calls
   geometry::build_team_cells(domain_, positions_W, geometry::kUnlimitedRange, team_workspace_, unlimited_);
   const bool limited = std::isfinite(range_m_);
-  if (limited) build_team_cells(domain_, positions_W, range_m_, team_workspace_, limited_);
+  if (limited) geometry::limit_to_range(domain_, unlimited_, range_m_, team_workspace_, limited_);
   const std::vector<geometry::Cell>& covered = limited ? limited_ : unlimited_;
 
   double covered_mass = 0.0, covered_area = 0.0;

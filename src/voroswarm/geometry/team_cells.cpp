@@ -149,6 +149,17 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
              [](std::size_t) {}, [&](std::size_t j) { __builtin_prefetch(&cells[j], 1); });
 }
 
+void limit_to_range(const ConvexPolygon& domain, std::span<const Cell> unlimited, double range_m,
+                    TeamCellsWorkspace& workspace, std::vector<Cell>& limited) {
+  limited.resize(unlimited.size());
+  internal::ClipPolygon& polygon = workspace.cell.buffers().polygon;
+  for (std::size_t i = 0; i < unlimited.size(); ++i) {
+    const Vec2& p = unlimited[i].center_W;
+    polygon.load(unlimited[i], geometric_tolerance(domain, p));
+    polygon.write_cell(p, range_m, limited[i]);
+  }
+}
+
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         const std::function<void(std::size_t, const Cell&)>& visit) {
   TeamCellsWorkspace workspace;

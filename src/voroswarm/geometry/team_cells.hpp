@@ -26,6 +26,12 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                       TeamCellsWorkspace& workspace, std::vector<Cell>& cells);
 
+/// limited[i] = unlimited[i] ∩ B(p_i, r), unlimited[i] built with kUnlimitedRange: the cells of
+/// build_team_cells at range_m without a second pass over the team (a neighbour beyond 2r cuts an
+/// unlimited cell only outside the disk). Equal to those cells to rounding.
+void limit_to_range(const ConvexPolygon& domain, std::span<const Cell> unlimited, double range_m,
+                    TeamCellsWorkspace& workspace, std::vector<Cell>& limited);
+
 /// The same cells one at a time, visit(i, cell), reusing one buffer: no per-agent storage. Agents
 /// come in spatial (grid bucket) order, not index order.
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,

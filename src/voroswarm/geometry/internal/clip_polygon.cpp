@@ -32,6 +32,18 @@ void ClipPolygon::grow(std::size_t capacity) {
   values_.resize(2 * capacity);
 }
 
+void ClipPolygon::load(const Cell& unlimited, double length_tolerance_m) {
+  const std::size_t count = unlimited.vertices_W.size();
+  reserve(count + 2);
+  centre_W_ = unlimited.center_W;
+  tolerance_m_ = length_tolerance_m;
+  std::copy(unlimited.vertices_W.begin(), unlimited.vertices_W.end(), vertices_.begin());
+  std::copy(unlimited.labels.begin(), unlimited.labels.end(), labels_.begin());
+  size_ = count >= 3 ? count : 0;
+  if (size_ > 0) vertices_[size_] = vertices_[0], labels_[size_] = labels_[0];
+  measure_farthest();
+}
+
 void ClipPolygon::reset(const ConvexPolygon& domain, const Vec2& centre_W, double length_tolerance_m) {
   reserve(domain.size() + 2);
   centre_W_ = centre_W;

@@ -19,6 +19,9 @@ class ClipPolygon {
   /// Starts from Q for an agent at centre_W (distances below are measured from it).
   void reset(const ConvexPolygon& domain, const Vec2& centre_W, double length_tolerance_m);
 
+  /// Starts from the polygon of a cell built with an unlimited range (its vertices and labels).
+  void load(const Cell& unlimited, double length_tolerance_m);
+
   /// Keeps the side of the bisector of (p_self, p_other) that contains p_self; the new edge is
   /// labelled other_id. Coincident agents (no bisector) split the polygon along a line through
   /// p_self in a direction fixed by the two ids, each keeping the opposite half. Returns false once

@@ -59,6 +59,35 @@ TEST(TeamCells, EqualTheCellsEachAgentBuildsFromEveryone) {
     for (const int n : {1, 2, 7, 60, 400}) expect_cells_each_agent_builds(q, random_team(rng, n, 100.0), r);
 }
 
+// The limited cells cut from the unlimited ones are those the team build gives at that range.
+TEST(TeamCells, LimitingUnlimitedCellsGivesTheCellsBuiltAtThatRange) {
+  std::mt19937_64 rng(5);
+  const auto q = ConvexPolygon::rectangle(0, 0, 100, 100);
+  TeamCellsWorkspace workspace;
+  for (const int n : {1, 2, 7, 60, 400}) {
+    std::vector<Vec2> team = random_team(rng, n, 100.0);
+    if (n >= 7) team[3] = team[2], team[4] = Vec2(-20, 50);  // coincident agents, an agent outside Q
+    std::vector<Cell> unlimited, limited, built;
+    build_team_cells(q, team, kUnlimitedRange, workspace, unlimited);
+    for (const double r : {2.0, 6.0, 15.0, 300.0}) {
+      limit_to_range(q, unlimited, r, workspace, limited);
+      build_team_cells(q, team, r, workspace, built);
+      ASSERT_EQ(limited.size(), built.size());
+      for (std::size_t i = 0; i < built.size(); ++i) {
+        ASSERT_EQ(limited[i].full_disk, built[i].full_disk) << "n " << n << " r " << r << " agent " << i;
+        ASSERT_EQ(limited[i].piece_count(), built[i].piece_count()) << "n " << n << " r " << r << " agent " << i;
+        for (std::size_t k = 0; k < built[i].piece_count(); ++k) {
+          std::size_t match = built[i].piece_count();
+          for (std::size_t m = 0; m < built[i].piece_count(); ++m)
+            if ((built[i].vertices_W[m] - limited[i].vertices_W[k]).norm() < 1e-9) match = m;
+          ASSERT_LT(match, built[i].piece_count()) << "n " << n << " r " << r << " agent " << i;
+          EXPECT_EQ(limited[i].labels[k], built[i].labels[match]);
+        }
+      }
+    }
+  }
+}
+
 // A workspace reused from a large team to a small one and back, in another domain and at other
 // ranges, keeps nothing of the previous team.
 TEST(TeamCells, OneWorkspaceServesTeamsOfEverySizeInTurn) {
