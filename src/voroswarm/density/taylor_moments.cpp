@@ -151,8 +151,7 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
   }
   const double polar_factor = with_polar ? std::max(1.0, 2.0 * std::numbers::pi * reach_m * reach_m / area_.mass) : 1.0;
   if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
-  MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, degrees <= kMaxTaylorDegree
-  std::fill_n(coefficients.begin(), monomial_count(kMaxTaylorDegree), 0.0);
+  MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, zeroed up to degree_ by expand()
   expand(cell.center_W, reach_m, density, polar_factor, coefficients);
   if (degree_ < 0) return;
 
@@ -203,6 +202,8 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     const int d = lowest_degree(e.l, e.s, scale, budget);
     if (d < 0) continue;
     const Vec2 b = g.precision() * (c - g.mean_W());
+    if (d > degree_)  // the table holds degrees <= degree_ so far: zero the ones this one adds
+      std::fill(coefficients.begin() + monomial_count(degree_), coefficients.begin() + monomial_count(d), 0.0);
     with_degree(d, [&](auto degree) {
       add_exp_quadratic<decltype(degree)::value>(b, g.precision(), scale, coefficients);
     });
