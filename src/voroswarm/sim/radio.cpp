@@ -62,38 +62,57 @@ void Radio::send(const agent::Beacon& beacon) {
 }
 
 template <class Hear>
-void Radio::for_each_in_range(const Round& round, std::uint32_t sender, Hear&& hear) const {
+void Radio::for_each_in_range(const Round& round, std::uint32_t at, Hear&& hear) const {
   if (!std::isfinite(config_.range_m)) {
-    for (std::uint32_t r = 0; r < round.ids.size(); ++r)
-      if (round.alive[r] && r != sender) hear(r);
+    for (std::uint32_t k = 0; k < round.ids.size(); ++k)
+      if (round.alive[k] && k != at) hear(k);
     return;
   }
   const double range_sq = config_.range_m * config_.range_m;
-  const Vec2& p = round.p_true_W[sender];
+  const Vec2& p = round.p_true_W[at];
   const std::int64_t column = round.grid.column_of(p), row = round.grid.row_of(p);
   // Grid order is fine: loss draws are keyed by the link, and the receiver's inbox sorts arrivals.
   for (std::int64_t ring = 0; ring <= round.rings; ++ring)
-    round.grid.for_each_in_ring(column, row, ring, [&](std::uint32_t r, const Vec2& q) {
-      if (r != sender && round.alive[r] && (q - p).squaredNorm() < range_sq) hear(r);
+    round.grid.for_each_in_ring(column, row, ring, [&](std::uint32_t k, const Vec2& q) {
+      if (k != at && round.alive[k] && (q - p).squaredNorm() < range_sq) hear(k);
     });
 }
 
 void Radio::deliver(double now_s, const Receiver& receive) {
   // A tolerance of a nanosecond keeps a beacon due exactly now from slipping to the next step.
-  while (!in_flight_.empty() && in_flight_.front().due_s <= now_s + 1e-9) {
-    const InFlight& f = in_flight_.front();
-    const Round& round = rounds_[f.round - rounds_.front().number];
-    for_each_in_range(round, f.sender_slot, [&](std::uint32_t r) {
+  auto due = [&](const InFlight& f) { return f.due_s <= now_s + 1e-9; };
+  while (!in_flight_.empty() && due(in_flight_.front())) {
+    // The due beacons of one round go out receiver by receiver, so that each receiver's inbox is
+    // written in one go; who hears what is the same as sender by sender (the range is symmetric,
+    // the loss draw keyed by the link), and an inbox sorts what it is given.
+    const std::uint64_t number = in_flight_.front().round;
+    const Round& round = rounds_[number - rounds_.front().number];
+    std::size_t count = 0;
+    while (count < in_flight_.size() && in_flight_[count].round == number && due(in_flight_[count])) ++count;
+    first_from_.assign(round.ids.size(), -1);
+    next_from_.resize(count);
+    for (std::size_t k = count; k-- > 0;) {
+      std::int32_t& first = first_from_[in_flight_[k].sender_slot];
+      next_from_[k] = first;
+      first = static_cast<std::int32_t>(k);
+    }
+    for (std::uint32_t r = 0; r < round.ids.size(); ++r) {
+      if (!round.alive[r]) continue;
       const agent::AgentId receiver = round.ids[r];
-      // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.
-      if (config_.loss > 0.0 &&
-          uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(f.beacon.sender_id),
-                            static_cast<std::uint64_t>(receiver), f.round) < config_.loss)
-        return;
-      receive(receiver, f.beacon);
-      ++stats_.delivered;
-    });
-    in_flight_.pop_front();
+      for_each_in_range(round, r, [&](std::uint32_t sender) {
+        for (std::int32_t k = first_from_[sender]; k >= 0; k = next_from_[static_cast<std::size_t>(k)]) {
+          const agent::Beacon& beacon = in_flight_[static_cast<std::size_t>(k)].beacon;
+          // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.
+          if (config_.loss > 0.0 &&
+              uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(beacon.sender_id),
+                                static_cast<std::uint64_t>(receiver), number) < config_.loss)
+            continue;
+          receive(receiver, beacon);
+          ++stats_.delivered;
+        }
+      });
+    }
+    for (std::size_t k = 0; k < count; ++k) in_flight_.pop_front();
   }
 }
 

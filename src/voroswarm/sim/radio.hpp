@@ -57,10 +57,11 @@ class Radio final : public SimulatedTransport {
     std::uint64_t round;        // rounds_[round − rounds_.front().number]
     agent::Beacon beacon;
   };
-  // Calls hear(receiver slot) for each live antenna of the round in range of the sender, in a
-  // fixed order; the loss draws are made by the caller.
+  // Calls hear(slot) for each other live antenna of the round in range of antenna `at`, in a fixed
+  // order. The range is symmetric: these are the receivers of a sender and the senders a receiver
+  // can hear. The loss draws are made by the caller.
   template <class Hear>
-  void for_each_in_range(const Round& round, std::uint32_t sender, Hear&& hear) const;
+  void for_each_in_range(const Round& round, std::uint32_t at, Hear&& hear) const;
   Round& fresh_round();
 
   scenario::RadioConfig config_;
@@ -70,6 +71,7 @@ class Radio final : public SimulatedTransport {
   std::vector<Round> spare_;               // rounds done with, kept for their storage
   std::vector<std::int32_t> slot_of_id_;   // of the newest round; −1: no antenna with that id
   internal::Fifo<InFlight> in_flight_;     // due times grow with push order: latency is constant
+  std::vector<std::int32_t> first_from_, next_from_;  // deliver(): the due beacons of each sender slot
 };
 
 }  // namespace voroswarm::sim
