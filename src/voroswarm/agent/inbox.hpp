@@ -21,6 +21,7 @@ class Inbox {
 
  private:
   void fold_in_arrived();
+  void merge_fresh(std::size_t fresh);  // the first `fresh` of arrived_: senders not yet held
 
   std::vector<Beacon> latest_, arrived_;
 };

@@ -28,9 +28,13 @@ Vec2 moments_origin(const geometry::Cell& cell) {
   for (std::size_t k = 0; k < cell.piece_count(); ++k)
     if (cell.is_arc(k)) return cell.center_W;
   const Vec2& v0 = cell.vertices_W[0];
+  // One vertex's distance from v0 bounds the extent from below: it settles the usual case (the
+  // agent in or next to its cell) without a pass over the vertices.
+  const double distance_sq = (cell.center_W - v0).squaredNorm();
+  if (distance_sq <= 64.0 * (cell.vertices_W[cell.vertices_W.size() / 2] - v0).squaredNorm()) return cell.center_W;
   double extent_sq = 0.0;
   for (const Vec2& v : cell.vertices_W) extent_sq = std::max(extent_sq, (v - v0).squaredNorm());
-  return (cell.center_W - v0).squaredNorm() > 64.0 * extent_sq ? v0 : cell.center_W;
+  return distance_sq > 64.0 * extent_sq ? v0 : cell.center_W;
 }
 
 double CellMoments::polar_moment_about(const Vec2& z_W) const {
