@@ -56,7 +56,9 @@ cmp -s "$tmp/run/metrics.csv" "$tmp/rerun/metrics.csv" || fail "rerun metrics di
 for example in "$root"/examples/*/*.yaml "$root"/examples/*.yaml; do
   grep -q '^grid:' "$example" && continue
   grep -q '^team:' "$example" || continue
-  "$bin" run "$example" --out "$tmp/example" --set duration=30 --no-trajectories --overwrite -q || fail "example $example failed"
+  duration=30
+  case $example in *large_team*) duration=1 ;; esac  # 10 000 drones: a second shows it runs
+  "$bin" run "$example" --out "$tmp/example" --set duration=$duration --no-trajectories --overwrite -q || fail "example $example failed"
 done
 
 # A quadrotor run carries attitude and rotor thrusts, takes off and lands.

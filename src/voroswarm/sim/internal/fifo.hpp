@@ -26,7 +26,7 @@ class Fifo {
   T& emplace_back(Args&&... args) {
     if (head_ > 0 && items_.size() == items_.capacity()) {
       std::move(items_.begin() + static_cast<std::ptrdiff_t>(head_), items_.end(), items_.begin());
-      items_.resize(items_.size() - head_);
+      items_.erase(items_.end() - static_cast<std::ptrdiff_t>(head_), items_.end());
       head_ = 0;
     }
     return items_.emplace_back(std::forward<Args>(args)...);
@@ -34,7 +34,10 @@ class Fifo {
   void push_back(T value) { emplace_back(std::move(value)); }
 
   void pop_front() {
-    if (++head_ == items_.size()) items_.clear(), head_ = 0;
+    if (++head_ == items_.size()) {
+      items_.clear();
+      head_ = 0;
+    }
   }
 
  private:

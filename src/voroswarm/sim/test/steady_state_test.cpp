@@ -10,6 +10,8 @@
 #include "voroswarm/coverage/metrics.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
+// The replacements are a matched pair (malloc/free); GCC cannot see that across a `new T`.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
