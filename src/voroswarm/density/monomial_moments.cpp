@@ -43,9 +43,9 @@ UnitRule unit_rule() {
 }
 
 // Namespace scope rather than a function-local static: the hot loop reads it without a guard.
-const std::array<UnitRule, kMaxNodes> kRules = {unit_rule<1>(), unit_rule<2>(), unit_rule<3>(), unit_rule<4>(),
-                                                unit_rule<5>(), unit_rule<6>(), unit_rule<7>(), unit_rule<8>()};
-static_assert(kMaxNodes == 8);
+const std::array<UnitRule, kMaxNodes> kRules = {unit_rule<1>(), unit_rule<2>(), unit_rule<3>(),
+                                                unit_rule<4>(), unit_rule<5>(), unit_rule<6>()};
+static_assert(kMaxNodes == 6);
 
 const UnitRule& rule_exact_to(int degree) { return kRules[static_cast<std::size_t>(degree / 2)]; }
 
