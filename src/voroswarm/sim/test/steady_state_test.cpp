@@ -3,26 +3,12 @@
 // buffers they grew at the start. Counted by replacing operator new for this test binary.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "voroswarm/vehicle/test/counting_allocator.hpp"
+
 
 #include "voroswarm/coverage/metrics.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
-// The replacements are a matched pair (malloc/free); GCC cannot see that across a `new T`.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace voroswarm::sim {
 namespace {
@@ -45,18 +31,18 @@ TEST(SteadyState, AStepAndAnObserverSampleAllocateNothing) {
   coverage::CoverageObserver observer(s.coverage.domain, s.coverage.density, s.coverage.range_m);
   for (int k = 0; k < 12000; ++k) sim.step();  // 120 s: settled
   observer.evaluate(sim.true_positions_W());
-  const long before = g_allocations.load();
+  const long before = voroswarm::testing::g_allocations.load();
   long in_observer = 0;
   for (int k = 0; k < 3000; ++k) {  // 30 s more, an observer sample every 10 steps
     sim.step();
     if (k % 10 == 0) {
-      const long at = g_allocations.load();
+      const long at = voroswarm::testing::g_allocations.load();
       observer.evaluate(sim.true_positions_W());
-      in_observer += g_allocations.load() - at;
+      in_observer += voroswarm::testing::g_allocations.load() - at;
     }
   }
   EXPECT_EQ(in_observer, 0);
-  EXPECT_EQ(g_allocations.load() - before - in_observer, 0);
+  EXPECT_EQ(voroswarm::testing::g_allocations.load() - before - in_observer, 0);
 }
 
 }  // namespace

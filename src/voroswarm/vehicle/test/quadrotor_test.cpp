@@ -2,27 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "voroswarm/vehicle/test/counting_allocator.hpp"
+
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <numbers>
 #include <random>
 
-// Counts every heap allocation of this test binary, to check that a vehicle step makes none.
-// The replacements are a matched pair (malloc/free); GCC cannot see that across a `new T`.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace voroswarm::vehicle {
 namespace {
@@ -187,9 +173,9 @@ TEST(Quadrotor, AStepDoesNotAllocate) {
   Quadrotor q(default_quadrotor(), Vec3(0, 0, 10), 0.0);
   q.set_velocity_reference(Vec3(1, 1, 0));
   q.set_wind(Vec3(2, 0, 0));
-  const long before = g_allocations.load();
+  const long before = voroswarm::testing::g_allocations.load();
   for (int k = 0; k < 1000; ++k) q.step(0.002);
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(voroswarm::testing::g_allocations.load(), before);
 }
 
 
