@@ -52,7 +52,9 @@ const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> position
     agent.empty = cell.empty();
     agent.centroid_W = positions_W[i];
     if (agent.empty) continue;
-    const density::DensityAndArea moments = limited ? density_and_area_moments(cell, density_, false) : unlimited_moments;
+    // Most limited cells lie inside their disk, and are then the unlimited cell itself.
+    const bool same_as_unlimited = !limited || (!cell.has_arcs() && cell.vertices_W == unlimited_[i].vertices_W);
+    const density::DensityAndArea moments = same_as_unlimited ? unlimited_moments : density_and_area_moments(cell, density_, false);
     const density::CellMoments& mass = moments.density;
     const density::CellMoments& area = moments.area;
     agent.area_m2 = area.mass;

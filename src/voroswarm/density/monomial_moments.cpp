@@ -6,6 +6,8 @@
 #include <numbers>
 #include <utility>
 
+#include "voroswarm/density/internal/unroll.hpp"
+
 namespace voroswarm::density::internal {
 namespace {
 
@@ -43,9 +45,9 @@ UnitRule unit_rule() {
 }
 
 // Namespace scope rather than a function-local static: the hot loop reads it without a guard.
-const std::array<UnitRule, kMaxNodes> kRules = {unit_rule<1>(), unit_rule<2>(), unit_rule<3>(),
-                                                unit_rule<4>(), unit_rule<5>(), unit_rule<6>()};
-static_assert(kMaxNodes == 6);
+const std::array<UnitRule, kMaxNodes> kRules = {unit_rule<1>(), unit_rule<2>(), unit_rule<3>(), unit_rule<4>(),
+                                                unit_rule<5>(), unit_rule<6>(), unit_rule<7>(), unit_rule<8>()};
+static_assert(kMaxNodes == 8);
 
 const UnitRule& rule_exact_to(int degree) { return kRules[static_cast<std::size_t>(degree / 2)]; }
 
@@ -69,23 +71,23 @@ void add_triangle(const Vec2& a, const Vec2& b, PairTable& lanes) {
   // Powers of x (with the weight folded in) and of y at every node, then each product summed over
   // the nodes before it touches the table: with the loops unrolled every index is a constant.
   std::array<std::array<Pair, Degree + 1>, kPairs> xw, yp;
-#pragma GCC unroll 4
+VOROSWARM_UNROLL(4)
   for (int p = 0; p < kPairs; ++p) {
     const Pair x = a.x() + rule.t[p] * (b.x() - a.x()), y = a.y() + rule.t[p] * (b.y() - a.y());
     xw[p][0] = twice_area * rule.w[p];
     yp[p][0] = Pair::Ones();
-#pragma GCC unroll 16
+VOROSWARM_UNROLL(16)
     for (int k = 1; k <= Degree; ++k) {
       xw[p][k] = xw[p][k - 1] * x;
       yp[p][k] = yp[p][k - 1] * y;
     }
   }
-#pragma GCC unroll 16
+VOROSWARM_UNROLL(16)
   for (int i = 0; i <= Degree; ++i)
-#pragma GCC unroll 16
+VOROSWARM_UNROLL(16)
     for (int j = 0; j <= Degree - i; ++j) {
       Pair sum = xw[0][i] * yp[0][j];
-#pragma GCC unroll 4
+VOROSWARM_UNROLL(4)
       for (int p = 1; p < kPairs; ++p) sum += xw[p][i] * yp[p][j];
       lanes[monomial_index(i + j, j)] += sum;
     }
@@ -107,7 +109,7 @@ template <int Degree>
 void add_sector(double r, double c0, double s0, double c1, double s1, double sweep, PairTable& lanes) {
   std::array<double, Degree + 2> cp0, sp0, cp1, sp1;
   cp0[0] = sp0[0] = cp1[0] = sp1[0] = 1.0;
-#pragma GCC unroll 16
+VOROSWARM_UNROLL(16)
   for (int k = 1; k <= Degree; ++k) {
     cp0[k] = cp0[k - 1] * c0;
     sp0[k] = sp0[k - 1] * s0;
@@ -117,9 +119,9 @@ void add_sector(double r, double c0, double s0, double c1, double s1, double swe
   auto E = [&](int p, int q) { return cp1[p] * sp1[q] - cp0[p] * sp0[q]; };
   MonomialTable J;
   double r_power = r * r;  // r^{m+2}
-#pragma GCC unroll 16
+VOROSWARM_UNROLL(16)
   for (int m = 0; m <= Degree; ++m, r_power *= r) {
-#pragma GCC unroll 16
+VOROSWARM_UNROLL(16)
     for (int j = 0; j <= m; ++j) {
       const int i = m - j;
       double value;

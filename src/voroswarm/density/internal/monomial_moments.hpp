@@ -14,7 +14,7 @@
 
 namespace voroswarm::density::internal {
 
-inline constexpr int kMaxMonomialDegree = 10;
+inline constexpr int kMaxMonomialDegree = 14;
 
 /// Index of x^(m − j) y^j in a table ordered by total degree m, then by the power j of y.
 constexpr int monomial_index(int m, int j) { return m * (m + 1) / 2 + j; }
