@@ -9,6 +9,12 @@
 
 namespace voroswarm::apps {
 
+void add_threads_option(CLI::App& command, std::size_t& threads) {
+  command.add_option("--threads", threads, "Threads for the run's per-agent work, 0 for every core (same outputs for any count)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1024}));
+}
+
 void set_action(CLI::App& command, std::function<void()> body, const char* failure_prefix) {
   command.callback([body = std::move(body), failure_prefix]() {
     int status = 0;

@@ -30,6 +30,10 @@ void warn_crashes(std::span<const sim::Crash> crashes, const std::string& where 
 /// with kExitBadInput; any other exception prints "<failure_prefix>: ..." and exits with 1.
 void set_action(CLI::App& command, std::function<void()> body, const char* failure_prefix = "error");
 
+/// `--threads N`: threads for one run's per-agent work, 0 (the default) for every core. The
+/// outputs are the same bytes for any N.
+void add_threads_option(CLI::App& command, std::size_t& threads);
+
 void register_eval(CLI::App& app);
 void register_run(CLI::App& app);
 void register_sweep(CLI::App& app);

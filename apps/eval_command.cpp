@@ -18,15 +18,19 @@ struct EvalOptions {
   std::string scenario_path;
   std::string positions_path;
   int indent = 2;
+  std::size_t threads = 0;
 };
 
 nlohmann::json number_or_null(std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
-nlohmann::json evaluate(const scenario::CoverageScenario& scenario, const std::vector<scenario::AgentPosition>& agents) {
+nlohmann::json evaluate(const scenario::CoverageScenario& scenario, const std::vector<scenario::AgentPosition>& agents,
+                        std::size_t threads) {
   std::vector<Vec2> positions;
   for (const scenario::AgentPosition& a : agents) positions.push_back(a.p_W);
   coverage::CoverageObserver observer(scenario.domain, scenario.density, scenario.range_m);
-  const coverage::CoverageMetrics& m = observer.evaluate(positions);
+  std::optional<parallel::ThreadPool> pool;
+  if (parallel::thread_count(threads) > 1 && positions.size() > 1) pool.emplace(threads);
+  const coverage::CoverageMetrics& m = observer.evaluate(positions, pool ? &*pool : nullptr);
   nlohmann::json out;
   out["n"] = agents.size();
   out["range"] = std::isfinite(scenario.range_m) ? nlohmann::json(scenario.range_m) : nlohmann::json(nullptr);
@@ -55,7 +59,7 @@ void run_eval(const EvalOptions& options) {
   const std::vector<scenario::AgentPosition> agents =
       builtin ? scenario::parse_positions_csv(kDefaultPositionsCsv, "(built-in default positions)")
               : scenario::read_positions_csv(options.positions_path);
-  nlohmann::json out = evaluate(scenario, agents);
+  nlohmann::json out = evaluate(scenario, agents, options.threads);
   out["scenario"] = builtin ? "(built-in default: thesis 3.2.2 field test, 7 drones, r = 50 m)" : options.scenario_path;
   std::cout << out.dump(options.indent) << "\n";
 }
@@ -71,6 +75,7 @@ void register_eval(CLI::App& app) {
   eval->add_option("--indent", options->indent, "JSON indentation, -1 to 16 (-1: one line)")
       ->capture_default_str()
       ->check(CLI::Range(-1, 16));
+  add_threads_option(*eval, options->threads);
   set_action(*eval, [options] { run_eval(*options); }, "internal error");
 }
 

@@ -28,6 +28,7 @@ struct RunCommandOptions {
   bool cells = false;
   bool overwrite = false;
   bool quiet = false;
+  std::size_t threads = 0;
 };
 
 void run_command(const RunCommandOptions& o) {
@@ -42,6 +43,7 @@ void run_command(const RunCommandOptions& o) {
   report::prepare_run_folder(dir, scenario::to_yaml(scenario), o.overwrite);
   std::optional<report::OutputFile> trajectories, commands, cells;
   sim::RunOptions options;
+  options.threads = o.threads;
   auto open = [&](bool wanted, std::optional<report::OutputFile>& file, const char* name, std::ostream*& into) {
     if (!wanted) return;
     into = &file.emplace(dir / name).stream();
@@ -105,6 +107,7 @@ void register_run(CLI::App& app) {
   run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");
   run->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   run->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
+  add_threads_option(*run, o->threads);
   set_action(*run, [o] { run_command(*o); });
 }
 

@@ -22,6 +22,7 @@ struct SweepOptions {
   std::string sweep_path;
   std::string out_dir = "voroswarm-sweep";
   unsigned jobs = 0;
+  std::size_t threads = 0;
   std::optional<std::size_t> index;
   bool collect_only = false;
   bool list = false;
@@ -95,6 +96,7 @@ void sweep_command(const SweepOptions& o) {
   warn_grid_points(plan);
   const InterruptGuard interrupt;
   batch::SweepRunOptions options{o.trajectories, o.overwrite, o.cells_figure, &interrupt.stop_requested()};
+  options.threads_per_run = o.threads;  // one run alone (--index): every core unless told
   auto interrupted = [&](const std::string& what) {
     return Interrupted("interrupted: " + what + "; interrupted runs say so in their summary.json, and --collect leaves them out",
                        interrupt.signal_number());
@@ -104,7 +106,10 @@ void sweep_command(const SweepOptions& o) {
     return;
   }
   if (!o.collect_only) {
-    const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+    const batch::SweepParallelism share =
+        batch::sweep_parallelism(plan.run_count(), std::thread::hardware_concurrency(), o.jobs, o.threads);
+    const unsigned jobs = share.jobs;
+    options.threads_per_run = share.threads_per_run;
     std::size_t completed = 0;
     {
       Progress progress("runs", o.quiet);
@@ -139,7 +144,9 @@ void register_sweep(CLI::App& app) {
   CLI::App* sweep = app.add_subcommand("sweep", "Run a grid of scenario overrides x seeds and tabulate and plot the results");
   sweep->add_option("sweep", o->sweep_path, "Sweep YAML (scenario, seeds, set, grid, plot)")->required();
   sweep->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
-  sweep->add_option("--jobs,-j", o->jobs, "Parallel runs (default: all cores)");
+  sweep->add_option("--jobs,-j", o->jobs, "Parallel runs (default: as many as the cores and runs allow)");
+  sweep->add_option("--threads", o->threads, "Threads per run (default: the cores the parallel runs leave)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1024}));
   sweep->add_option("--index", o->index, "Run only this run index into OUT/runs/<index>/ (for job arrays)")
       ->check(CLI::Validator(
           [](std::string& v) { return !v.empty() && v[0] == '-' ? "expected a run index, 0 or more, got " + v : std::string(); },

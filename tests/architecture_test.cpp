@@ -106,8 +106,9 @@ std::vector<std::string> violations(const fs::path& root, const Rules& rules) {
 TEST(Architecture, EveryIncludeFollowsTheDependencyRule) {
   const fs::path source(VOROSWARM_SOURCE_DIR);
   const Rules rules = rules_of(read(source / "docs/architecture.md"));
-  ASSERT_GE(rules.size(), 9u) << "the module table of docs/architecture.md was not found";
-  EXPECT_TRUE(rules.at("geometry").empty());
+  ASSERT_GE(rules.size(), 10u) << "the module table of docs/architecture.md was not found";
+  EXPECT_TRUE(rules.at("parallel").empty());
+  EXPECT_EQ(rules.at("geometry"), std::set<std::string>{"parallel"});
   for (const std::string& v : violations(source / "src/voroswarm", rules)) ADD_FAILURE() << v;
 }
 

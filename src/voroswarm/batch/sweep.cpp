@@ -181,11 +181,25 @@ bool run_sweep_index(const SweepPlan& plan, std::size_t index, const std::filesy
   std::optional<report::OutputFile> trajectories;
   sim::RunOptions options;
   options.stop = o.stop;
+  options.threads = o.threads_per_run;
   if (o.trajectories) options.trajectories_csv = &trajectories.emplace(out / "trajectories.csv").stream();
   const sim::RunResult result = sim::run_simulation(sim, options);
   if (trajectories) trajectories->commit();
   report::write_run_outputs(out, scenario, result, o.cells_figure);
   return !result.interrupted;
+}
+
+SweepParallelism sweep_parallelism(std::size_t runs, unsigned cores, unsigned jobs, std::size_t threads) {
+  cores = std::max(1u, cores);
+  SweepParallelism p;
+  if (jobs == 0) {
+    const std::size_t per_run = threads > 0 ? threads : 1;
+    p.jobs = static_cast<unsigned>(std::clamp<std::size_t>(std::min<std::size_t>(runs, cores / per_run), 1, cores));
+  } else {
+    p.jobs = jobs;
+  }
+  p.threads_per_run = threads > 0 ? threads : std::max<std::size_t>(1, cores / std::min<std::size_t>(p.jobs, std::max<std::size_t>(runs, 1)));
+  return p;
 }
 
 std::vector<std::string> foreign_run_folders(const SweepPlan& plan, const std::filesystem::path& dir) {

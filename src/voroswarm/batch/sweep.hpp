@@ -65,7 +65,17 @@ struct SweepRunOptions {
   bool overwrite = false;     ///< replace runs of other scenarios (and, for run_sweep, runs of no index)
   bool cells_figure = false;  ///< also draw each run's cells.svg
   const std::atomic<bool>* stop = nullptr;  ///< when true, runs stop (marked interrupted), no new one starts
+  std::size_t threads_per_run = 1;  ///< threads for each run's per-agent work (sim::RunOptions::threads)
 };
+
+/// Parallel runs and threads per run for a sweep of `runs` runs on `cores` cores, either given (> 0)
+/// or chosen (0): runs × threads stay within the cores, and the runs come first (they share no
+/// serial part); threads take the cores that runs cannot fill.
+struct SweepParallelism {
+  unsigned jobs = 1;
+  std::size_t threads_per_run = 1;
+};
+SweepParallelism sweep_parallelism(std::size_t runs, unsigned cores, unsigned jobs, std::size_t threads);
 
 /// Runs index `index` into dir/runs/<index>/ (metrics.csv, summary.json, scenario.yaml, ...), a
 /// run folder (report/run_folder.hpp): an earlier run of another scenario there is refused unless

@@ -28,40 +28,50 @@ CoverageObserver::CoverageObserver(const geometry::ConvexPolygon& domain, const 
   domain_mass_ = density::cell_moments(domain_as_cell(domain), density, false).mass;
 }
 
-const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> positions_W) {
+const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> positions_W, parallel::ThreadPool* pool) {
   const std::size_t n = positions_W.size();
   CoverageMetrics& m = metrics_;
   m.H = m.A = m.cvt_error_m = 0.0;
   m.E.reset();
   m.agents.assign(n, AgentCellSummary{});  // keeps its capacity between calls
-  geometry::build_team_cells(domain_, positions_W, geometry::kUnlimitedRange, team_workspace_, unlimited_);
+  polar_moment_.assign(n, 0.0);
+  geometry::build_team_cells(domain_, positions_W, geometry::kUnlimitedRange, team_workspace_, unlimited_, pool);
   const bool limited = std::isfinite(range_m_);
-  if (limited) geometry::limit_to_range(domain_, unlimited_, range_m_, team_workspace_, limited_);
+  if (limited) geometry::limit_to_range(domain_, unlimited_, range_m_, team_workspace_, limited_, pool);
   const std::vector<geometry::Cell>& covered = limited ? limited_ : unlimited_;
 
+  constexpr std::size_t kAgentsPerChunk = 256;
+  parallel::for_each_chunk(pool, n, kAgentsPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+    for (std::size_t i = from; i < to; ++i) {
+      // eq. (3.1): polar moment of the unlimited cell about the agent.
+      density::DensityAndArea unlimited_moments;
+      if (!unlimited_[i].empty()) {
+        unlimited_moments = density::density_and_area_moments(unlimited_[i], density_, true);
+        polar_moment_[i] = unlimited_moments.density.polar_moment_about(positions_W[i]);
+      }
+      const geometry::Cell& cell = covered[i];
+      AgentCellSummary& agent = m.agents[i];
+      agent.empty = cell.empty();
+      agent.centroid_W = positions_W[i];
+      if (agent.empty) continue;
+      // Most limited cells lie inside their disk, and are then the unlimited cell itself.
+      const bool same_as_unlimited = !limited || (!cell.has_arcs() && cell.vertices_W == unlimited_[i].vertices_W);
+      const density::DensityAndArea moments =
+          same_as_unlimited ? unlimited_moments : density_and_area_moments(cell, density_, false);
+      agent.area_m2 = moments.area.mass;
+      agent.mass = moments.density.mass;
+      choose_target(moments.density, moments.area, agent.centroid_W);
+    }
+  });
+
+  // Sums in agent order, whatever thread computed each term.
   double covered_mass = 0.0, covered_area = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    // eq. (3.1): polar moment of the unlimited cell about the agent.
-    density::DensityAndArea unlimited_moments;
-    if (!unlimited_[i].empty()) {
-      unlimited_moments = density::density_and_area_moments(unlimited_[i], density_, true);
-      m.H -= unlimited_moments.density.polar_moment_about(positions_W[i]);
-    }
-    const geometry::Cell& cell = covered[i];
-    AgentCellSummary& agent = m.agents[i];
-    agent.empty = cell.empty();
-    agent.centroid_W = positions_W[i];
+    m.H -= polar_moment_[i];
+    const AgentCellSummary& agent = m.agents[i];
     if (agent.empty) continue;
-    // Most limited cells lie inside their disk, and are then the unlimited cell itself.
-    const bool same_as_unlimited = !limited || (!cell.has_arcs() && cell.vertices_W == unlimited_[i].vertices_W);
-    const density::DensityAndArea moments = same_as_unlimited ? unlimited_moments : density_and_area_moments(cell, density_, false);
-    const density::CellMoments& mass = moments.density;
-    const density::CellMoments& area = moments.area;
-    agent.area_m2 = area.mass;
-    agent.mass = mass.mass;
-    choose_target(mass, area, agent.centroid_W);
-    covered_mass += mass.mass;
-    covered_area += area.mass;
+    covered_mass += agent.mass;
+    covered_area += agent.area_m2;
     m.cvt_error_m += (positions_W[i] - agent.centroid_W).norm();
   }
   m.A = domain_mass_ > 0.0 ? covered_mass / domain_mass_ : 0.0;

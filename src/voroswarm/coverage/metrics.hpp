@@ -36,7 +36,9 @@ class CoverageObserver {
  public:
   CoverageObserver(const geometry::ConvexPolygon& domain, const density::Density& density, double range_m);
 
-  const CoverageMetrics& evaluate(std::span<const Vec2> positions_W);
+  /// The metrics of the team at positions_W. With a pool the agents' cells and moments are shared
+  /// out over its threads and summed afterwards in agent order: the same bytes for any count.
+  const CoverageMetrics& evaluate(std::span<const Vec2> positions_W, parallel::ThreadPool* pool = nullptr);
   double domain_mass() const { return domain_mass_; }
 
  private:
@@ -45,6 +47,7 @@ class CoverageObserver {
   double range_m_;
   double domain_mass_ = 0.0;
   std::vector<geometry::Cell> unlimited_, limited_;
+  std::vector<double> polar_moment_;  // each agent's ∫_{V̄_i} ‖q − p_i‖² φ, for H
   geometry::TeamCellsWorkspace team_workspace_;
   CoverageMetrics metrics_;
 };

@@ -88,6 +88,19 @@ class SpatialGrid {
       }
   }
 
+  /// The same for the points at positions [from, to) of that order (a share of the work).
+  template <class Visit>
+  void for_each_in_bucket_order(std::size_t from, std::size_t to, Visit&& visit) const {
+    if (from >= to) return;
+    // The bucket holding position `from`: the last one that starts at or before it.
+    auto bucket = static_cast<std::size_t>(std::upper_bound(start_.begin(), start_.end(), from) - start_.begin()) - 1;
+    for (std::size_t k = from; k < to; ++k) {
+      while (start_[bucket + 1] <= k) ++bucket;
+      const auto b = static_cast<std::int64_t>(bucket);
+      visit(index_[k], points_W_[k], b % columns_, b / columns_);
+    }
+  }
+
   /// The point indices in the order for_each_in_bucket_order visits them.
   std::span<const std::uint32_t> indices_in_bucket_order() const { return index_; }
   /// The points in that order (the spans handed to visitors are pieces of it).

@@ -64,36 +64,24 @@ class Candidates {
   std::vector<std::uint64_t>& keys_;
 };
 
-// Builds each agent's cell into cell_for(i) and then calls done(i); upcoming(j) comes kBatch to
-// 2·kBatch − 1 visits before cell_for(j) (the first kBatch agents before any visit), for the
-// caller to prefetch what it writes for j.
+// Agents at bucket-order positions [from, to): each one's cell into cell_for(i, buffers), then
+// done(i, buffers); upcoming(j) comes kBatch to 2·kBatch − 1 visits before cell_for(j) (the
+// first kBatch agents of the range before any visit), for the caller to prefetch what it writes.
 template <class CellFor, class Done, class Upcoming>
-void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
-                TeamCellsWorkspace& workspace, CellFor&& cell_for, Done&& done, Upcoming&& upcoming) {
-  if (positions_W.empty()) return;
+void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double range_m, std::size_t from,
+                    std::size_t to, CellWorkspace::Buffers& buffers, CellFor&& cell_for, Done&& done, Upcoming&& upcoming) {
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
-  // Rings 0 and 1 hold every neighbour that can matter once the bucket is at least the cut radius
-  // (at most 2r; typically about 1.5× the default bucket, twice a cell's reach). Buckets of
-  // min(2r, 1.5× default), never below the default, so most agents need no second ring.
-  const double default_m = SpatialGrid::default_bucket_size(positions_W);
-  const double bucket_m = std::max(default_m, std::min(2.0 * range_m, 1.5 * default_m));
-  workspace.grid.rebuild(positions_W, bucket_m);
-  const SpatialGrid& grid = workspace.grid;
   const double h = grid.bucket_size();
-
-  CellWorkspace::Buffers& buffers = workspace.cell.buffers();
   internal::ClipPolygon& polygon = buffers.polygon;
   Candidates candidates(grid, buffers.candidate_keys);
-  // Agents in bucket order, so consecutive agents query the same buckets (cache-resident).
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
-  auto announce = [&](std::size_t from) {
-    for (std::size_t k = from; k < std::min(from + internal::kAnnounceBatch, order.size()); ++k) upcoming(order[k]);
+  auto announce = [&](std::size_t at) {
+    for (std::size_t k = at; k < std::min(at + internal::kAnnounceBatch, to); ++k) upcoming(order[k]);
   };
-  announce(0);
-  std::size_t visits = 0;
-  grid.for_each_in_bucket_order([&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
-    const std::size_t position = visits++;  // of agent i in order, and its slot in the grid
-    if (position % internal::kAnnounceBatch == 0) announce(position + internal::kAnnounceBatch);
+  announce(from);
+  std::size_t position = from;  // of the agent being visited in bucket order: its slot in the grid
+  grid.for_each_in_bucket_order(from, to, [&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
+    if ((position - from) % internal::kAnnounceBatch == 0) announce(position + internal::kAnnounceBatch);
     const auto self = static_cast<std::int32_t>(i);
     polygon.reset(domain, p, geometric_tolerance(domain, p));
     double cut_sq = polygon.cut_radius_sq(reach_sq);
@@ -117,8 +105,38 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
       const double next_ring_distance = static_cast<double>(ring) * h;
       if (next_ring_distance * next_ring_distance >= cut_sq || grid.ring_outside(column, row, ring + 1)) break;
     }
-    polygon.write_cell(p, range_m, cell_for(i));
-    done(i);
+    polygon.write_cell(p, range_m, cell_for(i, buffers));
+    done(i, buffers);
+    ++position;
+  });
+}
+
+// Agents per chunk of shared-out work: enough that a chunk's set-up (a bucket search) is noise,
+// few enough that two threads finish together.
+constexpr std::size_t kAgentsPerChunk = 512;
+
+// The scratch of worker w: the workspace's own for the caller, one more per pool thread.
+CellWorkspace::Buffers& worker_buffers(TeamCellsWorkspace& workspace, std::size_t worker) {
+  if (worker == 0) return workspace.cell.buffers();
+  return workspace.workers[worker - 1].buffers();
+}
+
+// Every agent's cell, shared out over the pool's threads in chunks of the grid's bucket order.
+template <class CellFor, class Done, class Upcoming>
+void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
+                TeamCellsWorkspace& workspace, parallel::ThreadPool* pool, CellFor&& cell_for, Done&& done,
+                Upcoming&& upcoming) {
+  if (positions_W.empty()) return;
+  // Rings 0 and 1 hold every neighbour that can matter once the bucket is at least the cut radius
+  // (at most 2r; typically about 1.5× the default bucket, twice a cell's reach). Buckets of
+  // min(2r, 1.5× default), never below the default, so most agents need no second ring.
+  const double default_m = SpatialGrid::default_bucket_size(positions_W);
+  const double bucket_m = std::max(default_m, std::min(2.0 * range_m, 1.5 * default_m));
+  workspace.grid.rebuild(positions_W, bucket_m);
+  const std::size_t workers = parallel::workers_of(pool);
+  if (workspace.workers.size() + 1 < workers) workspace.workers.resize(workers - 1);
+  parallel::for_each_chunk(pool, positions_W.size(), kAgentsPerChunk, [&](std::size_t from, std::size_t to, std::size_t worker) {
+    cells_in_range(domain, workspace.grid, range_m, from, to, worker_buffers(workspace, worker), cell_for, done, upcoming);
   });
 }
 
@@ -129,9 +147,9 @@ namespace internal {
 void for_each_team_cell_announcing(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                                    TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
                                    const std::function<void(std::size_t)>& upcoming) {
-  Cell& buffer = workspace.cell.buffers().cell;
-  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
-             [&](std::size_t i) { visit(i, buffer); }, upcoming);
+  team_cells(domain, positions_W, range_m, workspace, nullptr,
+             [](std::size_t, CellWorkspace::Buffers& b) -> Cell& { return b.cell; },
+             [&](std::size_t i, CellWorkspace::Buffers& b) { visit(i, b.cell); }, upcoming);
 }
 
 }  // namespace internal
@@ -143,21 +161,26 @@ void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positio
 }
 
 void build_team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
-                      TeamCellsWorkspace& workspace, std::vector<Cell>& cells) {
+                      TeamCellsWorkspace& workspace, std::vector<Cell>& cells, parallel::ThreadPool* pool) {
   cells.resize(positions_W.size());
-  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t i) -> Cell& { return cells[i]; },
-             [](std::size_t) {}, [&](std::size_t j) { __builtin_prefetch(&cells[j], 1); });
+  team_cells(domain, positions_W, range_m, workspace, pool,
+             [&](std::size_t i, CellWorkspace::Buffers&) -> Cell& { return cells[i]; },
+             [](std::size_t, CellWorkspace::Buffers&) {}, [&](std::size_t j) { __builtin_prefetch(&cells[j], 1); });
 }
 
 void limit_to_range(const ConvexPolygon& domain, std::span<const Cell> unlimited, double range_m,
-                    TeamCellsWorkspace& workspace, std::vector<Cell>& limited) {
+                    TeamCellsWorkspace& workspace, std::vector<Cell>& limited, parallel::ThreadPool* pool) {
   limited.resize(unlimited.size());
-  internal::ClipPolygon& polygon = workspace.cell.buffers().polygon;
-  for (std::size_t i = 0; i < unlimited.size(); ++i) {
-    const Vec2& p = unlimited[i].center_W;
-    polygon.load(unlimited[i], geometric_tolerance(domain, p));
-    polygon.write_cell(p, range_m, limited[i]);
-  }
+  const std::size_t workers = parallel::workers_of(pool);
+  if (workspace.workers.size() + 1 < workers) workspace.workers.resize(workers - 1);
+  parallel::for_each_chunk(pool, unlimited.size(), kAgentsPerChunk, [&](std::size_t from, std::size_t to, std::size_t worker) {
+    internal::ClipPolygon& polygon = worker_buffers(workspace, worker).polygon;
+    for (std::size_t i = from; i < to; ++i) {
+      const Vec2& p = unlimited[i].center_W;
+      polygon.load(unlimited[i], geometric_tolerance(domain, p));
+      polygon.write_cell(p, range_m, limited[i]);
+    }
+  });
 }
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
@@ -168,19 +191,19 @@ void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> posit
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit) {
-  Cell& buffer = workspace.cell.buffers().cell;
-  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
-                       [&](std::size_t i) { visit(i, buffer); }, [](std::size_t) {});
+  team_cells(domain, positions_W, range_m, workspace, nullptr,
+             [](std::size_t, CellWorkspace::Buffers& b) -> Cell& { return b.cell; },
+             [&](std::size_t i, CellWorkspace::Buffers& b) { visit(i, b.cell); }, [](std::size_t) {});
 }
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
                         TeamCellsWorkspace& workspace, const std::function<void(std::size_t, const Cell&)>& visit,
-                        PerAgentResults results) {
-  Cell& buffer = workspace.cell.buffers().cell;
+                        PerAgentResults results, parallel::ThreadPool* pool) {
   auto* const base = static_cast<char*>(results.data);
-  team_cells(domain, positions_W, range_m, workspace, [&](std::size_t) -> Cell& { return buffer; },
-                       [&](std::size_t i) { visit(i, buffer); },
-                       [&](std::size_t j) { __builtin_prefetch(base + j * results.stride_bytes, 1); });
+  team_cells(domain, positions_W, range_m, workspace, pool,
+             [](std::size_t, CellWorkspace::Buffers& b) -> Cell& { return b.cell; },
+             [&](std::size_t i, CellWorkspace::Buffers& b) { visit(i, b.cell); },
+             [&](std::size_t j) { __builtin_prefetch(base + j * results.stride_bytes, 1); });
 }
 
 }  // namespace voroswarm::geometry

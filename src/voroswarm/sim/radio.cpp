@@ -1,6 +1,7 @@
 #include "voroswarm/sim/radio.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -96,22 +97,31 @@ void Radio::deliver(double now_s, const Receiver& receive) {
       next_from_[k] = first;
       first = static_cast<std::int32_t>(k);
     }
-    for (std::uint32_t r = 0; r < round.ids.size(); ++r) {
-      if (!round.alive[r]) continue;
-      const agent::AgentId receiver = round.ids[r];
-      for_each_in_range(round, r, [&](std::uint32_t sender) {
-        for (std::int32_t k = first_from_[sender]; k >= 0; k = next_from_[static_cast<std::size_t>(k)]) {
-          const agent::Beacon& beacon = in_flight_[static_cast<std::size_t>(k)].beacon;
-          // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.
-          if (config_.loss > 0.0 &&
-              uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(beacon.sender_id),
-                                static_cast<std::uint64_t>(receiver), number) < config_.loss)
-            continue;
-          receive(receiver, beacon);
-          ++stats_.delivered;
-        }
-      });
-    }
+    // Receivers are independent (each writes its own inbox): shared out in chunks, with the
+    // deliveries counted per chunk.
+    std::atomic<std::uint64_t> delivered{0};
+    constexpr std::size_t kReceiversPerChunk = 256;
+    parallel::for_each_chunk(pool_, round.ids.size(), kReceiversPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+      std::uint64_t handed = 0;
+      for (auto r = static_cast<std::uint32_t>(from); r < to; ++r) {
+        if (!round.alive[r]) continue;
+        const agent::AgentId receiver = round.ids[r];
+        for_each_in_range(round, r, [&](std::uint32_t sender) {
+          for (std::int32_t k = first_from_[sender]; k >= 0; k = next_from_[static_cast<std::size_t>(k)]) {
+            const agent::Beacon& beacon = in_flight_[static_cast<std::size_t>(k)].beacon;
+            // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.
+            if (config_.loss > 0.0 &&
+                uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(beacon.sender_id),
+                                  static_cast<std::uint64_t>(receiver), number) < config_.loss)
+              continue;
+            receive(receiver, beacon);
+            ++handed;
+          }
+        });
+      }
+      delivered.fetch_add(handed, std::memory_order_relaxed);
+    });
+    stats_.delivered += delivered.load(std::memory_order_relaxed);
     for (std::size_t k = 0; k < count; ++k) in_flight_.pop_front();
   }
 }

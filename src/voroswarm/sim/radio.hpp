@@ -11,6 +11,7 @@
 
 #include "voroswarm/agent/transport.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
+#include "voroswarm/parallel/thread_pool.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/internal/fifo.hpp"
 
@@ -24,6 +25,11 @@ class SimulatedTransport : public agent::Transport {
   /// neither send nor hear. The three spans have equal length; ids are unique and non-negative.
   virtual void place_antennas(std::span<const agent::AgentId> ids, std::span<const Vec2> p_true_W,
                               std::span<const std::uint8_t> alive) = 0;
+
+  /// Threads deliver() may share its receivers out over (none: this thread alone). Each receiver's
+  /// beacons still come in the order they fell due; receive() then runs on several threads at
+  /// once, never at once for one receiver.
+  virtual void share_delivery(parallel::ThreadPool* pool) { (void)pool; }
 };
 
 class Radio final : public SimulatedTransport {
@@ -37,6 +43,7 @@ class Radio final : public SimulatedTransport {
   void send(const agent::Beacon& beacon) override;
   void deliver(double now_s, const Receiver& receive) override;
   agent::TransportStats stats() const override { return stats_; }
+  void share_delivery(parallel::ThreadPool* pool) override { pool_ = pool; }
 
  private:
   // Where the antennas were for one round of sends; kept while a beacon of it is on its way, so
@@ -72,6 +79,7 @@ class Radio final : public SimulatedTransport {
   std::vector<std::int32_t> slot_of_id_;   // of the newest round; −1: no antenna with that id
   internal::Fifo<InFlight> in_flight_;     // due times grow with push order: latency is constant
   std::vector<std::int32_t> first_from_, next_from_;  // deliver(): the due beacons of each sender slot
+  parallel::ThreadPool* pool_ = nullptr;
 };
 
 }  // namespace voroswarm::sim

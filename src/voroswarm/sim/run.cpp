@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "voroswarm/coverage/metrics.hpp"
 #include "voroswarm/geometry/number_text.hpp"
@@ -109,7 +110,7 @@ class MetricsRecorder {
  public:
   explicit MetricsRecorder(const scenario::Scenario& s) : observer_(s.coverage.domain, s.coverage.density, s.coverage.range_m) {}
 
-  MetricsSample sample(const Simulation& sim) {
+  MetricsSample sample(const Simulation& sim, parallel::ThreadPool* pool) {
     live_.clear();
     for (std::size_t i = 0; i < sim.size(); ++i)
       if (sim.alive()[i]) live_.push_back(sim.true_positions_W()[i]);
@@ -117,7 +118,7 @@ class MetricsRecorder {
     m.t_s = sim.time_s();
     m.alive = static_cast<std::int32_t>(live_.size());
     if (live_.empty()) return m;
-    const coverage::CoverageMetrics& c = observer_.evaluate(live_);
+    const coverage::CoverageMetrics& c = observer_.evaluate(live_, pool);
     m.H = c.H, m.A = c.A, m.E = c.E, m.cvt_error_m = c.cvt_error_m;
     return m;
   }
@@ -141,6 +142,15 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const scenario::Scenario& scenario = sim.scenario();
   MetricsRecorder recorder(scenario);
+  // The pool lives for this run; the simulation forgets it on the way out, however that is.
+  std::optional<parallel::ThreadPool> pool;
+  if (parallel::thread_count(options.threads) > 1 && sim.size() > 1) pool.emplace(options.threads);
+  parallel::ThreadPool* const threads = pool ? &*pool : nullptr;
+  struct Detach {
+    Simulation& sim;
+    ~Detach() { sim.set_thread_pool(nullptr); }
+  } detach{sim};
+  sim.set_thread_pool(threads);
   RunResult result;
   result.initial_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   const bool keep_tracks = sim.size() <= options.track_limit;
@@ -157,7 +167,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   while (true) {
     const std::int64_t k = sim.step_index();
     const bool last = sim.finished();
-    if (Simulation::on_tick(k, sim.metrics_period()) || last) result.metrics.push_back(recorder.sample(sim));
+    if (Simulation::on_tick(k, sim.metrics_period()) || last) result.metrics.push_back(recorder.sample(sim, threads));
     if (Simulation::on_tick(k, sim.log_period()) || last) {
       if (options.trajectories_csv) write_trajectory_rows(*options.trajectories_csv, sim, line);
       for (std::size_t i = 0; keep_tracks && i < sim.size(); ++i) result.tracks_W[i].push_back(sim.true_positions_W()[i]);

@@ -42,6 +42,9 @@ struct RunOptions {
   /// each agent built at its latest control tick at or before t, in the coverage phase.
   std::ostream* cells_csv = nullptr;
   std::size_t track_limit = 256;             ///< keep tracks for the plot only for teams up to this size
+  /// Threads for the run's per-agent work (the step and the observer), the caller's included; 0:
+  /// every core. The outputs are the same bytes for any count.
+  std::size_t threads = 1;
   /// When set and true, the run stops at the next step (e.g. set from a signal handler); the
   /// result is marked interrupted.
   const std::atomic<bool>* stop = nullptr;

@@ -125,13 +125,25 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   }
 }
 
+void Simulation::set_thread_pool(parallel::ThreadPool* pool) {
+  pool_ = pool;
+  transport_->share_delivery(pool);
+}
+
+namespace {
+// Agents per chunk of shared-out work: a tick costs microseconds, a flight step far less.
+constexpr std::size_t kTicksPerChunk = 64, kFlightsPerChunk = 512;
+}  // namespace
+
 void Simulation::sense(double now_s) {
   const double sigma = scenario_.noise.position_m;
-  for (std::size_t i = 0; i < size(); ++i) {
-    if (!alive_[i]) continue;
-    const Vec2 p_W = sigma > 0.0 ? Vec2(p_true_W_[i] + sigma * noise_[i].normal2()) : p_true_W_[i];
-    agents_[i].measure(agent::Measurement{now_s, p_W, vehicles_[i]->state().p_W.z()});
-  }
+  parallel::for_each_chunk(pool_, size(), kFlightsPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (!alive_[i]) continue;
+      const Vec2 p_W = sigma > 0.0 ? Vec2(p_true_W_[i] + sigma * noise_[i].normal2()) : p_true_W_[i];
+      agents_[i].measure(agent::Measurement{now_s, p_W, vehicles_[i]->state().p_W.z()});
+    }
+  });
 }
 
 void Simulation::broadcast(double now_s) {
@@ -141,12 +153,14 @@ void Simulation::broadcast(double now_s) {
 }
 
 void Simulation::control(double now_s) {
-  for (std::size_t i = 0; i < size(); ++i) {
-    if (!alive_[i]) continue;
-    const agent::SetPoint& set_point = agents_[i].tick(now_s);
-    vehicles_[i]->set_velocity_reference(set_point.velocity_W);
-    if (set_point.yaw_W_rad) vehicles_[i]->set_heading_reference(*set_point.yaw_W_rad);
-  }
+  parallel::for_each_chunk(pool_, size(), kTicksPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (!alive_[i]) continue;
+      const agent::SetPoint& set_point = agents_[i].tick(now_s);
+      vehicles_[i]->set_velocity_reference(set_point.velocity_W);
+      if (set_point.yaw_W_rad) vehicles_[i]->set_heading_reference(*set_point.yaw_W_rad);
+    }
+  });
 }
 
 void Simulation::blow_wind() {
@@ -154,28 +168,40 @@ void Simulation::blow_wind() {
   // First-order Gauss–Markov gusts, exact discretisation: g ← φ g + σ √(1 − φ²) n.
   const double phi = std::exp(-scenario_.time_step_s / w.gust_time_constant_s);
   const double kick = w.gust_std_m_s * std::sqrt(1.0 - phi * phi);
-  for (std::size_t i = 0; i < size(); ++i) {
-    if (!alive_[i]) continue;
-    if (kick > 0.0) {
-      const Vec2 a = wind_noise_[i].normal2(), b = wind_noise_[i].normal2();
-      gust_W_[i] = phi * gust_W_[i] + kick * Vec3(a.x(), a.y(), b.x());
+  parallel::for_each_chunk(pool_, size(), kFlightsPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (!alive_[i]) continue;
+      if (kick > 0.0) {
+        const Vec2 a = wind_noise_[i].normal2(), b = wind_noise_[i].normal2();
+        gust_W_[i] = phi * gust_W_[i] + kick * Vec3(a.x(), a.y(), b.x());
+      }
+      vehicles_[i]->set_wind(w.velocity_W + gust_W_[i]);
     }
-    vehicles_[i]->set_wind(w.velocity_W + gust_W_[i]);
-  }
+  });
 }
 
 void Simulation::fly_vehicles() {
   const double after_s = static_cast<double>(step_ + 1) * scenario_.time_step_s;
-  for (std::size_t i = 0; i < size(); ++i) {
-    if (!alive_[i]) continue;
-    vehicles_[i]->step(scenario_.time_step_s);
-    const geometry::ConvexPolygon& q = scenario_.coverage.domain;
-    if (auto why = divergence(vehicles_[i]->state(), q.box_lo(), q.box_hi(), runaway_margin_m_, ceiling_m_)) {
-      alive_[i] = 0;  // p_true_W_ keeps the last sound position
-      crashes_.push_back(Crash{ids_[i], after_s, *why + " (" + divergence_hint(scenario_) + ")"});
-      continue;
+  const geometry::ConvexPolygon& q = scenario_.coverage.domain;
+  auto diverged = [&](std::size_t i) {
+    return divergence(vehicles_[i]->state(), q.box_lo(), q.box_hi(), runaway_margin_m_, ceiling_m_);
+  };
+  diverged_.assign(size(), 0);
+  parallel::for_each_chunk(pool_, size(), kFlightsPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (!alive_[i]) continue;
+      vehicles_[i]->step(scenario_.time_step_s);
+      if (diverged(i)) {
+        diverged_[i] = 1;  // p_true_W_ keeps the last sound position
+      } else {
+        p_true_W_[i] = vehicles_[i]->state().p_W.head<2>();
+      }
     }
-    p_true_W_[i] = vehicles_[i]->state().p_W.head<2>();
+  });
+  for (std::size_t i = 0; i < size(); ++i) {  // in agent order, whatever thread found them
+    if (!diverged_[i]) continue;
+    alive_[i] = 0;
+    crashes_.push_back(Crash{ids_[i], after_s, *diverged(i) + " (" + divergence_hint(scenario_) + ")"});
   }
 }
 

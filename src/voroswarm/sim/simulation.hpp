@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "voroswarm/agent/agent.hpp"
+#include "voroswarm/parallel/thread_pool.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/radio.hpp"
 #include "voroswarm/sim/random.hpp"
@@ -68,6 +69,12 @@ class Simulation {
   bool finished() const { return step_ >= total_steps_; }
   void step();
 
+  /// Threads to share each step's per-agent work over (sensing, the agents' ticks, the radio's
+  /// delivery, the flight), or none: this thread alone. The pool must outlive its use here. Any
+  /// pool gives the same states, bit for bit: each agent's work touches only its own state and
+  /// random streams, and what is collected across agents (crashes) is collected in agent order.
+  void set_thread_pool(parallel::ThreadPool* pool);
+
   std::size_t size() const { return agents_.size(); }
   std::span<const Vec2> true_positions_W() const { return p_true_W_; }
   std::span<const std::uint8_t> alive() const { return alive_; }
@@ -105,6 +112,8 @@ class Simulation {
   std::vector<Crash> crashes_;
   double runaway_margin_m_ = 0.0, ceiling_m_ = 0.0;
   std::unique_ptr<SimulatedTransport> transport_;
+  parallel::ThreadPool* pool_ = nullptr;
+  std::vector<std::uint8_t> diverged_;  // fly_vehicles(): this step's crashes, by agent
 };
 
 }  // namespace voroswarm::sim

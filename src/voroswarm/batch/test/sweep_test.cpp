@@ -202,3 +202,26 @@ TEST(RunStats, ConvergenceTimeAndMeansFromAKnownCurve) {
 
 }  // namespace
 }  // namespace voroswarm::batch
+
+namespace voroswarm::batch {
+namespace {
+
+TEST(SweepParallelism, RunsFirstThenThreadsWithinTheCores) {
+  auto share = [](std::size_t runs, unsigned cores, unsigned jobs, std::size_t threads) {
+    const SweepParallelism p = sweep_parallelism(runs, cores, jobs, threads);
+    return std::pair<unsigned, std::size_t>(p.jobs, p.threads_per_run);
+  };
+  using P = std::pair<unsigned, std::size_t>;
+  EXPECT_EQ(share(100, 8, 0, 0), P(8, 1));   // many runs: one core each
+  EXPECT_EQ(share(2, 8, 0, 0), P(2, 4));     // few runs: the cores they leave go to threads
+  EXPECT_EQ(share(3, 8, 0, 0), P(3, 2));     // 3 × 2 <= 8
+  EXPECT_EQ(share(1, 64, 0, 0), P(1, 64));   // one run: every core
+  EXPECT_EQ(share(100, 8, 0, 4), P(2, 4));   // threads given: runs fill the rest
+  EXPECT_EQ(share(100, 8, 3, 0), P(3, 2));   // runs given: threads fill the rest
+  EXPECT_EQ(share(100, 8, 5, 5), P(5, 5));   // both given: as asked
+  EXPECT_EQ(share(100, 2, 0, 8), P(1, 8));   // more threads than cores: one run at a time
+  EXPECT_EQ(share(0, 0, 0, 0), P(1, 1));     // nothing known: one of each
+}
+
+}  // namespace
+}  // namespace voroswarm::batch

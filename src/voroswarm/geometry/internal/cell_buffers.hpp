@@ -9,7 +9,8 @@
 
 namespace voroswarm::geometry {
 
-struct CellWorkspace::Buffers {
+// A line of its own: the buffers of different threads never share a cache line.
+struct alignas(64) CellWorkspace::Buffers {
   internal::ClipPolygon polygon;
   std::vector<std::pair<double, std::uint32_t>> by_distance;  ///< build_cell's neighbours, nearest first
   std::vector<std::uint64_t> candidate_keys;                  ///< the team builder's candidates

@@ -347,3 +347,67 @@ TEST(ProximityGraph, SquareOfFourHasItsSidesAsDelaunayEdges) {
 
 }  // namespace
 }  // namespace voroswarm::geometry
+
+namespace voroswarm::geometry {
+namespace {
+
+// The signed shoelace sum of a cell's vertices: one number that any change of a vertex moves.
+double shoelace(const Cell& cell) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) sum += cross(cell.piece_start(k), cell.piece_end(k));
+  return sum;
+}
+
+bool same_bytes(const Cell& a, const Cell& b) {
+  return a.center_W == b.center_W && a.radius_m == b.radius_m && a.full_disk == b.full_disk &&
+         a.vertices_W == b.vertices_W && a.labels == b.labels;
+}
+
+// Shared out over one, two or three threads (chunks of the bucket order, scratch per thread), the
+// team's cells, the limited cells cut from unlimited ones and the per-agent results of a visit are
+// the very bytes of the single-threaded build: 3000 agents, more than a chunk each.
+TEST(TeamCells, AnyThreadCountGivesTheSameBytes) {
+  std::mt19937_64 rng(5);
+  const auto q = ConvexPolygon::rectangle(0, 0, 400, 400);
+  const std::vector<Vec2> team = random_team(rng, 3000, 400.0);
+  std::vector<Cell> serial, serial_unlimited, serial_limited;
+  TeamCellsWorkspace workspace;
+  build_team_cells(q, team, 6.0, workspace, serial);
+  build_team_cells(q, team, kUnlimitedRange, workspace, serial_unlimited);
+  limit_to_range(q, serial_unlimited, 6.0, workspace, serial_limited);
+  for (const std::size_t threads : {1u, 2u, 3u}) {
+    parallel::ThreadPool pool(threads);
+    TeamCellsWorkspace shared;
+    std::vector<Cell> cells, unlimited, limited;
+    for (int repeat = 0; repeat < 2; ++repeat) {  // the second time in the storage of the first
+      build_team_cells(q, team, 6.0, shared, cells, &pool);
+      build_team_cells(q, team, kUnlimitedRange, shared, unlimited, &pool);
+      limit_to_range(q, unlimited, 6.0, shared, limited, &pool);
+      ASSERT_EQ(cells.size(), team.size());
+      for (std::size_t i = 0; i < team.size(); ++i) {
+        ASSERT_TRUE(same_bytes(cells[i], serial[i])) << "agent " << i << ", " << threads << " threads";
+        ASSERT_TRUE(same_bytes(unlimited[i], serial_unlimited[i])) << "agent " << i;
+        ASSERT_TRUE(same_bytes(limited[i], serial_limited[i])) << "agent " << i;
+      }
+    }
+    struct Result {
+      double area = -1.0;
+      int visits = 0;
+    };
+    std::vector<Result> results(team.size());
+    fill_from_team_cells(
+        q, team, 6.0, shared, std::span<Result>(results),
+        [](const Cell& cell, Result& r) {
+          r.area = shoelace(cell);
+          ++r.visits;
+        },
+        &pool);
+    for (std::size_t i = 0; i < team.size(); ++i) {
+      EXPECT_EQ(results[i].visits, 1);
+      EXPECT_EQ(results[i].area, shoelace(serial[i]));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace voroswarm::geometry

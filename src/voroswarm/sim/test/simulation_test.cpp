@@ -246,3 +246,71 @@ TEST(Simulation, ATeamWhoseViewsCannotFitIsRefusedBeforeAnythingIsBuilt) {
 
 }  // namespace
 }  // namespace voroswarm::sim
+
+namespace voroswarm::sim {
+namespace {
+
+struct Recorded {
+  std::string trajectories, commands, cells, metrics;
+  std::vector<Crash> crashes;
+};
+
+Recorded record(const scenario::Scenario& s, std::size_t threads) {
+  std::ostringstream trajectories, commands, cells;
+  RunOptions options{.trajectories_csv = &trajectories, .commands_csv = &commands, .cells_csv = &cells};
+  options.threads = threads;
+  const RunResult r = run_scenario(s, options);
+  return {trajectories.str(), commands.str(), cells.str(), testing::metrics_text(r.metrics), r.crashes};
+}
+
+// 1500 agents (more than a chunk of every shared-out loop) with position noise, radio loss and
+// latency: one, two and three threads write the same bytes; and 600 quadrotors in gusty wind.
+TEST(Simulation, AnyThreadCountGivesTheSameBytes) {
+  const scenario::Scenario s = make(R"(
+seed: 11
+duration: 1
+domain: {square: 400}
+sensing: {range: 12}
+team: {count: 1500, spawn: {radius: 190, min_separation: 2}}
+controller: {law: lloyd, gain: 1, max_speed: 3}
+radio: {range: 25, loss: 0.2, latency: 0.05}
+noise: {position: 0.5}
+density:
+  gaussians: [{mean: [150, 250], sigma: 60, weight: 1}]
+)");
+  const Recorded one = record(s, 1);
+  ASSERT_GT(one.cells.size(), 1000u);
+  for (const std::size_t threads : {2u, 3u}) {
+    const Recorded many = record(s, threads);
+    EXPECT_EQ(many.trajectories, one.trajectories) << threads << " threads";
+    EXPECT_EQ(many.commands, one.commands) << threads << " threads";
+    EXPECT_EQ(many.cells, one.cells) << threads << " threads";
+    EXPECT_EQ(many.metrics, one.metrics) << threads << " threads";
+  }
+  const std::string path = VOROSWARM_SOURCE_DIR "/examples/quadrotor/field_test.yaml";
+  const scenario::Scenario quadrotors = scenario::parse_scenario(
+      scenario::slurp(path), path,
+      std::vector<std::string>{"team.count=600", "team.spawn.radius=24", "radio.range=6", "sensing.range=4", "duration=0.3",
+                               "vehicle.takeoff=false"});
+  const Recorded alone = record(quadrotors, 1), shared = record(quadrotors, 2);
+  EXPECT_EQ(shared.trajectories, alone.trajectories);
+  EXPECT_EQ(shared.commands, alone.commands);
+}
+
+// Vehicles that diverge on several threads at once are recorded in agent order, as on one.
+TEST(Simulation, CrashesFoundOnManyThreadsComeInAgentOrder) {
+  const std::string path = VOROSWARM_SOURCE_DIR "/examples/quadrotor/field_test.yaml";
+  const scenario::Scenario s = scenario::parse_scenario(
+      scenario::slurp(path), path, std::vector<std::string>{"vehicle.mass=1e-9", "team.count=1200", "team.spawn.radius=24", "radio.range=5"});
+  const Recorded one = record(s, 1), three = record(s, 3);
+  ASSERT_EQ(one.crashes.size(), 1200u);
+  ASSERT_EQ(three.crashes.size(), one.crashes.size());
+  for (std::size_t k = 0; k < one.crashes.size(); ++k) {
+    EXPECT_EQ(three.crashes[k].id, one.crashes[k].id);
+    EXPECT_EQ(three.crashes[k].reason, one.crashes[k].reason);
+  }
+  EXPECT_TRUE(std::is_sorted(one.crashes.begin(), one.crashes.end(), [](const Crash& a, const Crash& b) { return a.id < b.id; }));
+}
+
+}  // namespace
+}  // namespace voroswarm::sim
