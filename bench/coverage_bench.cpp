@@ -4,6 +4,7 @@
 //   BM_TeamStep       every agent: own limited cell, centroid and command (the observer-side fast
 //                     path; each cell is what the agent would compute from its neighbours), with the
 //                     workspace kept across steps (/1) or built afresh (/0)
+//   BM_TeamStepThreads  the same shared out over a pool of /threads threads (wall time)
 //   BM_CgalDelaunay   CGAL Delaunay_triangulation_2 (Epick), range insert with spatial sort
 // n random agents in a square of side 10·√n m (one per 100 m²), r = 8 m: about 8 agents within
 // 2r, 6 Voronoi neighbours. Run: build/release/bench/coverage_bench --benchmark_filter=...
@@ -110,6 +111,21 @@ void BM_TeamStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+void BM_TeamStepThreads(benchmark::State& state) {
+  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+  const coverage::CoverageProblem problem = w.problem();
+  std::vector<Vec2> velocity(w.positions.size());
+  geometry::TeamCellsWorkspace workspace;
+  parallel::ThreadPool pool(static_cast<std::size_t>(state.range(1)));
+  for (auto _ : state) {
+    fill_from_team_cells(
+        w.domain, w.positions, kRange_m, workspace, std::span<Vec2>(velocity),
+        [&](const geometry::Cell& cell, Vec2& v) { v = command_for_cell(problem, cell.center_W, cell).velocity_W; }, &pool);
+    benchmark::DoNotOptimize(velocity.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 void BM_CgalDelaunay(benchmark::State& state) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   const World w = make_world(static_cast<std::size_t>(state.range(0)));
@@ -131,6 +147,8 @@ double fastest(const std::vector<double>& times) { return *std::min_element(time
 // Second argument: 1 keeps the workspace across steps (what a control loop does), 0 builds it
 // afresh every step (the one-shot call).
 BENCHMARK(BM_TeamStep)->ArgsProduct({{100, 1'000, 10'000, 100'000, 1'000'000}, {1}})->Args({1'000'000, 0})
+    ->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_TeamStepThreads)->ArgsProduct({{1'000'000}, {1, 2}})->ArgNames({"n", "threads"})->UseRealTime()
     ->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_CgalDelaunay)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", fastest);

@@ -22,11 +22,26 @@ void append_fixed(std::string& line, double v, int decimals) {
   line.append(buffer, end);
 }
 
-void write_trajectory_rows(std::ostream& out, const Simulation& sim, std::string& line) {
+// Each agent's rows, formatted by row(i, text) chunk by chunk on the pool into `pieces` (kept from
+// call to call) and written in agent order: the same bytes for any thread count.
+template <class Row>
+void write_rows(std::ostream& out, std::size_t agents, parallel::ThreadPool* pool, std::vector<std::string>& pieces, Row&& row) {
+  constexpr std::size_t kAgentsPerPiece = 1024;
+  pieces.resize((agents + kAgentsPerPiece - 1) / kAgentsPerPiece);
+  parallel::for_each_chunk(pool, pieces.size(), 1, [&](std::size_t from, std::size_t to, std::size_t) {
+    for (std::size_t piece = from; piece < to; ++piece) {
+      std::string& text = pieces[piece];
+      text.clear();
+      for (std::size_t i = piece * kAgentsPerPiece; i < std::min(agents, (piece + 1) * kAgentsPerPiece); ++i) row(i, text);
+    }
+  });
+  for (const std::string& text : pieces) out << text;
+}
+
+void write_trajectory_rows(std::ostream& out, const Simulation& sim, parallel::ThreadPool* pool, std::vector<std::string>& pieces) {
   const bool with_attitude = sim.scenario().vehicle.model == scenario::VehicleModel::quadrotor;
-  line.clear();
-  for (std::size_t i = 0; i < sim.size(); ++i) {
-    if (!sim.alive()[i]) continue;
+  write_rows(out, sim.size(), pool, pieces, [&](std::size_t i, std::string& line) {
+    if (!sim.alive()[i]) return;
     const vehicle::VehicleState& s = sim.vehicle_state(i);
     append_fixed(line, sim.time_s(), 3);
     line += ',';
@@ -39,8 +54,7 @@ void write_trajectory_rows(std::ostream& out, const Simulation& sim, std::string
       for (int k = 0; k < 4; ++k) line += ',', append_fixed(line, s.rotor_thrust_N[k], 4);
     }
     line += '\n';
-  }
-  out << line;
+  });
 }
 
 const char* phase_name(agent::MissionPhase phase) {
@@ -49,10 +63,10 @@ const char* phase_name(agent::MissionPhase phase) {
 
 void append_number(std::string& line, double v) { line += format_number(v); }
 
-void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, std::string& line) {
-  line.clear();
-  for (std::size_t i = 0; i < sim.size(); ++i) {
-    if (!sim.alive()[i]) continue;
+void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, parallel::ThreadPool* pool,
+                        std::vector<std::string>& pieces) {
+  write_rows(out, sim.size(), pool, pieces, [&](std::size_t i, std::string& line) {
+    if (!sim.alive()[i]) return;
     const agent::Agent& agent = sim.agent(i);
     const agent::SetPoint& sp = agent.set_point();
     const coverage::CoverageCommand& c = agent.coverage_command();
@@ -64,15 +78,14 @@ void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, st
     for (int k = 0; k < 2; ++k) line += ',', append_fixed(line, c.target_W[k], 4);
     line += ',', append_number(line, c.mass);
     line += ',' + std::to_string(agent.view().neighbours.size()) + '\n';
-  }
-  out << line;
+  });
 }
 
-void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, std::string& line) {
-  line.clear();
-  for (std::size_t i = 0; i < sim.size(); ++i) {
+void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, parallel::ThreadPool* pool,
+                     std::vector<std::string>& pieces) {
+  write_rows(out, sim.size(), pool, pieces, [&](std::size_t i, std::string& line) {
     const agent::Agent& agent = sim.agent(i);
-    if (!sim.alive()[i] || agent.set_point().phase != agent::MissionPhase::coverage) continue;
+    if (!sim.alive()[i] || agent.set_point().phase != agent::MissionPhase::coverage) return;
     const geometry::Cell& cell = agent.cell();
     auto row = [&](long piece, const Vec2& q, std::int32_t label) {
       append_fixed(line, t_s, 3);
@@ -85,8 +98,7 @@ void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, std::
     };
     if (cell.full_disk) row(-1, cell.center_W + Vec2(cell.radius_m, 0.0), geometry::kArcPiece);
     for (std::size_t k = 0; k < cell.piece_count(); ++k) row(static_cast<long>(k), cell.vertices_W[k], cell.labels[k]);
-  }
-  out << line;
+  });
 }
 
 std::vector<FlightState> flight_states(const Simulation& sim) {
@@ -162,14 +174,14 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
                                       : "t,id,x,y,z,vx,vy,vz\n");
   if (options.commands_csv) *options.commands_csv << "t,id,phase,vx,vy,vz,yaw,target_x,target_y,mass,neighbours\n";
   if (options.cells_csv) *options.cells_csv << "t,id,cx,cy,r,piece,x,y,label\n";
-  std::string line;
+  std::vector<std::string> pieces;  // rows being formatted, kept from tick to tick
   auto last_progress = wall_start;
   while (true) {
     const std::int64_t k = sim.step_index();
     const bool last = sim.finished();
     if (Simulation::on_tick(k, sim.metrics_period()) || last) result.metrics.push_back(recorder.sample(sim, threads));
     if (Simulation::on_tick(k, sim.log_period()) || last) {
-      if (options.trajectories_csv) write_trajectory_rows(*options.trajectories_csv, sim, line);
+      if (options.trajectories_csv) write_trajectory_rows(*options.trajectories_csv, sim, threads, pieces);
       for (std::size_t i = 0; keep_tracks && i < sim.size(); ++i) result.tracks_W[i].push_back(sim.true_positions_W()[i]);
       if (keep_flight) result.flight_t_s.push_back(sim.time_s()), result.flight.push_back(flight_states(sim));
     }
@@ -182,8 +194,8 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
     const double t_s = sim.time_s();
     sim.step();
     if (Simulation::on_tick(k, sim.log_period())) {
-      if (options.commands_csv) write_command_rows(*options.commands_csv, sim, t_s, line);
-      if (options.cells_csv) write_cell_rows(*options.cells_csv, sim, t_s, line);
+      if (options.commands_csv) write_command_rows(*options.commands_csv, sim, t_s, threads, pieces);
+      if (options.cells_csv) write_cell_rows(*options.cells_csv, sim, t_s, threads, pieces);
     }
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
