@@ -41,7 +41,7 @@ std::vector<Vec2> uniform_positions(std::size_t n, double side) {
 scenario::Scenario bench_scenario(std::size_t n, double duration_s) {
   const double side = 10.0 * std::sqrt(static_cast<double>(n)), range = 8.0;
   scenario::Scenario s(
-      scenario::CoverageScenario{geometry::ConvexPolygon::rectangle(0, 0, side, side), four_gaussians(side), range});
+      scenario::CoverageScenario{geometry::ConvexPolygon::rectangle(0, 0, side, side), four_gaussians(side), range, {}});
   s.duration_s = duration_s;
   s.time_step_s = 0.01;
   s.metrics_rate_hz = 1.0;

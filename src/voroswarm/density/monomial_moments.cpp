@@ -71,23 +71,23 @@ void add_triangle(const Vec2& a, const Vec2& b, PairTable& lanes) {
   // Powers of x (with the weight folded in) and of y at every node, then each product summed over
   // the nodes before it touches the table: with the loops unrolled every index is a constant.
   std::array<std::array<Pair, Degree + 1>, kPairs> xw, yp;
-VOROSWARM_UNROLL(4)
+  VOROSWARM_UNROLL(4)
   for (int p = 0; p < kPairs; ++p) {
     const Pair x = a.x() + rule.t[p] * (b.x() - a.x()), y = a.y() + rule.t[p] * (b.y() - a.y());
     xw[p][0] = twice_area * rule.w[p];
     yp[p][0] = Pair::Ones();
-VOROSWARM_UNROLL(16)
+    VOROSWARM_UNROLL(16)
     for (int k = 1; k <= Degree; ++k) {
       xw[p][k] = xw[p][k - 1] * x;
       yp[p][k] = yp[p][k - 1] * y;
     }
   }
-VOROSWARM_UNROLL(16)
+  VOROSWARM_UNROLL(16)
   for (int i = 0; i <= Degree; ++i)
-VOROSWARM_UNROLL(16)
+    VOROSWARM_UNROLL(16)
     for (int j = 0; j <= Degree - i; ++j) {
       Pair sum = xw[0][i] * yp[0][j];
-VOROSWARM_UNROLL(4)
+      VOROSWARM_UNROLL(4)
       for (int p = 1; p < kPairs; ++p) sum += xw[p][i] * yp[p][j];
       lanes[monomial_index(i + j, j)] += sum;
     }
@@ -105,11 +105,14 @@ void add_triangle_of_degree(int degree, const Vec2& a, const Vec2& b, PairTable&
 //   J_1j = E_{0,j+1} / (j + 1),
 //   J_0j = (−E_{1,j−1} + (j − 1) J_{0,j−2}) / j,
 //   J_ij = ( E_{i−1,j+1} + (i − 1) J_{i−2,j}) / (i + j)   (i >= 2).
+// Unrolled in every build, the sanitizers' included: it is small, and with its loops rolled GCC
+// cannot see that the reduction formulas' indices stay >= 0 (a false -Warray-bounds).
+#define VOROSWARM_SECTOR_UNROLL _Pragma("GCC unroll 16")
 template <int Degree>
 void add_sector(double r, double c0, double s0, double c1, double s1, double sweep, PairTable& lanes) {
   std::array<double, Degree + 2> cp0, sp0, cp1, sp1;
   cp0[0] = sp0[0] = cp1[0] = sp1[0] = 1.0;
-VOROSWARM_UNROLL(16)
+  VOROSWARM_SECTOR_UNROLL
   for (int k = 1; k <= Degree; ++k) {
     cp0[k] = cp0[k - 1] * c0;
     sp0[k] = sp0[k - 1] * s0;
@@ -119,9 +122,9 @@ VOROSWARM_UNROLL(16)
   auto E = [&](int p, int q) { return cp1[p] * sp1[q] - cp0[p] * sp0[q]; };
   MonomialTable J;
   double r_power = r * r;  // r^{m+2}
-VOROSWARM_UNROLL(16)
+  VOROSWARM_SECTOR_UNROLL
   for (int m = 0; m <= Degree; ++m, r_power *= r) {
-VOROSWARM_UNROLL(16)
+    VOROSWARM_SECTOR_UNROLL
     for (int j = 0; j <= m; ++j) {
       const int i = m - j;
       double value;

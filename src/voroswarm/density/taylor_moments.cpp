@@ -59,22 +59,22 @@ void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, Mo
     std::array<double, D + 1> alpha, beta;
     alpha[0] = scale;
     beta[0] = 1.0;
-VOROSWARM_UNROLL(16)
+    VOROSWARM_UNROLL(16)
     for (int n = 0; n < D; ++n) {
       alpha[n + 1] = (-b.x() * alpha[n] - (n >= 1 ? P(0, 0) * alpha[n - 1] : 0.0)) * kReciprocal[n + 1];
       beta[n + 1] = (-b.y() * beta[n] - (n >= 1 ? P(1, 1) * beta[n - 1] : 0.0)) * kReciprocal[n + 1];
     }
-VOROSWARM_UNROLL(16)
+    VOROSWARM_UNROLL(16)
     for (int i = 0; i <= D; ++i)
-VOROSWARM_UNROLL(16)
+      VOROSWARM_UNROLL(16)
       for (int j = 0; j <= D - i; ++j) sum[monomial_index(i + j, j)] += alpha[i] * beta[j];
     return;
   }
   MonomialTable t;
   t[0] = scale;
-VOROSWARM_UNROLL(16)
+  VOROSWARM_UNROLL(16)
   for (int m = 0; m < D; ++m) {  // fill degree m + 1 from degrees m and m − 1
-VOROSWARM_UNROLL(16)
+    VOROSWARM_UNROLL(16)
     for (int j = 0; j <= m; ++j) {
       const int i = m - j;
       double v = -b.x() * t[monomial_index(m, j)];
@@ -106,9 +106,9 @@ void with_degree(int d, F&& f) {
 template <int D>
 void contract(bool with_polar, const MonomialTable& t, const MonomialTable& M, CellMoments& out) {
   double mass = 0.0, first_x = 0.0, first_y = 0.0, second = 0.0;
-VOROSWARM_UNROLL(16)
+  VOROSWARM_UNROLL(16)
   for (int m = 0; m <= D; ++m) {
-VOROSWARM_UNROLL(16)
+    VOROSWARM_UNROLL(16)
     for (int j = 0; j <= m; ++j) {
       const double c = t[monomial_index(m, j)];
       mass += c * M[monomial_index(m, j)];
@@ -117,9 +117,9 @@ VOROSWARM_UNROLL(16)
     }
   }
   if (with_polar) {
-VOROSWARM_UNROLL(16)
+    VOROSWARM_UNROLL(16)
     for (int m = 0; m <= D; ++m)
-VOROSWARM_UNROLL(16)
+      VOROSWARM_UNROLL(16)
       for (int j = 0; j <= m; ++j)
         second += t[monomial_index(m, j)] * (M[monomial_index(m + 2, j)] + M[monomial_index(m + 2, j + 2)]);
   }

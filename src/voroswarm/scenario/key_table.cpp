@@ -163,6 +163,12 @@ Key quadrotor_only(Key k) {
   return k;
 }
 
+Key with_targets_only(Key k) {
+  k.applies = [](const Scenario& s) { return !s.coverage.targets.empty(); };
+  k.applies_doc = "applies to a scenario with density.targets only";
+  return k;
+}
+
 Key spawned_only(Key k) {
   k.applies = [](const Scenario& s) { return s.team.positions_W.empty(); };
   k.applies_doc = "applies to a spawned team only, not with team.positions";
@@ -262,6 +268,280 @@ Key gaussians_key() {
   return k;
 }
 
+// ---- targets (thesis 4.1.2) ----
+
+using Path = density::TargetPath;
+
+// The spread of a target: sigma or covariance, as for a Gaussian.
+Eigen::Matrix2d read_spread(const YamlReader& in, const YAML::Node& n, const std::string& key) {
+  const bool has_sigma = bool(n["sigma"]), has_cov = bool(n["covariance"]);
+  if (has_sigma == has_cov) in.fail(n, key, "expected exactly one of 'sigma' and 'covariance'");
+  if (has_sigma) {
+    const double sigma = in.finite_positive(n["sigma"], key + ".sigma");
+    return sigma * sigma * Eigen::Matrix2d::Identity();
+  }
+  const YAML::Node c = n["covariance"];
+  if (!c.IsSequence() || c.size() != 2) in.fail(c, key + ".covariance", "expected [[a, b], [b, c]]");
+  Eigen::Matrix2d cov;
+  for (int r = 0; r < 2; ++r) cov.row(r) = in.point(c[r], key + ".covariance[" + std::to_string(r) + "]").transpose();
+  try {
+    (void)density::Gaussian::with_covariance(Vec2::Zero(), cov, 1.0);
+  } catch (const std::invalid_argument& e) {
+    in.fail(c, key + ".covariance", e.what());
+  }
+  return cov;
+}
+
+Path read_path(const YamlReader& in, const YAML::Node& n, const std::string& key) {
+  const char* kinds[] = {"at", "waypoints", "line", "circle", "lissajous"};
+  int given = 0;
+  for (const char* k : kinds) given += n[k] ? 1 : 0;
+  if (given != 1) in.fail(n, key, "expected exactly one of 'at', 'waypoints', 'line', 'circle' and 'lissajous'");
+  Path p;
+  auto speed = [&] {
+    if (!n["speed"]) in.fail(n, key + ".speed", "missing: a moving target needs a speed > 0");
+    return in.finite_positive(n["speed"], key + ".speed");
+  };
+  if (n["at"]) {
+    p.points = {in.point(n["at"], key + ".at")};
+  } else if (n["waypoints"]) {
+    p.kind = Path::Kind::waypoints;
+    p.points = in.points(n["waypoints"], key + ".waypoints");
+    if (p.points.size() < 2) in.fail(n["waypoints"], key + ".waypoints", "expected at least two points");
+    p.speed_m_s = speed();
+    if (n["loop"] && (!n["loop"].IsScalar() || !YAML::convert<bool>::decode(n["loop"], p.loop)))
+      in.fail(n["loop"], key + ".loop", "expected true or false, got " + YamlReader::shown(n["loop"]));
+  } else if (n["line"]) {
+    p.kind = Path::Kind::line;
+    p.points = in.points(n["line"], key + ".line");
+    if (p.points.size() != 2) in.fail(n["line"], key + ".line", "expected [[x, y], [x, y]], its two ends");
+    p.speed_m_s = speed();
+  } else if (n["circle"]) {
+    p.kind = Path::Kind::circle;
+    const YAML::Node c = n["circle"];
+    in.only_keys(c, key + ".circle", {"center", "radius"});
+    if (!c["center"] || !c["radius"]) in.fail(c, key + ".circle", "expected {center: [x, y], radius: r}");
+    p.center_W = in.point(c["center"], key + ".circle.center");
+    p.radius_m = in.finite_positive(c["radius"], key + ".circle.radius");
+    p.speed_m_s = speed();
+  } else {
+    p.kind = Path::Kind::lissajous;
+    const YAML::Node l = n["lissajous"];
+    in.only_keys(l, key + ".lissajous", {"center", "amplitude", "frequency"});
+    if (!l["center"] || !l["amplitude"] || !l["frequency"])
+      in.fail(l, key + ".lissajous", "expected {center: [x, y], amplitude: [a_x, a_y], frequency: [f_x, f_y]}");
+    p.center_W = in.point(l["center"], key + ".lissajous.center");
+    p.amplitude_m = in.point(l["amplitude"], key + ".lissajous.amplitude");
+    p.frequency_hz = in.point(l["frequency"], key + ".lissajous.frequency");
+  }
+  if (n["phase"]) {
+    if (p.kind != Path::Kind::circle && p.kind != Path::Kind::lissajous)
+      in.fail(n["phase"], key + ".phase", "applies to circle and lissajous only");
+    p.phase_rad = in.number(n["phase"], key + ".phase");
+    if (!std::isfinite(p.phase_rad)) in.fail(n["phase"], key + ".phase", "expected a finite angle [rad]");
+  }
+  if (n["speed"] && p.kind != Path::Kind::waypoints && p.kind != Path::Kind::line && p.kind != Path::Kind::circle)
+    in.fail(n["speed"], key + ".speed", "applies to waypoints, line and circle only");
+  if (n["loop"] && p.kind != Path::Kind::waypoints) in.fail(n["loop"], key + ".loop", "applies to waypoints only");
+  if (const YAML::Node jumps = n["jumps"]) {
+    if (p.kind != Path::Kind::fixed) in.fail(jumps, key + ".jumps", "a target that jumps stands still between jumps: give it 'at'");
+    if (!jumps.IsSequence()) in.fail(jumps, key + ".jumps", "expected a list of {t: s, to: [x, y]}");
+    for (std::size_t j = 0; j < jumps.size(); ++j) {
+      const std::string at = key + ".jumps[" + std::to_string(j) + "]";
+      in.only_keys(jumps[j], at, {"t", "to"});
+      if (!jumps[j]["t"] || !jumps[j]["to"]) in.fail(jumps[j], at, "expected {t: s, to: [x, y]}");
+      const double t = in.non_negative(jumps[j]["t"], at + ".t");
+      if (!p.jumps.empty() && !(t > p.jumps.back().t_s))
+        in.fail(jumps[j]["t"], at + ".t", format_number(t) + " s is not after the jump before it (" + format_number(p.jumps.back().t_s) + " s)");
+      p.jumps.push_back({t, in.point(jumps[j]["to"], at + ".to")});
+    }
+  }
+  return p;
+}
+
+density::MovingTarget read_target(const YamlReader& in, const YAML::Node& n, const std::string& key) {
+  if (!n.IsMap()) in.fail(n, key, "expected a mapping {at | waypoints | line | circle | lissajous, sigma, ...}");
+  in.only_keys(n, key, {"at", "waypoints", "line", "circle", "lissajous", "speed", "loop", "phase", "jumps", "sigma",
+                        "covariance", "weight", "appear", "disappear"});
+  density::MovingTarget t;
+  t.path = read_path(in, n, key);
+  t.covariance_m2 = read_spread(in, n, key);
+  if (n["weight"]) {
+    t.weight = in.non_negative(n["weight"], key + ".weight");
+    if (!std::isfinite(t.weight)) in.fail(n["weight"], key + ".weight", "expected a finite number >= 0");
+  }
+  if (n["appear"]) t.appear_s = in.non_negative(n["appear"], key + ".appear");
+  if (n["disappear"]) {
+    t.disappear_s = in.positive(n["disappear"], key + ".disappear");
+    if (!(t.disappear_s > t.appear_s))
+      in.fail(n["disappear"], key + ".disappear", format_number(t.disappear_s) + " s is not after appear (" + format_number(t.appear_s) + " s): the target never exists");
+  }
+  return t;
+}
+
+void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
+  const Path& p = t.path;
+  out << YAML::Flow << YAML::BeginMap;
+  auto points = [&](const char* name) {
+    out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const Vec2& q : p.points) emit_point(out, q);
+    out << YAML::EndSeq;
+  };
+  auto key_number = [&](const char* name, double v) {
+    out << YAML::Key << name << YAML::Value;
+    emit_number(out, v);
+  };
+  switch (p.kind) {
+    case Path::Kind::fixed:
+      out << YAML::Key << "at" << YAML::Value;
+      emit_point(out, p.points.front());
+      break;
+    case Path::Kind::waypoints:
+      points("waypoints");
+      if (p.loop) out << YAML::Key << "loop" << YAML::Value << true;
+      break;
+    case Path::Kind::line:
+      points("line");
+      break;
+    case Path::Kind::circle:
+      out << YAML::Key << "circle" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+      emit_point(out, p.center_W);
+      key_number("radius", p.radius_m);
+      out << YAML::EndMap;
+      break;
+    case Path::Kind::lissajous:
+      out << YAML::Key << "lissajous" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+      emit_point(out, p.center_W);
+      out << YAML::Key << "amplitude" << YAML::Value;
+      emit_point(out, p.amplitude_m);
+      out << YAML::Key << "frequency" << YAML::Value;
+      emit_point(out, p.frequency_hz);
+      out << YAML::EndMap;
+      break;
+  }
+  if (p.kind == Path::Kind::waypoints || p.kind == Path::Kind::line || p.kind == Path::Kind::circle) key_number("speed", p.speed_m_s);
+  if ((p.kind == Path::Kind::circle || p.kind == Path::Kind::lissajous) && p.phase_rad != 0.0) key_number("phase", p.phase_rad);
+  if (!p.jumps.empty()) {
+    out << YAML::Key << "jumps" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const Path::Jump& j : p.jumps) {
+      out << YAML::Flow << YAML::BeginMap;
+      key_number("t", j.t_s);
+      out << YAML::Key << "to" << YAML::Value;
+      emit_point(out, j.to_W);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  const Eigen::Matrix2d& c = t.covariance_m2;
+  if (c(0, 1) == 0.0 && c(1, 0) == 0.0 && c(0, 0) == c(1, 1)) {
+    key_number("sigma", std::sqrt(c(0, 0)));
+  } else {
+    out << YAML::Key << "covariance" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    emit_point(out, c.row(0).transpose());
+    emit_point(out, c.row(1).transpose());
+    out << YAML::EndSeq;
+  }
+  key_number("weight", t.weight);
+  if (t.appear_s != 0.0) key_number("appear", t.appear_s);
+  if (std::isfinite(t.disappear_s)) key_number("disappear", t.disappear_s);
+  out << YAML::EndMap;
+}
+
+Key targets_key() {
+  Key k = described("density.targets",
+                    "list of {at: [x, y] | waypoints: [[x, y], ...] | line: [[x, y], [x, y]] | circle: {center, radius} | "
+                    "lissajous: {center, amplitude, frequency}, speed, loop, phase, jumps: [{t, to}], sigma | covariance, weight, "
+                    "appear, disappear}",
+                    "m, s", "[]",
+                    "Gaussians that move (waypoints at speed, stopping at the last or looping; a line back and forth; a circle "
+                    "counter-clockwise; a Lissajous figure x = a_x sin(2π f_x τ + phase), y = a_y sin(2π f_y τ)), jump (at "
+                    "absolute times, from 'at'), appear and disappear (present on [appear, disappear)); τ is the time since "
+                    "the target appeared; with none present φ is density.uniform alone");
+  k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
+    if (!n.IsSequence()) in.fail(n, "density.targets", "expected a list, got " + YamlReader::shown(n));
+    s.coverage.targets.clear();
+    for (std::size_t i = 0; i < n.size(); ++i)
+      s.coverage.targets.push_back(read_target(in, n[i], "density.targets[" + std::to_string(i) + "]"));
+  };
+  k.write = [](YAML::Emitter& out, const Scenario& s) {
+    out << YAML::BeginSeq;
+    for (const density::MovingTarget& t : s.coverage.targets) emit_target(out, t);
+    out << YAML::EndSeq;
+  };
+  k.omitted = [](const Scenario& s) { return s.coverage.targets.empty(); };
+  return k;
+}
+
+// ---- team events (thesis 4.1.6) ----
+
+TeamEvent read_event(const YamlReader& in, const YAML::Node& n, const std::string& key) {
+  if (!n.IsMap()) in.fail(n, key, "expected {t: s, fail: id, then: land | hover | drop} or {t: s, join: [x, y]}");
+  in.only_keys(n, key, {"t", "fail", "then", "join"});
+  if (!n["t"]) in.fail(n, key + ".t", "missing");
+  TeamEvent e;
+  e.t_s = in.non_negative(n["t"], key + ".t");
+  if (bool(n["fail"]) == bool(n["join"])) in.fail(n, key, "expected exactly one of 'fail' and 'join'");
+  if (n["join"]) {
+    e.kind = TeamEvent::Kind::join;
+    e.at_W = in.point(n["join"], key + ".join");
+    if (n["then"]) in.fail(n["then"], key + ".then", "applies to fail only");
+    return e;
+  }
+  e.id = static_cast<std::int32_t>(in.integer(n["fail"], key + ".fail", 0, std::numeric_limits<std::int32_t>::max()));
+  if (n["then"]) {
+    const std::string then = in.text(n["then"], key + ".then");
+    if (then == "land") e.then = TeamEvent::Then::land;
+    else if (then == "hover") e.then = TeamEvent::Then::hover;
+    else if (then == "drop") e.then = TeamEvent::Then::drop;
+    else in.fail(n["then"], key + ".then", "expected land, hover or drop, got '" + then + "'");
+  }
+  return e;
+}
+
+Key events_key() {
+  Key k = described("events", "list of {t, fail: id, then: land | hover | drop} or {t, join: [x, y]}", "s, m", "[]",
+                    "changes to the team, in time order: a drone fails (stops beaconing and ticking; its vehicle then "
+                    "lands and leaves, hovers, or leaves at once; default land), or a new drone joins at a place (ids "
+                    "team.count, team.count + 1, ... in order); the others notice only through radio.timeout");
+  k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
+    if (!n.IsSequence()) in.fail(n, "events", "expected a list, got " + YamlReader::shown(n));
+    s.events.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string key = "events[" + std::to_string(i) + "]";
+      s.events.push_back(read_event(in, n[i], key));
+      if (i > 0 && s.events[i].t_s < s.events[i - 1].t_s)
+        in.fail(n[i]["t"], key + ".t", format_number(s.events[i].t_s) + " s is before the event listed before it (" +
+                                           format_number(s.events[i - 1].t_s) + " s): list events in time order");
+    }
+  };
+  k.write = [](YAML::Emitter& out, const Scenario& s) {
+    out << YAML::BeginSeq;
+    for (const TeamEvent& e : s.events) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value;
+      emit_number(out, e.t_s);
+      if (e.kind == TeamEvent::Kind::join) {
+        out << YAML::Key << "join" << YAML::Value;
+        emit_point(out, e.at_W);
+      } else {
+        const char* then = e.then == TeamEvent::Then::land ? "land" : e.then == TeamEvent::Then::hover ? "hover" : "drop";
+        out << YAML::Key << "fail" << YAML::Value << e.id << YAML::Key << "then" << YAML::Value << then;
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  };
+  k.omitted = [](const Scenario& s) { return s.events.empty(); };
+  return k;
+}
+
+Key uplink_position_key() {
+  Key k = described("uplink.position", "[x, y]", "m", "centroid of Q", "where the ground station stands");
+  k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) { s.uplink.position_W = in.point(n, "uplink.position"); };
+  k.write = [](YAML::Emitter& out, const Scenario& s) { emit_point(out, *s.uplink.position_W); };
+  k.omitted = [](const Scenario& s) { return !s.uplink.position_W.has_value(); };
+  return k;
+}
+
 Key positions_key() {
   Key k = described("team.positions", "list of [x, y]", "m", "(spawned)",
                     "explicit start positions, in agent id order; they set team.count");
@@ -319,10 +599,12 @@ std::vector<Key> make_keys() {
                      [](Scenario& s) -> auto& { return s.metrics_rate_hz; }),
               [](Scenario& s) { s.metrics_rate_hz = s.log_rate_hz; }),
       domain_key(),
+      events_key(),
       derived(number("density.uniform", kNonNegative, "", "1 (with gaussians: 0)", "w₀, the constant part of φ (eq. 2.9)",
                      [](Scenario& s) -> auto& { return s.coverage.density.uniform_weight; }),
               [](Scenario& s) { s.coverage.density.uniform_weight = s.coverage.density.gaussians.empty() ? 1.0 : 0.0; }),
       gaussians_key(),
+      targets_key(),
       number("sensing.range", kPositive, "m", ".inf",
              "r: each agent's cell is V_i ∩ B(p_i, r) (eq. 4.23); .inf for plain Voronoi cells",
              [](Scenario& s) -> auto& { return s.coverage.range_m; }),
@@ -359,6 +641,15 @@ std::vector<Key> make_keys() {
              [](Scenario& s) -> auto& { return s.radio.loss; }),
       number("radio.timeout", kPositive, "s", "1", "a neighbour not heard for this long is forgotten",
              [](Scenario& s) -> auto& { return s.radio.timeout_s; }),
+      with_targets_only(number("uplink.rate", kPositive, "Hz", "1", "density updates per second from the ground station (with density.targets)",
+             [](Scenario& s) -> auto& { return s.uplink.rate_hz; })),
+      with_targets_only(number("uplink.latency", kNonNegative, "s", "0", "delay from an update's send to its delivery",
+             [](Scenario& s) -> auto& { return s.uplink.latency_s; })),
+      with_targets_only(number("uplink.loss", kProbability, "", "0", "probability that one update misses one drone",
+             [](Scenario& s) -> auto& { return s.uplink.loss; })),
+      with_targets_only(number("uplink.range", kPositive, "m", ".inf", "drones strictly closer than this to the station hear its updates",
+             [](Scenario& s) -> auto& { return s.uplink.range_m; })),
+      with_targets_only(uplink_position_key()),
       number("noise.position", kNonNegative, "m", "0",
              "std of each horizontal axis of a drone's own position estimate (thesis: 1)",
              [](Scenario& s) -> auto& { return s.noise.position_m; }),
@@ -462,9 +753,10 @@ std::optional<std::string> positions_problem(const geometry::ConvexPolygon& q, c
 // ---- checks across keys ----
 
 // `only_if`, when given, limits the rule to the scenarios where the rate is used.
-Rule divides_time_step(std::string key, Member<double> rate, bool (*only_if)(const Scenario&) = nullptr) {
+Rule divides_time_step(std::string key, Member<double> rate, bool (*only_if)(const Scenario&) = nullptr,
+                       const char* when = "(quadrotor) ") {
   return Rule{key, "time_step",
-              std::string(only_if ? "(quadrotor) " : "") + "one period of " + key + " is a whole number of time steps",
+              std::string(only_if ? when : "") + "one period of " + key + " is a whole number of time steps",
               [rate, only_if](const Scenario& s) -> std::optional<std::string> {
                 if (only_if && !only_if(s)) return std::nullopt;
                 return period_problem(at(rate, s), s.time_step_s);
@@ -533,8 +825,53 @@ std::vector<Rule> make_rules() {
              if (d.uniform_weight > 0.0) return std::nullopt;
              for (const density::Gaussian& g : d.gaussians)
                if (g.weight() > 0.0) return std::nullopt;
+             for (const density::MovingTarget& t : s.coverage.targets)
+               if (t.weight > 0.0) return std::nullopt;
              return d.gaussians.empty() ? std::string("is zero everywhere") : std::string("is zero everywhere: uniform 0 and every Gaussian of weight 0");
            }},
+      Rule{"density.targets", "", "every target exists during the run, and jumps within it",
+           [](const Scenario& s) -> std::optional<std::string> {
+             for (std::size_t i = 0; i < s.coverage.targets.size(); ++i) {
+               const density::MovingTarget& t = s.coverage.targets[i];
+               const std::string at = "[" + std::to_string(i) + "]";
+               if (!(t.appear_s < s.duration_s))
+                 return at + " appears at " + format_number(t.appear_s) + " s, not before the end of the run (duration " +
+                        format_number(s.duration_s) + " s): it never exists";
+               if (!(t.disappear_s > t.appear_s)) return at + " disappears before it appears: it never exists";
+               for (const density::TargetPath::Jump& j : t.path.jumps)
+                 if (j.t_s > s.duration_s)
+                   return at + " jumps at " + format_number(j.t_s) + " s, after the end of the run (" + format_number(s.duration_s) + " s)";
+             }
+             return std::nullopt;
+           }},
+      Rule{"events", "", "events fall within the run, fail drones of the team once, and join inside the domain",
+           [](const Scenario& s) -> std::optional<std::string> {
+             std::int32_t ids = s.team.count;  // joined drones take the next ids
+             std::vector<bool> failed(static_cast<std::size_t>(s.team.count), false);
+             for (std::size_t i = 0; i < s.events.size(); ++i) {
+               const TeamEvent& e = s.events[i];
+               const std::string at = "[" + std::to_string(i) + "]";
+               if (!(e.t_s <= s.duration_s))
+                 return at + ".t: " + format_number(e.t_s) + " s is after the end of the run (" + format_number(s.duration_s) + " s)";
+               if (i > 0 && e.t_s < s.events[i - 1].t_s) return at + ".t: before the event listed before it";
+               if (e.kind == TeamEvent::Kind::join) {
+                 if (!s.coverage.domain.contains(e.at_W))
+                   return at + ".join: (" + format_number(e.at_W.x()) + ", " + format_number(e.at_W.y()) + ") lies outside the domain";
+                 ++ids;
+                 failed.push_back(false);
+                 continue;
+               }
+               if (e.id < 0 || e.id >= ids)
+                 return at + ".fail: no drone " + std::to_string(e.id) + " in the team at " + format_number(e.t_s) + " s (ids 0 to " +
+                        std::to_string(ids - 1) + ")";
+               if (failed[static_cast<std::size_t>(e.id)]) return at + ".fail: drone " + std::to_string(e.id) + " has failed already";
+               failed[static_cast<std::size_t>(e.id)] = true;
+             }
+             return std::nullopt;
+           }},
+      divides_time_step(
+          "uplink.rate", [](Scenario& s) -> auto& { return s.uplink.rate_hz; },
+          [](const Scenario& s) { return !s.coverage.targets.empty(); }, "(with targets) "),
       divides_time_step(
           "vehicle.controller_rate", [](Scenario& s) -> auto& { return s.vehicle.controller_rate_hz; },
           [](const Scenario& s) { return s.vehicle.model == VehicleModel::quadrotor; }),

@@ -56,7 +56,7 @@ namespace {
 template <class Section>
 void validate_section(const std::string& prefix, Section Scenario::*member, const Section& section) {
   Scenario s(CoverageScenario{geometry::ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0), density::Density::uniform(),
-                              geometry::kUnlimitedRange});
+                              geometry::kUnlimitedRange, {}});
   s.*member = section;
   for (const internal::Key& key : internal::scenario_keys()) {
     if (key.path.compare(0, prefix.size() + 1, prefix + ".") != 0 || (key.applies && !key.applies(s))) continue;
@@ -71,7 +71,8 @@ void CoverageScenario::validate() const {
   validate_section("sensing", &Scenario::coverage, *this);
   validate_section("density", &Scenario::coverage, *this);
   const bool some_mass = density.uniform_weight > 0.0 ||
-                         std::any_of(density.gaussians.begin(), density.gaussians.end(), [](const density::Gaussian& g) { return g.weight() > 0.0; });
+                         std::any_of(density.gaussians.begin(), density.gaussians.end(), [](const density::Gaussian& g) { return g.weight() > 0.0; }) ||
+                         std::any_of(targets.begin(), targets.end(), [](const density::MovingTarget& t) { return t.weight > 0.0; });
   if (!some_mass) throw ScenarioError("density: is zero everywhere");
 }
 void TeamConfig::validate() const { validate_section("team", &Scenario::team, *this); }
@@ -80,6 +81,7 @@ void RadioConfig::validate() const { validate_section("radio", &Scenario::radio,
 void NoiseConfig::validate() const { validate_section("noise", &Scenario::noise, *this); }
 void VehicleConfig::validate() const { validate_section("vehicle", &Scenario::vehicle, *this); }
 void WindConfig::validate() const { validate_section("wind", &Scenario::wind, *this); }
+void UplinkConfig::validate() const { validate_section("uplink", &Scenario::uplink, *this); }
 void Scenario::validate() const { scenario::validate(*this); }
 
 void validate(const Scenario& s) {

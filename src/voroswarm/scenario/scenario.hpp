@@ -25,6 +25,7 @@
 #include "voroswarm/agent/agent.hpp"
 #include "voroswarm/coverage/control_law.hpp"
 #include "voroswarm/density/density.hpp"
+#include "voroswarm/density/targets.hpp"
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
 #include "voroswarm/vehicle/quadrotor.hpp"
@@ -39,8 +40,12 @@ class ScenarioError : public std::runtime_error {
 
 struct CoverageScenario {
   geometry::ConvexPolygon domain;  ///< Q, world frame [m]
-  density::Density density;        ///< the true φ (eq. 2.9)
+  density::Density density;        ///< the true φ (eq. 2.9), its part that does not move
   double range_m = geometry::kUnlimitedRange;  ///< sensing range r [m]
+  std::vector<density::MovingTarget> targets;  ///< what moves, jumps, appears (thesis 4.1.2)
+
+  /// The true φ(q, t): the density and the targets.
+  density::TimeVaryingDensity field() const { return {density, targets}; }
 
   /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
   void validate() const;
@@ -76,6 +81,33 @@ struct RadioConfig {
 
   /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
   void validate() const;
+};
+
+/// The operator's ground station (thesis 4.1.2): it sees the targets and sends each drone in
+/// range the density of the moment, at a rate, with latency and loss. A drone's belief is the
+/// last update it received (before any, the density it was briefed with at take-off or join).
+struct UplinkConfig {
+  double rate_hz = 1.0;                        ///< updates per second [Hz]
+  double latency_s = 0.0;                      ///< delay from send to delivery [s]
+  double loss = 0.0;                           ///< probability that one update misses one drone
+  double range_m = geometry::kUnlimitedRange;  ///< drones strictly closer than this to the station hear it [m]
+  std::optional<Vec2> position_W;              ///< the station [m]; default: the domain's centroid
+
+  /// Throws ScenarioError naming the key of the first value out of its range (docs/scenario.md).
+  void validate() const;
+};
+
+/// A change to the team at a given time (thesis 4.1.6).
+struct TeamEvent {
+  enum class Kind { fail, join };
+  /// What a failed drone's vehicle does once its software stops: descend at the climb rate and
+  /// leave the world on the ground, hold where it is, or leave the world at once.
+  enum class Then { land, hover, drop };
+  double t_s = 0.0;          ///< [s]
+  Kind kind = Kind::fail;
+  std::int32_t id = 0;       ///< fail: the drone
+  Then then = Then::land;    ///< fail
+  Vec2 at_W = Vec2::Zero();  ///< join: where the new drone appears [m]
 };
 
 struct NoiseConfig {
@@ -133,6 +165,8 @@ struct Scenario {
   NoiseConfig noise;
   VehicleConfig vehicle;
   WindConfig wind;
+  UplinkConfig uplink;
+  std::vector<TeamEvent> events;  ///< in time order; joined drones get ids team.count, team.count + 1, ...
   /// Where each key given in text was given ("file:line", or "--set key=value"), so that what is
   /// found wrong only when the run starts (a spawn that cannot be placed, a team too large for
   /// memory) names it too. Empty for a scenario built in code; not part of the scenario's YAML.

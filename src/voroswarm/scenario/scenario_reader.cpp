@@ -104,7 +104,7 @@ Scenario read(const YamlReader& in, const YAML::Node& root) {
   check_section(in, root, "");
   const auto keys = internal::scenario_keys();
   Scenario s(CoverageScenario{geometry::ConvexPolygon::rectangle(0.0, 0.0, 1.0, 1.0), density::Density::uniform(),
-                              geometry::kUnlimitedRange});
+                              geometry::kUnlimitedRange, {}});
   std::vector<YAML::Node> given(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k) given[k] = find(root, keys[k].path);
   for (std::size_t k = 0; k < keys.size(); ++k) {
