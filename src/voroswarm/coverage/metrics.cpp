@@ -28,6 +28,11 @@ CoverageObserver::CoverageObserver(const geometry::ConvexPolygon& domain, const 
   domain_mass_ = density::cell_moments(domain_as_cell(domain), density, false).mass;
 }
 
+void CoverageObserver::set_density(const density::Density& density) {
+  density_ = density;
+  domain_mass_ = density::cell_moments(domain_as_cell(domain_), density_, false).mass;
+}
+
 const CoverageMetrics& CoverageObserver::evaluate(std::span<const Vec2> positions_W, parallel::ThreadPool* pool) {
   const std::size_t n = positions_W.size();
   CoverageMetrics& m = metrics_;

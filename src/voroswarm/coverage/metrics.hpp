@@ -40,6 +40,8 @@ class CoverageObserver {
   /// out over its threads and summed afterwards in agent order: the same bytes for any count.
   const CoverageMetrics& evaluate(std::span<const Vec2> positions_W, parallel::ThreadPool* pool = nullptr);
   double domain_mass() const { return domain_mass_; }
+  /// Measure from now on under this density (a time-varying φ at the next instant); ∫_Q φ with it.
+  void set_density(const density::Density& density);
 
  private:
   geometry::ConvexPolygon domain_;

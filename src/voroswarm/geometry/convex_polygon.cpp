@@ -108,6 +108,17 @@ ConvexPolygon::ConvexPolygon(std::vector<Vec2> ccw_vertices_W) : vertices_W_(std
   for (const Vec2& v : vertices_W_) box_lo_W_ = box_lo_W_.cwiseMin(v), box_hi_W_ = box_hi_W_.cwiseMax(v);
 }
 
+Vec2 ConvexPolygon::centroid() const {
+  Vec2 sum = Vec2::Zero();
+  double twice_area = 0.0;
+  for (std::size_t k = 0; k < size(); ++k) {
+    const double w = cross(vertex(k), next_vertex(k));
+    sum += w * (vertex(k) + next_vertex(k));
+    twice_area += w;
+  }
+  return sum / (3.0 * twice_area);
+}
+
 double ConvexPolygon::signed_distance(const Vec2& q_W) const {
   double inside = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < size(); ++k) {

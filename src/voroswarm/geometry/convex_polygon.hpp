@@ -25,6 +25,8 @@ class ConvexPolygon {
   const Vec2& next_vertex(std::size_t k) const { return vertices_W_[(k + 1) % size()]; }
 
   double area() const { return area_m2_; }
+  /// The centroid of the area [m].
+  Vec2 centroid() const;
   /// Largest distance between a vertex and the centroid of the vertices [m]; sets tolerances.
   double extent() const { return extent_m_; }
   /// Corners of the axis-aligned bounding box [m].

@@ -11,10 +11,11 @@
 namespace voroswarm::report {
 
 void write_metrics_csv(std::ostream& out, const std::vector<sim::MetricsSample>& metrics) {
-  out << "t,H,A,E,cvt_error,alive\n";
+  out << "t,H,A,E,cvt_error,alive,lag\n";
   for (const sim::MetricsSample& m : metrics)
     out << format_number(m.t_s) << ',' << format_number(m.H) << ',' << format_number(m.A) << ','
-        << (m.E ? format_number(*m.E) : "") << ',' << format_number(m.cvt_error_m) << ',' << m.alive << '\n';
+        << (m.E ? format_number(*m.E) : "") << ',' << format_number(m.cvt_error_m) << ',' << m.alive << ','
+        << (m.lag_m ? format_number(*m.lag_m) : "") << '\n';
 }
 
 std::vector<sim::MetricsSample> read_metrics_csv(const std::filesystem::path& path) {
@@ -22,22 +23,27 @@ std::vector<sim::MetricsSample> read_metrics_csv(const std::filesystem::path& pa
   if (!in) throw scenario::ScenarioError(path.string() + ": cannot open file");
   std::string line;
   std::getline(in, line);
-  if (line != "t,H,A,E,cvt_error,alive")
-    throw scenario::ScenarioError(path.string() + ":1: expected the header t,H,A,E,cvt_error,alive");
+  // Files from before the lag column have six.
+  const bool with_lag = line == "t,H,A,E,cvt_error,alive,lag";
+  if (!with_lag && line != "t,H,A,E,cvt_error,alive")
+    throw scenario::ScenarioError(path.string() + ":1: expected the header t,H,A,E,cvt_error,alive,lag");
+  const std::size_t fields = with_lag ? 7 : 6;
   std::vector<sim::MetricsSample> out;
   for (std::size_t number = 2; std::getline(in, line); ++number) {
     std::vector<std::string> f;
     std::istringstream cells(line);
     for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    if (with_lag && f.size() == 6 && !line.empty() && line.back() == ',') f.emplace_back();  // an empty lag
     try {
-      if (f.size() != 6) throw std::invalid_argument("fields");
+      if (f.size() != fields) throw std::invalid_argument("fields");
       sim::MetricsSample m;
       m.t_s = std::stod(f[0]), m.H = std::stod(f[1]), m.A = std::stod(f[2]);
       if (!f[3].empty()) m.E = std::stod(f[3]);
       m.cvt_error_m = std::stod(f[4]), m.alive = std::stoi(f[5]);
+      if (with_lag && !f[6].empty()) m.lag_m = std::stod(f[6]);
       out.push_back(m);
     } catch (const std::exception&) {
-      throw scenario::ScenarioError(path.string() + ":" + std::to_string(number) + ": expected 6 numeric fields, got '" + line +
+      throw scenario::ScenarioError(path.string() + ":" + std::to_string(number) + ": expected " + std::to_string(fields) + " numeric fields, got '" + line +
                                     "'");
     }
   }

@@ -23,7 +23,29 @@ std::string positions_csv(const std::vector<Vec2>& p) {
 
 nlohmann::json sample_json(const sim::MetricsSample& m) {
   return {{"t", m.t_s}, {"H", m.H}, {"A", m.A}, {"E", m.E ? nlohmann::json(*m.E) : nlohmann::json(nullptr)},
-          {"cvt_error", m.cvt_error_m}, {"alive", m.alive}};
+          {"cvt_error", m.cvt_error_m}, {"alive", m.alive}, {"lag", m.lag_m ? nlohmann::json(*m.lag_m) : nlohmann::json(nullptr)}};
+}
+
+// How the team tracked: the commands' oscillation for any run; with targets, the mean lag, the
+// ground station's counts and H's recovery after each jump.
+nlohmann::json tracking_json(const scenario::Scenario& s, const sim::RunResult& r) {
+  nlohmann::json out = {{"speed_variation", r.commands.speed_variation_m_s2}, {"reversals_per_min", r.commands.reversals_per_min}};
+  if (s.coverage.targets.empty()) return out;
+  double lag = 0.0;
+  std::size_t lags = 0;
+  for (const sim::MetricsSample& m : r.metrics)
+    if (m.lag_m) lag += *m.lag_m, ++lags;
+  out["mean_lag"] = lags > 0 ? nlohmann::json(lag / static_cast<double>(lags)) : nlohmann::json(nullptr);
+  out["updates_sent"] = r.updates_sent;
+  out["updates_delivered"] = r.updates_delivered;
+  nlohmann::json& recoveries = out["recoveries"] = nlohmann::json::array();
+  for (const density::MovingTarget& t : s.coverage.targets)
+    for (const density::TargetPath::Jump& j : t.path.jumps) {
+      if (j.t_s > r.simulated_s) continue;
+      const std::optional<double> seconds = sim::recovery_time_s(r.metrics, j.t_s);
+      recoveries.push_back({{"t", j.t_s}, {"seconds", seconds ? nlohmann::json(*seconds) : nlohmann::json(nullptr)}});
+    }
+  return out;
 }
 
 }  // namespace
@@ -49,6 +71,7 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   for (const sim::Crash& c : r.crashes) out["crashed"].push_back({{"id", c.id}, {"t", c.t_s}, {"reason", c.reason}});
   out["beacons_sent"] = r.beacons_sent;
   out["beacons_delivered"] = r.beacons_delivered;
+  out["tracking"] = tracking_json(s, r);
   out["wall_time"] = r.wall_s;
   out["real_time_factor"] = r.real_time_factor();
   return out.dump(2) + "\n";

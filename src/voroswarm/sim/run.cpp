@@ -66,7 +66,7 @@ void append_number(std::string& line, double v) { line += format_number(v); }
 void write_command_rows(std::ostream& out, const Simulation& sim, double t_s, parallel::ThreadPool* pool,
                         std::vector<std::string>& pieces) {
   write_rows(out, sim.size(), pool, pieces, [&](std::size_t i, std::string& line) {
-    if (!sim.alive()[i]) return;
+    if (!sim.in_mission()[i]) return;
     const agent::Agent& agent = sim.agent(i);
     const agent::SetPoint& sp = agent.set_point();
     const coverage::CoverageCommand& c = agent.coverage_command();
@@ -85,7 +85,7 @@ void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, paral
                      std::vector<std::string>& pieces) {
   write_rows(out, sim.size(), pool, pieces, [&](std::size_t i, std::string& line) {
     const agent::Agent& agent = sim.agent(i);
-    if (!sim.alive()[i] || agent.set_point().phase != agent::MissionPhase::coverage) return;
+    if (!sim.in_mission()[i] || agent.set_point().phase != agent::MissionPhase::coverage) return;
     const geometry::Cell& cell = agent.cell();
     auto row = [&](long piece, const Vec2& q, std::int32_t label) {
       append_fixed(line, t_s, 3);
@@ -125,22 +125,94 @@ class MetricsRecorder {
   MetricsSample sample(const Simulation& sim, parallel::ThreadPool* pool) {
     live_.clear();
     for (std::size_t i = 0; i < sim.size(); ++i)
-      if (sim.alive()[i]) live_.push_back(sim.true_positions_W()[i]);
+      if (sim.in_mission()[i]) live_.push_back(sim.true_positions_W()[i]);
     MetricsSample m;
     m.t_s = sim.time_s();
     m.alive = static_cast<std::int32_t>(live_.size());
     if (live_.empty()) return m;
+    const bool moving = !sim.field().is_static();
+    if (moving) {  // the truth of this instant, and its ∫_Q φ
+      sim.field().at(m.t_s, truth_);
+      observer_.set_density(truth_);
+    }
     const coverage::CoverageMetrics& c = observer_.evaluate(live_, pool);
     m.H = c.H, m.A = c.A, m.E = c.E, m.cvt_error_m = c.cvt_error_m;
+    if (moving) m.lag_m = lag(sim.field().target_centroid_W(m.t_s), c);
     return m;
   }
 
  private:
+  std::optional<double> lag(const std::optional<Vec2>& targets_W, const coverage::CoverageMetrics& c) const {
+    if (!targets_W) return std::nullopt;
+    Vec2 weighted = Vec2::Zero();
+    double mass = 0.0;
+    for (std::size_t k = 0; k < live_.size(); ++k) weighted += c.agents[k].mass * live_[k], mass += c.agents[k].mass;
+    if (!(mass > 0.0)) return std::nullopt;
+    return (weighted / mass - *targets_W).norm();
+  }
+
   coverage::CoverageObserver observer_;
   std::vector<Vec2> live_;
+  density::Density truth_;
+};
+
+// Each drone's commanded horizontal velocity at its last control tick, for CommandStats.
+class CommandRecorder {
+ public:
+  void after_control_tick(const Simulation& sim) {
+    last_.resize(sim.size(), Vec2::Zero());
+    known_.resize(sim.size(), 0);
+    for (std::size_t i = 0; i < sim.size(); ++i) {
+      const agent::SetPoint& sp = sim.agent(i).set_point();
+      if (!sim.in_mission()[i] || sp.phase != agent::MissionPhase::coverage) {
+        known_[i] = 0;
+        continue;
+      }
+      const Vec2 u = sp.velocity_W.head<2>();
+      if (known_[i]) {
+        variation_ += std::abs(u.norm() - last_[i].norm());
+        if (u.dot(last_[i]) < 0.0) ++reversals_;
+      }
+      last_[i] = u, known_[i] = 1;
+      ++ticks_;
+    }
+  }
+
+  CommandStats stats(double control_period_s) const {
+    CommandStats s;
+    const double drone_s = static_cast<double>(ticks_) * control_period_s;  // drone-seconds in coverage
+    if (drone_s > 0.0) {
+      s.speed_variation_m_s2 = variation_ / drone_s;
+      s.reversals_per_min = 60.0 * static_cast<double>(reversals_) / drone_s;
+    }
+    return s;
+  }
+
+ private:
+  std::vector<Vec2> last_;
+  std::vector<std::uint8_t> known_;
+  double variation_ = 0.0;
+  std::uint64_t reversals_ = 0, ticks_ = 0;
 };
 
 }  // namespace
+
+std::optional<double> recovery_time_s(const std::vector<MetricsSample>& metrics, double t_jump_s, double band) {
+  const MetricsSample* before = nullptr;
+  for (const MetricsSample& m : metrics)
+    if (m.t_s < t_jump_s) before = &m;
+  if (!before) return std::nullopt;
+  const double half_width = band * std::abs(before->H);
+  bool left = false;
+  for (const MetricsSample& m : metrics) {
+    if (m.t_s < t_jump_s) continue;
+    const bool inside = std::abs(m.H - before->H) <= half_width;
+    if (!inside) left = true;
+    if (inside && left) return m.t_s - t_jump_s;
+  }
+  if (!left) return 0.0;
+  return std::nullopt;
+}
 
 RunResult run_scenario(const scenario::Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -154,6 +226,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const scenario::Scenario& scenario = sim.scenario();
   MetricsRecorder recorder(scenario);
+  CommandRecorder command_recorder;
   // The pool lives for this run; the simulation forgets it on the way out, however that is.
   std::optional<parallel::ThreadPool> pool;
   if (parallel::thread_count(options.threads) > 1 && sim.size() > 1) pool.emplace(options.threads);
@@ -193,6 +266,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
     }
     const double t_s = sim.time_s();
     sim.step();
+    if (Simulation::on_tick(k, sim.control_period())) command_recorder.after_control_tick(sim);
     if (Simulation::on_tick(k, sim.log_period())) {
       if (options.commands_csv) write_command_rows(*options.commands_csv, sim, t_s, threads, pieces);
       if (options.cells_csv) write_cell_rows(*options.cells_csv, sim, t_s, threads, pieces);
@@ -211,6 +285,9 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.simulated_s = sim.time_s();
   result.beacons_sent = sim.transport().stats().sent;
   result.beacons_delivered = sim.transport().stats().delivered;
+  result.updates_sent = sim.uplink_sent();
+  result.updates_delivered = sim.uplink_delivered();
+  result.commands = command_recorder.stats(static_cast<double>(sim.control_period()) * scenario.time_step_s);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

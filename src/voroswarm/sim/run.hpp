@@ -20,7 +20,18 @@ struct MetricsSample {
   double A = 0.0;             ///< eq. (3.2), in [0, 1]
   std::optional<double> E;    ///< eq. (3.3), in [0, 1]; empty for unlimited range
   double cvt_error_m = 0.0;   ///< eq. (5.14) [m]
-  std::int32_t alive = 0;     ///< live agents the metrics are over
+  std::int32_t alive = 0;     ///< drones in the mission, the metrics are over
+  /// With targets: the distance from the team's density-weighted mean (Σ M_i p_i / Σ M_i) to
+  /// the weighted mean of the targets present [m]; empty with none present or no mass.
+  std::optional<double> lag_m;
+};
+
+/// How the commands moved over a run, in the coverage phase: the total variation of each drone's
+/// commanded horizontal speed, and its reversals (control ticks at which the commanded direction
+/// turns by more than 90°: the drone went past its target), per drone and time.
+struct CommandStats {
+  double speed_variation_m_s2 = 0.0;  ///< Σ |Δ‖u‖| per drone per second [m/s per s]
+  double reversals_per_min = 0.0;     ///< per drone per minute
 };
 
 /// One quadrotor's flight at one instant, for the flight figure; NaN for a vehicle that is gone.
@@ -67,8 +78,15 @@ struct RunResult {
   bool failed() const { return !initial_W.empty() && crashes.size() == initial_W.size(); }
   double wall_s = 0.0;                            ///< wall-clock time of the run [s]
   std::uint64_t beacons_sent = 0, beacons_delivered = 0;  ///< the transport's counts
+  std::uint64_t updates_sent = 0, updates_delivered = 0;  ///< the ground station's density updates
+  CommandStats commands;
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
 };
+
+/// How long H took after a jump at t_jump_s to come back within `band` (a fraction) of its value
+/// at the last sample before the jump [s]: 0 when it never left the band, nothing when it never
+/// came back or no sample precedes the jump.
+std::optional<double> recovery_time_s(const std::vector<MetricsSample>& metrics, double t_jump_s, double band = 0.05);
 
 /// Runs the scenario to its end. Throws ScenarioError when the team cannot be placed.
 RunResult run_scenario(const scenario::Scenario& scenario, const RunOptions& options = {});

@@ -93,36 +93,49 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   scenario::validate(s);
   check_memory(s);
   if (!transport_) transport_ = std::make_unique<Radio>(s.radio, s.seed);
-  const agent::AgentConfig config = agent_config(s);
-  mission_ = config.mission;
+  config_ = agent_config(s);
+  mission_ = config_.mission;
+  field_ = s.coverage.field();
   total_steps_ = static_cast<std::int64_t>(std::llround(s.duration_s / s.time_step_s));
   control_period_ = scenario::steps_per_period(s.controller.rate_hz, s.time_step_s, "controller.rate");
   beacon_period_ = scenario::steps_per_period(s.radio.rate_hz, s.time_step_s, "radio.rate");
   log_period_ = scenario::steps_per_period(s.log_rate_hz, s.time_step_s, "log_rate");
   metrics_period_ = scenario::steps_per_period(s.metrics_rate_hz, s.time_step_s, "metrics_rate");
+  if (!field_.is_static()) {
+    uplink_period_ = scenario::steps_per_period(s.uplink.rate_hz, s.time_step_s, "uplink.rate");
+    uplink_.emplace(s.uplink, s.uplink.position_W.value_or(s.coverage.domain.centroid()), s.seed);
+  }
   p_true_W_ = initial_positions(s);
   // A vehicle this far from the domain has run away: a domain's diagonal, and at least 100 m.
   runaway_margin_m_ = std::max(100.0, (s.coverage.domain.box_hi() - s.coverage.domain.box_lo()).norm());
   ceiling_m_ = s.vehicle.altitude_m + runaway_margin_m_;
   const std::size_t n = p_true_W_.size();
+  const auto joins = static_cast<std::size_t>(
+      std::count_if(s.events.begin(), s.events.end(), [](const scenario::TeamEvent& e) { return e.kind == scenario::TeamEvent::Kind::join; }));
   alive_.assign(n, 1);
+  in_mission_.assign(n, 1);
+  landing_.assign(n, 0);
   gust_W_.assign(n, Vec3::Zero());
-  std::optional<vehicle::QuadrotorConfig> flight;
-  if (s.vehicle.model == scenario::VehicleModel::quadrotor) flight = scenario::quadrotor_config(s);
+  if (s.vehicle.model == scenario::VehicleModel::quadrotor) flight_ = scenario::quadrotor_config(s);
   // One snapshot of the mission's density, shared by every agent's belief (never the truth the
-  // observer measures on, which stays in the scenario).
-  const agent::DensityBelief belief{s.coverage.density, 0.0};
-  agents_.reserve(n);
+  // observer measures on, which stays in the scenario); with targets, the density at take-off.
+  briefing_ = std::make_shared<const density::Density>(field_.at(0.0));
+  for (auto* v : {&alive_, &in_mission_, &landing_}) v->reserve(n + joins);
+  gust_W_.reserve(n + joins);
+  p_true_W_.reserve(n + joins);
+  agents_.reserve(n + joins);
+  vehicles_.reserve(n + joins);
   for (std::size_t i = 0; i < n; ++i) {
     const auto id = static_cast<agent::AgentId>(i);
     ids_.push_back(id);
     slot_of_id_.push_back(static_cast<std::int32_t>(i));
-    agents_.emplace_back(id, config, belief);
+    agents_.emplace_back(id, config_, agent::DensityBelief{briefing_, 0.0});
     noise_.emplace_back(s.seed, RandomPurpose::position_noise, i);
     wind_noise_.emplace_back(s.seed, RandomPurpose::wind, i);
     const Vec3 start_W(p_true_W_[i].x(), p_true_W_[i].y(), s.vehicle.takeoff ? 0.0 : s.vehicle.altitude_m);
-    vehicles_.push_back(make_vehicle(s, flight, start_W));
+    vehicles_.push_back(make_vehicle(s, flight_, start_W));
   }
+  next_join_id_ = static_cast<agent::AgentId>(n);
 }
 
 void Simulation::set_thread_pool(parallel::ThreadPool* pool) {
@@ -133,13 +146,78 @@ void Simulation::set_thread_pool(parallel::ThreadPool* pool) {
 namespace {
 // Agents per chunk of shared-out work: a tick costs microseconds, a flight step far less.
 constexpr std::size_t kTicksPerChunk = 64, kFlightsPerChunk = 512;
+// A landing vehicle of a failed drone this low is on the ground, and leaves the world.
+constexpr double kLandedAltitude_m = 0.05;
 }  // namespace
+
+// Events due by now (an event at t happens at the first step at or after t).
+void Simulation::apply_events(double now_s) {
+  const std::vector<scenario::TeamEvent>& events = scenario_.events;
+  for (; next_event_ < events.size() && events[next_event_].t_s <= now_s + 1e-9; ++next_event_) {
+    const scenario::TeamEvent& e = events[next_event_];
+    if (e.kind == scenario::TeamEvent::Kind::join) {
+      join(e.at_W, now_s);
+    } else {
+      fail(e);
+    }
+  }
+}
+
+// The drone's software stops: no beacon, no tick, out of the metrics. Its vehicle then holds
+// still, descends, or leaves at once.
+void Simulation::fail(const scenario::TeamEvent& event) {
+  const auto slot = static_cast<std::size_t>(slot_of_id_[static_cast<std::size_t>(event.id)]);
+  if (!in_mission_[slot]) return;  // crashed before it could fail
+  in_mission_[slot] = 0;
+  switch (event.then) {
+    case scenario::TeamEvent::Then::drop:
+      alive_[slot] = 0;
+      break;
+    case scenario::TeamEvent::Then::hover:
+      vehicles_[slot]->set_velocity_reference(Vec3::Zero());
+      break;
+    case scenario::TeamEvent::Then::land:
+      landing_[slot] = 1;
+      vehicles_[slot]->set_velocity_reference(Vec3(0.0, 0.0, -scenario_.vehicle.climb_rate_m_s));
+      break;
+  }
+}
+
+// A new drone, briefed with the density of the moment, at the mission's altitude (on the ground
+// with take-off: it climbs while it covers).
+void Simulation::join(const Vec2& at_W, double now_s) {
+  const std::size_t slot = size();
+  const agent::AgentId id = next_join_id_++;
+  ids_.push_back(id);
+  if (slot_of_id_.size() <= static_cast<std::size_t>(id)) slot_of_id_.resize(static_cast<std::size_t>(id) + 1, -1);
+  slot_of_id_[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(slot);
+  const auto briefing = field_.is_static() ? briefing_ : std::make_shared<const density::Density>(field_.at(now_s));
+  agents_.emplace_back(id, config_, agent::DensityBelief{briefing, now_s});
+  noise_.emplace_back(scenario_.seed, RandomPurpose::position_noise, slot);
+  wind_noise_.emplace_back(scenario_.seed, RandomPurpose::wind, slot);
+  gust_W_.push_back(Vec3::Zero());
+  p_true_W_.push_back(at_W);
+  alive_.push_back(1);
+  in_mission_.push_back(1);
+  landing_.push_back(0);
+  vehicles_.push_back(make_vehicle(scenario_, flight_, Vec3(at_W.x(), at_W.y(), scenario_.vehicle.takeoff ? 0.0 : scenario_.vehicle.altitude_m)));
+}
+
+// The ground station: a snapshot of the truth at its rate, and what is due handed to the drones
+// that still listen.
+void Simulation::uplink(double now_s) {
+  if (on_tick(step_, uplink_period_)) uplink_->send(now_s, field_.at(now_s));
+  uplink_->deliver(now_s, ids_, p_true_W_, in_mission_, [this](std::size_t slot, const agent::DensityBelief& belief) {
+    agents_[slot].update_belief(belief);
+    if (uplink_listener_) uplink_listener_(ids_[slot], belief.stamp_s);
+  });
+}
 
 void Simulation::sense(double now_s) {
   const double sigma = scenario_.noise.position_m;
   parallel::for_each_chunk(pool_, size(), kFlightsPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
     for (std::size_t i = from; i < to; ++i) {
-      if (!alive_[i]) continue;
+      if (!in_mission_[i]) continue;
       const Vec2 p_W = sigma > 0.0 ? Vec2(p_true_W_[i] + sigma * noise_[i].normal2()) : p_true_W_[i];
       agents_[i].measure(agent::Measurement{now_s, p_W, vehicles_[i]->state().p_W.z()});
     }
@@ -147,15 +225,15 @@ void Simulation::sense(double now_s) {
 }
 
 void Simulation::broadcast(double now_s) {
-  transport_->place_antennas(ids_, p_true_W_, alive_);
+  transport_->place_antennas(ids_, p_true_W_, in_mission_);
   for (std::size_t i = 0; i < size(); ++i)
-    if (alive_[i]) transport_->send(agents_[i].beacon(now_s));
+    if (in_mission_[i]) transport_->send(agents_[i].beacon(now_s));
 }
 
 void Simulation::control(double now_s) {
   parallel::for_each_chunk(pool_, size(), kTicksPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
     for (std::size_t i = from; i < to; ++i) {
-      if (!alive_[i]) continue;
+      if (!in_mission_[i]) continue;
       const agent::SetPoint& set_point = agents_[i].tick(now_s);
       vehicles_[i]->set_velocity_reference(set_point.velocity_W);
       if (set_point.yaw_W_rad) vehicles_[i]->set_heading_reference(*set_point.yaw_W_rad);
@@ -195,12 +273,13 @@ void Simulation::fly_vehicles() {
         diverged_[i] = 1;  // p_true_W_ keeps the last sound position
       } else {
         p_true_W_[i] = vehicles_[i]->state().p_W.head<2>();
+        if (landing_[i] && vehicles_[i]->state().p_W.z() <= kLandedAltitude_m) alive_[i] = 0;  // down: it leaves
       }
     }
   });
   for (std::size_t i = 0; i < size(); ++i) {  // in agent order, whatever thread found them
     if (!diverged_[i]) continue;
-    alive_[i] = 0;
+    alive_[i] = in_mission_[i] = 0;
     crashes_.push_back(Crash{ids_[i], after_s, *diverged(i) + " (" + divergence_hint(scenario_) + ")"});
   }
 }
@@ -208,14 +287,16 @@ void Simulation::fly_vehicles() {
 void Simulation::step() {
   if (finished()) return;
   const double now_s = time_s();
+  apply_events(now_s);
   const bool control_tick = on_tick(step_, control_period_);
   if (control_tick) sense(now_s);
   if (on_tick(step_, beacon_period_)) broadcast(now_s);
   transport_->deliver(now_s, [this](agent::AgentId receiver, const agent::Beacon& beacon) {
     const auto id = static_cast<std::size_t>(receiver);
-    if (id < slot_of_id_.size() && alive_[static_cast<std::size_t>(slot_of_id_[id])])
+    if (id < slot_of_id_.size() && slot_of_id_[id] >= 0 && in_mission_[static_cast<std::size_t>(slot_of_id_[id])])
       agents_[static_cast<std::size_t>(slot_of_id_[id])].receive(beacon);
   });
+  if (uplink_) uplink(now_s);
   if (control_tick) control(now_s);
   if (scenario_.wind.gust_std_m_s > 0.0 || !scenario_.wind.velocity_W.isZero()) blow_wind();
   fly_vehicles();

@@ -27,6 +27,7 @@
 #include "voroswarm/scenario/scenario.hpp"
 #include "voroswarm/sim/radio.hpp"
 #include "voroswarm/sim/random.hpp"
+#include "voroswarm/sim/uplink.hpp"
 #include "voroswarm/vehicle/vehicle.hpp"
 
 namespace voroswarm::sim {
@@ -75,9 +76,21 @@ class Simulation {
   /// random streams, and what is collected across agents (crashes) is collected in agent order.
   void set_thread_pool(parallel::ThreadPool* pool);
 
+  /// Slots: the team, then the drones that joined, in order. A slot's vehicle is in the world
+  /// while alive(); its software runs while in_mission() (not after it failed or crashed).
   std::size_t size() const { return agents_.size(); }
   std::span<const Vec2> true_positions_W() const { return p_true_W_; }
   std::span<const std::uint8_t> alive() const { return alive_; }
+  std::span<const std::uint8_t> in_mission() const { return in_mission_; }
+  /// The true density now: what the observer measures on and the ground station sends.
+  const density::TimeVaryingDensity& field() const { return field_; }
+  density::Density true_density() const { return field_.at(time_s()); }
+  /// Updates the ground station sent and delivered (zero without targets).
+  std::uint64_t uplink_sent() const { return uplink_ ? uplink_->sent() : 0; }
+  std::uint64_t uplink_delivered() const { return uplink_ ? uplink_->delivered() : 0; }
+  /// Called with (drone, the update's stamp) for every density update handed to a drone.
+  void on_uplink_delivery(std::function<void(agent::AgentId, double)> listener) { uplink_listener_ = std::move(listener); }
+  std::int64_t control_period() const { return control_period_; }
   const vehicle::VehicleState& vehicle_state(std::size_t i) const { return vehicles_[i]->state(); }
   const agent::Agent& agent(std::size_t i) const { return agents_[i]; }
   const SimulatedTransport& transport() const { return *transport_; }
@@ -96,6 +109,10 @@ class Simulation {
   void control(double now_s);
   void blow_wind();
   void fly_vehicles();
+  void apply_events(double now_s);
+  void fail(const scenario::TeamEvent& event);
+  void join(const Vec2& at_W, double now_s);
+  void uplink(double now_s);
 
   scenario::Scenario scenario_;
   agent::MissionPlan mission_;
@@ -108,11 +125,21 @@ class Simulation {
   std::vector<RandomStream> noise_, wind_noise_;
   std::vector<Vec3> gust_W_;
   std::vector<Vec2> p_true_W_;
-  std::vector<std::uint8_t> alive_;
+  std::vector<std::uint8_t> alive_, in_mission_;
+  std::vector<std::uint8_t> landing_;  // failed, descending to leave the world on the ground
   std::vector<Crash> crashes_;
   double runaway_margin_m_ = 0.0, ceiling_m_ = 0.0;
   std::unique_ptr<SimulatedTransport> transport_;
   parallel::ThreadPool* pool_ = nullptr;
+  agent::AgentConfig config_;  // every drone's briefing, joined ones' too
+  std::shared_ptr<const density::Density> briefing_;  // the density a drone is briefed with, when static
+  std::optional<vehicle::QuadrotorConfig> flight_;
+  density::TimeVaryingDensity field_;
+  std::optional<Uplink> uplink_;
+  std::int64_t uplink_period_ = 1;
+  std::function<void(agent::AgentId, double)> uplink_listener_;
+  std::size_t next_event_ = 0;
+  agent::AgentId next_join_id_ = 0;
   std::vector<std::uint8_t> diverged_;  // fly_vehicles(): this step's crashes, by agent
 };
 

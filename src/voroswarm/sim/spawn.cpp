@@ -16,17 +16,6 @@ std::string shown(const Vec2& p) {
   return out.str();
 }
 
-Vec2 area_centroid(const geometry::ConvexPolygon& q) {
-  Vec2 sum = Vec2::Zero();
-  double twice_area = 0.0;
-  for (std::size_t k = 0; k < q.size(); ++k) {
-    const double w = cross(q.vertex(k), q.next_vertex(k));
-    sum += w * (q.vertex(k) + q.next_vertex(k));
-    twice_area += w;
-  }
-  return sum / (3.0 * twice_area);
-}
-
 // Uniform in the disk: radius ∝ sqrt(u) gives equal density per area.
 Vec2 in_disk(RandomStream& random, const Vec2& center, double radius) {
   const double rho = radius * std::sqrt(random.uniform()), angle = 2.0 * std::numbers::pi * random.uniform();
@@ -93,7 +82,7 @@ class PlacedGrid {
 std::vector<Vec2> initial_positions(const scenario::Scenario& s) {
   if (!s.team.positions_W.empty()) return s.team.positions_W;  // in Q and distinct: scenario::validate
   const geometry::ConvexPolygon& domain = s.coverage.domain;
-  const Vec2 center = s.team.spawn_center_W.value_or(area_centroid(domain));  // in Q: scenario::validate
+  const Vec2 center = s.team.spawn_center_W.value_or(domain.centroid());  // in Q: scenario::validate
   const double radius = s.team.spawn_radius_m;
   RandomStream random(s.seed, RandomPurpose::spawn);
   // A disk much larger than Q is sampled through Q's box instead: uniform on disk ∩ Q either
