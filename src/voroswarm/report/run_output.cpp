@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -39,12 +41,16 @@ nlohmann::json tracking_json(const scenario::Scenario& s, const sim::RunResult& 
   out["updates_sent"] = r.updates_sent;
   out["updates_delivered"] = r.updates_delivered;
   nlohmann::json& recoveries = out["recoveries"] = nlohmann::json::array();
+  std::vector<double> jumps;  // of every target, in time order: each recovery ends at the next jump
   for (const density::MovingTarget& t : s.coverage.targets)
-    for (const density::TargetPath::Jump& j : t.path.jumps) {
-      if (j.t_s > r.simulated_s) continue;
-      const std::optional<double> seconds = sim::recovery_time_s(r.metrics, j.t_s);
-      recoveries.push_back({{"t", j.t_s}, {"seconds", seconds ? nlohmann::json(*seconds) : nlohmann::json(nullptr)}});
-    }
+    for (const density::TargetPath::Jump& j : t.path.jumps)
+      if (j.t_s <= r.simulated_s) jumps.push_back(j.t_s);
+  std::sort(jumps.begin(), jumps.end());
+  for (std::size_t k = 0; k < jumps.size(); ++k) {
+    const double until = k + 1 < jumps.size() ? jumps[k + 1] : std::numeric_limits<double>::infinity();
+    const std::optional<double> seconds = sim::recovery_time_s(r.metrics, jumps[k], 0.05, until);
+    recoveries.push_back({{"t", jumps[k]}, {"seconds", seconds ? nlohmann::json(*seconds) : nlohmann::json(nullptr)}});
+  }
   return out;
 }
 

@@ -502,7 +502,7 @@ Key events_key() {
   Key k = described("events", "list of {t, fail: id, then: land | hover | drop} or {t, join: [x, y]}", "s, m", "[]",
                     "changes to the team, in time order: a drone fails (stops beaconing and ticking; its vehicle then "
                     "lands and leaves, hovers, or leaves at once; default land), or a new drone joins at a place (ids "
-                    "team.count, team.count + 1, ... in order); the others notice only through radio.timeout");
+                    "team.count, team.count + 1, ... in order); the others notice only through radio.timeout; events after the end do not happen");
   k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
     if (!n.IsSequence()) in.fail(n, "events", "expected a list, got " + YamlReader::shown(n));
     s.events.clear();
@@ -829,30 +829,23 @@ std::vector<Rule> make_rules() {
                if (t.weight > 0.0) return std::nullopt;
              return d.gaussians.empty() ? std::string("is zero everywhere") : std::string("is zero everywhere: uniform 0 and every Gaussian of weight 0");
            }},
-      Rule{"density.targets", "", "every target exists during the run, and jumps within it",
+      Rule{"density.targets", "", "every target exists for some time: it disappears after it appears",
            [](const Scenario& s) -> std::optional<std::string> {
              for (std::size_t i = 0; i < s.coverage.targets.size(); ++i) {
                const density::MovingTarget& t = s.coverage.targets[i];
-               const std::string at = "[" + std::to_string(i) + "]";
-               if (!(t.appear_s < s.duration_s))
-                 return at + " appears at " + format_number(t.appear_s) + " s, not before the end of the run (duration " +
-                        format_number(s.duration_s) + " s): it never exists";
-               if (!(t.disappear_s > t.appear_s)) return at + " disappears before it appears: it never exists";
-               for (const density::TargetPath::Jump& j : t.path.jumps)
-                 if (j.t_s > s.duration_s)
-                   return at + " jumps at " + format_number(j.t_s) + " s, after the end of the run (" + format_number(s.duration_s) + " s)";
+               if (!(t.disappear_s > t.appear_s))
+                 return "[" + std::to_string(i) + "] disappears at " + format_number(t.disappear_s) + " s, not after it appears (" +
+                        format_number(t.appear_s) + " s): it never exists";
              }
              return std::nullopt;
            }},
-      Rule{"events", "", "events fall within the run, fail drones of the team once, and join inside the domain",
+      Rule{"events", "", "events are in time order, fail drones of the team once, and join inside the domain",
            [](const Scenario& s) -> std::optional<std::string> {
              std::int32_t ids = s.team.count;  // joined drones take the next ids
              std::vector<bool> failed(static_cast<std::size_t>(s.team.count), false);
              for (std::size_t i = 0; i < s.events.size(); ++i) {
                const TeamEvent& e = s.events[i];
                const std::string at = "[" + std::to_string(i) + "]";
-               if (!(e.t_s <= s.duration_s))
-                 return at + ".t: " + format_number(e.t_s) + " s is after the end of the run (" + format_number(s.duration_s) + " s)";
                if (i > 0 && e.t_s < s.events[i - 1].t_s) return at + ".t: before the event listed before it";
                if (e.kind == TeamEvent::Kind::join) {
                  if (!s.coverage.domain.contains(e.at_W))

@@ -197,7 +197,7 @@ class CommandRecorder {
 
 }  // namespace
 
-std::optional<double> recovery_time_s(const std::vector<MetricsSample>& metrics, double t_jump_s, double band) {
+std::optional<double> recovery_time_s(const std::vector<MetricsSample>& metrics, double t_jump_s, double band, double until_s) {
   const MetricsSample* before = nullptr;
   for (const MetricsSample& m : metrics)
     if (m.t_s < t_jump_s) before = &m;
@@ -206,6 +206,7 @@ std::optional<double> recovery_time_s(const std::vector<MetricsSample>& metrics,
   bool left = false;
   for (const MetricsSample& m : metrics) {
     if (m.t_s < t_jump_s) continue;
+    if (m.t_s >= until_s) break;
     const bool inside = std::abs(m.H - before->H) <= half_width;
     if (!inside) left = true;
     if (inside && left) return m.t_s - t_jump_s;

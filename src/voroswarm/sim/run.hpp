@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <vector>
@@ -84,9 +85,10 @@ struct RunResult {
 };
 
 /// How long H took after a jump at t_jump_s to come back within `band` (a fraction) of its value
-/// at the last sample before the jump [s]: 0 when it never left the band, nothing when it never
-/// came back or no sample precedes the jump.
-std::optional<double> recovery_time_s(const std::vector<MetricsSample>& metrics, double t_jump_s, double band = 0.05);
+/// at the last sample before the jump [s], looking at samples before until_s (the next jump):
+/// 0 when it never left the band, nothing when it did not come back or no sample precedes the jump.
+std::optional<double> recovery_time_s(const std::vector<MetricsSample>& metrics, double t_jump_s, double band = 0.05,
+                                      double until_s = std::numeric_limits<double>::infinity());
 
 /// Runs the scenario to its end. Throws ScenarioError when the team cannot be placed.
 RunResult run_scenario(const scenario::Scenario& scenario, const RunOptions& options = {});

@@ -357,3 +357,74 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
 
 }  // namespace
 }  // namespace voroswarm::scenario
+
+namespace voroswarm::scenario {
+namespace {
+
+const char* kTracking = R"(
+duration: 60
+domain: {square: 100}
+team: {count: 3, spawn: {radius: 10}}
+)";
+
+// Targets and team events read back from the resolved scenario as they were given, and every
+// ill-formed one is refused naming the key and the line.
+TEST(ScenarioTargets, ReadBackAndBadOnesAreNamed) {
+  const std::string good = std::string(kTracking) + R"(density:
+  targets:
+    - {at: [10, 20], jumps: [{t: 5, to: [30, 40]}, {t: 9, to: [50, 60]}], sigma: 4, weight: 2, appear: 1, disappear: 50}
+    - {circle: {center: [50, 50], radius: 20}, speed: 3, phase: 0.5, covariance: [[9, 1], [1, 4]]}
+    - {waypoints: [[0, 0], [10, 0], [10, 10]], speed: 2, loop: true, sigma: 3}
+    - {line: [[0, 0], [30, 40]], speed: 1, sigma: 3}
+    - {lissajous: {center: [50, 50], amplitude: [20, 10], frequency: [0.1, 0.2]}, sigma: 5}
+events:
+  - {t: 10, fail: 1, then: hover}
+  - {t: 20, join: [40, 40]}
+  - {t: 30, fail: 3, then: drop}
+uplink: {rate: 2, latency: 0.1, loss: 0.2, range: 300, position: [0, 0]}
+)";
+  const Scenario s = parse_scenario(good, "s.yaml");
+  ASSERT_EQ(s.coverage.targets.size(), 5u);
+  EXPECT_EQ(s.coverage.targets[0].path.jumps.size(), 2u);
+  EXPECT_EQ(s.coverage.targets[1].covariance_m2(0, 1), 1.0);
+  EXPECT_TRUE(s.coverage.targets[2].path.loop);
+  ASSERT_EQ(s.events.size(), 3u);
+  EXPECT_EQ(s.events[1].kind, TeamEvent::Kind::join);
+  EXPECT_EQ(s.uplink.position_W, Vec2(0, 0));
+  const Scenario again = parse_scenario(to_yaml(s), "resolved.yaml");
+  EXPECT_EQ(to_yaml(again), to_yaml(s));
+  for (double t : {0.5, 3.0, 7.0, 33.3})
+    for (std::size_t k = 0; k < 5; ++k)
+      EXPECT_EQ(again.coverage.targets[k].mean_W(t), s.coverage.targets[k].mean_W(t)) << k << " at " << t;
+
+  const std::string base = std::string(kTracking) + "density:\n  targets:\n";
+  EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], jumps: [{t: 9, to: [2, 2]}, {t: 5, to: [3, 3]}], sigma: 2}\n"),
+            "s.yaml:7: density.targets[0].jumps[1].t: 5 s is not after the jump before it (9 s)");
+  EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], sigma: 0}\n"),
+            "s.yaml:7: density.targets[0].sigma: expected a finite number > 0, got '0'");
+  EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], sigma: -2}\n"),
+            "s.yaml:7: density.targets[0].sigma: expected a finite number > 0, got '-2'");
+  EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], sigma: 2, appear: 30, disappear: 20}\n"),
+            "s.yaml:7: density.targets[0].disappear: 20 s is not after appear (30 s): the target never exists");
+  EXPECT_EQ(scenario_error(base + "    - {circle: {center: [1, 1], radius: 5}, sigma: 2}\n"),
+            "s.yaml:7: density.targets[0].speed: missing: a moving target needs a speed > 0");
+  EXPECT_EQ(scenario_error(base + "    - {waypoints: [[1, 1], [2, 2]], at: [1, 1], speed: 1, sigma: 2}\n"),
+            "s.yaml:7: density.targets[0]: expected exactly one of 'at', 'waypoints', 'line', 'circle' and 'lissajous'");
+  EXPECT_EQ(scenario_error(base + "    - {waypoints: [[1, 1], [2, 2]], jumps: [{t: 1, to: [3, 3]}], speed: 1, sigma: 2}\n"),
+            "s.yaml:7: density.targets[0].jumps: a target that jumps stands still between jumps: give it 'at'");
+
+  EXPECT_EQ(scenario_error(std::string(kTracking) + "events:\n  - {t: 10, fail: 7}\n"),
+            "s.yaml:6: events: [0].fail: no drone 7 in the team at 10 s (ids 0 to 2)");
+  EXPECT_EQ(scenario_error(std::string(kTracking) + "events:\n  - {t: 10, join: [140, 50]}\n"),
+            "s.yaml:6: events: [0].join: (140, 50) lies outside the domain");
+  EXPECT_EQ(scenario_error(std::string(kTracking) + "events:\n  - {t: 20, fail: 1}\n  - {t: 10, fail: 2}\n"),
+            "s.yaml:7: events[1].t: 10 s is before the event listed before it (20 s): list events in time order");
+  EXPECT_EQ(scenario_error(std::string(kTracking) + "events:\n  - {t: 20, fail: 1}\n  - {t: 30, fail: 1}\n"),
+            "s.yaml:6: events: [1].fail: drone 1 has failed already");
+  EXPECT_EQ(scenario_error(std::string(kTracking) + "events:\n  - {t: 70, fail: 1}\n"), "");  // after the end: it does not happen
+  EXPECT_EQ(scenario_error(std::string(kTracking) + "uplink: {rate: 2}\n"),
+            "s.yaml:5: uplink.rate: applies to a scenario with density.targets only");
+}
+
+}  // namespace
+}  // namespace voroswarm::scenario
