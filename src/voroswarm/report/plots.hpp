@@ -14,6 +14,10 @@ std::string metrics_svg(const std::vector<sim::MetricsSample>& metrics, const st
 /// (hollow) and end (filled) positions.
 std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
 
+/// Each drone's commanded velocity (x and y) against time, one line per drone (the team's mean
+/// and range for more than eight), as thesis fig. 4.7.
+std::string commands_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
+
 /// Quadrotor runs: altitude, tilt and rotor thrust against time, per vehicle (the team's mean and
 /// range for more than eight), with the mission's phases, altitude, hover thrust and rotor limit.
 std::string flight_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);

@@ -94,6 +94,7 @@ void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenari
   write_text_file(dir / "metrics.svg", metrics_svg(r.metrics, title));
   if (cells_figure) write_text_file(dir / "cells.svg", cells_svg(s, r, title + ": final cells and trajectories"));
   if (!r.flight.empty()) write_text_file(dir / "flight.svg", flight_svg(s, r, title + ": flight"));
+  if (cells_figure && !r.commands_W.empty()) write_text_file(dir / "commands.svg", commands_svg(s, r, title + ": commands"));
   write_text_file(dir / "summary.json", summary_json(s, r));
 }
 

@@ -118,6 +118,17 @@ std::vector<FlightState> flight_states(const Simulation& sim) {
   return out;
 }
 
+// Each drone's commanded horizontal velocity at its last control tick; NaN out of the mission
+// or before coverage.
+std::vector<Vec2> commanded_velocities(const Simulation& sim) {
+  std::vector<Vec2> out(sim.size(), Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const agent::SetPoint& sp = sim.agent(i).set_point();
+    if (sim.in_mission()[i] && sp.phase == agent::MissionPhase::coverage) out[i] = sp.velocity_W.head<2>();
+  }
+  return out;
+}
+
 class MetricsRecorder {
  public:
   explicit MetricsRecorder(const scenario::Scenario& s) : observer_(s.coverage.domain, s.coverage.density, s.coverage.range_m) {}
@@ -241,7 +252,6 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.initial_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   const bool keep_tracks = sim.size() <= options.track_limit;
   const bool keep_flight = keep_tracks && scenario.vehicle.model == scenario::VehicleModel::quadrotor;
-  if (keep_tracks) result.tracks_W.resize(sim.size());
   if (options.trajectories_csv)
     *options.trajectories_csv << (scenario.vehicle.model == scenario::VehicleModel::quadrotor
                                       ? "t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,f1,f2,f3,f4\n"
@@ -256,7 +266,13 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
     if (Simulation::on_tick(k, sim.metrics_period()) || last) result.metrics.push_back(recorder.sample(sim, threads));
     if (Simulation::on_tick(k, sim.log_period()) || last) {
       if (options.trajectories_csv) write_trajectory_rows(*options.trajectories_csv, sim, threads, pieces);
-      for (std::size_t i = 0; keep_tracks && i < sim.size(); ++i) result.tracks_W[i].push_back(sim.true_positions_W()[i]);
+      if (keep_tracks) {
+        result.tracks_W.resize(sim.size());
+        for (std::size_t i = 0; i < sim.size(); ++i)
+          if (sim.alive()[i]) result.tracks_W[i].push_back(sim.true_positions_W()[i]);
+        result.command_t_s.push_back(sim.time_s());
+        result.commands_W.push_back(commanded_velocities(sim));
+      }
       if (keep_flight) result.flight_t_s.push_back(sim.time_s()), result.flight.push_back(flight_states(sim));
     }
     if (last) break;
@@ -281,6 +297,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
     }
   }
   if (options.progress) options.progress(sim.time_s(), scenario.duration_s);
+  result.initial_W.assign(sim.start_positions_W().begin(), sim.start_positions_W().end());  // joined drones too
   result.final_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   result.crashes.assign(sim.crashes().begin(), sim.crashes().end());
   result.simulated_s = sim.time_s();

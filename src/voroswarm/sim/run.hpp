@@ -66,8 +66,13 @@ struct RunOptions {
 
 struct RunResult {
   std::vector<MetricsSample> metrics;             ///< at the metrics rate, and at the end
-  std::vector<Vec2> initial_W, final_W;           ///< true positions at start and end [m]
-  std::vector<std::vector<Vec2>> tracks_W;        ///< per agent at the log rate; empty for large teams
+  /// True positions at start (a drone that joined: where it joined) and at the end [m].
+  std::vector<Vec2> initial_W, final_W;
+  std::vector<std::vector<Vec2>> tracks_W;        ///< per agent at the log rate while in the world; empty for large teams
+  /// At the log rate, for teams small enough to keep tracks: the sample times [s] and each drone's
+  /// commanded horizontal velocity [m/s], NaN out of the mission or before coverage.
+  std::vector<double> command_t_s;
+  std::vector<std::vector<Vec2>> commands_W;
   /// Quadrotors, at the log rate: the sample times [s] and each agent's FlightState; empty for
   /// other vehicles and for large teams.
   std::vector<double> flight_t_s;

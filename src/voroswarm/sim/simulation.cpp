@@ -106,6 +106,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
     uplink_.emplace(s.uplink, s.uplink.position_W.value_or(s.coverage.domain.centroid()), s.seed);
   }
   p_true_W_ = initial_positions(s);
+  start_W_ = p_true_W_;
   // A vehicle this far from the domain has run away: a domain's diagonal, and at least 100 m.
   runaway_margin_m_ = std::max(100.0, (s.coverage.domain.box_hi() - s.coverage.domain.box_lo()).norm());
   ceiling_m_ = s.vehicle.altitude_m + runaway_margin_m_;
@@ -197,6 +198,7 @@ void Simulation::join(const Vec2& at_W, double now_s) {
   wind_noise_.emplace_back(scenario_.seed, RandomPurpose::wind, slot);
   gust_W_.push_back(Vec3::Zero());
   p_true_W_.push_back(at_W);
+  start_W_.push_back(at_W);
   alive_.push_back(1);
   in_mission_.push_back(1);
   landing_.push_back(0);

@@ -82,6 +82,8 @@ class Simulation {
   std::span<const Vec2> true_positions_W() const { return p_true_W_; }
   std::span<const std::uint8_t> alive() const { return alive_; }
   std::span<const std::uint8_t> in_mission() const { return in_mission_; }
+  /// Where each slot's drone started: its spawn position, or where it joined [m].
+  std::span<const Vec2> start_positions_W() const { return start_W_; }
   /// The true density now: what the observer measures on and the ground station sends.
   const density::TimeVaryingDensity& field() const { return field_; }
   density::Density true_density() const { return field_.at(time_s()); }
@@ -124,7 +126,7 @@ class Simulation {
   std::vector<std::int32_t> slot_of_id_;
   std::vector<RandomStream> noise_, wind_noise_;
   std::vector<Vec3> gust_W_;
-  std::vector<Vec2> p_true_W_;
+  std::vector<Vec2> p_true_W_, start_W_;
   std::vector<std::uint8_t> alive_, in_mission_;
   std::vector<std::uint8_t> landing_;  // failed, descending to leave the world on the ground
   std::vector<Crash> crashes_;

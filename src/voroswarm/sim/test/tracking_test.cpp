@@ -114,6 +114,22 @@ TEST(Tracking, ADroneThatJoinsGetsACellAndTheTeamSpreads) {
   for (std::size_t i = 0; i < 12; ++i) EXPECT_GT((sim.true_positions_W()[i] - p).norm(), 3.0) << i;
 }
 
+// A whole run with a join: the newcomer's rows start at the first log tick after it joins, and
+// the run's start positions list it where it joined.
+TEST(Tracking, AJoinedDroneIsRecordedFromItsJoin) {
+  std::ostringstream trajectories;
+  RunOptions options{.trajectories_csv = &trajectories};
+  const RunResult r = run_scenario(example("static_targets.yaml", {"duration=30", "events=[{t: 20, join: [100, 100]}]"}), options);
+  ASSERT_EQ(r.initial_W.size(), 13u);
+  EXPECT_EQ(r.initial_W[12], Vec2(100, 100));
+  EXPECT_EQ(r.tracks_W.size(), 13u);
+  double first = -1.0;
+  for (const std::vector<double>& row : testing::numeric_rows(trajectories.str()))
+    if (row[1] == 12 && first < 0.0) first = row[0];
+  EXPECT_NEAR(first, 20.1, 1e-9);  // the first log tick after the step it joined at
+  EXPECT_EQ(r.metrics.back().alive, 13);
+}
+
 // A failed drone that lands stays in the world, descending, until it is on the ground; one that
 // hovers holds still and keeps its altitude; neither counts in the metrics.
 TEST(Tracking, AFailedDroneLandsOrHoversOutsideTheMission) {
