@@ -1,0 +1,12 @@
+# Thesis 4.1.5: a single moving target (thesis fig. 4.3) with 6, 12 and 24 drones, under the
+# proportional law (2.8) and the smooth law (4.2), five seeds each (30 runs).
+#   voroswarm sweep examples/tracking/moving_target_sweep.yaml --out moving_target_sweep
+scenario: moving_target.yaml
+seeds: 5
+grid:
+  controller.law: [lloyd, smooth]
+  team.count: [6, 12, 24]
+plot:
+  lines: team.count
+  panels: [controller.law]
+  metrics: [H, A, E]
