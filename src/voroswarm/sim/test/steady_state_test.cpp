@@ -3,10 +3,14 @@
 // buffers they grew at the start. Counted by replacing operator new for this test binary.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "voroswarm/vehicle/test/counting_allocator.hpp"
 
 
 #include "voroswarm/coverage/metrics.hpp"
+#include "voroswarm/geometry/team_cells.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
 
@@ -43,6 +47,50 @@ TEST(SteadyState, AStepAndAnObserverSampleAllocateNothing) {
   }
   EXPECT_EQ(in_observer, 0);
   EXPECT_EQ(voroswarm::testing::g_allocations.load() - before - in_observer, 0);
+}
+
+}  // namespace
+}  // namespace voroswarm::sim
+
+namespace voroswarm::sim {
+namespace {
+
+// The pool's path allocates nothing of its own: handing out chunks, and the team's cells and the
+// observer's sample shared out over two threads, once their buffers have grown (the same 729
+// positions again; which worker takes which chunk is chance, so thirty rounds first, after which
+// each worker has met every chunk but with odds below 1e-9).
+TEST(SteadyState, ThePoolsPathAllocatesNothing) {
+  parallel::ThreadPool pool(2);
+  std::vector<double> out(10'000);
+  auto fill = [&] {
+    pool.for_each_chunk(out.size(), 64, [&](std::size_t from, std::size_t to, std::size_t) {
+      for (std::size_t i = from; i < to; ++i) out[i] = std::sqrt(static_cast<double>(i));
+    });
+  };
+  fill();
+  long before = voroswarm::testing::g_allocations.load();
+  for (int k = 0; k < 1000; ++k) fill();
+  EXPECT_EQ(voroswarm::testing::g_allocations.load() - before, 0);
+
+  std::vector<Vec2> team;
+  for (int i = 0; i < 27; ++i)
+    for (int j = 0; j < 27; ++j)
+      team.emplace_back(10 * i + 5 + 0.9 * std::sin(1.7 * i + 3.1 * j), 10 * j + 5 + 0.9 * std::cos(2.3 * i + 0.7 * j));
+  const auto square = geometry::ConvexPolygon::rectangle(0, 0, 270, 270);
+  const density::Density density{0.1, {density::Gaussian::isotropic({150, 120}, 40, 1)}};
+  coverage::CoverageObserver observer(square, density, 12.0);
+  geometry::TeamCellsWorkspace workspace;
+  std::vector<geometry::Cell> cells;
+  for (int k = 0; k < 30; ++k) {
+    observer.evaluate(team, &pool);
+    geometry::build_team_cells(square, team, 12.0, workspace, cells, &pool);
+  }
+  before = voroswarm::testing::g_allocations.load();
+  for (int k = 0; k < 20; ++k) {
+    observer.evaluate(team, &pool);
+    geometry::build_team_cells(square, team, 12.0, workspace, cells, &pool);
+  }
+  EXPECT_EQ(voroswarm::testing::g_allocations.load() - before, 0);
 }
 
 }  // namespace
