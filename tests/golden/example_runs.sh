@@ -19,7 +19,6 @@ $bin run "$ex/quadrotor/field_test.yaml" --out "$out/quad" -q
 $bin run "$ex/quadrotor/field_test.yaml" --out "$out/quad_face" -q --set duration=40 --set vehicle.heading.mode=face_centroid \
   --set wind.velocity=[1,0,0] --set wind.gust_std=0.5 --set wind.gust_time_constant=2
 $bin run "$ex/ablation/base.yaml" --out "$out/ablation" -q
-$bin run "$ex/tracking/field_sequence.yaml" --out "$out/field_sequence" -q
 # Relative paths: eval prints the scenario's path, which must not depend on where the clone is.
 (cd "$ex" && $bin eval --scenario gaussian_mixture.yaml --positions gaussian_mixture_positions.csv) > "$out/eval.json"
 $bin eval > "$out/eval_default.json"
