@@ -31,6 +31,9 @@ void AgentConfig::validate() const {
   prefixed("law.", [&] { law.validate(); });
   prefixed("mission.", [&] { mission.validate(); });
   prefixed("heading.", [&] { heading.validate(); });
+  prefixed("safety.", [&] { safety.validate(); });
+  if (!(control_period_s > 0.0 && std::isfinite(control_period_s)))
+    throw std::invalid_argument("control_period: expected a finite number > 0, got " + format_number(control_period_s));
 }
 
 double relevance_range_m(const AgentConfig& c) {
@@ -80,9 +83,17 @@ const SetPoint& Agent::tick(double now_s) {
   }
   const coverage::CoverageProblem problem{&config_.domain, &belief_.density(), config_.sensing_range_m, config_.law};
   command_ = coverage::agent_step(problem, view_, workspace_, cell_);
-  set_point_.velocity_W.head<2>() = filter(command_.velocity_W);
+  set_point_.velocity_W.head<2>() = filter(command_.velocity_W, now_s);
   set_point_.yaw_W_rad = heading_to_face(config_.heading, view_.p_W, command_.target_W);
   return set_point_;
+}
+
+Vec2 Agent::filter(const Vec2& velocity_W, double now_s) {
+  if (!config_.safety.enabled) return velocity_W;
+  const double cap = std::min(config_.max_speed_m_s, config_.law.max_speed);
+  const Vec2 safe = safety_.filter(config_.safety, velocity_W, view_, now_s, cap, config_.control_period_s,
+                                   config_.position_sigma_m).velocity_W;
+  return coverage::saturate(safe, config_.law.max_speed);
 }
 
 Beacon Agent::beacon(double now_s) const {

@@ -5,8 +5,8 @@
 // at each beacon tick, the beacon it wants sent. One tick runs the pipeline
 //   estimate → LocalView → coverage law → safety filter → set-point,
 // where the LocalView is the agent's own position estimate, the neighbours its inbox holds (with
-// their stamps and velocities) and the density it believes. The safety filter passes the
-// coverage command through unchanged.
+// their stamps and velocities) and the density it believes. The safety filter (when enabled)
+// changes the coverage command as little as keeps every known neighbour at a safe distance.
 #include <memory>
 #include <limits>
 #include <optional>
@@ -15,6 +15,7 @@
 #include "voroswarm/agent/heading.hpp"
 #include "voroswarm/agent/inbox.hpp"
 #include "voroswarm/agent/mission.hpp"
+#include "voroswarm/agent/safety_filter.hpp"
 #include "voroswarm/coverage/agent_step.hpp"
 #include "voroswarm/density/density.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
@@ -33,6 +34,8 @@ struct AgentConfig {
   double position_sigma_m = 0.0;
   MissionPlan mission;                       ///< phases and altitude (thesis 3.2.1)
   HeadingConfig heading;                     ///< camera pointing (thesis 4.1.4)
+  SafetyConfig safety;                       ///< the safety filter (thesis 4.2.4.1)
+  double control_period_s = 0.1;             ///< how long a set-point holds [s]
 
   /// Throws std::invalid_argument naming the field of the first value out of range.
   void validate() const;
@@ -115,11 +118,13 @@ class Agent {
   /// The coverage law's output at the last tick (before the safety filter).
   const coverage::CoverageCommand& coverage_command() const { return command_; }
   const SetPoint& set_point() const { return set_point_; }
+  /// What the safety filter did at the last tick.
+  const SafetyOutcome& safety() const { return safety_.last(); }
 
  private:
   void update_view(double now_s);
-  /// The safety filter's slot (thesis 4.2): the identity until one is configured.
-  Vec2 filter(const Vec2& velocity_W) const { return velocity_W; }
+  /// The safety filter (thesis 4.2.4.1): the identity unless config.safety.enabled.
+  Vec2 filter(const Vec2& velocity_W, double now_s);
   double vertical_velocity(MissionPhase phase) const;
 
   AgentConfig config_;
@@ -131,6 +136,7 @@ class Agent {
   coverage::LocalView view_;
   geometry::CellWorkspace workspace_;
   geometry::Cell cell_;
+  SafetyFilter safety_;
   coverage::CoverageCommand command_;
   SetPoint set_point_;
 };

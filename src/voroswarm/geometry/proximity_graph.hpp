@@ -7,6 +7,7 @@
 
 #include "voroswarm/geometry/cell.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
+#include "voroswarm/geometry/spatial_grid.hpp"
 
 namespace voroswarm::geometry {
 
@@ -24,5 +25,10 @@ std::vector<GraphEdge> delaunay_graph(const ConvexPolygon& domain, std::span<con
 /// limited to R/2.
 std::vector<GraphEdge> limited_delaunay_graph(const ConvexPolygon& domain, std::span<const Vec2> positions_W,
                                               double R_m);
+
+/// The least distance between two of the points (infinity for fewer than two) [m]. On a bucket
+/// grid: a pair closer than a bucket lies in neighbouring buckets; only when none does are all
+/// pairs compared.
+double closest_pair_distance(std::span<const Vec2> points_W, SpatialGrid& grid);
 
 }  // namespace voroswarm::geometry

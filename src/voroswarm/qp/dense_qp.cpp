@@ -79,8 +79,9 @@ void DenseQp::drop_constraint(int k) {
   active_.erase(active_.begin() + k);
 }
 
-QpResult DenseQp::solve(const Eigen::MatrixXd& G, const Eigen::VectorXd& a, const Eigen::MatrixXd& N, const Eigen::VectorXd& b,
-                        Eigen::VectorXd& x, bool warm_start) {
+QpResult DenseQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& G, const Eigen::Ref<const Eigen::VectorXd>& a,
+                        const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x,
+                        bool warm_start) {
   QpResult result;
   const auto m = static_cast<int>(N.cols());
   if (G.rows() != n_ || G.cols() != n_ || a.size() != n_ || N.rows() != n_ || b.size() != m) return result;

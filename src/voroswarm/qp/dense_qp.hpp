@@ -39,9 +39,11 @@ class DenseQp {
   explicit DenseQp(int variables);
 
   /// Solves with G (n × n), a (n), and constraints N (n × m, one normal a column) x >= b (m).
-  /// x is written on success (optimal); multipliers() and active_set() describe the solution.
-  QpResult solve(const Eigen::MatrixXd& G, const Eigen::VectorXd& a, const Eigen::MatrixXd& N, const Eigen::VectorXd& b,
-                 Eigen::VectorXd& x, bool warm_start = false);
+  /// x is written on success (optimal); multipliers() and active_set() describe the solution. The
+  /// arguments may be blocks of larger storage: nothing is copied.
+  QpResult solve(const Eigen::Ref<const Eigen::MatrixXd>& G, const Eigen::Ref<const Eigen::VectorXd>& a,
+                 const Eigen::Ref<const Eigen::MatrixXd>& N, const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::VectorXd& x,
+                 bool warm_start = false);
 
   /// The constraint indices active at the last solution, in the order they were added.
   const std::vector<int>& active_set() const { return active_; }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -78,6 +79,9 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   out["beacons_sent"] = r.beacons_sent;
   out["beacons_delivered"] = r.beacons_delivered;
   out["tracking"] = tracking_json(s, r);
+  out["closest_approach"] = std::isfinite(r.closest_approach_m)
+                                ? nlohmann::json{{"distance", r.closest_approach_m}, {"t", r.closest_approach_t_s}}
+                                : nlohmann::json(nullptr);
   out["wall_time"] = r.wall_s;
   out["real_time_factor"] = r.real_time_factor();
   return out.dump(2) + "\n";

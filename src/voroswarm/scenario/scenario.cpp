@@ -109,6 +109,8 @@ agent::AgentConfig agent_config(const Scenario& s) {
   a.position_sigma_m = s.noise.position_m;
   a.mission = agent::MissionPlan::for_duration(s.duration_s, s.vehicle.altitude_m, s.vehicle.climb_rate_m_s, s.vehicle.takeoff);
   a.heading = s.vehicle.heading;
+  a.safety = s.safety;
+  a.control_period_s = 1.0 / s.controller.rate_hz;
   return a;
 }
 

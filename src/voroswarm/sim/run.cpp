@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "voroswarm/coverage/metrics.hpp"
+#include "voroswarm/geometry/proximity_graph.hpp"
 #include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
@@ -133,6 +134,10 @@ class MetricsRecorder {
  public:
   explicit MetricsRecorder(const scenario::Scenario& s) : observer_(s.coverage.domain, s.coverage.density, s.coverage.range_m) {}
 
+  /// The least distance between two drones over the samples so far, and when [m, s].
+  double closest_m() const { return closest_m_; }
+  double closest_t_s() const { return closest_t_s_; }
+
   MetricsSample sample(const Simulation& sim, parallel::ThreadPool* pool) {
     live_.clear();
     for (std::size_t i = 0; i < sim.size(); ++i)
@@ -148,6 +153,8 @@ class MetricsRecorder {
     }
     const coverage::CoverageMetrics& c = observer_.evaluate(live_, pool);
     m.H = c.H, m.A = c.A, m.E = c.E, m.cvt_error_m = c.cvt_error_m;
+    const double closest = geometry::closest_pair_distance(live_, grid_);
+    if (closest < closest_m_) closest_m_ = closest, closest_t_s_ = m.t_s;
     if (moving) m.lag_m = lag(sim.field().target_centroid_W(m.t_s), c);
     return m;
   }
@@ -165,6 +172,8 @@ class MetricsRecorder {
   coverage::CoverageObserver observer_;
   std::vector<Vec2> live_;
   density::Density truth_;
+  geometry::SpatialGrid grid_;
+  double closest_m_ = std::numeric_limits<double>::infinity(), closest_t_s_ = 0.0;
 };
 
 // Each drone's commanded horizontal velocity at its last control tick, for CommandStats.
@@ -303,6 +312,8 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.simulated_s = sim.time_s();
   result.beacons_sent = sim.transport().stats().sent;
   result.beacons_delivered = sim.transport().stats().delivered;
+  result.closest_approach_m = recorder.closest_m();
+  result.closest_approach_t_s = recorder.closest_t_s();
   result.updates_sent = sim.uplink_sent();
   result.updates_delivered = sim.uplink_delivered();
   result.commands = command_recorder.stats(static_cast<double>(sim.control_period()) * scenario.time_step_s);

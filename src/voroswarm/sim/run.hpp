@@ -85,6 +85,10 @@ struct RunResult {
   double wall_s = 0.0;                            ///< wall-clock time of the run [s]
   std::uint64_t beacons_sent = 0, beacons_delivered = 0;  ///< the transport's counts
   std::uint64_t updates_sent = 0, updates_delivered = 0;  ///< the ground station's density updates
+  /// The least true distance between two drones in the mission over the metrics samples, and
+  /// when [m, s]; infinite for fewer than two.
+  double closest_approach_m = std::numeric_limits<double>::infinity();
+  double closest_approach_t_s = 0.0;
   CommandStats commands;
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
 };

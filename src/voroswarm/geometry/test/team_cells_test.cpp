@@ -411,3 +411,29 @@ TEST(TeamCells, AnyThreadCountGivesTheSameBytes) {
 
 }  // namespace
 }  // namespace voroswarm::geometry
+
+namespace voroswarm::geometry {
+namespace {
+
+// The closest pair on the grid against every pair compared: dense teams, sparse ones (no two in
+// neighbouring buckets), a coincident pair and fewer than two points.
+TEST(ClosestPair, AgreesWithEveryPairCompared) {
+  std::mt19937_64 rng(3);
+  SpatialGrid grid;
+  for (const int n : {2, 3, 10, 200, 3000}) {
+    for (const double side : {10.0, 1000.0}) {
+      const std::vector<Vec2> team = random_team(rng, n, side);
+      double brute = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) brute = std::min(brute, (team[i] - team[j]).norm());
+      EXPECT_EQ(closest_pair_distance(team, grid), brute) << n << " in " << side;
+    }
+  }
+  const std::vector<Vec2> corners = {{0, 0}, {100, 0}, {0, 100}, {100, 100}, {100, 100.5}};
+  EXPECT_EQ(closest_pair_distance(corners, grid), 0.5);
+  EXPECT_EQ(closest_pair_distance(std::vector<Vec2>{{1, 1}, {1, 1}}, grid), 0.0);
+  EXPECT_TRUE(std::isinf(closest_pair_distance(std::vector<Vec2>{{1, 1}}, grid)));
+}
+
+}  // namespace
+}  // namespace voroswarm::geometry

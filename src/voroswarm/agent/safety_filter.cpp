@@ -1,0 +1,58 @@
+#include "voroswarm/agent/safety_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "voroswarm/geometry/number_text.hpp"
+
+namespace voroswarm::agent {
+
+void SafetyConfig::validate() const {
+  if (!(min_separation_m > 0.0 && std::isfinite(min_separation_m)))
+    throw std::invalid_argument("min_separation: expected a finite number > 0, got " + format_number(min_separation_m));
+  if (!(gamma_per_s > 0.0 && std::isfinite(gamma_per_s)))
+    throw std::invalid_argument("gamma: expected a finite number > 0, got " + format_number(gamma_per_s));
+}
+
+SafetyFilter::SafetyFilter() : qp_(2), G_(Eigen::MatrixXd::Identity(2, 2)), a_(2), u_(2) {}
+
+const SafetyOutcome& SafetyFilter::filter(const SafetyConfig& config, const Vec2& nominal_W, const coverage::LocalView& view,
+                                          double now_s, double speed_cap_m_s, double control_period_s,
+                                          double position_sigma_m) {
+  outcome_ = SafetyOutcome{};
+  outcome_.velocity_W = nominal_W;
+  const std::size_t m = view.neighbours.size();
+  if (!config.enabled || m == 0) return outcome_;
+  // Columns of N and entries of b grow to the most neighbours ever met, then stay.
+  if (static_cast<std::size_t>(N_.cols()) < m) N_.resize(2, static_cast<Eigen::Index>(std::max<std::size_t>(m, 2 * N_.cols())));
+  if (static_cast<std::size_t>(b_.size()) < m) b_.resize(N_.cols());
+  const double cap = std::isfinite(speed_cap_m_s) ? speed_cap_m_s : 0.0;  // uncapped: no motion margin known
+  outcome_.min_barrier = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 d = view.neighbours[j].p_W - view.p_W;  // p_j − p
+    const double age = std::max(0.0, now_s - view.neighbour_stamps_s[j]);
+    const double margin = config.min_separation_m + 6.0 * position_sigma_m + cap * (age + control_period_s);
+    const double h = d.squaredNorm() - margin * margin;
+    // −2 dᵀu >= −γ h
+    N_(0, static_cast<Eigen::Index>(j)) = -2.0 * d.x();
+    N_(1, static_cast<Eigen::Index>(j)) = -2.0 * d.y();
+    b_(static_cast<Eigen::Index>(j)) = -config.gamma_per_s * h;
+    outcome_.min_barrier = std::min(outcome_.min_barrier, h / (margin * margin));
+  }
+  outcome_.constraints = static_cast<int>(m);
+  a_ = -nominal_W;
+  const auto cols = static_cast<Eigen::Index>(m);
+  const qp::QpResult r = qp_.solve(G_, a_, N_.leftCols(cols), b_.head(cols), u_, true);
+  if (r.status != qp::QpStatus::optimal) {
+    outcome_.velocity_W = Vec2::Zero();
+    outcome_.boxed_in = true;
+    return outcome_;
+  }
+  outcome_.velocity_W = Vec2(u_(0), u_(1));
+  outcome_.active = static_cast<int>(qp_.active_set().size());
+  return outcome_;
+}
+
+}  // namespace voroswarm::agent

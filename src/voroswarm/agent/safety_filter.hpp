@@ -1,0 +1,60 @@
+#pragma once
+// The safety filter of the agent's pipeline (thesis 4.2.4.1): the coverage command u* changed as
+// little as possible so that no known neighbour comes closer than the safety distance,
+//   u = argmin ½ |u − u*|²   s.t.   ḣ_j(u) >= −γ h_j  for every neighbour j   (eqs. 4.9, 4.16),
+// with h_j = |p_j − p|² − D_j² (eq. 4.11, h₁ and h₃), ḣ_j ≈ −2 (p_j − p)ᵀ u (the neighbour taken
+// as still, eq. 4.15) and α(h) = γ h (eq. 4.13). A small dense QP (qp::DenseQp), warm-started from
+// the last tick's active set.
+//
+// What the agent knows is stale and noisy, so each neighbour is kept D_j away, more than D_s:
+//   D_j = D_s + 2 · 3σ + v_max (a_j + T)
+// — each of the two position fixes off by up to 3σ per axis in the direction that matters; the
+// neighbour flying at the team's speed cap towards the agent for the age a_j of its beacon and the
+// control period T the command holds. A command the constraints leave no room for (boxed in) is
+// a hover: zero.
+#include <span>
+#include <vector>
+
+#include "voroswarm/coverage/agent_step.hpp"
+#include "voroswarm/qp/dense_qp.hpp"
+
+namespace voroswarm::agent {
+
+struct SafetyConfig {
+  bool enabled = false;             ///< the team-wide "never collide" switch
+  double min_separation_m = 2.0;    ///< D_s: the true distance no two drones may come within [m]
+  double gamma_per_s = 5.0;         ///< γ of α(h) = γ h (eq. 4.13) [1/s]
+
+  /// Throws std::invalid_argument naming the field of the first value out of range.
+  void validate() const;
+};
+
+/// How the filter changed one command.
+struct SafetyOutcome {
+  Vec2 velocity_W = Vec2::Zero();  ///< the filtered command [m/s]
+  int constraints = 0;             ///< neighbours constrained
+  int active = 0;                  ///< constraints active at the solution
+  bool boxed_in = false;           ///< no command met them all: hovering
+  double min_barrier = 0.0;        ///< the least h_j / D_j² over the neighbours (< 0: inside a margin)
+};
+
+class SafetyFilter {
+ public:
+  SafetyFilter();
+
+  /// u for the nominal command u* of an agent at view.p_W at now_s; each neighbour's margin from
+  /// its stamp. speed_cap_m_s (the team's) and control_period_s size the margin rule above;
+  /// position_sigma_m is the 1σ error per axis of a position fix.
+  const SafetyOutcome& filter(const SafetyConfig& config, const Vec2& nominal_W, const coverage::LocalView& view,
+                              double now_s, double speed_cap_m_s, double control_period_s, double position_sigma_m);
+
+  const SafetyOutcome& last() const { return outcome_; }
+
+ private:
+  qp::DenseQp qp_;
+  Eigen::MatrixXd G_, N_;
+  Eigen::VectorXd a_, b_, u_;
+  SafetyOutcome outcome_;
+};
+
+}  // namespace voroswarm::agent
