@@ -13,3 +13,7 @@ voroswarm_warnings(sim_bench)
 add_executable(mixture_bench mixture_bench.cpp)
 target_link_libraries(mixture_bench PRIVATE voroswarm::coverage benchmark::benchmark)
 voroswarm_warnings(mixture_bench)
+
+add_executable(safety_bench safety_bench.cpp)
+target_link_libraries(safety_bench PRIVATE voroswarm::agent benchmark::benchmark)
+voroswarm_warnings(safety_bench)
