@@ -45,7 +45,7 @@ void BM_SafetyFilter(benchmark::State& state) {
   std::size_t c = 0, active = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const agent::SafetyOutcome& out = filter.filter(config, nominal[c], views[c], 0.0, 3.0, 0.1, 0.05);
+    const agent::SafetyOutcome& out = filter.filter(config, nominal[c], views[c], {}, 0.0, 3.0, 0.1, 0.05);
     benchmark::DoNotOptimize(out.velocity_W.data());
     tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
     active += static_cast<std::size_t>(out.active);

@@ -91,7 +91,7 @@ const SetPoint& Agent::tick(double now_s) {
 Vec2 Agent::filter(const Vec2& velocity_W, double now_s) {
   if (!config_.safety.enabled) return velocity_W;
   const double cap = std::min(config_.max_speed_m_s, config_.law.max_speed);
-  const Vec2 safe = safety_.filter(config_.safety, velocity_W, view_, now_s, cap, config_.control_period_s,
+  const Vec2 safe = safety_.filter(config_.safety, velocity_W, view_, obstacles_, now_s, cap, config_.control_period_s,
                                    config_.position_sigma_m).velocity_W;
   return coverage::saturate(safe, config_.law.max_speed);
 }

@@ -98,6 +98,8 @@ class Agent {
   }
   /// agent::relevance_range_m of its configuration.
   double relevance_range_m() const { return relevance_m_; }
+  /// The obstacles its sensors report now (within sensing range), kept until the next report.
+  void see_obstacles(std::span<const Obstacle> obstacles) { obstacles_.assign(obstacles.begin(), obstacles.end()); }
   /// The agent's own state estimate, kept until the next one.
   void measure(const Measurement& measurement) { measurement_ = measurement, measured_ = true; }
   /// Replaces the density the agent believes.
@@ -137,6 +139,7 @@ class Agent {
   geometry::CellWorkspace workspace_;
   geometry::Cell cell_;
   SafetyFilter safety_;
+  std::vector<Obstacle> obstacles_;
   coverage::CoverageCommand command_;
   SetPoint set_point_;
 };

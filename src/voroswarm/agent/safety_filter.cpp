@@ -19,28 +19,32 @@ void SafetyConfig::validate() const {
 SafetyFilter::SafetyFilter() : qp_(2), G_(Eigen::MatrixXd::Identity(2, 2)), a_(2), u_(2) {}
 
 const SafetyOutcome& SafetyFilter::filter(const SafetyConfig& config, const Vec2& nominal_W, const coverage::LocalView& view,
-                                          double now_s, double speed_cap_m_s, double control_period_s,
-                                          double position_sigma_m) {
+                                          std::span<const Obstacle> obstacles, double now_s, double speed_cap_m_s,
+                                          double control_period_s, double position_sigma_m) {
   outcome_ = SafetyOutcome{};
   outcome_.velocity_W = nominal_W;
-  const std::size_t m = view.neighbours.size();
+  const std::size_t m = view.neighbours.size() + obstacles.size();
   if (!config.enabled || m == 0) return outcome_;
-  // Columns of N and entries of b grow to the most neighbours ever met, then stay.
+  // Columns of N and entries of b grow to the most constraints ever met, then stay.
   if (static_cast<std::size_t>(N_.cols()) < m) N_.resize(2, static_cast<Eigen::Index>(std::max<std::size_t>(m, 2 * N_.cols())));
   if (static_cast<std::size_t>(b_.size()) < m) b_.resize(N_.cols());
   const double cap = std::isfinite(speed_cap_m_s) ? speed_cap_m_s : 0.0;  // uncapped: no motion margin known
   outcome_.min_barrier = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < m; ++j) {
-    const Vec2 d = view.neighbours[j].p_W - view.p_W;  // p_j − p
-    const double age = std::max(0.0, now_s - view.neighbour_stamps_s[j]);
-    const double margin = config.min_separation_m + 6.0 * position_sigma_m + cap * (age + control_period_s);
+  auto keep_away = [&](std::size_t column, const Vec2& d, double margin) {  // −2 dᵀu >= −γ (|d|² − margin²)
     const double h = d.squaredNorm() - margin * margin;
-    // −2 dᵀu >= −γ h
-    N_(0, static_cast<Eigen::Index>(j)) = -2.0 * d.x();
-    N_(1, static_cast<Eigen::Index>(j)) = -2.0 * d.y();
-    b_(static_cast<Eigen::Index>(j)) = -config.gamma_per_s * h;
+    N_(0, static_cast<Eigen::Index>(column)) = -2.0 * d.x();
+    N_(1, static_cast<Eigen::Index>(column)) = -2.0 * d.y();
+    b_(static_cast<Eigen::Index>(column)) = -config.gamma_per_s * h;
     outcome_.min_barrier = std::min(outcome_.min_barrier, h / (margin * margin));
+  };
+  for (std::size_t j = 0; j < view.neighbours.size(); ++j) {
+    const double age = std::max(0.0, now_s - view.neighbour_stamps_s[j]);
+    keep_away(j, view.neighbours[j].p_W - view.p_W,
+              config.min_separation_m + 6.0 * position_sigma_m + cap * (age + control_period_s));
   }
+  for (std::size_t k = 0; k < obstacles.size(); ++k)
+    keep_away(view.neighbours.size() + k, obstacles[k].center_W - view.p_W,
+              config.min_separation_m + obstacles[k].radius_m + 3.0 * position_sigma_m + cap * control_period_s);
   outcome_.constraints = static_cast<int>(m);
   a_ = -nominal_W;
   const auto cols = static_cast<Eigen::Index>(m);

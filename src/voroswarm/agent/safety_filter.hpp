@@ -10,8 +10,9 @@
 //   D_j = D_s + 2 · 3σ + v_max (a_j + T)
 // — each of the two position fixes off by up to 3σ per axis in the direction that matters; the
 // neighbour flying at the team's speed cap towards the agent for the age a_j of its beacon and the
-// control period T the command holds. A command the constraints leave no room for (boxed in) is
-// a hover: zero.
+// control period T the command holds. An obstacle seen (a disc of radius R_o) is kept
+// D_s + R_o + 3σ + v_max T away (h₄ of eq. 4.12; only the agent's own fix is uncertain, and it
+// does not move). A command the constraints leave no room for (boxed in) is a hover: zero.
 #include <span>
 #include <vector>
 
@@ -19,6 +20,12 @@
 #include "voroswarm/qp/dense_qp.hpp"
 
 namespace voroswarm::agent {
+
+/// A disc the drone must keep clear of, as its sensors report it (world frame).
+struct Obstacle {
+  Vec2 center_W = Vec2::Zero();  ///< [m]
+  double radius_m = 0.0;         ///< [m]
+};
 
 struct SafetyConfig {
   bool enabled = false;             ///< the team-wide "never collide" switch
@@ -32,10 +39,10 @@ struct SafetyConfig {
 /// How the filter changed one command.
 struct SafetyOutcome {
   Vec2 velocity_W = Vec2::Zero();  ///< the filtered command [m/s]
-  int constraints = 0;             ///< neighbours constrained
+  int constraints = 0;             ///< neighbours and obstacles constrained
   int active = 0;                  ///< constraints active at the solution
   bool boxed_in = false;           ///< no command met them all: hovering
-  double min_barrier = 0.0;        ///< the least h_j / D_j² over the neighbours (< 0: inside a margin)
+  double min_barrier = 0.0;        ///< the least h / D² over the constraints (< 0: inside a margin)
 };
 
 class SafetyFilter {
@@ -46,7 +53,8 @@ class SafetyFilter {
   /// its stamp. speed_cap_m_s (the team's) and control_period_s size the margin rule above;
   /// position_sigma_m is the 1σ error per axis of a position fix.
   const SafetyOutcome& filter(const SafetyConfig& config, const Vec2& nominal_W, const coverage::LocalView& view,
-                              double now_s, double speed_cap_m_s, double control_period_s, double position_sigma_m);
+                              std::span<const Obstacle> obstacles, double now_s, double speed_cap_m_s,
+                              double control_period_s, double position_sigma_m);
 
   const SafetyOutcome& last() const { return outcome_; }
 

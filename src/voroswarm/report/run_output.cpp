@@ -82,6 +82,8 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   out["closest_approach"] = std::isfinite(r.closest_approach_m)
                                 ? nlohmann::json{{"distance", r.closest_approach_m}, {"t", r.closest_approach_t_s}}
                                 : nlohmann::json(nullptr);
+  if (!s.obstacles.empty())
+    out["obstacle_clearance"] = {{"distance", r.obstacle_clearance_m}, {"t", r.obstacle_clearance_t_s}};
   out["wall_time"] = r.wall_s;
   out["real_time_factor"] = r.real_time_factor();
   return out.dump(2) + "\n";

@@ -534,6 +534,42 @@ Key events_key() {
   return k;
 }
 
+Key obstacles_key() {
+  Key k = described("obstacles", "list of {center: [x, y], radius: r}", "m", "[]",
+                    "discs in the world; a drone sees those whose edge lies within sensing.range of it, and its safety filter "
+                    "keeps clear of them (with safety.enabled)");
+  k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
+    if (!n.IsSequence()) in.fail(n, "obstacles", "expected a list, got " + YamlReader::shown(n));
+    s.obstacles.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string key = "obstacles[" + std::to_string(i) + "]";
+      if (!n[i].IsMap()) in.fail(n[i], key, "expected {center: [x, y], radius: r}");
+      in.only_keys(n[i], key, {"center", "radius"});
+      if (!n[i]["center"] || !n[i]["radius"]) in.fail(n[i], key, "expected {center: [x, y], radius: r}");
+      s.obstacles.push_back({in.point(n[i]["center"], key + ".center"), in.finite_positive(n[i]["radius"], key + ".radius")});
+    }
+  };
+  k.write = [](YAML::Emitter& out, const Scenario& s) {
+    out << YAML::BeginSeq;
+    for (const agent::Obstacle& o : s.obstacles) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+      emit_point(out, o.center_W);
+      out << YAML::Key << "radius" << YAML::Value;
+      emit_number(out, o.radius_m);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  };
+  k.check = [](const Scenario& s) -> std::optional<std::string> {
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+      if (!s.obstacles[i].center_W.allFinite() || !(s.obstacles[i].radius_m > 0.0 && std::isfinite(s.obstacles[i].radius_m)))
+        return "[" + std::to_string(i) + "]: expected a finite centre and a finite radius > 0";
+    return std::nullopt;
+  };
+  k.omitted = [](const Scenario& s) { return s.obstacles.empty(); };
+  return k;
+}
+
 Key uplink_position_key() {
   Key k = described("uplink.position", "[x, y]", "m", "centroid of Q", "where the ground station stands");
   k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) { s.uplink.position_W = in.point(n, "uplink.position"); };
@@ -600,6 +636,7 @@ std::vector<Key> make_keys() {
               [](Scenario& s) { s.metrics_rate_hz = s.log_rate_hz; }),
       domain_key(),
       events_key(),
+      obstacles_key(),
       derived(number("density.uniform", kNonNegative, "", "1 (with gaussians: 0)", "w₀, the constant part of φ (eq. 2.9)",
                      [](Scenario& s) -> auto& { return s.coverage.density.uniform_weight; }),
               [](Scenario& s) { s.coverage.density.uniform_weight = s.coverage.density.gaussians.empty() ? 1.0 : 0.0; }),

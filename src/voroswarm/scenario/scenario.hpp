@@ -167,6 +167,7 @@ struct Scenario {
   WindConfig wind;
   UplinkConfig uplink;
   agent::SafetyConfig safety;  ///< the safety filter every drone runs (thesis 4.2.4.1)
+  std::vector<agent::Obstacle> obstacles;  ///< discs in the world, seen by drones within sensing range
   std::vector<TeamEvent> events;  ///< in time order; joined drones get ids team.count, team.count + 1, ...
   /// Where each key given in text was given ("file:line", or "--set key=value"), so that what is
   /// found wrong only when the run starts (a spawn that cannot be placed, a team too large for

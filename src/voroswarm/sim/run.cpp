@@ -137,6 +137,9 @@ class MetricsRecorder {
   /// The least distance between two drones over the samples so far, and when [m, s].
   double closest_m() const { return closest_m_; }
   double closest_t_s() const { return closest_t_s_; }
+  /// The least clearance from a drone to an obstacle's edge so far, and when [m, s].
+  double clearance_m() const { return clearance_m_; }
+  double clearance_t_s() const { return clearance_t_s_; }
 
   MetricsSample sample(const Simulation& sim, parallel::ThreadPool* pool) {
     live_.clear();
@@ -155,6 +158,11 @@ class MetricsRecorder {
     m.H = c.H, m.A = c.A, m.E = c.E, m.cvt_error_m = c.cvt_error_m;
     const double closest = geometry::closest_pair_distance(live_, grid_);
     if (closest < closest_m_) closest_m_ = closest, closest_t_s_ = m.t_s;
+    for (const agent::Obstacle& o : sim.scenario().obstacles)
+      for (const Vec2& p : live_) {
+        const double clearance = (p - o.center_W).norm() - o.radius_m;
+        if (clearance < clearance_m_) clearance_m_ = clearance, clearance_t_s_ = m.t_s;
+      }
     if (moving) m.lag_m = lag(sim.field().target_centroid_W(m.t_s), c);
     return m;
   }
@@ -174,6 +182,7 @@ class MetricsRecorder {
   density::Density truth_;
   geometry::SpatialGrid grid_;
   double closest_m_ = std::numeric_limits<double>::infinity(), closest_t_s_ = 0.0;
+  double clearance_m_ = std::numeric_limits<double>::infinity(), clearance_t_s_ = 0.0;
 };
 
 // Each drone's commanded horizontal velocity at its last control tick, for CommandStats.
@@ -314,6 +323,8 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.beacons_delivered = sim.transport().stats().delivered;
   result.closest_approach_m = recorder.closest_m();
   result.closest_approach_t_s = recorder.closest_t_s();
+  result.obstacle_clearance_m = recorder.clearance_m();
+  result.obstacle_clearance_t_s = recorder.clearance_t_s();
   result.updates_sent = sim.uplink_sent();
   result.updates_delivered = sim.uplink_delivered();
   result.commands = command_recorder.stats(static_cast<double>(sim.control_period()) * scenario.time_step_s);

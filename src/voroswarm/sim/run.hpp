@@ -89,6 +89,10 @@ struct RunResult {
   /// when [m, s]; infinite for fewer than two.
   double closest_approach_m = std::numeric_limits<double>::infinity();
   double closest_approach_t_s = 0.0;
+  /// The least true clearance from a drone in the mission to an obstacle's edge over the samples,
+  /// and when [m, s]; infinite without obstacles.
+  double obstacle_clearance_m = std::numeric_limits<double>::infinity();
+  double obstacle_clearance_t_s = 0.0;
   CommandStats commands;
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
 };

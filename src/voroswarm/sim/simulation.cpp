@@ -117,6 +117,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   in_mission_.assign(n, 1);
   landing_.assign(n, 0);
   gust_W_.assign(n, Vec3::Zero());
+  seen_.resize(n);
   if (s.vehicle.model == scenario::VehicleModel::quadrotor) flight_ = scenario::quadrotor_config(s);
   // One snapshot of the mission's density, shared by every agent's belief (never the truth the
   // observer measures on, which stays in the scenario); with targets, the density at take-off.
@@ -197,6 +198,7 @@ void Simulation::join(const Vec2& at_W, double now_s) {
   noise_.emplace_back(scenario_.seed, RandomPurpose::position_noise, slot);
   wind_noise_.emplace_back(scenario_.seed, RandomPurpose::wind, slot);
   gust_W_.push_back(Vec3::Zero());
+  seen_.emplace_back();
   p_true_W_.push_back(at_W);
   start_W_.push_back(at_W);
   alive_.push_back(1);
@@ -222,8 +224,18 @@ void Simulation::sense(double now_s) {
       if (!in_mission_[i]) continue;
       const Vec2 p_W = sigma > 0.0 ? Vec2(p_true_W_[i] + sigma * noise_[i].normal2()) : p_true_W_[i];
       agents_[i].measure(agent::Measurement{now_s, p_W, vehicles_[i]->state().p_W.z()});
+      if (!scenario_.obstacles.empty()) see_obstacles(i);
     }
   });
+}
+
+// The obstacles whose edge lies within sensing range of the drone's true position.
+void Simulation::see_obstacles(std::size_t i) {
+  std::vector<agent::Obstacle>& seen = seen_[i];
+  seen.clear();
+  for (const agent::Obstacle& o : scenario_.obstacles)
+    if ((o.center_W - p_true_W_[i]).norm() - o.radius_m <= scenario_.coverage.range_m) seen.push_back(o);
+  agents_[i].see_obstacles(seen);
 }
 
 void Simulation::broadcast(double now_s) {

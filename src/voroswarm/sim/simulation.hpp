@@ -112,6 +112,7 @@ class Simulation {
   void blow_wind();
   void fly_vehicles();
   void apply_events(double now_s);
+  void see_obstacles(std::size_t slot);
   void fail(const scenario::TeamEvent& event);
   void join(const Vec2& at_W, double now_s);
   void uplink(double now_s);
@@ -143,6 +144,7 @@ class Simulation {
   std::size_t next_event_ = 0;
   agent::AgentId next_join_id_ = 0;
   std::vector<std::uint8_t> diverged_;  // fly_vehicles(): this step's crashes, by agent
+  std::vector<std::vector<agent::Obstacle>> seen_;  // sense(): each drone's obstacles in range
 };
 
 }  // namespace voroswarm::sim

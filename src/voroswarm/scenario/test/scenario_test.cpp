@@ -336,14 +336,14 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
   // a ground station, writes every key there is but team.positions, which excludes team.spawn.
   const Scenario s = parse_scenario(std::string(kFullScenario) + "description: d\n", "s.yaml", std::vector<std::string>{
       "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}", "team={count: 2, spawn: {center: [25, 25]}}",
-      "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2}]", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]"});
+      "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2}]", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]", "obstacles=[{center: [9, 9], radius: 1}]"});
   std::vector<std::string> paths;
   leaf_paths(YAML::Load(to_yaml(s)), "", paths);
   std::size_t rows = 0;  // the reference's table rows, one per key
   for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
   EXPECT_EQ(paths.size() + 1, rows);
   EXPECT_EQ(std::count(paths.begin(), paths.end(), "team.positions"), 0);
-  EXPECT_EQ(rows, 71u);  // 9 at the top level, 62 in the sections (counted by hand in docs/scenario.md)
+  EXPECT_EQ(rows, 72u);  // 10 at the top level, 62 in the sections (counted by hand in docs/scenario.md)
   for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
     const std::string key = path == "domain.polygon" ? "domain" : path;
     EXPECT_NE(text.str().find("| `" + key + "` |"), std::string::npos) << key << " is not in docs/scenario.md";

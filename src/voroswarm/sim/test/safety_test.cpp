@@ -51,3 +51,39 @@ TEST(Safety, NoPairEverComesCloserThanTheSafetyDistance) {
 
 }  // namespace
 }  // namespace voroswarm::sim
+
+namespace voroswarm::sim {
+namespace {
+
+// A drone drawn to a target behind a rock flies through it without the filter, and around it,
+// never within D_s of its edge, with the filter (every physics step against the truth).
+TEST(Safety, ADroneKeepsClearOfAnObstacleItSees) {
+  const char* rock = R"(
+duration: 40
+domain: {square: 60}
+density: {gaussians: [{mean: [50, 30], sigma: 3}], uniform: 1e-6}
+team: {positions: [[10, 30]]}
+controller: {gain: 1, max_speed: 3}
+noise: {position: 0.05}
+obstacles: [{center: [30, 30.5], radius: 4}]
+)";
+  auto clearance = [&](bool safe) {
+    Simulation sim(scenario::parse_scenario(rock, "rock.yaml", std::vector<std::string>{safe ? "safety.enabled=true" : "safety.enabled=false"}));
+    double least = std::numeric_limits<double>::infinity();
+    while (!sim.finished()) {
+      sim.step();
+      least = std::min(least, (sim.true_positions_W()[0] - Vec2(30, 30.5)).norm() - 4.0);
+    }
+    return std::pair(least, sim.true_positions_W()[0]);
+  };
+  const auto [through, end_free] = clearance(false);
+  const auto [around, end_safe] = clearance(true);
+  EXPECT_LT(through, 0.0);
+  EXPECT_GE(around, 2.0);
+  EXPECT_GT(end_safe.x(), 40.0);  // and it got past
+  const RunResult r = run_scenario(scenario::parse_scenario(rock, "rock.yaml", std::vector<std::string>{"safety.enabled=true"}));
+  EXPECT_GE(r.obstacle_clearance_m, around);
+}
+
+}  // namespace
+}  // namespace voroswarm::sim
