@@ -125,6 +125,11 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
                   " >= 2: each tick overshoots the centroid by at least as much as it closes, so the agents " +
                   (capped ? "swing around their centroids at the speed cap" : "diverge") + "; keep k T below 1 for a monotone approach");
   }
+  if (s.safety.enabled && s.team.positions_W.empty() && s.team.count > 1 &&
+      s.team.spawn_min_separation_m < s.safety.min_separation_m)
+    out.push_back("safety.enabled with team.spawn.min_separation = " + format_number(s.team.spawn_min_separation_m) +
+                  " m below safety.min_separation = " + format_number(s.safety.min_separation_m) +
+                  " m: drones may start closer than the filter keeps them, and it can only push them apart from there");
   return out;
 }
 

@@ -206,10 +206,10 @@ bool is_scenario_key(std::string_view path);
 /// The reference of every scenario key (docs/scenario.md) as Markdown.
 std::string scenario_reference_markdown();
 
-/// What is allowed but probably not meant, one sentence each, naming the keys: today a
+/// What is allowed but probably not meant, one sentence each, naming the keys: a
 /// single-integrator team whose Lloyd step k·T (gain × control period) is 2 or more, where each
 /// step overshoots the centroid by at least as much as it closes and the team diverges unless a
-/// speed cap holds it.
+/// speed cap holds it; and a safety filter over a team spawned closer than its safety distance.
 std::vector<std::string> scenario_warnings(const Scenario& scenario);
 
 /// What every drone of the scenario is given before take-off: the domain, the range, the law,
