@@ -33,9 +33,29 @@ const char* to_string(QpStatus status) {
 
 DenseQp::DenseQp(int variables)
     : n_(variables), J_(variables, variables), R_(variables, variables), d_(variables), dn_(variables), z_(variables), r_(variables),
-      u_(variables + 1), llt_(variables) {
+      u_(variables + 1), L_(variables, variables) {
   active_.reserve(static_cast<std::size_t>(variables));
   previous_.reserve(static_cast<std::size_t>(variables));
+}
+
+// G = L Lᵀ into L_ (lower), or false when G is not symmetric positive definite.
+bool DenseQp::cholesky(const Eigen::Ref<const Eigen::MatrixXd>& G) {
+  for (int i = 0; i < n_; ++i)
+    for (int j = 0; j < n_; ++j)
+      if (std::abs(G(i, j) - G(j, i)) > 1e-12 * (std::abs(G(i, j)) + std::abs(G(j, i)))) return false;
+  L_.setZero();
+  for (int j = 0; j < n_; ++j) {
+    double diagonal = G(j, j);
+    for (int k = 0; k < j; ++k) diagonal -= L_(j, k) * L_(j, k);
+    if (!(diagonal > 0.0)) return false;
+    L_(j, j) = std::sqrt(diagonal);
+    for (int i = j + 1; i < n_; ++i) {
+      double v = G(i, j);
+      for (int k = 0; k < j; ++k) v -= L_(i, k) * L_(j, k);
+      L_(i, j) = v / L_(j, j);
+    }
+  }
+  return true;
 }
 
 // Appends the constraint whose Jᵀn is d: Givens rotations fold d's tail into d_q, turning the
@@ -92,14 +112,13 @@ QpResult DenseQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& G, const Eigen:
   lambda_.head(m).setZero();
   is_active_.assign(static_cast<std::size_t>(m), 0);
 
-  llt_.compute(G);
-  if (llt_.info() != Eigen::Success) return result;
-  const Eigen::MatrixXd& L = llt_.matrixLLT();
+  if (!cholesky(G)) return result;
   for (int i = 0; i < n_; ++i)
     for (int j = 0; j < n_; ++j) J_(i, j) = i == j ? 1.0 : 0.0;
-  L.triangularView<Eigen::Lower>().transpose().solveInPlace(J_);  // J = L⁻ᵀ: G⁻¹ = J Jᵀ
-  x = -a;
-  llt_.solveInPlace(x);  // the unconstrained minimum
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(J_);  // J = L⁻ᵀ: G⁻¹ = J Jᵀ
+  x = -a;  // the unconstrained minimum −G⁻¹a: L y = −a, Lᵀ x = y
+  L_.triangularView<Eigen::Lower>().solveInPlace(x);
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(x);
 
   auto slack = [&](int i) { return N.col(i).dot(x) - b(i); };
   auto tolerance = [&](int i) { return 1e-12 * (1.0 + std::abs(b(i)) + N.col(i).norm() * x.norm()); };

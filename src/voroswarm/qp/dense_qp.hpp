@@ -11,7 +11,6 @@
 // No allocation per solve: the workspace is sized by the constructor for n variables and grows
 // only when a problem with more constraints than ever before comes. A solve may start from the
 // active set of the previous one (warm start): those constraints are tried first.
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cstddef>
 #include <vector>
@@ -51,6 +50,7 @@ class DenseQp {
   const Eigen::VectorXd& multipliers() const { return lambda_; }
 
  private:
+  bool cholesky(const Eigen::Ref<const Eigen::MatrixXd>& G);
   bool add_constraint(const Eigen::VectorXd& d);  // d = Jᵀ n_p
   void drop_constraint(int k);                    // k-th of the active set
 
@@ -60,7 +60,7 @@ class DenseQp {
   Eigen::VectorXd lambda_;
   std::vector<int> active_, previous_;
   std::vector<unsigned char> is_active_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd L_;  // G = L Lᵀ
 };
 
 }  // namespace voroswarm::qp
