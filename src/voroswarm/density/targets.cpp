@@ -25,6 +25,24 @@ double polyline_length(const std::vector<Vec2>& points) {
 
 }  // namespace
 
+double Schedule::at(double t_s) const {
+  if (knots.empty()) return 0.0;
+  if (t_s <= knots.front().first) return knots.front().second;
+  for (std::size_t k = 1; k < knots.size(); ++k)
+    if (t_s < knots[k].first) {
+      const auto& [t0, v0] = knots[k - 1];
+      const auto& [t1, v1] = knots[k];
+      return v0 + (v1 - v0) * (t_s - t0) / (t1 - t0);
+    }
+  return knots.back().second;
+}
+
+Eigen::Matrix2d MovingTarget::covariance_at(double t_s) const {
+  if (sigma_schedule.knots.empty()) return covariance_m2;
+  const double sigma = sigma_schedule.at(t_s);
+  return sigma * sigma * Eigen::Matrix2d::Identity();
+}
+
 Vec2 TargetPath::position(double tau_s, double t_s) const {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   tau_s = std::max(tau_s, 0.0);
@@ -68,7 +86,8 @@ void TimeVaryingDensity::at(double t_s, Density& out) const {
   out.uniform_weight = fixed.uniform_weight;
   out.gaussians.assign(fixed.gaussians.begin(), fixed.gaussians.end());
   for (const MovingTarget& target : targets)
-    if (target.present(t_s)) out.gaussians.push_back(Gaussian::with_covariance(target.mean_W(t_s), target.covariance_m2, target.weight));
+    if (target.present(t_s))
+      out.gaussians.push_back(Gaussian::with_covariance(target.mean_W(t_s), target.covariance_at(t_s), target.weight_at(t_s)));
 }
 
 Density TimeVaryingDensity::at(double t_s) const {
@@ -81,7 +100,7 @@ std::optional<Vec2> TimeVaryingDensity::target_centroid_W(double t_s) const {
   Vec2 sum = Vec2::Zero();
   double weight = 0.0;
   for (const MovingTarget& target : targets)
-    if (target.present(t_s)) sum += target.weight * target.mean_W(t_s), weight += target.weight;
+    if (target.present(t_s)) sum += target.weight_at(t_s) * target.mean_W(t_s), weight += target.weight_at(t_s);
   if (!(weight > 0.0)) return std::nullopt;
   return Vec2(sum / weight);
 }

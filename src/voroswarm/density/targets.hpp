@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "voroswarm/density/density.hpp"
@@ -44,15 +45,26 @@ struct TargetPath {
   Vec2 position(double tau_s, double t_s) const;
 };
 
+/// A value over time: linear between (t, value) knots in increasing t, held before the first and
+/// after the last.
+struct Schedule {
+  std::vector<std::pair<double, double>> knots;
+  double at(double t_s) const;
+};
+
 struct MovingTarget {
   TargetPath path;
   Eigen::Matrix2d covariance_m2 = Eigen::Matrix2d::Identity();  ///< Σ [m²]
   double weight = 1.0;                                        ///< w
+  Schedule weight_schedule;  ///< w(t) when it has knots (instead of weight)
+  Schedule sigma_schedule;   ///< σ(t) [m] when it has knots: Σ = σ(t)² I (instead of covariance_m2)
   double appear_s = 0.0;                                      ///< present from [s]
   double disappear_s = std::numeric_limits<double>::infinity();  ///< until, exclusive [s]
 
   bool present(double t_s) const { return t_s >= appear_s && t_s < disappear_s; }
   Vec2 mean_W(double t_s) const { return path.position(t_s - appear_s, t_s); }
+  double weight_at(double t_s) const { return weight_schedule.knots.empty() ? weight : weight_schedule.at(t_s); }
+  Eigen::Matrix2d covariance_at(double t_s) const;
 };
 
 struct TimeVaryingDensity {

@@ -272,10 +272,31 @@ Key gaussians_key() {
 
 using Path = density::TargetPath;
 
-// The spread of a target: sigma or covariance, as for a Gaussian.
-Eigen::Matrix2d read_spread(const YamlReader& in, const YAML::Node& n, const std::string& key) {
+// [[t, value], ...] in increasing t >= 0, each value > 0 (positive) or >= 0.
+density::Schedule read_schedule(const YamlReader& in, const YAML::Node& n, const std::string& key, bool positive) {
+  density::Schedule schedule;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const std::string at = key + "[" + std::to_string(k) + "]";
+    const Vec2 knot = in.point(n[k], at);  // [t, value]
+    if (!(knot.x() >= 0.0)) in.fail(n[k], at, "expected a time >= 0, got " + format_number(knot.x()));
+    if (!schedule.knots.empty() && !(knot.x() > schedule.knots.back().first))
+      in.fail(n[k], at, format_number(knot.x()) + " s is not after the time before it (" + format_number(schedule.knots.back().first) + " s)");
+    if (positive ? !(knot.y() > 0.0) : !(knot.y() >= 0.0))
+      in.fail(n[k], at, std::string("expected a value ") + (positive ? "> 0" : ">= 0") + ", got " + format_number(knot.y()));
+    schedule.knots.emplace_back(knot.x(), knot.y());
+  }
+  if (schedule.knots.empty()) in.fail(n, key, "expected [[t, value], ...] with at least one knot");
+  return schedule;
+}
+
+// The spread of a target: sigma (a number, or a schedule [[t, σ], ...]) or covariance.
+Eigen::Matrix2d read_spread(const YamlReader& in, const YAML::Node& n, const std::string& key, density::Schedule& sigma_schedule) {
   const bool has_sigma = bool(n["sigma"]), has_cov = bool(n["covariance"]);
   if (has_sigma == has_cov) in.fail(n, key, "expected exactly one of 'sigma' and 'covariance'");
+  if (has_sigma && n["sigma"].IsSequence()) {
+    sigma_schedule = read_schedule(in, n["sigma"], key + ".sigma", true);
+    return sigma_schedule.knots.front().second * sigma_schedule.knots.front().second * Eigen::Matrix2d::Identity();
+  }
   if (has_sigma) {
     const double sigma = in.finite_positive(n["sigma"], key + ".sigma");
     return sigma * sigma * Eigen::Matrix2d::Identity();
@@ -365,8 +386,11 @@ density::MovingTarget read_target(const YamlReader& in, const YAML::Node& n, con
                         "covariance", "weight", "appear", "disappear"});
   density::MovingTarget t;
   t.path = read_path(in, n, key);
-  t.covariance_m2 = read_spread(in, n, key);
-  if (n["weight"]) {
+  t.covariance_m2 = read_spread(in, n, key, t.sigma_schedule);
+  if (n["weight"] && n["weight"].IsSequence()) {
+    t.weight_schedule = read_schedule(in, n["weight"], key + ".weight", false);
+    t.weight = t.weight_schedule.knots.front().second;
+  } else if (n["weight"]) {
     t.weight = in.non_negative(n["weight"], key + ".weight");
     if (!std::isfinite(t.weight)) in.fail(n["weight"], key + ".weight", "expected a finite number >= 0");
   }
@@ -432,8 +456,15 @@ void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
     }
     out << YAML::EndSeq;
   }
+  auto schedule = [&](const char* name, const density::Schedule& sch) {
+    out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& [time, value] : sch.knots) emit_point(out, Vec2(time, value));
+    out << YAML::EndSeq;
+  };
   const Eigen::Matrix2d& c = t.covariance_m2;
-  if (c(0, 1) == 0.0 && c(1, 0) == 0.0 && c(0, 0) == c(1, 1)) {
+  if (!t.sigma_schedule.knots.empty()) {
+    schedule("sigma", t.sigma_schedule);
+  } else if (c(0, 1) == 0.0 && c(1, 0) == 0.0 && c(0, 0) == c(1, 1)) {
     key_number("sigma", std::sqrt(c(0, 0)));
   } else {
     out << YAML::Key << "covariance" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -441,7 +472,11 @@ void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
     emit_point(out, c.row(1).transpose());
     out << YAML::EndSeq;
   }
-  key_number("weight", t.weight);
+  if (t.weight_schedule.knots.empty()) {
+    key_number("weight", t.weight);
+  } else {
+    schedule("weight", t.weight_schedule);
+  }
   if (t.appear_s != 0.0) key_number("appear", t.appear_s);
   if (std::isfinite(t.disappear_s)) key_number("disappear", t.disappear_s);
   out << YAML::EndMap;
@@ -451,12 +486,13 @@ Key targets_key() {
   Key k = described("density.targets",
                     "list of {at: [x, y] | waypoints: [[x, y], ...] | line: [[x, y], [x, y]] | circle: {center, radius} | "
                     "lissajous: {center, amplitude, frequency}, speed, loop, phase, jumps: [{t, to}], sigma | covariance, weight, "
-                    "appear, disappear}",
+                    "appear, disappear}; sigma and weight may be schedules [[t, value], ...]",
                     "m, s", "[]",
                     "Gaussians that move (waypoints at speed, stopping at the last or looping; a line back and forth; a circle "
                     "counter-clockwise; a Lissajous figure x = a_x sin(2π f_x τ + phase), y = a_y sin(2π f_y τ)), jump (at "
                     "absolute times, from 'at'), appear and disappear (present on [appear, disappear)); τ is the time since "
-                    "the target appeared; with none present φ is density.uniform alone");
+                    "the target appeared; a schedule [[t, value], ...] varies sigma or weight linearly between its knots (held "
+                    "before the first and after the last); with none present φ is density.uniform alone");
   k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
     if (!n.IsSequence()) in.fail(n, "density.targets", "expected a list, got " + YamlReader::shown(n));
     s.coverage.targets.clear();
@@ -870,8 +906,11 @@ std::vector<Rule> make_rules() {
              if (d.uniform_weight > 0.0) return std::nullopt;
              for (const density::Gaussian& g : d.gaussians)
                if (g.weight() > 0.0) return std::nullopt;
-             for (const density::MovingTarget& t : s.coverage.targets)
+             for (const density::MovingTarget& t : s.coverage.targets) {
                if (t.weight > 0.0) return std::nullopt;
+               for (const auto& knot : t.weight_schedule.knots)
+                 if (knot.second > 0.0) return std::nullopt;
+             }
              return d.gaussians.empty() ? std::string("is zero everywhere") : std::string("is zero everywhere: uniform 0 and every Gaussian of weight 0");
            }},
       Rule{"density.targets", "", "every target exists for some time: it disappears after it appears",

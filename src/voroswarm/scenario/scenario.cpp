@@ -72,7 +72,10 @@ void CoverageScenario::validate() const {
   validate_section("density", &Scenario::coverage, *this);
   const bool some_mass = density.uniform_weight > 0.0 ||
                          std::any_of(density.gaussians.begin(), density.gaussians.end(), [](const density::Gaussian& g) { return g.weight() > 0.0; }) ||
-                         std::any_of(targets.begin(), targets.end(), [](const density::MovingTarget& t) { return t.weight > 0.0; });
+                         std::any_of(targets.begin(), targets.end(), [](const density::MovingTarget& t) {
+                           return t.weight > 0.0 || std::any_of(t.weight_schedule.knots.begin(), t.weight_schedule.knots.end(),
+                                                                [](const auto& knot) { return knot.second > 0.0; });
+                         });
   if (!some_mass) throw ScenarioError("density: is zero everywhere");
 }
 void TeamConfig::validate() const { validate_section("team", &Scenario::team, *this); }

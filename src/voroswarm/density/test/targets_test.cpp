@@ -113,5 +113,22 @@ TEST(Targets, TheDensityAtAnInstantIsTheMixtureOfWhatIsPresent) {
   EXPECT_FALSE(empty.target_centroid_W(1).has_value());
 }
 
+// Weight and spread on schedules: linear between knots, held outside them.
+TEST(Targets, WeightAndSpreadFollowTheirSchedules) {
+  TargetPath f;
+  f.points = {{0, 0}};
+  MovingTarget t = on(f);
+  t.weight_schedule.knots = {{10, 1.0}, {30, 0.2}};
+  t.sigma_schedule.knots = {{0, 5.0}, {40, 25.0}};
+  EXPECT_EQ(t.weight_at(0), 1.0);
+  EXPECT_NEAR(t.weight_at(20), 0.6, 1e-15);
+  EXPECT_EQ(t.weight_at(99), 0.2);
+  EXPECT_NEAR(t.covariance_at(10)(0, 0), 100.0, 1e-12);  // σ = 10
+  EXPECT_EQ(t.covariance_at(10)(0, 1), 0.0);
+  TimeVaryingDensity d{Density{0.0, {}}, {t}};
+  const Vec2 q(3, 4);
+  EXPECT_NEAR(d.at(20)(q), 0.6 * std::exp(-0.5 * 25.0 / 225.0), 1e-15);  // σ = 15 at t = 20
+}
+
 }  // namespace
 }  // namespace voroswarm::density

@@ -377,6 +377,7 @@ TEST(ScenarioTargets, ReadBackAndBadOnesAreNamed) {
     - {waypoints: [[0, 0], [10, 0], [10, 10]], speed: 2, loop: true, sigma: 3}
     - {line: [[0, 0], [30, 40]], speed: 1, sigma: 3}
     - {lissajous: {center: [50, 50], amplitude: [20, 10], frequency: [0.1, 0.2]}, sigma: 5}
+    - {at: [70, 70], sigma: [[0, 5], [40, 15]], weight: [[10, 1], [30, 0.25]]}
 events:
   - {t: 10, fail: 1, then: hover}
   - {t: 20, join: [40, 40]}
@@ -384,7 +385,9 @@ events:
 uplink: {rate: 2, latency: 0.1, loss: 0.2, range: 300, position: [0, 0]}
 )";
   const Scenario s = parse_scenario(good, "s.yaml");
-  ASSERT_EQ(s.coverage.targets.size(), 5u);
+  ASSERT_EQ(s.coverage.targets.size(), 6u);
+  EXPECT_NEAR(s.coverage.targets[5].weight_at(20), 0.625, 1e-15);
+  EXPECT_NEAR(s.coverage.targets[5].covariance_at(20)(1, 1), 100.0, 1e-12);
   EXPECT_EQ(s.coverage.targets[0].path.jumps.size(), 2u);
   EXPECT_EQ(s.coverage.targets[1].covariance_m2(0, 1), 1.0);
   EXPECT_TRUE(s.coverage.targets[2].path.loop);
@@ -394,8 +397,11 @@ uplink: {rate: 2, latency: 0.1, loss: 0.2, range: 300, position: [0, 0]}
   const Scenario again = parse_scenario(to_yaml(s), "resolved.yaml");
   EXPECT_EQ(to_yaml(again), to_yaml(s));
   for (double t : {0.5, 3.0, 7.0, 33.3})
-    for (std::size_t k = 0; k < 5; ++k)
+    for (std::size_t k = 0; k < 6; ++k) {
       EXPECT_EQ(again.coverage.targets[k].mean_W(t), s.coverage.targets[k].mean_W(t)) << k << " at " << t;
+      EXPECT_EQ(again.coverage.targets[k].weight_at(t), s.coverage.targets[k].weight_at(t)) << k << " at " << t;
+      EXPECT_EQ(again.coverage.targets[k].covariance_at(t), s.coverage.targets[k].covariance_at(t)) << k << " at " << t;
+    }
 
   const std::string base = std::string(kTracking) + "density:\n  targets:\n";
   EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], jumps: [{t: 9, to: [2, 2]}, {t: 5, to: [3, 3]}], sigma: 2}\n"),
@@ -406,6 +412,10 @@ uplink: {rate: 2, latency: 0.1, loss: 0.2, range: 300, position: [0, 0]}
             "s.yaml:7: density.targets[0].sigma: expected a finite number > 0, got '-2'");
   EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], sigma: 2, appear: 30, disappear: 20}\n"),
             "s.yaml:7: density.targets[0].disappear: 20 s is not after appear (30 s): the target never exists");
+  EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], sigma: [[0, 2], [0, 3]]}\n"),
+            "s.yaml:7: density.targets[0].sigma[1]: 0 s is not after the time before it (0 s)");
+  EXPECT_EQ(scenario_error(base + "    - {at: [1, 1], sigma: [[0, 2], [5, 0]]}\n"),
+            "s.yaml:7: density.targets[0].sigma[1]: expected a value > 0, got 0");
   EXPECT_EQ(scenario_error(base + "    - {circle: {center: [1, 1], radius: 5}, sigma: 2}\n"),
             "s.yaml:7: density.targets[0].speed: missing: a moving target needs a speed > 0");
   EXPECT_EQ(scenario_error(base + "    - {waypoints: [[1, 1], [2, 2]], at: [1, 1], speed: 1, sigma: 2}\n"),
