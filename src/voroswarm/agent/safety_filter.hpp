@@ -13,6 +13,7 @@
 // control period T the command holds. An obstacle seen (a disc of radius R_o) is kept
 // D_s + R_o + 3σ + v_max T away (h₄ of eq. 4.12; only the agent's own fix is uncertain, and it
 // does not move). A command the constraints leave no room for (boxed in) is a hover: zero.
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -48,6 +49,11 @@ struct SafetyOutcome {
 class SafetyFilter {
  public:
   SafetyFilter();
+  ~SafetyFilter();
+  SafetyFilter(const SafetyFilter& other);
+  SafetyFilter& operator=(const SafetyFilter& other);
+  SafetyFilter(SafetyFilter&&) noexcept;
+  SafetyFilter& operator=(SafetyFilter&&) noexcept;
 
   /// u for the nominal command u* of an agent at view.p_W at now_s; each neighbour's margin from
   /// its stamp. speed_cap_m_s (the team's) and control_period_s size the margin rule above;
@@ -59,9 +65,10 @@ class SafetyFilter {
   const SafetyOutcome& last() const { return outcome_; }
 
  private:
-  qp::DenseQp qp_;
-  Eigen::MatrixXd G_, N_;
-  Eigen::VectorXd a_, b_, u_;
+  // The solver and its matrices, made at the first enabled call: a drone without the filter
+  // carries one pointer of it.
+  struct Workspace;
+  std::unique_ptr<Workspace> workspace_;
   SafetyOutcome outcome_;
 };
 
