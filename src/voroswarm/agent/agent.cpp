@@ -32,11 +32,13 @@ void AgentConfig::validate() const {
   prefixed("mission.", [&] { mission.validate(); });
   prefixed("heading.", [&] { heading.validate(); });
   prefixed("safety.", [&] { safety.validate(); });
+  prefixed("formation.", [&] { formation.validate(); });
   if (!(control_period_s > 0.0 && std::isfinite(control_period_s)))
     throw std::invalid_argument("control_period: expected a finite number > 0, got " + format_number(control_period_s));
 }
 
 double relevance_range_m(const AgentConfig& c) {
+  if (c.formation.enabled()) return std::numeric_limits<double>::infinity();
   const double speed_m_s = std::min(c.max_speed_m_s, c.law.max_speed);
   return 2.0 * c.sensing_range_m + 1.1 * speed_m_s * c.neighbour_timeout_s + 8.0 * std::sqrt(2.0) * c.position_sigma_m;
 }
@@ -81,23 +83,73 @@ const SetPoint& Agent::tick(double now_s) {
     command_.target_W = view_.p_W;
     return set_point_;
   }
+  if (config_.formation.enabled())
+    cover_in_cluster(now_s);
+  else
+    cover(now_s);
+  return set_point_;
+}
+
+void Agent::cover(double now_s) {
   const coverage::CoverageProblem problem{&config_.domain, &belief_.density(), config_.sensing_range_m, config_.law};
   command_ = coverage::agent_step(problem, view_, workspace_, cell_);
   set_point_.velocity_W.head<2>() = filter(command_.velocity_W, now_s);
   set_point_.yaw_W_rad = heading_to_face(config_.heading, view_.p_W, command_.target_W);
-  return set_point_;
 }
 
-Vec2 Agent::filter(const Vec2& velocity_W, double now_s) {
-  if (!config_.safety.enabled) return velocity_W;
+void Agent::cover_in_cluster(double now_s) {
+  const FormationConfig& f = config_.formation;
+  cluster_.update(f, id(), view_.p_W, inbox_.neighbours(), now_s - config_.neighbour_timeout_s);
+  cell_.clear();
+  command_ = coverage::CoverageCommand{};
+  if (cluster_.leads) advance_virtual_agent(now_s);
+  const Vec2 psi_W = cluster_.psi_W.value_or(cluster_.centroid_W);
+  // Eq. 4.22: the cluster moved as a rigid body, its centroid G_k steered to ψ_k.
+  command_.velocity_W = coverage::saturate(config_.law.gain * (psi_W - cluster_.centroid_W), config_.law.max_speed);
+  command_.target_W = psi_W;
+  const FormationTerms terms{cluster_.mates, f.link_range_m, f.kappa_per_s, f.slack_weight};
+  set_point_.velocity_W.head<2>() = filter(command_.velocity_W, now_s, terms);
+  HeadingConfig camera = config_.heading;  // the camera on ψ_k, whatever the team's heading mode
+  camera.mode = HeadingMode::face_centroid;
+  set_point_.yaw_W_rad = heading_to_face(camera, view_.p_W, psi_W);
+}
+
+void Agent::advance_virtual_agent(double now_s) {
+  const FormationConfig& f = config_.formation;
+  const auto k = static_cast<std::size_t>(cluster_.cluster);
+  if (k < f.paths.size()) {
+    cluster_.psi_W = f.paths[k].position(now_s, now_s);
+  } else {
+    // Eqs. 4.23–4.25: Lloyd on ψ_k's cell of radius ρ among the ψ_j heard of, one control period.
+    if (!cluster_.psi_W) cluster_.psi_W = cluster_.centroid_W;
+    virtual_view_.self_id = cluster_.cluster;
+    virtual_view_.p_W = *cluster_.psi_W;
+    virtual_view_.t_s = now_s;
+    virtual_view_.neighbours.assign(cluster_.other_psis_W.begin(), cluster_.other_psis_W.end());
+    virtual_view_.neighbour_velocities_W.assign(cluster_.other_psis_W.size(), Vec2::Zero());
+    virtual_view_.neighbour_stamps_s.assign(cluster_.other_psis_W.size(), now_s);
+    const coverage::CoverageProblem problem{&config_.domain, &belief_.density(), f.radius_m, config_.law};
+    const coverage::CoverageCommand moved = coverage::agent_step(problem, virtual_view_, workspace_, cell_);
+    *cluster_.psi_W += config_.control_period_s * moved.velocity_W;
+    command_.mass = moved.mass;
+    command_.area_m2 = moved.area_m2;
+    command_.target = moved.target;
+  }
+  cluster_.psi_stamp_s = now_s;
+}
+
+Vec2 Agent::filter(const Vec2& velocity_W, double now_s, const FormationTerms& formation) {
+  if (!config_.safety.enabled && formation.mates.empty()) return velocity_W;
   const double cap = std::min(config_.max_speed_m_s, config_.law.max_speed);
   const Vec2 safe = safety_.filter(config_.safety, velocity_W, view_, obstacles_, now_s, cap, config_.control_period_s,
-                                   config_.position_sigma_m).velocity_W;
+                                   config_.position_sigma_m, formation).velocity_W;
   return coverage::saturate(safe, config_.law.max_speed);
 }
 
 Beacon Agent::beacon(double now_s) const {
-  return Beacon{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s};
+  const bool news = cluster_.psi_W.has_value();
+  return Beacon{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s, cluster_.psi_W.value_or(Vec2::Zero()),
+                news ? cluster_.psi_stamp_s : kNoPsiNews};
 }
 
 }  // namespace voroswarm::agent

@@ -7,11 +7,14 @@
 // where the LocalView is the agent's own position estimate, the neighbours its inbox holds (with
 // their stamps and velocities) and the density it believes. The safety filter (when enabled)
 // changes the coverage command as little as keeps every known neighbour at a safe distance.
+// In a cluster (config.formation) the coverage law moves the cluster's virtual agent instead, and
+// the drone holds its place in the formation around it (agent/cluster.hpp).
 #include <memory>
 #include <limits>
 #include <optional>
 
 #include "voroswarm/agent/beacon.hpp"
+#include "voroswarm/agent/cluster.hpp"
 #include "voroswarm/agent/heading.hpp"
 #include "voroswarm/agent/inbox.hpp"
 #include "voroswarm/agent/mission.hpp"
@@ -35,6 +38,7 @@ struct AgentConfig {
   MissionPlan mission;                       ///< phases and altitude (thesis 3.2.1)
   HeadingConfig heading;                     ///< camera pointing (thesis 4.1.4)
   SafetyConfig safety;                       ///< the safety filter (thesis 4.2.4.1)
+  FormationConfig formation;                 ///< clusters and their virtual agents (thesis 4.2.4–4.2.5)
   double control_period_s = 0.1;             ///< how long a set-point holds [s]
 
   /// Throws std::invalid_argument naming the field of the first value out of range.
@@ -78,8 +82,9 @@ struct SetPoint {
 /// How far a neighbour may be and still bound the agent's limited cell before its beacon times
 /// out: 2r (eq. 4.23: a bisector farther than r from p misses the disk), plus the way the agent
 /// itself can fly in a neighbour timeout (its cap, +10 % for a flight stack's overshoot), plus
-/// 8√2 σ for the difference of two position fixes. Infinite for an unlimited range or an
-/// uncapped speed: then every beacon is kept.
+/// 8√2 σ for the difference of two position fixes. Infinite for an unlimited range, an uncapped
+/// speed or a drone in a cluster (its news of virtual agents comes from anywhere): then every
+/// beacon is kept.
 double relevance_range_m(const AgentConfig& config);
 
 class Agent {
@@ -122,11 +127,17 @@ class Agent {
   const SetPoint& set_point() const { return set_point_; }
   /// What the safety filter did at the last tick.
   const SafetyOutcome& safety() const { return safety_.last(); }
+  /// In a cluster: what the drone knew of it at the last tick (its virtual agent, its mates).
+  const ClusterView& cluster() const { return cluster_; }
 
  private:
   void update_view(double now_s);
-  /// The safety filter (thesis 4.2.4.1): the identity unless config.safety.enabled.
-  Vec2 filter(const Vec2& velocity_W, double now_s);
+  void cover(double now_s);
+  /// In a cluster: ψ_k advanced if the drone leads, the formation's command, the camera on ψ_k.
+  void cover_in_cluster(double now_s);
+  void advance_virtual_agent(double now_s);
+  /// The safety filter (thesis 4.2.4.1): the identity unless config.safety.enabled or a formation.
+  Vec2 filter(const Vec2& velocity_W, double now_s, const FormationTerms& formation = {});
   double vertical_velocity(MissionPhase phase) const;
 
   AgentConfig config_;
@@ -139,6 +150,8 @@ class Agent {
   geometry::CellWorkspace workspace_;
   geometry::Cell cell_;
   SafetyFilter safety_;
+  ClusterView cluster_;
+  coverage::LocalView virtual_view_;  // the leader's: ψ_k among the other clusters' ψ_j
   std::vector<Obstacle> obstacles_;
   coverage::CoverageCommand command_;
   SetPoint set_point_;

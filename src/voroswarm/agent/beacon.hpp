@@ -1,7 +1,9 @@
 #pragma once
 // What one drone tells its neighbours (thesis 3.2.2): its id, where it believes it is, how fast it
-// means to fly, and when it said so. The only message between agents; every transport carries it.
+// means to fly, and when it said so; in a cluster, also the freshest news of its cluster's
+// virtual agent (thesis 4.2.5). The only message between agents; every transport carries it.
 #include <cstdint>
+#include <limits>
 
 #include "voroswarm/geometry/vec2.hpp"
 
@@ -10,11 +12,18 @@ namespace voroswarm::agent {
 /// A drone's identity on the radio: any non-negative number, unique in the team.
 using AgentId = std::int32_t;
 
+/// The stamp of a beacon that carries no news of a virtual agent.
+inline constexpr double kNoPsiNews = -std::numeric_limits<double>::infinity();
+
 struct Beacon {
   AgentId sender_id = 0;    ///< who sent it
   Vec2 p_W = Vec2::Zero();  ///< the sender's own position estimate, world frame [m]
   Vec2 v_W = Vec2::Zero();  ///< the horizontal velocity the sender last commanded itself [m/s]
   double sent_s = 0.0;      ///< send time [s]
+  /// In a cluster: its virtual agent ψ_k as the sender last heard it, and when the cluster's
+  /// leader set it (−∞: no news) [m, s]. The cluster is the sender's id's (FormationConfig).
+  Vec2 psi_W = Vec2::Zero();
+  double psi_stamp_s = kNoPsiNews;
 };
 
 }  // namespace voroswarm::agent

@@ -13,6 +13,14 @@
 // control period T the command holds. An obstacle seen (a disc of radius R_o) is kept
 // D_s + R_o + 3σ + v_max T away (h₄ of eq. 4.12; only the agent's own fix is uncertain, and it
 // does not move). A command the constraints leave no room for (boxed in) is a hover: zero.
+//
+// In a cluster (thesis 4.2.4) each mate j adds two terms. A hard one keeps it within the link
+// range R_c (h₂ = R_c'² − |d_j|², ḣ₂ ≈ 2 d_jᵀu, R_c' = R_c − 6σ − v_max (a_j + T)); a soft one
+// draws it to the formation distance D_j by the CLF ν_j = (|d_j| − D_j)² (eq. 4.18):
+//   ν̇_j ≈ −2 (|d_j| − D_j) d̂_jᵀ u <= −κ ν_j + ε,   ε >= 0,   cost ½ |u − u*|² + ½ w ε²   (eq. 4.21),
+// one slack ε for all mates so that the safety terms, which have none, always win. (The thesis
+// prints the right-hand side as +κν + ε; the decreasing form is the CLF condition of eq. 4.10.)
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -26,6 +34,21 @@ namespace voroswarm::agent {
 struct Obstacle {
   Vec2 center_W = Vec2::Zero();  ///< [m]
   double radius_m = 0.0;         ///< [m]
+};
+
+/// A cluster mate, for the formation terms: its index in the LocalView's neighbours and the
+/// distance D_j the formation wants between the two (eq. 4.17).
+struct MateTerm {
+  std::size_t neighbour = 0;
+  double desired_m = 0.0;  ///< [m]
+};
+
+/// The formation terms of a cluster member's filter (none: the plain safety filter).
+struct FormationTerms {
+  std::span<const MateTerm> mates;
+  double link_range_m = std::numeric_limits<double>::infinity();  ///< R_c [m]
+  double kappa_per_s = 0.1;   ///< κ (eq. 4.20) [1/s]
+  double slack_weight = 1.0;  ///< w of ½ w ε²
 };
 
 struct SafetyConfig {
@@ -43,7 +66,9 @@ struct SafetyOutcome {
   int constraints = 0;             ///< neighbours and obstacles constrained
   int active = 0;                  ///< constraints active at the solution
   bool boxed_in = false;           ///< no command met them all: hovering
-  double min_barrier = 0.0;        ///< the least h / D² over the constraints (< 0: inside a margin)
+  double min_barrier = 0.0;        ///< the least h / D² over the barrier constraints (< 0: inside a margin)
+  double formation_nu_m2 = 0.0;    ///< the largest ν_j = (|d_j| − D_j)² over the mates [m²]
+  double slack = 0.0;              ///< ε at the solution: how far the formation condition was relaxed
 };
 
 class SafetyFilter {
@@ -57,10 +82,11 @@ class SafetyFilter {
 
   /// u for the nominal command u* of an agent at view.p_W at now_s; each neighbour's margin from
   /// its stamp. speed_cap_m_s (the team's) and control_period_s size the margin rule above;
-  /// position_sigma_m is the 1σ error per axis of a position fix.
+  /// position_sigma_m is the 1σ error per axis of a position fix. Without config.enabled the
+  /// neighbours and obstacles are not constrained; the formation terms still are.
   const SafetyOutcome& filter(const SafetyConfig& config, const Vec2& nominal_W, const coverage::LocalView& view,
                               std::span<const Obstacle> obstacles, double now_s, double speed_cap_m_s,
-                              double control_period_s, double position_sigma_m);
+                              double control_period_s, double position_sigma_m, const FormationTerms& formation = {});
 
   const SafetyOutcome& last() const { return outcome_; }
 
