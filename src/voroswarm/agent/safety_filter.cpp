@@ -58,7 +58,6 @@ const SafetyOutcome& SafetyFilter::filter(const SafetyConfig& config, const Vec2
     w.N(0, column) = normal.x(), w.N(1, column) = normal.y(), w.N(2, column) = slack_coefficient;
     w.b(column++) = bound;
   };
-  outcome_.min_barrier = std::numeric_limits<double>::infinity();
   auto keep_away = [&](const Vec2& d, double margin) {  // −2 dᵀu >= −γ (|d|² − margin²)
     const double h = d.squaredNorm() - margin * margin;
     constraint(-2.0 * d, 0.0, -gamma * h);

@@ -66,7 +66,8 @@ struct SafetyOutcome {
   int constraints = 0;             ///< neighbours and obstacles constrained
   int active = 0;                  ///< constraints active at the solution
   bool boxed_in = false;           ///< no command met them all: hovering
-  double min_barrier = 0.0;        ///< the least h / D² over the barrier constraints (< 0: inside a margin)
+  /// The least h / D² over the barrier constraints (< 0: inside a margin; ∞: none constrained).
+  double min_barrier = std::numeric_limits<double>::infinity();
   double formation_nu_m2 = 0.0;    ///< the largest ν_j = (|d_j| − D_j)² over the mates [m²]
   double slack = 0.0;              ///< ε at the solution: how far the formation condition was relaxed
 };

@@ -72,7 +72,8 @@ Vec2 TargetPath::position(double tau_s, double t_s) const {
       return points[0] + (from_start / length) * (points[1] - points[0]);
     }
     case Kind::circle: {
-      const double angle = phase_rad + (radius_m > 0.0 ? speed_m_s * tau_s / radius_m : 0.0);
+      const double turned = radius_m > 0.0 ? speed_m_s * tau_s / radius_m : 0.0;
+      const double angle = phase_rad + (clockwise ? -turned : turned);
       return center_W + radius_m * Vec2(std::cos(angle), std::sin(angle));
     }
     case Kind::lissajous:

@@ -22,13 +22,14 @@ struct TargetPath {
     waypoints,  ///< along the polyline points at `speed`, from points[0] at the target's appearance; stops at
                 ///< the last point, or starts over from the first when `loop`
     line,       ///< back and forth between points[0] and points[1] at `speed`
-    circle,     ///< counter-clockwise around `center` at radius `radius`, `speed` along it, from angle `phase`
+    circle,     ///< around `center` at radius `radius` (counter-clockwise unless `clockwise`), `speed` along it, from angle `phase`
     lissajous,  ///< center + (a_x sin(2π f_x τ + phase), a_y sin(2π f_y τ)), τ the time since appearance
   };
   Kind kind = Kind::fixed;
   std::vector<Vec2> points;                 ///< fixed: the start; waypoints: the polyline; line: its two ends [m]
   double speed_m_s = 0.0;                   ///< waypoints, line, circle [m/s]
   bool loop = false;                        ///< waypoints: start over after the last
+  bool clockwise = false;                   ///< circle: turn the other way
   Vec2 center_W = Vec2::Zero();             ///< circle, lissajous [m]
   double radius_m = 0.0;                    ///< circle [m]
   Vec2 amplitude_m = Vec2::Zero();          ///< lissajous [m]

@@ -14,35 +14,9 @@ constexpr std::size_t kDroneLines = 8;  // more drones than this: the team's mea
 
 std::vector<Series> command_series(const sim::RunResult& r, int axis) {
   const std::size_t n = r.commands_W.empty() ? 0 : r.commands_W.back().size();
-  const std::vector<std::size_t> samples = thinned_indices(r.command_t_s.size(), 1200);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto value = [&](std::size_t k, std::size_t i) { return i < r.commands_W[k].size() ? r.commands_W[k][i][axis] : nan; };
-  std::vector<Series> out;
-  if (n <= kDroneLines) {
-    for (std::size_t i = 0; i < n; ++i) {
-      Series s;
-      s.label = "drone " + std::to_string(i);
-      for (std::size_t k : samples) s.x.push_back(r.command_t_s[k]), s.y.push_back(value(k, i));
-      out.push_back(std::move(s));
-    }
-    return out;
-  }
-  Series s;
-  s.label = "team mean, band from least to most";
-  for (std::size_t k : samples) {
-    double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    std::size_t live = 0;
-    for (std::size_t i = 0; i < r.commands_W[k].size(); ++i) {
-      const double v = value(k, i);
-      if (!std::isfinite(v)) continue;
-      sum += v, ++live, lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-    s.x.push_back(r.command_t_s[k]);
-    s.y.push_back(live ? sum / static_cast<double>(live) : nan);
-    s.band_lo.push_back(live ? lo : nan), s.band_hi.push_back(live ? hi : nan);
-  }
-  out.push_back(std::move(s));
-  return out;
+  return team_series(r.command_t_s, thinned_indices(r.command_t_s.size(), 1200), n, kDroneLines, [&](std::size_t k, std::size_t i) {
+    return i < r.commands_W[k].size() ? r.commands_W[k][i][axis] : std::numeric_limits<double>::quiet_NaN();
+  });
 }
 
 }  // namespace

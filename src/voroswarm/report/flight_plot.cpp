@@ -34,33 +34,9 @@ Series team_band(const sim::RunResult& r, const std::vector<std::size_t>& sample
 std::vector<Series> flight_series(const sim::RunResult& r, Field value, Field band_lo, Field band_hi) {
   const std::size_t n = r.flight.empty() ? 0 : r.flight.front().size();
   const std::vector<std::size_t> samples = thinned_indices(r.flight_t_s.size(), 600);
-  std::vector<Series> out;
-  if (n <= kVehicleLines) {
-    for (std::size_t i = 0; i < n; ++i) {
-      Series s;
-      s.label = "drone " + std::to_string(i);
-      for (std::size_t k : samples) s.x.push_back(r.flight_t_s[k]), s.y.push_back(r.flight[k][i].*value);
-      out.push_back(std::move(s));
-    }
-    if (band_lo != value) out.push_back(team_band(r, samples, band_lo, band_hi));
-    return out;
-  }
-  Series s;
-  s.label = "team mean, band from least to most";
-  for (std::size_t k : samples) {
-    double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    std::size_t live = 0;
-    for (const sim::FlightState& f : r.flight[k]) {
-      if (!std::isfinite(f.*value)) continue;
-      sum += f.*value, ++live;
-      lo = std::min(lo, static_cast<double>(f.*band_lo)), hi = std::max(hi, static_cast<double>(f.*band_hi));
-    }
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    s.x.push_back(r.flight_t_s[k]);
-    s.y.push_back(live ? sum / static_cast<double>(live) : nan);
-    s.band_lo.push_back(live ? lo : nan), s.band_hi.push_back(live ? hi : nan);
-  }
-  out.push_back(std::move(s));
+  auto of = [&](Field field) { return [&r, field](std::size_t k, std::size_t i) { return static_cast<double>(r.flight[k][i].*field); }; };
+  std::vector<Series> out = team_series(r.flight_t_s, samples, n, kVehicleLines, of(value), of(band_lo), of(band_hi));
+  if (n <= kVehicleLines && band_lo != value) out.push_back(team_band(r, samples, band_lo, band_hi));
   return out;
 }
 

@@ -182,7 +182,7 @@ void draw_color_bar(SvgDocument& doc, const HeatMap& map, double x, double top, 
 }
 
 // What the marks mean, in one row under the map.
-void draw_map_legend(SvgDocument& doc, double x, double y, double dot, double range_m) {
+void draw_map_legend(SvgDocument& doc, double x, double y, double dot, double range_m, bool clustered) {
   char b[240];
   std::snprintf(b, sizeof b, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"%.1f\" fill=\"none\" stroke=\"#222\"/>", x + 4, y - 4, std::max(dot, 3.0));
   doc.add(b);
@@ -196,8 +196,26 @@ void draw_map_legend(SvgDocument& doc, double x, double y, double dot, double ra
   std::snprintf(b, sizeof b, "<rect x=\"%.1f\" y=\"%.1f\" width=\"16\" height=\"10\" fill=\"#0072B2\" fill-opacity=\"0.18\" stroke=\"#0072B2\"/>",
                 x + 186, y - 9);
   doc.add(b);
+  if (clustered) {
+    doc.text(x + 206, y, "virtual agent's final cell, V_k ∩ disk of ρ = " + format_number(range_m) + " m; its track dashed, + its end", 10);
+    return;
+  }
   doc.text(x + 206, y, std::isfinite(range_m) ? "final cell, V_i ∩ disk of r = " + format_number(range_m) + " m" : "final cell V_i",
            10);
+}
+
+// The last position each cluster's virtual agent had news of (NaN: none).
+std::vector<Vec2> final_virtual_agents(const sim::RunResult& r) {
+  std::vector<Vec2> out;
+  for (const std::vector<Vec2>& track : r.virtual_tracks_W) {
+    out.push_back(Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+    for (auto p = track.rbegin(); p != track.rend(); ++p)
+      if (p->allFinite()) {
+        out.back() = *p;
+        break;
+      }
+  }
+  return out;
 }
 
 }  // namespace
@@ -222,30 +240,66 @@ std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& 
   }
   doc.add("<path d=\"" + outline + "\" fill=\"" + (map.flat ? "#f7f7f7" : "none") + "\" stroke=\"#222\" stroke-width=\"1.5\"/>");
   draw_map_axes(doc, f, lo, hi);
+  char b[200];
+  for (const agent::Obstacle& o : scenario.obstacles) {
+    std::snprintf(b, sizeof b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"#555\" fill-opacity=\"0.6\" stroke=\"#222\"/>",
+                  f.X(o.center_W.x()), f.Y(o.center_W.y()), o.radius_m * f.scale);
+    doc.add(b);
+  }
+  // In clusters the cells are the virtual agents', and a drone wears its cluster's colour.
+  const agent::FormationConfig& clusters = scenario.clusters;
+  const bool clustered = clusters.enabled() && !result.virtual_tracks_W.empty();
+  std::vector<Vec2> sites = clustered ? final_virtual_agents(result) : result.final_W;
+  const double range_m = clustered ? clusters.radius_m : scenario.coverage.range_m;
+  std::vector<std::size_t> site_color(sites.size());
+  for (std::size_t c = 0; c < sites.size(); ++c) site_color[c] = c;
+  if (clustered) {  // only the virtual agents there is news of
+    std::size_t kept = 0;
+    for (std::size_t c = 0; c < sites.size(); ++c)
+      if (sites[c].allFinite()) sites[kept] = sites[c], site_color[kept++] = c;
+    sites.resize(kept), site_color.resize(kept);
+  }
+  const bool by_cluster = clustered && result.virtual_tracks_W.size() > 1;  // one cluster: a colour per drone
+  auto color_of_drone = [&](std::size_t i) {
+    return palette_color(by_cluster ? static_cast<std::size_t>(clusters.cluster_of(static_cast<agent::AgentId>(i))) : i);
+  };
   std::vector<geometry::Cell> cells;
-  geometry::build_team_cells(q, result.final_W, scenario.coverage.range_m, cells);
+  geometry::build_team_cells(q, sites, range_m, cells);
   const char* cell_opacity = map.flat ? "0.18" : "0.12";
   for (std::size_t i = 0; i < cells.size(); ++i)
     if (!cells[i].empty())
-      doc.add(cell_path(cells[i], f) + " fill=\"" + palette_color(i) + "\" fill-opacity=\"" + cell_opacity + "\" stroke=\"" +
-              palette_color(i) + "\" stroke-width=\"1.2\"/>");
-  const double dot = std::clamp(2.5 * std::sqrt(64.0 / static_cast<double>(std::max<std::size_t>(1, cells.size()))), 0.8, 4.0);
-  char b[160];
+      doc.add(cell_path(cells[i], f) + " fill=\"" + palette_color(site_color[i]) + "\" fill-opacity=\"" + cell_opacity + "\" stroke=\"" +
+              palette_color(site_color[i]) + "\" stroke-width=\"1.2\"/>");
+  const double dot =
+      std::clamp(2.5 * std::sqrt(64.0 / static_cast<double>(std::max<std::size_t>(1, result.final_W.size()))), 0.8, 4.0);
+  for (std::size_t c = 0; clustered && c < result.virtual_tracks_W.size(); ++c) {
+    std::string d;
+    for (std::size_t k : thinned_indices(result.virtual_tracks_W[c].size(), 600))
+      if (result.virtual_tracks_W[c][k].allFinite()) d += (d.empty() ? "M" : " L") + f.point(result.virtual_tracks_W[c][k]);
+    if (!d.empty())
+      doc.add("<path d=\"" + d + "\" fill=\"none\" stroke=\"" + palette_color(c) + "\" stroke-width=\"1.6\" stroke-dasharray=\"5 3\"/>");
+  }
+  for (std::size_t k = 0; clustered && k < sites.size(); ++k) {
+    const double x = f.X(sites[k].x()), y = f.Y(sites[k].y());
+    std::snprintf(b, sizeof b, "<path d=\"M%.2f %.2f H%.2f M%.2f %.2f V%.2f\" stroke=\"%s\" stroke-width=\"2\"/>", x - 5, y, x + 5, x,
+                  y - 5, y + 5, palette_color(site_color[k]).c_str());
+    doc.add(b);
+  }
   for (std::size_t i = 0; i < result.tracks_W.size(); ++i) {
     std::string d;
     for (std::size_t k : thinned_indices(result.tracks_W[i].size(), 600))
       d += (d.empty() ? "M" : " L") + f.point(result.tracks_W[i][k]);
-    if (!d.empty()) doc.add("<path d=\"" + d + "\" fill=\"none\" stroke=\"" + palette_color(i) + "\" stroke-width=\"1\"/>");
+    if (!d.empty()) doc.add("<path d=\"" + d + "\" fill=\"none\" stroke=\"" + color_of_drone(i) + "\" stroke-width=\"1\"/>");
     std::snprintf(b, sizeof b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"none\" stroke=\"%s\"/>",
-                  f.X(result.initial_W[i].x()), f.Y(result.initial_W[i].y()), dot, palette_color(i).c_str());
+                  f.X(result.initial_W[i].x()), f.Y(result.initial_W[i].y()), dot, color_of_drone(i).c_str());
     doc.add(b);
   }
   for (std::size_t i = 0; i < result.final_W.size(); ++i) {
     std::snprintf(b, sizeof b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"%s\"/>", f.X(result.final_W[i].x()),
-                  f.Y(result.final_W[i].y()), dot, palette_color(i).c_str());
+                  f.Y(result.final_W[i].y()), dot, color_of_drone(i).c_str());
     doc.add(b);
   }
-  draw_map_legend(doc, f.left, height - 10, dot, scenario.coverage.range_m);
+  draw_map_legend(doc, f.left, height - 10, dot, range_m, clustered);
   return doc.str();
 }
 

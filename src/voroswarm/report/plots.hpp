@@ -18,6 +18,10 @@ std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& 
 /// and range for more than eight), as thesis fig. 4.7.
 std::string commands_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
 
+/// With the safety filter or clusters: each drone's least barrier value h / D² against time and,
+/// in clusters, its formation CLF ν and slack ε (thesis fig. 4.15); lines per drone as above.
+std::string safety_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
+
 /// Quadrotor runs: altitude, tilt and rotor thrust against time, per vehicle (the team's mean and
 /// range for more than eight), with the mission's phases, altitude, hover thrust and rotor limit.
 std::string flight_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);

@@ -84,6 +84,11 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
                                 : nlohmann::json(nullptr);
   if (!s.obstacles.empty())
     out["obstacle_clearance"] = {{"distance", r.obstacle_clearance_m}, {"t", r.obstacle_clearance_t_s}};
+  if (s.clusters.enabled())
+    out["formation"] = {{"cluster_size", s.clusters.cluster_size},
+                        {"longest_link", {{"distance", r.longest_link_m}, {"t", r.longest_link_t_s}}},
+                        {"link_range", std::isfinite(s.clusters.link_range_m) ? nlohmann::json(s.clusters.link_range_m) : nlohmann::json(nullptr)},
+                        {"formation_error", r.formation_error_m}};
   out["wall_time"] = r.wall_s;
   out["real_time_factor"] = r.real_time_factor();
   return out.dump(2) + "\n";
@@ -101,6 +106,7 @@ void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenari
   if (cells_figure) write_text_file(dir / "cells.svg", cells_svg(s, r, title + ": final cells and trajectories"));
   if (!r.flight.empty()) write_text_file(dir / "flight.svg", flight_svg(s, r, title + ": flight"));
   if (cells_figure && !r.commands_W.empty()) write_text_file(dir / "commands.svg", commands_svg(s, r, title + ": commands"));
+  if (cells_figure && !r.safety.empty()) write_text_file(dir / "safety.svg", safety_svg(s, r, title + ": safety filter"));
   write_text_file(dir / "summary.json", summary_json(s, r));
 }
 

@@ -62,6 +62,39 @@ std::vector<std::size_t> thinned_indices(std::size_t n, std::size_t max_points) 
   return out;
 }
 
+std::vector<Series> team_series(const std::vector<double>& t_s, const std::vector<std::size_t>& samples, std::size_t drones,
+                                std::size_t max_lines, const TeamValue& value, const TeamValue& lo, const TeamValue& hi) {
+  std::vector<Series> out;
+  if (drones <= max_lines) {
+    for (std::size_t i = 0; i < drones; ++i) {
+      Series s;
+      s.label = "drone " + std::to_string(i);
+      for (std::size_t k : samples) s.x.push_back(t_s[k]), s.y.push_back(value(k, i));
+      out.push_back(std::move(s));
+    }
+    return out;
+  }
+  const TeamValue& least = lo ? lo : value;
+  const TeamValue& most = hi ? hi : value;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Series s;
+  s.label = "team mean, band from least to most";
+  for (std::size_t k : samples) {
+    double sum = 0.0, low = std::numeric_limits<double>::infinity(), high = -low;
+    std::size_t live = 0;
+    for (std::size_t i = 0; i < drones; ++i) {
+      const double v = value(k, i);
+      if (!std::isfinite(v)) continue;
+      sum += v, ++live, low = std::min(low, least(k, i)), high = std::max(high, most(k, i));
+    }
+    s.x.push_back(t_s[k]);
+    s.y.push_back(live ? sum / static_cast<double>(live) : nan);
+    s.band_lo.push_back(live ? low : nan), s.band_hi.push_back(live ? high : nan);
+  }
+  out.push_back(std::move(s));
+  return out;
+}
+
 std::string tick_label(double v) {
   char buffer[32];
   if (v != 0.0 && (std::abs(v) >= 1e5 || std::abs(v) < 1e-3)) std::snprintf(buffer, sizeof buffer, "%.1e", v);

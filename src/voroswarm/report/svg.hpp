@@ -2,6 +2,7 @@
 // A very small SVG writer for the run and sweep pictures: a document, and line charts with
 // labelled axes drawn into a box of it. Pictures depend only on the data (no time stamps), so
 // the same run gives the same bytes.
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -68,6 +69,15 @@ class SvgDocument {
 /// At most about max_points evenly spaced indices of 0..n−1, always with the first and the last:
 /// a panel cannot show more, and the files stay small.
 std::vector<std::size_t> thinned_indices(std::size_t n, std::size_t max_points);
+
+/// A drone's value at a sample (sample index, drone index); NaN where the drone is not there.
+using TeamValue = std::function<double(std::size_t sample, std::size_t drone)>;
+
+/// The series of a team's curve over the samples at times t_s[k]: one line per drone ("drone i")
+/// for up to max_lines drones, else the team's mean with a band from the least lo(k, i) to the
+/// most hi(k, i) (lo and hi default to value).
+std::vector<Series> team_series(const std::vector<double>& t_s, const std::vector<std::size_t>& samples, std::size_t drones,
+                                std::size_t max_lines, const TeamValue& value, const TeamValue& lo = {}, const TeamValue& hi = {});
 
 /// Number text short enough for a tick label.
 std::string tick_label(double v);

@@ -151,6 +151,12 @@ Key with_targets_only(Key k) {
   return k;
 }
 
+Key clustered_only(Key k) {
+  k.applies = [](const Scenario& s) { return s.clusters.enabled(); };
+  k.applies_doc = "applies with clusters.size > 0 only";
+  return k;
+}
+
 Key spawned_only(Key k) {
   k.applies = [](const Scenario& s) { return s.team.positions_W.empty(); };
   k.applies_doc = "applies to a spawned team only, not with team.positions";
@@ -288,6 +294,18 @@ Key heading_point_key() {
   return k;
 }
 
+Key cluster_radius_key() {
+  Key k = derived(number("clusters.radius", kFinitePositive, "m", "sensing.range / 2",
+                         "ρ: the formation's circle around the virtual agent, and the radius of its cell (thesis R_s/2, eq. 4.23)",
+                         [](Scenario& s) -> auto& { return s.clusters.radius_m; }),
+                  [](Scenario& s) {
+                    if (std::isfinite(s.coverage.range_m)) s.clusters.radius_m = s.coverage.range_m / 2.0;
+                  });
+  k.required = [](const Scenario& s) { return s.clusters.enabled() && !std::isfinite(s.coverage.range_m); };
+  k.required_doc = "needed with an unlimited sensing.range";
+  return k;
+}
+
 std::vector<Key> make_keys() {
   constexpr std::int64_t kMaxAgents = 10'000'000;
   constexpr std::int64_t kMaxSeed = std::numeric_limits<std::int64_t>::max();
@@ -367,6 +385,21 @@ std::vector<Key> make_keys() {
              [](Scenario& s) -> auto& { return s.safety.min_separation_m; }),
       number("safety.gamma", kFinitePositive, "1/s", "5", "γ of the barrier condition ḣ >= −γ h (eq. 4.13)",
              [](Scenario& s) -> auto& { return s.safety.gamma_per_s; }),
+      integer<std::int32_t>("clusters.size", 0, kMaxAgents, "0",
+                            "n drones per cluster (drone i in cluster ⌊i/n⌋); each cluster's virtual agent covers and its "
+                            "drones hold a regular n-gon around it (thesis 4.2.4); 0: no clusters",
+                            [](Scenario& s) -> auto& { return s.clusters.cluster_size; }),
+      clustered_only(cluster_radius_key()),
+      clustered_only(derived(number("clusters.link_range", kPositive, "m", "radio.range",
+                                    "R_c: cluster mates never farther apart than this, less a margin for fix noise, beacon age and speed (h₂)",
+                                    [](Scenario& s) -> auto& { return s.clusters.link_range_m; }),
+                             [](Scenario& s) { s.clusters.link_range_m = s.radio.range_m; })),
+      clustered_only(number("clusters.kappa", kFinitePositive, "1/s", "0.1", "κ of the formation's condition ν̇ <= −κ ν + ε (eq. 4.20)",
+                            [](Scenario& s) -> auto& { return s.clusters.kappa_per_s; })),
+      clustered_only(number("clusters.slack_weight", kFinitePositive, "", "1",
+                            "w of ½ w ε² in the filter's cost: how dearly the formation yields to safety (eq. 4.21)",
+                            [](Scenario& s) -> auto& { return s.clusters.slack_weight; })),
+      clustered_only(cluster_paths_key()),
       number("noise.position", kNonNegative, "m", "0",
              "std of each horizontal axis of a drone's own position estimate (thesis: 1)",
              [](Scenario& s) -> auto& { return s.noise.position_m; }),
@@ -501,6 +534,12 @@ std::vector<Rule> make_rules() {
              if (std::abs(steps - std::round(steps)) <= 1e-9 * std::max(1.0, steps)) return std::nullopt;
              return format_number(s.duration_s) + " s is not a whole number of time steps of " + format_number(s.time_step_s) +
                     " s (" + format_number(steps) + ")";
+           }},
+      Rule{"clusters.link_range", "clusters.size", "cluster mates may be farther apart than the safety distance",
+           [](const Scenario& s) -> std::optional<std::string> {
+             if (!s.clusters.enabled() || !s.safety.enabled || s.clusters.link_range_m > s.safety.min_separation_m) return std::nullopt;
+             return format_number(s.clusters.link_range_m) + " m is not above safety.min_separation (" +
+                    format_number(s.safety.min_separation_m) + " m): no distance keeps a cluster both linked and safe";
            }},
       Rule{"team.positions", "team.count", "explicit start positions lie in the domain and are distinct",
            [](const Scenario& s) -> std::optional<std::string> { return positions_problem(s.coverage.domain, s.team.positions_W); }},

@@ -89,6 +89,8 @@ Path read_path(const YamlReader& in, const YAML::Node& n, const std::string& key
     p.center_W = in.point(c["center"], key + ".circle.center");
     p.radius_m = in.finite_positive(c["radius"], key + ".circle.radius");
     p.speed_m_s = speed();
+    if (n["clockwise"] && (!n["clockwise"].IsScalar() || !YAML::convert<bool>::decode(n["clockwise"], p.clockwise)))
+      in.fail(n["clockwise"], key + ".clockwise", "expected true or false, got " + YamlReader::shown(n["clockwise"]));
   } else {
     p.kind = Path::Kind::lissajous;
     const YAML::Node l = n["lissajous"];
@@ -108,6 +110,7 @@ Path read_path(const YamlReader& in, const YAML::Node& n, const std::string& key
   if (n["speed"] && p.kind != Path::Kind::waypoints && p.kind != Path::Kind::line && p.kind != Path::Kind::circle)
     in.fail(n["speed"], key + ".speed", "applies to waypoints, line and circle only");
   if (n["loop"] && p.kind != Path::Kind::waypoints) in.fail(n["loop"], key + ".loop", "applies to waypoints only");
+  if (n["clockwise"] && p.kind != Path::Kind::circle) in.fail(n["clockwise"], key + ".clockwise", "applies to circle only");
   if (const YAML::Node jumps = n["jumps"]) {
     if (p.kind != Path::Kind::fixed) in.fail(jumps, key + ".jumps", "a target that jumps stands still between jumps: give it 'at'");
     if (!jumps.IsSequence()) in.fail(jumps, key + ".jumps", "expected a list of {t: s, to: [x, y]}");
@@ -126,7 +129,7 @@ Path read_path(const YamlReader& in, const YAML::Node& n, const std::string& key
 
 density::MovingTarget read_target(const YamlReader& in, const YAML::Node& n, const std::string& key) {
   if (!n.IsMap()) in.fail(n, key, "expected a mapping {at | waypoints | line | circle | lissajous, sigma, ...}");
-  in.only_keys(n, key, {"at", "waypoints", "line", "circle", "lissajous", "speed", "loop", "phase", "jumps", "sigma",
+  in.only_keys(n, key, {"at", "waypoints", "line", "circle", "lissajous", "speed", "loop", "clockwise", "phase", "jumps", "sigma",
                         "covariance", "weight", "appear", "disappear"});
   density::MovingTarget t;
   t.path = read_path(in, n, key);
@@ -147,9 +150,8 @@ density::MovingTarget read_target(const YamlReader& in, const YAML::Node& n, con
   return t;
 }
 
-void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
-  const Path& p = t.path;
-  out << YAML::Flow << YAML::BeginMap;
+// A path's keys, into a mapping already open.
+void emit_path(YAML::Emitter& out, const Path& p) {
   auto points = [&](const char* name) {
     out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const Vec2& q : p.points) emit_point(out, q);
@@ -176,6 +178,7 @@ void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
       emit_point(out, p.center_W);
       key_number("radius", p.radius_m);
       out << YAML::EndMap;
+      if (p.clockwise) out << YAML::Key << "clockwise" << YAML::Value << true;
       break;
     case Path::Kind::lissajous:
       out << YAML::Key << "lissajous" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
@@ -200,6 +203,15 @@ void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
     }
     out << YAML::EndSeq;
   }
+}
+
+void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
+  out << YAML::Flow << YAML::BeginMap;
+  emit_path(out, t.path);
+  auto key_number = [&](const char* name, double v) {
+    out << YAML::Key << name << YAML::Value;
+    emit_number(out, v);
+  };
   auto schedule = [&](const char* name, const density::Schedule& sch) {
     out << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const auto& [time, value] : sch.knots) emit_point(out, Vec2(time, value));
@@ -317,6 +329,34 @@ Key events_key() {
     out << YAML::EndSeq;
   };
   k.omitted = [](const Scenario& s) { return s.events.empty(); };
+  return k;
+}
+
+Key cluster_paths_key() {
+  Key k = described("clusters.paths", "list of {at | waypoints | line | circle | lissajous, speed, loop, clockwise, phase, jumps}",
+                    "m, s", "[]",
+                    "the virtual agent of cluster k follows paths[k] (τ = t, the syntax of density.targets' paths) instead of "
+                    "moving by Lloyd; clusters past the list move by Lloyd");
+  k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
+    if (!n.IsSequence()) in.fail(n, "clusters.paths", "expected a list, got " + YamlReader::shown(n));
+    s.clusters.paths.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string key = "clusters.paths[" + std::to_string(i) + "]";
+      if (!n[i].IsMap()) in.fail(n[i], key, "expected a mapping {at | waypoints | line | circle | lissajous, ...}");
+      in.only_keys(n[i], key, {"at", "waypoints", "line", "circle", "lissajous", "speed", "loop", "clockwise", "phase", "jumps"});
+      s.clusters.paths.push_back(read_path(in, n[i], key));
+    }
+  };
+  k.write = [](YAML::Emitter& out, const Scenario& s) {
+    out << YAML::BeginSeq;
+    for (const Path& p : s.clusters.paths) {
+      out << YAML::Flow << YAML::BeginMap;
+      emit_path(out, p);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  };
+  k.omitted = [](const Scenario& s) { return s.clusters.paths.empty(); };
   return k;
 }
 

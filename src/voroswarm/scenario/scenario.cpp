@@ -113,6 +113,7 @@ agent::AgentConfig agent_config(const Scenario& s) {
   a.mission = agent::MissionPlan::for_duration(s.duration_s, s.vehicle.altitude_m, s.vehicle.climb_rate_m_s, s.vehicle.takeoff);
   a.heading = s.vehicle.heading;
   a.safety = s.safety;
+  a.formation = s.clusters;
   a.control_period_s = 1.0 / s.controller.rate_hz;
   return a;
 }
@@ -133,6 +134,15 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
     out.push_back("safety.enabled with team.spawn.min_separation = " + format_number(s.team.spawn_min_separation_m) +
                   " m below safety.min_separation = " + format_number(s.safety.min_separation_m) +
                   " m: drones may start closer than the filter keeps them, and it can only push them apart from there");
+  const agent::FormationConfig& c = s.clusters;
+  if (c.enabled() && s.team.positions_W.empty() && 2.0 * s.team.spawn_radius_m >= c.link_range_m)
+    out.push_back("clusters.size = " + std::to_string(c.cluster_size) + " with team.spawn.radius = " + format_number(s.team.spawn_radius_m) +
+                  " m: mates may start farther apart than clusters.link_range = " + format_number(c.link_range_m) +
+                  " m, outside the set their filter keeps them in; spawn within a radius below half of it, or give team.positions");
+  if (const std::int32_t rest = c.enabled() ? s.team.count % c.cluster_size : 0; rest != 0)
+    out.push_back("team.count = " + std::to_string(s.team.count) + " is no multiple of clusters.size = " + std::to_string(c.cluster_size) +
+                  ": the last cluster has " + std::to_string(rest) + (rest == 1 ? " drone, holding its slot" : " drones, holding their slots") +
+                  " of the " + std::to_string(c.cluster_size) + "-gon");
   return out;
 }
 

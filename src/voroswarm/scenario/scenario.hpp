@@ -7,7 +7,8 @@
 //   seed, duration, time_step, log_rate, metrics_rate, name, description,
 //   team: {count, positions, spawn: {center, radius, min_separation}},
 //   controller: {law, gain, smoothness, max_speed, rate}, radio: {range, rate, latency, loss, timeout},
-//   noise: {position}, vehicle: {model, altitude, takeoff, ..., quadrotor parameters}, wind
+//   noise: {position}, vehicle: {model, altitude, takeoff, ..., quadrotor parameters}, wind,
+//   safety, obstacles, clusters: {size, radius, link_range, kappa, slack_weight, paths}, events
 // Errors name the file, line, key and what was expected (ScenarioError); a value set with
 // `--set key=value` is blamed on that override instead.
 #include <cstdint>
@@ -167,6 +168,7 @@ struct Scenario {
   WindConfig wind;
   UplinkConfig uplink;
   agent::SafetyConfig safety;  ///< the safety filter every drone runs (thesis 4.2.4.1)
+  agent::FormationConfig clusters;  ///< clustered formations and their virtual agents (thesis 4.2.4–4.2.5)
   std::vector<agent::Obstacle> obstacles;  ///< discs in the world, seen by drones within sensing range
   std::vector<TeamEvent> events;  ///< in time order; joined drones get ids team.count, team.count + 1, ...
   /// Where each key given in text was given ("file:line", or "--set key=value"), so that what is
@@ -209,7 +211,8 @@ std::string scenario_reference_markdown();
 /// What is allowed but probably not meant, one sentence each, naming the keys: a
 /// single-integrator team whose Lloyd step k·T (gain × control period) is 2 or more, where each
 /// step overshoots the centroid by at least as much as it closes and the team diverges unless a
-/// speed cap holds it; and a safety filter over a team spawned closer than its safety distance.
+/// speed cap holds it; a safety filter over a team spawned closer than its safety distance; and
+/// clusters whose mates may spawn beyond their link range, or a team that does not fill them.
 std::vector<std::string> scenario_warnings(const Scenario& scenario);
 
 /// What every drone of the scenario is given before take-off: the domain, the range, the law,

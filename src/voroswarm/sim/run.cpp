@@ -185,6 +185,68 @@ class MetricsRecorder {
   double clearance_m_ = std::numeric_limits<double>::infinity(), clearance_t_s_ = 0.0;
 };
 
+// Clusters, as the observer sees them: each mate pair's true distance against the formation's.
+class FormationRecorder {
+ public:
+  double longest_m() const { return longest_m_; }
+  double longest_t_s() const { return longest_t_s_; }
+  double error_m() const { return error_m_; }
+
+  void sample(const Simulation& sim) {
+    const agent::FormationConfig& f = sim.scenario().clusters;
+    if (!f.enabled()) return;
+    members_.clear();
+    for (std::size_t i = 0; i < sim.size(); ++i)
+      if (sim.in_mission()[i]) members_.emplace_back(f.cluster_of(sim.agent(i).id()), i);
+    std::sort(members_.begin(), members_.end());
+    double squares = 0.0;
+    std::size_t pairs = 0;
+    for (std::size_t a = 0; a < members_.size(); ++a)
+      for (std::size_t b = a + 1; b < members_.size() && members_[b].first == members_[a].first; ++b) {
+        const std::size_t i = members_[a].second, j = members_[b].second;
+        const double d = (sim.true_positions_W()[i] - sim.true_positions_W()[j]).norm();
+        if (d > longest_m_) longest_m_ = d, longest_t_s_ = sim.time_s();
+        const double e = d - f.desired_distance_m(f.slot_of(sim.agent(i).id()), f.slot_of(sim.agent(j).id()));
+        squares += e * e, ++pairs;
+      }
+    error_m_ = pairs > 0 ? std::sqrt(squares / static_cast<double>(pairs)) : 0.0;
+  }
+
+ private:
+  std::vector<std::pair<std::int32_t, std::size_t>> members_;  // (cluster, agent index)
+  double longest_m_ = 0.0, longest_t_s_ = 0.0, error_m_ = 0.0;
+};
+
+std::vector<SafetySample> safety_samples(const Simulation& sim) {
+  std::vector<SafetySample> out(sim.size());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const agent::Agent& a = sim.agent(i);
+    if (!sim.in_mission()[i] || a.set_point().phase != agent::MissionPhase::coverage) {
+      out[i] = SafetySample{nan, nan, nan};
+      continue;
+    }
+    const agent::SafetyOutcome& o = a.safety();
+    out[i] = SafetySample{std::isfinite(o.min_barrier) ? static_cast<float>(o.min_barrier) : nan, static_cast<float>(o.formation_nu_m2),
+                          static_cast<float>(o.slack)};
+  }
+  return out;
+}
+
+// Each cluster's virtual agent as the freshest news among its members in the mission has it.
+std::vector<Vec2> virtual_agents(const Simulation& sim) {
+  const agent::FormationConfig& f = sim.scenario().clusters;
+  std::vector<Vec2> psi;
+  std::vector<double> stamp;
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const auto k = static_cast<std::size_t>(f.cluster_of(sim.agent(i).id()));
+    if (psi.size() <= k) psi.resize(k + 1, Vec2::Constant(std::numeric_limits<double>::quiet_NaN())), stamp.resize(k + 1, agent::kNoPsiNews);
+    const agent::ClusterView& c = sim.agent(i).cluster();
+    if (sim.in_mission()[i] && c.psi_W && c.psi_stamp_s > stamp[k]) psi[k] = *c.psi_W, stamp[k] = c.psi_stamp_s;
+  }
+  return psi;
+}
+
 // Each drone's commanded horizontal velocity at its last control tick, for CommandStats.
 class CommandRecorder {
  public:
@@ -256,6 +318,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const scenario::Scenario& scenario = sim.scenario();
   MetricsRecorder recorder(scenario);
+  FormationRecorder formation_recorder;
   CommandRecorder command_recorder;
   // The pool lives for this run; the simulation forgets it on the way out, however that is.
   std::optional<parallel::ThreadPool> pool;
@@ -270,6 +333,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.initial_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   const bool keep_tracks = sim.size() <= options.track_limit;
   const bool keep_flight = keep_tracks && scenario.vehicle.model == scenario::VehicleModel::quadrotor;
+  const bool keep_safety = keep_tracks && (scenario.safety.enabled || scenario.clusters.enabled());
   if (options.trajectories_csv)
     *options.trajectories_csv << (scenario.vehicle.model == scenario::VehicleModel::quadrotor
                                       ? "t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,f1,f2,f3,f4\n"
@@ -281,7 +345,10 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   while (true) {
     const std::int64_t k = sim.step_index();
     const bool last = sim.finished();
-    if (Simulation::on_tick(k, sim.metrics_period()) || last) result.metrics.push_back(recorder.sample(sim, threads));
+    if (Simulation::on_tick(k, sim.metrics_period()) || last) {
+      result.metrics.push_back(recorder.sample(sim, threads));
+      formation_recorder.sample(sim);
+    }
     if (Simulation::on_tick(k, sim.log_period()) || last) {
       if (options.trajectories_csv) write_trajectory_rows(*options.trajectories_csv, sim, threads, pieces);
       if (keep_tracks) {
@@ -292,6 +359,16 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
         result.commands_W.push_back(commanded_velocities(sim));
       }
       if (keep_flight) result.flight_t_s.push_back(sim.time_s()), result.flight.push_back(flight_states(sim));
+      if (keep_safety) result.safety_t_s.push_back(sim.time_s()), result.safety.push_back(safety_samples(sim));
+      if (keep_tracks && scenario.clusters.enabled()) {
+        const std::vector<Vec2> psi = virtual_agents(sim);
+        const std::size_t samples = result.command_t_s.size();  // this one included
+        result.virtual_tracks_W.resize(std::max(result.virtual_tracks_W.size(), psi.size()));
+        for (std::size_t c = 0; c < psi.size(); ++c) {  // a cluster that joined late: NaN before
+          result.virtual_tracks_W[c].resize(samples - 1, Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+          result.virtual_tracks_W[c].push_back(psi[c]);
+        }
+      }
     }
     if (last) break;
     if (sim.crashes().size() == sim.size()) break;  // nobody left to fly
@@ -325,6 +402,9 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.closest_approach_t_s = recorder.closest_t_s();
   result.obstacle_clearance_m = recorder.clearance_m();
   result.obstacle_clearance_t_s = recorder.clearance_t_s();
+  result.longest_link_m = formation_recorder.longest_m();
+  result.longest_link_t_s = formation_recorder.longest_t_s();
+  result.formation_error_m = formation_recorder.error_m();
   result.updates_sent = sim.uplink_sent();
   result.updates_delivered = sim.uplink_delivered();
   result.commands = command_recorder.stats(static_cast<double>(sim.control_period()) * scenario.time_step_s);

@@ -43,6 +43,14 @@ struct FlightState {
   float min_thrust_N = 0.0f, max_thrust_N = 0.0f;  ///< the least and the most loaded rotor [N]
 };
 
+/// One drone's safety filter at one instant, for the safety figure (thesis fig. 4.15); NaN for a
+/// drone out of the mission or not covering.
+struct SafetySample {
+  float barrier = 0.0f;  ///< the least h / D² over its barrier constraints (< 0: inside a margin)
+  float nu_m2 = 0.0f;    ///< the largest formation CLF ν over its mates [m²]
+  float slack = 0.0f;    ///< ε, how far the formation condition was relaxed
+};
+
 struct RunOptions {
   /// t,id,x,y,z,vx,vy,vz rows at the log rate, if set; a quadrotor adds its attitude
   /// quaternion qw,qx,qy,qz (body FLU to world ENU) and rotor thrusts f1..f4 [N].
@@ -94,6 +102,18 @@ struct RunResult {
   double obstacle_clearance_m = std::numeric_limits<double>::infinity();
   double obstacle_clearance_t_s = 0.0;
   CommandStats commands;
+  /// With clusters: the longest true distance between two mates in the mission over the samples,
+  /// and when [m, s] (0 with no pair); the formation error at the last sample, the RMS over mate
+  /// pairs of |p_a − p_b| − D_ab [m].
+  double longest_link_m = 0.0, longest_link_t_s = 0.0;
+  double formation_error_m = 0.0;
+  /// For teams small enough to keep tracks, with the safety filter or clusters, at the log rate:
+  /// the sample times [s] and each drone's SafetySample.
+  std::vector<double> safety_t_s;
+  std::vector<std::vector<SafetySample>> safety;
+  /// With clusters, for small teams, at the log rate: each cluster's virtual agent as the freshest
+  /// news among its members in the mission has it (NaN: none) [m].
+  std::vector<std::vector<Vec2>> virtual_tracks_W;
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
 };
 

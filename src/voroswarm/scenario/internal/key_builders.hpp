@@ -32,9 +32,10 @@ inline Key described(std::string path, std::string value, std::string unit, std:
   return k;
 }
 
-/// density.targets, events, obstacles and uplink.position: lists and optional points with their
-/// own readers and writers.
+/// density.targets, events, obstacles, clusters.paths and uplink.position: lists and optional
+/// points with their own readers and writers.
 Key targets_key();
+Key cluster_paths_key();
 Key events_key();
 Key obstacles_key();
 Key uplink_position_key();

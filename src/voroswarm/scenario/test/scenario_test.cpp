@@ -289,6 +289,19 @@ TEST(SimulationScenario, WarnsOfALloydStepThatCannotConverge) {
                   .empty());
 }
 
+// Clusters: mates spawned up to 2 × spawn radius apart may start beyond the link range; a team
+// that is no multiple of the cluster size leaves the last cluster short.
+TEST(SimulationScenario, WarnsOfClustersThatStartOutsideTheirLinksOrShort) {
+  const std::string base = "domain: {square: 50}\nsensing: {range: 10}\nteam: {count: 6, spawn: {radius: 4}}\nclusters: {size: 3, link_range: 10}\n";
+  EXPECT_TRUE(scenario_warnings(parse_scenario(base, "s.yaml")).empty());
+  const std::vector<std::string> wide = scenario_warnings(parse_scenario(base, "s.yaml", std::vector<std::string>{"team.spawn.radius=5"}));
+  ASSERT_EQ(wide.size(), 1u);
+  EXPECT_NE(wide[0].find("clusters.link_range = 10 m"), std::string::npos) << wide[0];
+  const std::vector<std::string> short_one = scenario_warnings(parse_scenario(base, "s.yaml", std::vector<std::string>{"team.count=7"}));
+  ASSERT_EQ(short_one.size(), 1u);
+  EXPECT_NE(short_one[0].find("the last cluster has 1 drone, holding its slot"), std::string::npos) << short_one[0];
+}
+
 // What a file or an override gives but cannot mean: each an error at its line (or override).
 TEST(SimulationScenario, InputThatWouldBeIgnoredOrGuessedIsRefusedWhereItIs) {
   const std::string q = "domain: {square: 50}\n";
@@ -309,6 +322,14 @@ TEST(SimulationScenario, InputThatWouldBeIgnoredOrGuessedIsRefusedWhereItIs) {
       {",\n" + q, "s.yaml:1: unexpected ',' outside a [ ] or { } collection"},
       {q + "...\n,\n", "s.yaml:3: unexpected ',' outside a [ ] or { } collection"},
       {q + "duration: 5.005\n", "s.yaml:2: duration: 5.005 s is not a whole number of time steps of 0.01 s (500.5)"},
+      {q + "clusters: {kappa: 0.2}\n", "s.yaml:2: clusters.kappa: applies with clusters.size > 0 only"},
+      {q + "clusters: {size: 3}\n", "s.yaml:2: clusters.radius: missing (needed with an unlimited sensing.range)"},
+      {q + "sensing: {range: 10}\nclusters: {size: 3, link_range: 1.5}\nsafety: {enabled: true}\n",
+       "s.yaml:3: clusters.link_range: 1.5 m is not above safety.min_separation (2 m): no distance keeps a cluster both linked and safe"},
+      {q + "sensing: {range: 10}\nclusters: {size: 3, paths: [{circle: {center: [1, 1], radius: 1}, speed: 1, clockwise: 1}]}\n",
+       "s.yaml:3: clusters.paths[0].clockwise: expected true or false, got '1'"},
+      {q + "sensing: {range: 10}\nclusters: {size: 3, paths: [{line: [[1, 1], [2, 2]], speed: 1, clockwise: true}]}\n",
+       "s.yaml:3: clusters.paths[0].clockwise: applies to circle only"},
   };
   for (const auto& [yaml, message] : cases) EXPECT_EQ(scenario_error(yaml), message) << yaml;
   EXPECT_EQ(scenario_error(q, {"foo.bar=1"}).substr(0, 32), "--set foo.bar=1: foo: unknown ke");
@@ -333,17 +354,19 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
   text << file.rdbuf();
   EXPECT_EQ(text.str(), scenario_reference_markdown()) << "regenerate it: build/release/apps/voroswarm keys > docs/scenario.md";
   // A spawned quadrotor team facing a point, with a spawn centre, a name, a target, an event and
-  // a ground station, writes every key there is but team.positions, which excludes team.spawn.
+  // a ground station, obstacles and clusters, writes every key there is but team.positions, which
+  // excludes team.spawn.
   const Scenario s = parse_scenario(std::string(kFullScenario) + "description: d\n", "s.yaml", std::vector<std::string>{
       "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}", "team={count: 2, spawn: {center: [25, 25]}}",
-      "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2}]", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]", "obstacles=[{center: [9, 9], radius: 1}]"});
+      "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2}]", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]", "obstacles=[{center: [9, 9], radius: 1}]",
+      "clusters={size: 3, radius: 4, paths: [{circle: {center: [5, 5], radius: 2}, speed: 1, clockwise: true}]}"});
   std::vector<std::string> paths;
   leaf_paths(YAML::Load(to_yaml(s)), "", paths);
   std::size_t rows = 0;  // the reference's table rows, one per key
   for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
   EXPECT_EQ(paths.size() + 1, rows);
   EXPECT_EQ(std::count(paths.begin(), paths.end(), "team.positions"), 0);
-  EXPECT_EQ(rows, 72u);  // 10 at the top level, 62 in the sections (counted by hand in docs/scenario.md)
+  EXPECT_EQ(rows, 78u);  // 10 at the top level, 68 in the sections (counted by hand in docs/scenario.md)
   for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
     const std::string key = path == "domain.polygon" ? "domain" : path;
     EXPECT_NE(text.str().find("| `" + key + "` |"), std::string::npos) << key << " is not in docs/scenario.md";
