@@ -141,9 +141,22 @@ void Agent::advance_virtual_agent(double now_s) {
 Vec2 Agent::filter(const Vec2& velocity_W, double now_s, const FormationTerms& formation) {
   if (!config_.safety.enabled && formation.mates.empty()) return velocity_W;
   const double cap = std::min(config_.max_speed_m_s, config_.law.max_speed);
-  const Vec2 safe = safety_.filter(config_.safety, velocity_W, view_, obstacles_, now_s, cap, config_.control_period_s,
-                                   config_.position_sigma_m, formation).velocity_W;
-  return coverage::saturate(safe, config_.law.max_speed);
+  auto filtered = [&](const Vec2& nominal_W) {
+    return safety_.filter(config_.safety, nominal_W, view_, obstacles_, now_s, cap, config_.control_period_s, config_.position_sigma_m,
+                          formation);
+  };
+  safety_outcome_ = filtered(velocity_W);
+  // Held up: the barriers cancel nearly all of a command that is not small, the symmetric
+  // deadlock of barrier filters (two drones head-on, a drone square against an obstacle). The
+  // command turned 45° clockwise is tried too and kept if it gets further: every drone turns the
+  // same way, so two that meet head-on pass each other on the right.
+  const double speed = velocity_W.norm();
+  if (safety_outcome_.velocity_W.norm() < kHeldUp * speed && speed > kHeldUp * config_.law.max_speed) {
+    const double c = std::sqrt(0.5);
+    const SafetyOutcome& turned = filtered(Vec2(c * velocity_W.x() + c * velocity_W.y(), -c * velocity_W.x() + c * velocity_W.y()));
+    if (turned.velocity_W.norm() > safety_outcome_.velocity_W.norm()) safety_outcome_ = turned;
+  }
+  return coverage::saturate(safety_outcome_.velocity_W, config_.law.max_speed);
 }
 
 Beacon Agent::beacon(double now_s) const {

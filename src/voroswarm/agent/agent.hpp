@@ -126,7 +126,7 @@ class Agent {
   const coverage::CoverageCommand& coverage_command() const { return command_; }
   const SetPoint& set_point() const { return set_point_; }
   /// What the safety filter did at the last tick.
-  const SafetyOutcome& safety() const { return safety_.last(); }
+  const SafetyOutcome& safety() const { return safety_outcome_; }
   /// In a cluster: what the drone knew of it at the last tick (its virtual agent, its mates).
   const ClusterView& cluster() const { return cluster_; }
 
@@ -150,6 +150,10 @@ class Agent {
   geometry::CellWorkspace workspace_;
   geometry::Cell cell_;
   SafetyFilter safety_;
+  SafetyOutcome safety_outcome_;      // the filter's answer the command took
+  /// The filter is holding a drone up when it passes less than this fraction of a command of
+  /// more than this fraction of the speed cap.
+  static constexpr double kHeldUp = 0.1;
   ClusterView cluster_;
   coverage::LocalView virtual_view_;  // the leader's: ψ_k among the other clusters' ψ_j
   std::vector<Obstacle> obstacles_;

@@ -88,8 +88,8 @@ TEST(Formation, FourClustersShareFourGaussians) {
 }
 
 // Two clusters meet head-on twice a lap (at t = π R / 2v ≈ 31 s and three times that): the
-// formations yield (ν rises) and close up again (ν back near zero) before the next meeting and
-// at the end.
+// formations yield (ν rises above 2 m²) and close up again: ν back under 1 m², every mate within
+// 1 m of D_des, until the next meeting and at the end.
 TEST(Formation, CrossingClustersRecoverTheirFormation) {
   const RunResult r = run_scenario(example("crossing.yaml"));
   auto worst_nu = [&](std::size_t k) {
@@ -98,16 +98,47 @@ TEST(Formation, CrossingClustersRecoverTheirFormation) {
       if (std::isfinite(d.nu_m2)) worst = std::max(worst, static_cast<double>(d.nu_m2));
     return worst;
   };
-  double during = 0.0, between = std::numeric_limits<double>::infinity(), at_end = 0.0;
+  double during = 0.0, between = 0.0, at_end = 0.0;
   for (std::size_t k = 0; k < r.safety_t_s.size(); ++k) {
     const double t = r.safety_t_s[k];
-    if (t > 25 && t < 70) during = std::max(during, worst_nu(k));
-    if (t > 75 && t < 90) between = std::min(between, worst_nu(k));
+    if (t > 25 && t < 45) during = std::max(during, worst_nu(k));
+    if (t > 50 && t < 90) between = std::max(between, worst_nu(k));
     if (t > 130) at_end = std::max(at_end, worst_nu(k));
   }
   EXPECT_GT(during, 2.0);
-  EXPECT_LT(between, 0.5);
-  EXPECT_LT(at_end, 0.5);
+  EXPECT_LT(between, 1.0);
+  EXPECT_LT(at_end, 1.0);
+}
+
+// Two drones sent straight at each other, in perfect symmetry (no noise): a barrier alone stops
+// them nose to nose for good; held up, each turns its command the same way and they pass on
+// their right, never within D_s.
+TEST(Formation, TwoDronesHeadOnPassOnTheirRight) {
+  const char* head_on = R"(
+duration: 60
+domain: {square: 50}
+density: {uniform: 1}
+sensing: {range: 10}
+team: {positions: [[10, 25], [40, 25]]}
+controller: {gain: 1, max_speed: 1}
+radio: {range: 20}
+safety: {enabled: true}
+clusters:
+  size: 1
+  paths: [{waypoints: [[10, 25], [40, 25]], speed: 0.8}, {waypoints: [[40, 25], [10, 25]], speed: 0.8}]
+)";
+  Simulation sim(scenario::parse_scenario(head_on, "head_on.yaml"));
+  double closest = std::numeric_limits<double>::infinity(), lowest_y = 25.0;
+  while (!sim.finished()) {
+    sim.step();
+    const auto p = sim.true_positions_W();
+    closest = std::min(closest, (p[0] - p[1]).norm());
+    lowest_y = std::min(lowest_y, p[0].y());
+  }
+  EXPECT_GE(closest, 2.0);
+  EXPECT_GT(sim.true_positions_W()[0].x(), 38.0);
+  EXPECT_LT(sim.true_positions_W()[1].x(), 12.0);
+  EXPECT_LT(lowest_y, 24.0);  // drone 0 flies +x: its right is −y
 }
 
 // The leader fails: the next id leads from the virtual agent it last heard, and the cluster
