@@ -14,6 +14,8 @@ void SafetyConfig::validate() const {
     throw std::invalid_argument("min_separation: expected a finite number > 0, got " + format_number(min_separation_m));
   if (!(gamma_per_s > 0.0 && std::isfinite(gamma_per_s)))
     throw std::invalid_argument("gamma: expected a finite number > 0, got " + format_number(gamma_per_s));
+  if (!(response_time_s >= 0.0 && std::isfinite(response_time_s)))
+    throw std::invalid_argument("response_time: expected a finite number >= 0, got " + format_number(response_time_s));
 }
 
 // One solver per shape: (u_x, u_y) for the plain filter, (u_x, u_y, ε) with formation terms.
@@ -53,6 +55,7 @@ const SafetyOutcome& SafetyFilter::filter(const SafetyConfig& config, const Vec2
   if (static_cast<std::size_t>(w.b.size()) < most) w.b.resize(w.N.cols());
   const double cap = std::isfinite(speed_cap_m_s) ? speed_cap_m_s : 0.0;  // uncapped: no motion margin known
   const double gamma = config.gamma_per_s;
+  const double period = control_period_s, response = config.response_time_s;  // T, t_r
   Eigen::Index column = 0;
   auto constraint = [&](const Vec2& normal, double slack_coefficient, double bound) {  // nᵀu + c ε >= bound
     w.N(0, column) = normal.x(), w.N(1, column) = normal.y(), w.N(2, column) = slack_coefficient;
@@ -66,14 +69,15 @@ const SafetyOutcome& SafetyFilter::filter(const SafetyConfig& config, const Vec2
   auto age_of = [&](std::size_t j) { return std::max(0.0, now_s - view.neighbour_stamps_s[j]); };
   if (config.enabled) {
     for (std::size_t j = 0; j < view.neighbours.size(); ++j)
-      keep_away(view.neighbours[j].p_W - view.p_W, config.min_separation_m + 6.0 * position_sigma_m + cap * (age_of(j) + control_period_s));
+      keep_away(view.neighbours[j].p_W - view.p_W, config.min_separation_m + 6.0 * position_sigma_m + cap * (age_of(j) + period + 2.0 * response));
     for (const Obstacle& o : obstacles)
-      keep_away(o.center_W - view.p_W, config.min_separation_m + o.radius_m + 3.0 * position_sigma_m + cap * control_period_s);
+      keep_away(o.center_W - view.p_W, config.min_separation_m + o.radius_m + 3.0 * position_sigma_m + cap * (period + response));
   }
   for (const MateTerm& mate : formation.mates) {
     const Vec2 d = view.neighbours[mate.neighbour].p_W - view.p_W;
     if (std::isfinite(formation.link_range_m)) {  // 2 dᵀu >= −γ (R_c'² − |d|²)
-      const double reach = std::max(0.0, formation.link_range_m - 6.0 * position_sigma_m - cap * (age_of(mate.neighbour) + control_period_s));
+      const double reach =
+          std::max(0.0, formation.link_range_m - 6.0 * position_sigma_m - cap * (age_of(mate.neighbour) + period + 2.0 * response));
       const double h = reach * reach - d.squaredNorm();
       constraint(2.0 * d, 0.0, -gamma * h);
       outcome_.min_barrier = std::min(outcome_.min_barrier, reach > 0.0 ? h / (reach * reach) : -1.0);

@@ -7,15 +7,16 @@
 // the last tick's active set.
 //
 // What the agent knows is stale and noisy, so each neighbour is kept D_j away, more than D_s:
-//   D_j = D_s + 2 · 3σ + v_max (a_j + T)
+//   D_j = D_s + 2 · 3σ + v_max (a_j + T + 2 t_r)
 // — each of the two position fixes off by up to 3σ per axis in the direction that matters; the
 // neighbour flying at the team's speed cap towards the agent for the age a_j of its beacon and the
-// control period T the command holds. An obstacle seen (a disc of radius R_o) is kept
-// D_s + R_o + 3σ + v_max T away (h₄ of eq. 4.12; only the agent's own fix is uncertain, and it
-// does not move). A command the constraints leave no room for (boxed in) is a hover: zero.
+// control period T the command holds; both flight stacks taking t_r (the response time) to
+// follow a new command. An obstacle seen (a disc of radius R_o) is kept
+// D_s + R_o + 3σ + v_max (T + t_r) away (h₄ of eq. 4.12; only the agent's own fix is uncertain,
+// and it does not move). A command the constraints leave no room for (boxed in) is a hover: zero.
 //
 // In a cluster (thesis 4.2.4) each mate j adds two terms. A hard one keeps it within the link
-// range R_c (h₂ = R_c'² − |d_j|², ḣ₂ ≈ 2 d_jᵀu, R_c' = R_c − 6σ − v_max (a_j + T)); a soft one
+// range R_c (h₂ = R_c'² − |d_j|², ḣ₂ ≈ 2 d_jᵀu, R_c' = R_c − 6σ − v_max (a_j + T + 2 t_r)); a soft one
 // draws it to the formation distance D_j by the CLF ν_j = (|d_j| − D_j)² (eq. 4.18):
 //   ν̇_j ≈ −2 (|d_j| − D_j) d̂_jᵀ u <= −κ ν_j + ε,   ε >= 0,   cost ½ |u − u*|² + ½ w ε²   (eq. 4.21),
 // one slack ε for all mates so that the safety terms, which have none, always win. (The thesis
@@ -55,6 +56,7 @@ struct SafetyConfig {
   bool enabled = false;             ///< the team-wide "never collide" switch
   double min_separation_m = 2.0;    ///< D_s: the true distance no two drones may come within [m]
   double gamma_per_s = 5.0;         ///< γ of α(h) = γ h (eq. 4.13) [1/s]
+  double response_time_s = 0.0;     ///< t_r: how long the flight stack takes to follow a new command [s]
 
   /// Throws std::invalid_argument naming the field of the first value out of range.
   void validate() const;

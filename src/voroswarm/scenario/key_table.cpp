@@ -385,6 +385,15 @@ std::vector<Key> make_keys() {
              [](Scenario& s) -> auto& { return s.safety.min_separation_m; }),
       number("safety.gamma", kFinitePositive, "1/s", "5", "γ of the barrier condition ḣ >= −γ h (eq. 4.13)",
              [](Scenario& s) -> auto& { return s.safety.gamma_per_s; }),
+      derived(number("safety.response_time", kNonNegative, "s",
+                     "0 (quadrotor: vehicle.reference_time_constant + vehicle.acceleration_time_constant)",
+                     "t_r: how long a drone's flight stack takes to follow a new command; the filter's margins grow by "
+                     "v_max t_r for each drone involved (docs/architecture.md)",
+                     [](Scenario& s) -> auto& { return s.safety.response_time_s; }),
+              [](Scenario& s) {
+                const vehicle::ReferenceLimits& l = s.vehicle.quadrotor.limits;
+                s.safety.response_time_s = s.vehicle.model == VehicleModel::quadrotor ? l.time_constant_s + l.acceleration_time_constant_s : 0.0;
+              }),
       integer<std::int32_t>("clusters.size", 0, kMaxAgents, "0",
                             "n drones per cluster (drone i in cluster ⌊i/n⌋); each cluster's virtual agent covers and its "
                             "drones hold a regular n-gon around it (thesis 4.2.4); 0: no clusters",

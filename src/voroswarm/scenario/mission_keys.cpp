@@ -243,11 +243,11 @@ void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
 Key targets_key() {
   Key k = described("density.targets",
                     "list of {at: [x, y] | waypoints: [[x, y], ...] | line: [[x, y], [x, y]] | circle: {center, radius} | "
-                    "lissajous: {center, amplitude, frequency}, speed, loop, phase, jumps: [{t, to}], sigma | covariance, weight, "
+                    "lissajous: {center, amplitude, frequency}, speed, loop, clockwise, phase, jumps: [{t, to}], sigma | covariance, weight, "
                     "appear, disappear}; sigma and weight may be schedules [[t, value], ...]",
                     "m, s", "[]",
                     "Gaussians that move (waypoints at speed, stopping at the last or looping; a line back and forth; a circle "
-                    "counter-clockwise; a Lissajous figure x = a_x sin(2π f_x τ + phase), y = a_y sin(2π f_y τ)), jump (at "
+                    "counter-clockwise, or clockwise; a Lissajous figure x = a_x sin(2π f_x τ + phase), y = a_y sin(2π f_y τ)), jump (at "
                     "absolute times, from 'at'), appear and disappear (present on [appear, disappear)); τ is the time since "
                     "the target appeared; a schedule [[t, value], ...] varies sigma or weight linearly between its knots (held "
                     "before the first and after the last); with none present φ is density.uniform alone");

@@ -139,6 +139,20 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
     out.push_back("clusters.size = " + std::to_string(c.cluster_size) + " with team.spawn.radius = " + format_number(s.team.spawn_radius_m) +
                   " m: mates may start farther apart than clusters.link_range = " + format_number(c.link_range_m) +
                   " m, outside the set their filter keeps them in; spawn within a radius below half of it, or give team.positions");
+  if (c.enabled() && c.cluster_size > 1 && std::isfinite(c.link_range_m)) {
+    // The filter's link margin for a beacon of typical age (one radio period and the latency).
+    const double cap = std::isfinite(vehicle_speed_cap(s)) ? vehicle_speed_cap(s) : 0.0;
+    const double age = 1.0 / s.radio.rate_hz + s.radio.latency_s;
+    const double reach = c.link_range_m - 6.0 * s.noise.position_m -
+                         cap * (age + 1.0 / s.controller.rate_hz + 2.0 * s.safety.response_time_s);
+    double widest = 0.0;
+    for (std::int32_t slot = 1; slot < c.cluster_size; ++slot) widest = std::max(widest, c.desired_distance_m(0, slot));
+    if (reach < widest)
+      out.push_back("clusters.link_range = " + format_number(c.link_range_m) + " m less the filter's margins (fix noise, beacon age, " +
+                    "control period and response time at the speed cap) leaves " + format_number(std::round(reach * 100.0) / 100.0) +
+                    " m, below the formation's widest distance " + format_number(std::round(widest * 100.0) / 100.0) +
+                    " m: the formation cannot close up; widen the link range, slow the team or shrink clusters.radius");
+  }
   if (const std::int32_t rest = c.enabled() ? s.team.count % c.cluster_size : 0; rest != 0)
     out.push_back("team.count = " + std::to_string(s.team.count) + " is no multiple of clusters.size = " + std::to_string(c.cluster_size) +
                   ": the last cluster has " + std::to_string(rest) + (rest == 1 ? " drone, holding its slot" : " drones, holding their slots") +

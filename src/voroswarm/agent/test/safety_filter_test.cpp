@@ -155,13 +155,15 @@ Eigen::Vector3d brute_force(const Eigen::Matrix3d& G, const Eigen::Vector3d& a, 
 
 // Three drones — a mate and a stranger around the agent — and a rock, on seeded random
 // configurations: the filter's command against the brute force over the constraints written out
-// here from the documented margins (D_s + 6σ + v_max (a + T), D_s + R_o + 3σ + v_max T,
-// R_c − 6σ − v_max (a + T)) and the CLF condition with its slack.
+// here from the documented margins (D_s + 6σ + v_max (a + T + 2 t_r), D_s + R_o + 3σ +
+// v_max (T + t_r), R_c − 6σ − v_max (a + T + 2 t_r)) and the CLF condition with its slack.
 TEST(SafetyFilter, ThreeDronesAndARockMatchTheBruteForce) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coord(-9.0, 9.0), speed(-3.0, 3.0);
   const double d_s = 2.0, gamma = 5.0, sigma = 0.05, cap = 3.0, period = 0.1, age = 0.1, link = 12.0, desired = 8.66;
-  const double kappa = 0.1, weight = 1.0;
+  const double kappa = 0.1, weight = 1.0, response = 0.2;
+  SafetyConfig config = on(d_s, gamma);
+  config.response_time_s = response;
   int compared = 0, boxed = 0, active = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const Vec2 mate(coord(rng), coord(rng)), stranger(coord(rng), coord(rng)), rock(coord(rng), coord(rng));
@@ -169,7 +171,7 @@ TEST(SafetyFilter, ThreeDronesAndARockMatchTheBruteForce) {
     const std::vector<Obstacle> rocks = {{rock, 1.0}};
     const std::vector<MateTerm> mates = {{0, desired}};
     SafetyFilter f;
-    const SafetyOutcome& out = f.filter(on(d_s, gamma), u_star, view_with({0, 0}, {mate, stranger}, -age), rocks, 0.0, cap, period,
+    const SafetyOutcome& out = f.filter(config, u_star, view_with({0, 0}, {mate, stranger}, -age), rocks, 0.0, cap, period,
                                         sigma, FormationTerms{mates, link, kappa, weight});
     std::vector<Eigen::Vector3d> n;
     std::vector<double> b;
@@ -177,10 +179,10 @@ TEST(SafetyFilter, ThreeDronesAndARockMatchTheBruteForce) {
       n.emplace_back(-2 * d.x(), -2 * d.y(), 0.0);
       b.push_back(-gamma * (d.squaredNorm() - margin * margin));
     };
-    away(mate, d_s + 6 * sigma + cap * (age + period));
-    away(stranger, d_s + 6 * sigma + cap * (age + period));
-    away(rock, d_s + 1.0 + 3 * sigma + cap * period);
-    const double reach = link - 6 * sigma - cap * (age + period);
+    away(mate, d_s + 6 * sigma + cap * (age + period + 2 * response));
+    away(stranger, d_s + 6 * sigma + cap * (age + period + 2 * response));
+    away(rock, d_s + 1.0 + 3 * sigma + cap * (period + response));
+    const double reach = link - 6 * sigma - cap * (age + period + 2 * response);
     n.emplace_back(2 * mate.x(), 2 * mate.y(), 0.0);
     b.push_back(-gamma * (reach * reach - mate.squaredNorm()));
     const double e = mate.norm() - desired;

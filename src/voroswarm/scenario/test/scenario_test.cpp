@@ -300,6 +300,11 @@ TEST(SimulationScenario, WarnsOfClustersThatStartOutsideTheirLinksOrShort) {
   const std::vector<std::string> short_one = scenario_warnings(parse_scenario(base, "s.yaml", std::vector<std::string>{"team.count=7"}));
   ASSERT_EQ(short_one.size(), 1u);
   EXPECT_NE(short_one[0].find("the last cluster has 1 drone, holding its slot"), std::string::npos) << short_one[0];
+  // Quadrotors at 1.5 m/s: 10 − 1.5 (0.1 + 0.1 + 2 · 0.45) = 8.35 m of link left, below 5√3 m.
+  const std::vector<std::string> tight = scenario_warnings(parse_scenario(
+      base, "s.yaml", std::vector<std::string>{"vehicle.model=quadrotor", "controller.max_speed=1.5", "team.spawn.radius=1"}));
+  ASSERT_EQ(tight.size(), 1u);
+  EXPECT_NE(tight[0].find("leaves 8.35 m, below the formation's widest distance 8.66"), std::string::npos) << tight[0];
 }
 
 // What a file or an override gives but cannot mean: each an error at its line (or override).
@@ -366,7 +371,7 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
   for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
   EXPECT_EQ(paths.size() + 1, rows);
   EXPECT_EQ(std::count(paths.begin(), paths.end(), "team.positions"), 0);
-  EXPECT_EQ(rows, 78u);  // 10 at the top level, 68 in the sections (counted by hand in docs/scenario.md)
+  EXPECT_EQ(rows, 79u);  // 10 at the top level, 69 in the sections (counted by hand in docs/scenario.md)
   for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
     const std::string key = path == "domain.polygon" ? "domain" : path;
     EXPECT_NE(text.str().find("| `" + key + "` |"), std::string::npos) << key << " is not in docs/scenario.md";

@@ -1,7 +1,7 @@
 // Clustered formations in whole runs (thesis 4.2.6): every example of examples/formations, over
-// seeds, with position noise and radio latency on, checked at every physics step against the
-// truth: no two drones closer than D_s, no drone closer than D_s to an obstacle's edge, no mates
-// farther apart than R_c.
+// seeds and flown by quadrotors, with position noise and radio latency on, checked at every
+// physics step against the truth: no two drones closer than D_s, no drone closer than D_s to an
+// obstacle's edge, no mates farther apart than R_c.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,7 +49,7 @@ Extremes extremes_over_every_step(const scenario::Scenario& s) {
 
 TEST(Formation, NoExampleEverBreaksTheSafetyDistanceOrALink) {
   for (const char* name : {"single_cluster.yaml", "four_gaussians.yaml", "single_gaussian.yaml", "crossing.yaml"})
-    for (const char* seed : {"seed=1", "seed=2", "seed=3"}) {
+    for (const char* seed : {"seed=1", "seed=2", "seed=3", "vehicle.model=quadrotor"}) {
       const scenario::Scenario s = example(name, {seed});
       ASSERT_GT(s.noise.position_m, 0.0) << name;
       ASSERT_GT(s.radio.latency_s, 0.0) << name;
