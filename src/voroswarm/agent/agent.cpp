@@ -150,8 +150,8 @@ Vec2 Agent::filter(const Vec2& velocity_W, double now_s, const FormationTerms& f
   // deadlock of barrier filters (two drones head-on, a drone square against an obstacle). The
   // command turned 45° clockwise is tried too and kept if it gets further: every drone turns the
   // same way, so two that meet head-on pass each other on the right.
-  const double speed = velocity_W.norm();
-  if (safety_outcome_.velocity_W.norm() < kHeldUp * speed && speed > kHeldUp * config_.law.max_speed) {
+  const double speed = velocity_W.norm(), small = std::isfinite(cap) ? kHeldUp * cap : 0.0;
+  if (safety_outcome_.velocity_W.norm() < kHeldUp * speed && speed > small) {
     const double c = std::sqrt(0.5);
     const SafetyOutcome& turned = filtered(Vec2(c * velocity_W.x() + c * velocity_W.y(), -c * velocity_W.x() + c * velocity_W.y()));
     if (turned.velocity_W.norm() > safety_outcome_.velocity_W.norm()) safety_outcome_ = turned;

@@ -152,7 +152,7 @@ class Agent {
   SafetyFilter safety_;
   SafetyOutcome safety_outcome_;      // the filter's answer the command took
   /// The filter is holding a drone up when it passes less than this fraction of a command of
-  /// more than this fraction of the speed cap.
+  /// more than this fraction of the speed cap (of any size, uncapped).
   static constexpr double kHeldUp = 0.1;
   ClusterView cluster_;
   coverage::LocalView virtual_view_;  // the leader's: ψ_k among the other clusters' ψ_j
