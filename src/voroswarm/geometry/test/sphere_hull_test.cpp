@@ -1,0 +1,141 @@
+// Spherical Voronoi cells against an independent construction: the Delaunay triangulation of
+// points on a sphere is their 3-D convex hull (CGAL's convex_hull_3), and the Voronoi vertices
+// are the outward normals of its facets. Each site's cell, clipped from bisectors alone, must have
+// exactly the circumcentres of the facets around the site as its vertices, and the cells must
+// cover the sphere (areas summing to 4π).
+#include <gtest/gtest.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+
+#include "voroswarm/geometry/sphere/spherical_cell.hpp"
+
+namespace voroswarm::geometry::sphere {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+// For each site, the distinct circumcentres of the hull facets around it.
+std::vector<std::vector<Vec3>> hull_voronoi_vertices(const std::vector<Vec3>& sites) {
+  std::vector<Point> points;
+  std::map<std::tuple<double, double, double>, std::size_t> index;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    points.emplace_back(sites[i].x(), sites[i].y(), sites[i].z());
+    index[{sites[i].x(), sites[i].y(), sites[i].z()}] = i;
+  }
+  Mesh hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  std::vector<std::vector<Vec3>> out(sites.size());
+  for (const Mesh::Face_index f : hull.faces()) {
+    std::vector<Vec3> corner;
+    std::vector<std::size_t> ids;
+    for (const Mesh::Vertex_index v : hull.vertices_around_face(hull.halfedge(f))) {
+      const Point& p = hull.point(v);
+      corner.emplace_back(p.x(), p.y(), p.z());
+      ids.push_back(index.at({p.x(), p.y(), p.z()}));
+    }
+    const Vec3 centre = (corner[1] - corner[0]).cross(corner[2] - corner[0]).normalized();  // outward: faces are ccw
+    for (const std::size_t i : ids) {
+      bool known = false;
+      for (const Vec3& c : out[i]) known = known || (c - centre).norm() < 1e-9;
+      if (!known) out[i].push_back(centre);
+    }
+  }
+  return out;
+}
+
+void expect_cells_match_the_hull(const std::vector<Vec3>& sites, const std::string& what) {
+  const std::vector<std::vector<Vec3>> expected = hull_voronoi_vertices(sites);
+  std::vector<Vec3> others, scratch;
+  SphericalCell cell;
+  double area = 0.0;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    others.clear();
+    for (std::size_t j = 0; j < sites.size(); ++j)
+      if (j != i) others.push_back(sites[j]);
+    voronoi_cell(sites[i], others, nullptr, cell, scratch);
+    area += cell.area();
+    // Every circumcentre is a vertex of the cell, and every vertex of the cell is a circumcentre
+    // or a point the clip put on an edge's middle (on the cell's boundary great circle).
+    for (const Vec3& c : expected[i]) {
+      double nearest = 10.0;
+      for (const Vec3& v : cell.polygon.vertices) nearest = std::min(nearest, (v - c).norm());
+      EXPECT_LT(nearest, 1e-9) << what << ": site " << i << " misses a Voronoi vertex";
+    }
+    for (const Vec3& v : cell.polygon.vertices) {  // a vertex is equidistant from the site and some other site, no closer one
+      const double own = (v - sites[i]).norm();
+      for (const Vec3& q : others) EXPECT_GE((v - q).norm(), own - 1e-9) << what << ": site " << i;
+    }
+  }
+  EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-10) << what;
+}
+
+std::vector<Vec3> random_sites(std::size_t n, std::uint64_t seed, bool one_hemisphere = false) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Vec3> out;
+  while (out.size() < n) {
+    Vec3 v(g(rng), g(rng), g(rng));
+    if (one_hemisphere) v.z() = std::abs(v.z());
+    if (v.norm() > 1e-3) out.push_back(v.normalized());
+  }
+  return out;
+}
+
+TEST(SphereHull, RandomSitesMatchTheConvexHull) {
+  for (const std::size_t n : {4u, 5u, 10u, 100u, 1000u}) expect_cells_match_the_hull(random_sites(n, n), "random " + std::to_string(n));
+  expect_cells_match_the_hull(random_sites(300, 7, true), "one hemisphere");
+}
+
+// Co-circular sites: four on each face circle of the cube, five around each icosahedron vertex.
+TEST(SphereHull, CubeAndIcosahedronVerticesMatchTheConvexHull) {
+  std::vector<Vec3> cube;
+  for (int x : {-1, 1})
+    for (int y : {-1, 1})
+      for (int z : {-1, 1}) cube.push_back(Vec3(x, y, z).normalized());
+  expect_cells_match_the_hull(cube, "cube");
+  const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Vec3> ico;
+  for (int a : {-1, 1})
+    for (int b : {-1, 1}) {
+      ico.push_back(Vec3(0, a, b * phi).normalized());
+      ico.push_back(Vec3(a, b * phi, 0).normalized());
+      ico.push_back(Vec3(b * phi, 0, a).normalized());
+    }
+  expect_cells_match_the_hull(ico, "icosahedron");
+  // Each icosahedron cell is a regular spherical pentagon of 4π / 12.
+  std::vector<Vec3> others(ico.begin() + 1, ico.end()), scratch;
+  SphericalCell cell;
+  voronoi_cell(ico[0], others, nullptr, cell, scratch);
+  EXPECT_EQ(cell.polygon.vertices.size(), 5u);
+  EXPECT_NEAR(cell.area(), 4.0 * std::numbers::pi / 12.0, 1e-13);
+}
+
+// Near-duplicate sites (1e-7 rad apart) and a pair only: the cells still tile the sphere.
+TEST(SphereHull, NearDuplicatesAndTwoSitesTileTheSphere) {
+  std::vector<Vec3> sites = random_sites(50, 3);
+  sites.push_back((sites[0] + Vec3(1e-7, 0, 0)).normalized());
+  expect_cells_match_the_hull(sites, "near duplicates");
+  std::vector<Vec3> scratch;
+  SphericalCell a, b;
+  const std::vector<Vec3> pair = random_sites(2, 9);
+  voronoi_cell(pair[0], std::span<const Vec3>(&pair[1], 1), nullptr, a, scratch);
+  voronoi_cell(pair[1], std::span<const Vec3>(&pair[0], 1), nullptr, b, scratch);
+  EXPECT_NEAR(a.area(), 2.0 * std::numbers::pi, 1e-13);
+  EXPECT_NEAR(b.area(), 2.0 * std::numbers::pi, 1e-13);
+  SphericalCell alone;
+  voronoi_cell(pair[0], {}, nullptr, alone, scratch);
+  EXPECT_TRUE(alone.whole_sphere);
+  EXPECT_NEAR(alone.area(), 4.0 * std::numbers::pi, 1e-15);
+}
+
+}  // namespace
+}  // namespace voroswarm::geometry::sphere
