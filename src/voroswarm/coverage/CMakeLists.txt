@@ -1,4 +1,4 @@
 voroswarm_module(coverage
-  SOURCES control_law.cpp agent_step.cpp metrics.cpp
+  SOURCES control_law.cpp agent_step.cpp metrics.cpp sphere/sphere_coverage.cpp
   DEPS voroswarm::density voroswarm::geometry
-  TESTS test/control_law_test.cpp test/metrics_test.cpp)
+  TESTS test/control_law_test.cpp test/metrics_test.cpp test/sphere_coverage_test.cpp)

@@ -1,0 +1,55 @@
+#include "voroswarm/density/sphere/spherical_density.hpp"
+
+#include <cmath>
+
+namespace voroswarm::density::sphere {
+namespace {
+
+using geometry::sphere::triangle_area;
+
+// Σ φ_G(q_Δ) A_Δ and Σ φ_G(q_Δ) A_Δ q_Δ over the 4^level triangles of abc (eqs. 5.10–5.11).
+void add_gaussians(const SphericalDensity& phi, const Vec3& a, const Vec3& b, const Vec3& c, int level, SphericalMoments& out) {
+  if (level > 0) {
+    const Vec3 ab = (a + b).normalized(), bc = (b + c).normalized(), ca = (c + a).normalized();
+    add_gaussians(phi, a, ab, ca, level - 1, out);
+    add_gaussians(phi, ab, b, bc, level - 1, out);
+    add_gaussians(phi, ca, bc, c, level - 1, out);
+    add_gaussians(phi, ab, bc, ca, level - 1, out);
+    return;
+  }
+  const Vec3 centre = (a + b + c).normalized();
+  double value = 0.0;
+  for (const GeodesicGaussian& g : phi.gaussians) value += g.at(centre);
+  const double w = value * triangle_area(a, b, c);
+  out.mass += w;
+  out.first += w * centre;
+}
+
+}  // namespace
+
+double GeodesicGaussian::at(const Vec3& q) const {
+  const double d = geometry::sphere::geodesic_distance(q, mean);
+  return weight * std::exp(-0.5 * d * d / (sigma_rad * sigma_rad));
+}
+
+double SphericalDensity::at(const Vec3& q) const {
+  double value = uniform_weight;
+  for (const GeodesicGaussian& g : gaussians) value += g.at(q);
+  return value;
+}
+
+SphericalMoments cell_moments(const geometry::sphere::SphericalPolygon& cell, const Vec3& inside, const SphericalDensity& phi,
+                              int subdivisions) {
+  SphericalMoments out;
+  if (cell.empty()) return out;
+  if (phi.uniform_weight != 0.0) {
+    out.mass = phi.uniform_weight * cell.area_around(inside);
+    out.first = phi.uniform_weight * cell.first_moment();
+  }
+  if (phi.gaussians.empty()) return out;
+  const std::vector<Vec3>& v = cell.vertices;
+  for (std::size_t k = 0; k < v.size(); ++k) add_gaussians(phi, inside, v[k], v[k + 1 == v.size() ? 0 : k + 1], subdivisions, out);
+  return out;
+}
+
+}  // namespace voroswarm::density::sphere
