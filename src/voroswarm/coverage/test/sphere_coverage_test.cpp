@@ -1,4 +1,5 @@
 #include "voroswarm/coverage/sphere/sphere_coverage.hpp"
+#include "voroswarm/coverage/sphere/planar_projection.hpp"
 
 #include <gtest/gtest.h>
 
@@ -131,6 +132,50 @@ TEST(SphereCoverage, AGeodesicGaussiansMomentsMatchTheOneDimensionalIntegral) {
   EXPECT_NEAR(c.moments[0].mass / mass, 1.0, 1e-5);
   EXPECT_NEAR(c.moments[0].first.z() / first, 1.0, 1e-5);
   EXPECT_NEAR(c.moments[0].first.head<2>().norm(), 0.0, 1e-5 * first);
+}
+
+// The map of eq. 5.15 and its inverse 5.16 round-trip, and a small map square's image on the
+// sphere has the map area over cos φ₀ / cos φ (the spherical polygon's exact area).
+TEST(PlanarProjection, RoundTripsAndDistortsAreasAsCosinesSay) {
+  const EquirectangularMap map{0.5, 1.0};
+  for (const Vec3& q : random_up(200, 8)) {
+    if (q.z() > 0.999) continue;  // the pole's longitude is arbitrary
+    EXPECT_LT((map.to_sphere(map.to_plane(q)) - q).norm(), 1e-14);
+  }
+  const double h = 1e-4;
+  for (const double lat : {0.1, 0.5, 1.0, 1.3}) {
+    const Vec2 x(0.3, lat - map.lat0_rad);
+    const SphericalPolygon patch{{map.to_sphere(x), map.to_sphere(x + Vec2(h, 0)), map.to_sphere(x + Vec2(h, h)), map.to_sphere(x + Vec2(0, h))}};
+    const double sphere_area = patch.area_around(map.to_sphere(x + Vec2(h / 2, h / 2)));
+    EXPECT_NEAR(h * h / sphere_area, map.area_distortion(lat + h / 2), 1e-4) << lat;
+  }
+}
+
+// Thesis 5.3.3.3: Lloyd in the map converges to a planar CVT of the map, not to a spherical one.
+// Measured intrinsically (the true spherical cells), its final configurations stay farther from
+// their centroids than the intrinsic method's, for 6, 9 and 12 drones over seeded starts.
+TEST(PlanarProjection, ItsFixedPointsAreNotCentroidalOnTheSphere) {
+  const SphericalPolygon up = SphericalPolygon::hemisphere(Vec3::UnitZ());
+  const density::sphere::SphericalDensity uniform;
+  const EquirectangularMap map{0.5, 0.0};
+  for (const std::size_t n : {6u, 9u, 12u}) {
+    double intrinsic = 0.0, projected = 0.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      std::vector<Vec3> a = random_up(n, 100 * n + seed), b = a;
+      SphereCoverage c;
+      for (int it = 0; it < 150; ++it) {
+        evaluate(a, SphereCoverageProblem{&up, &uniform}, c);
+        a = lloyd_step(a, c);
+        b = projected_lloyd_step(b, map);
+      }
+      evaluate(a, SphereCoverageProblem{&up, &uniform}, c);
+      intrinsic += c.cvt_error;
+      evaluate(b, SphereCoverageProblem{&up, &uniform}, c);
+      projected += c.cvt_error;
+    }
+    EXPECT_LT(intrinsic, 1e-3) << n;  // converged: Σ ‖p − Ĉ‖ over five runs
+    EXPECT_GT(projected, 20.0 * intrinsic + 0.01) << n;
+  }
 }
 
 }  // namespace
