@@ -17,3 +17,8 @@ voroswarm_warnings(mixture_bench)
 add_executable(safety_bench safety_bench.cpp)
 target_link_libraries(safety_bench PRIVATE voroswarm::agent benchmark::benchmark)
 voroswarm_warnings(safety_bench)
+
+add_executable(sphere_bench sphere_bench.cpp)
+target_link_libraries(sphere_bench PRIVATE voroswarm::geometry benchmark::benchmark CGAL::CGAL)
+voroswarm_warnings(sphere_bench)
+target_compile_options(sphere_bench PRIVATE -Wno-conversion -Wno-shadow)  # CGAL's headers

@@ -86,7 +86,7 @@ void drop_straight_vertices(SphericalPolygon& polygon, double tolerance) {
   for (std::size_t k = 0; v.size() > 3 && k < v.size();) {
     const Vec3& before = v[k == 0 ? v.size() - 1 : k - 1];
     const Vec3& after = v[k + 1 == v.size() ? 0 : k + 1];
-    if (before.dot(after) > 0.0 && std::abs(before.cross(after).normalized().dot(v[k])) < tolerance)
+    if (before.dot(after) > -0.5 && std::abs(before.cross(after).normalized().dot(v[k])) < tolerance)
       v.erase(v.begin() + static_cast<std::ptrdiff_t>(k));
     else
       ++k;

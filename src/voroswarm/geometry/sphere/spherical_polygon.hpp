@@ -48,7 +48,8 @@ struct SphericalPolygon {
 void clip(SphericalPolygon& polygon, const Vec3& normal, std::vector<Vec3>& scratch, double tolerance = 1e-14);
 
 /// Drops the vertices that lie on the great circle of their two neighbours where those are less
-/// than 90° apart (the middles clip() puts on long edges, once the edge has been shortened).
+/// than 120° apart (the middles clip() puts on long edges, once the edge is short enough to be
+/// the shorter arc without them).
 void drop_straight_vertices(SphericalPolygon& polygon, double tolerance = 1e-13);
 
 }  // namespace voroswarm::geometry::sphere

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <random>
 
+#include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
 #include "voroswarm/geometry/sphere/spherical_cell.hpp"
 
 namespace voroswarm::geometry::sphere {
@@ -102,6 +103,13 @@ TEST(SphereHull, CubeAndIcosahedronVerticesMatchTheConvexHull) {
     for (int y : {-1, 1})
       for (int z : {-1, 1}) cube.push_back(Vec3(x, y, z).normalized());
   expect_cells_match_the_hull(cube, "cube");
+  {  // each cube vertex's cell: the spherical triangle of its three face centres, 4π / 8
+    std::vector<Vec3> others(cube.begin() + 1, cube.end()), scratch;
+    SphericalCell corner;
+    voronoi_cell(cube[0], others, nullptr, corner, scratch);
+    EXPECT_EQ(corner.polygon.vertices.size(), 3u);
+    EXPECT_NEAR(corner.area(), 4.0 * std::numbers::pi / 8.0, 1e-14);
+  }
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Vec3> ico;
   for (int a : {-1, 1})
@@ -135,6 +143,52 @@ TEST(SphereHull, NearDuplicatesAndTwoSitesTileTheSphere) {
   voronoi_cell(pair[0], {}, nullptr, alone, scratch);
   EXPECT_TRUE(alone.whole_sphere);
   EXPECT_NEAR(alone.area(), 4.0 * std::numbers::pi, 1e-15);
+}
+
+}  // namespace
+}  // namespace voroswarm::geometry::sphere
+
+namespace voroswarm::geometry::sphere {
+namespace {
+
+// The grid's cells are the brute force's: the same regions and, from four sites up, the same
+// vertices, for random sites on the sphere, in one hemisphere with the hemisphere as domain, and
+// co-circular sites.
+TEST(SphereTeamCells, TheGridsCellsAreTheBruteForcesCells) {
+  const SphericalPolygon up = SphericalPolygon::hemisphere(Vec3::UnitZ());
+  std::vector<Vec3> cube;
+  for (int x : {-1, 1})
+    for (int y : {-1, 1})
+      for (int z : {-1, 1}) cube.push_back(Vec3(x, y, z).normalized());
+  struct Case {
+    std::vector<Vec3> sites;
+    const SphericalPolygon* domain;
+  };
+  const std::vector<Case> cases = {{random_sites(2000, 5), nullptr}, {random_sites(500, 6, true), &up}, {cube, nullptr},
+                                   {random_sites(3, 7), nullptr}, {random_sites(1, 8), nullptr}};
+  for (const Case& c : cases) {
+    std::vector<SphericalCell> fast;
+    build_sphere_cells(c.sites, c.domain, fast);
+    std::vector<Vec3> others, scratch;
+    SphericalCell slow;
+    for (std::size_t i = 0; i < c.sites.size(); ++i) {
+      others.clear();
+      for (std::size_t j = 0; j < c.sites.size(); ++j)
+        if (j != i) others.push_back(c.sites[j]);
+      voronoi_cell(c.sites[i], others, c.domain, slow, scratch);
+      ASSERT_EQ(fast[i].whole_sphere, slow.whole_sphere);
+      // The same region: area and first moment (a lune's edge middles may sit elsewhere).
+      EXPECT_NEAR(fast[i].area(), slow.area(), 1e-13) << c.sites.size() << " site " << i;
+      EXPECT_LT((fast[i].polygon.first_moment() - slow.polygon.first_moment()).norm(), 1e-13) << c.sites.size() << " site " << i;
+      if (c.sites.size() < 4) continue;
+      ASSERT_EQ(fast[i].polygon.vertices.size(), slow.polygon.vertices.size()) << c.sites.size() << " site " << i;
+      for (const Vec3& v : slow.polygon.vertices) {
+        double nearest = 10.0;
+        for (const Vec3& w : fast[i].polygon.vertices) nearest = std::min(nearest, (v - w).norm());
+        EXPECT_LT(nearest, 1e-12) << c.sites.size() << " site " << i;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,120 @@
+#include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <utility>
+
+namespace voroswarm::geometry::sphere {
+namespace {
+
+// Sites bucketed by a g × g × g grid over [−1, 1]³ (counting sort: bucket b's sites are
+// order[start[b] .. start[b + 1])).
+struct CubeGrid {
+  int g = 1;
+  std::vector<std::uint32_t> start, order;
+
+  int coordinate(double x) const { return std::clamp(static_cast<int>((x + 1.0) * 0.5 * g), 0, g - 1); }
+  std::size_t bucket(int i, int j, int k) const { return (static_cast<std::size_t>(i) * g + j) * g + k; }
+
+  void build(std::span<const Vec3> sites) {
+    g = std::max(1, static_cast<int>(2.0 * std::cbrt(static_cast<double>(sites.size()))));
+    start.assign(static_cast<std::size_t>(g) * g * g + 1, 0);
+    std::vector<std::size_t> of(sites.size());
+    for (std::size_t s = 0; s < sites.size(); ++s) {
+      of[s] = bucket(coordinate(sites[s].x()), coordinate(sites[s].y()), coordinate(sites[s].z()));
+      ++start[of[s] + 1];
+    }
+    for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+    order.resize(sites.size());
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (std::size_t s = 0; s < sites.size(); ++s) order[next[of[s]]++] = static_cast<std::uint32_t>(s);
+  }
+
+  // Every site in the buckets that the box p ± radius touches.
+  template <class Visit>
+  void for_each_near(const Vec3& p, double radius, Visit&& visit) const {
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = coordinate(p[a] - radius), hi[a] = coordinate(p[a] + radius);
+    for (int i = lo[0]; i <= hi[0]; ++i)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int k = lo[2]; k <= hi[2]; ++k) {
+          const std::size_t b = bucket(i, j, k);
+          for (std::uint32_t at = start[b]; at < start[b + 1]; ++at) visit(order[at]);
+        }
+  }
+};
+
+// Largest chord from the site to a point of its cell (an empty cell stays empty: 0): at a
+// vertex, or inside an edge that passes the point of its great circle farthest from the site.
+double reach(const SphericalCell& cell) {
+  if (cell.whole_sphere) return 2.0;
+  const Vec3& p = cell.site;
+  const std::vector<Vec3>& v = cell.polygon.vertices;
+  double farthest = 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Vec3 &a = v[k], &b = v[k + 1 == v.size() ? 0 : k + 1];
+    farthest = std::max(farthest, (a - p).norm());
+    const Vec3 normal = a.cross(b);
+    const Vec3 away = -(p - p.dot(normal) / normal.squaredNorm() * normal);  // towards the circle's farthest point
+    if (away.squaredNorm() > 0.0 && a.cross(away).dot(normal) > 0.0 && away.cross(b).dot(normal) > 0.0)
+      farthest = std::max(farthest, (away.normalized() - p).norm());
+  }
+  return farthest;
+}
+
+// The cell of sites[i] clipped by `near` (sorted by chord; complete up to `radius`) until the next
+// is farther than twice the cell's reach: it cannot cut, nor can any after it. True when the cell
+// is final: its twice reach within `radius`, so that no site left out can cut it.
+bool clip_nearest_first(std::span<const Vec3> sites, std::size_t i, const std::vector<std::pair<double, std::uint32_t>>& near,
+                        double radius, const SphericalPolygon* domain, SphericalCell& cell, std::vector<Vec3>& scratch) {
+  const Vec3& p = sites[i];
+  cell.site = p;
+  cell.whole_sphere = false;
+  std::size_t first = 0;
+  while (first < near.size() && near[first].first < 1e-15) ++first;  // at the site: no bisector
+  if (domain) {
+    cell.polygon = *domain;
+  } else if (first == near.size()) {
+    cell.polygon.vertices.clear();
+    cell.whole_sphere = true;
+    return false;
+  } else {
+    cell.polygon = SphericalPolygon::hemisphere(p - sites[near[first++].second]);
+  }
+  double twice_reach = 2.0 * reach(cell);
+  std::size_t k = first;
+  // The list is complete only up to `radius` (the box holds some sites beyond it).
+  for (; k < near.size() && near[k].first <= radius && near[k].first <= twice_reach && !cell.polygon.empty(); ++k) {
+    clip(cell.polygon, p - sites[near[k].second], scratch);
+    twice_reach = 2.0 * reach(cell);
+  }
+  drop_straight_vertices(cell.polygon);
+  return cell.polygon.empty() || twice_reach <= radius;
+}
+
+}  // namespace
+
+void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* domain, std::vector<SphericalCell>& cells) {
+  const std::size_t n = sites.size();
+  cells.resize(n);
+  CubeGrid grid;
+  grid.build(sites);
+  std::vector<std::pair<double, std::uint32_t>> near;
+  std::vector<Vec3> scratch;
+  // About three sites' spacing to start with: the area per site is 4π / n.
+  const double first_radius = std::min(2.0, 3.0 * std::sqrt(4.0 * std::numbers::pi / static_cast<double>(std::max<std::size_t>(1, n))));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (double radius = first_radius;; radius = std::min(2.0, 2.0 * radius)) {
+      near.clear();
+      grid.for_each_near(sites[i], radius, [&](std::uint32_t s) {
+        if (s != i) near.emplace_back((sites[s] - sites[i]).norm(), s);
+      });
+      std::sort(near.begin(), near.end());
+      if (clip_nearest_first(sites, i, near, radius, domain, cells[i], scratch) || radius >= 2.0) break;
+    }
+  }
+}
+
+}  // namespace voroswarm::geometry::sphere

@@ -1,0 +1,17 @@
+#pragma once
+// Every site's spherical Voronoi cell at once, each from its nearby sites only: the sites
+// bucketed in a uniform grid over the cube [−1, 1]³, and each cell clipped by its candidates in
+// order of distance within a chord radius ρ that doubles until the cell is provably final (no
+// site farther than twice the cell's farthest vertex from the site can cut it). Linear in n for
+// spread-out sites; the same cells as voronoi_cell against all the others.
+#include <span>
+#include <vector>
+
+#include "voroswarm/geometry/sphere/spherical_cell.hpp"
+
+namespace voroswarm::geometry::sphere {
+
+/// cells[i]: the cell of sites[i] (unit vectors) among all the others, within `domain` when given.
+void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* domain, std::vector<SphericalCell>& cells);
+
+}  // namespace voroswarm::geometry::sphere
