@@ -10,10 +10,12 @@ namespace voroswarm::geometry::sphere {
 namespace {
 
 // Sites bucketed by a g × g × g grid over [−1, 1]³ (counting sort: bucket b's sites are
-// order[start[b] .. start[b + 1])).
+// order[start[b] .. start[b + 1])), their positions copied in that order so that a query reads
+// memory in sequence rather than all over the input.
 struct CubeGrid {
   int g = 1;
   std::vector<std::uint32_t> start, order;
+  std::vector<Vec3> points;  // points[at] = sites[order[at]]
 
   int coordinate(double x) const { return std::clamp(static_cast<int>((x + 1.0) * 0.5 * g), 0, g - 1); }
   std::size_t bucket(int i, int j, int k) const { return (static_cast<std::size_t>(i) * g + j) * g + k; }
@@ -30,9 +32,11 @@ struct CubeGrid {
     order.resize(sites.size());
     std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
     for (std::size_t s = 0; s < sites.size(); ++s) order[next[of[s]]++] = static_cast<std::uint32_t>(s);
+    points.resize(sites.size());
+    for (std::size_t at = 0; at < order.size(); ++at) points[at] = sites[order[at]];
   }
 
-  // Every site in the buckets that the box p ± radius touches.
+  // Every site (index, position) in the buckets that the box p ± radius touches.
   template <class Visit>
   void for_each_near(const Vec3& p, double radius, Visit&& visit) const {
     int lo[3], hi[3];
@@ -41,7 +45,7 @@ struct CubeGrid {
       for (int j = lo[1]; j <= hi[1]; ++j)
         for (int k = lo[2]; k <= hi[2]; ++k) {
           const std::size_t b = bucket(i, j, k);
-          for (std::uint32_t at = start[b]; at < start[b + 1]; ++at) visit(order[at]);
+          for (std::uint32_t at = start[b]; at < start[b + 1]; ++at) visit(order[at], points[at]);
         }
   }
 };
@@ -105,11 +109,11 @@ void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* dom
   std::vector<Vec3> scratch;
   // About three sites' spacing to start with: the area per site is 4π / n.
   const double first_radius = std::min(2.0, 3.0 * std::sqrt(4.0 * std::numbers::pi / static_cast<double>(std::max<std::size_t>(1, n))));
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::uint32_t i : grid.order) {  // bucket by bucket: neighbours stay in cache
     for (double radius = first_radius;; radius = std::min(2.0, 2.0 * radius)) {
       near.clear();
-      grid.for_each_near(sites[i], radius, [&](std::uint32_t s) {
-        if (s != i) near.emplace_back((sites[s] - sites[i]).norm(), s);
+      grid.for_each_near(sites[i], radius, [&](std::uint32_t s, const Vec3& q) {
+        if (s != i) near.emplace_back((q - sites[i]).norm(), s);
       });
       std::sort(near.begin(), near.end());
       if (clip_nearest_first(sites, i, near, radius, domain, cells[i], scratch) || radius >= 2.0) break;
