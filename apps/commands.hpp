@@ -38,5 +38,6 @@ void register_eval(CLI::App& app);
 void register_run(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_keys(CLI::App& app);
+void register_hemisphere(CLI::App& app);
 
 }  // namespace voroswarm::apps

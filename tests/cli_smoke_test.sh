@@ -38,7 +38,7 @@ set +e
 status=$?
 set -e
 [ "$status" -eq 2 ] || fail "an unknown command exited $status, expected 2"
-grep -q "unknown command 'frob' (expected one of: eval, run, sweep, keys)" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
+grep -q "unknown command 'frob' (expected one of: eval, run, sweep, keys, hemisphere)" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
 
 # --- run -------------------------------------------------------------------------------------
 "$bin" run --out "$tmp/run" --set duration=5 -q || fail "default run failed"
@@ -135,5 +135,18 @@ for f in runs.csv points.csv H.svg; do
   cmp -s "$tmp/s1/$f" "$tmp/s3/$f" || fail "$f differs when run by index"
 done
 [ "$(wc -l < "$tmp/s1/runs.csv")" -eq 9 ] || fail "runs.csv should have 8 rows"
+
+# The hemisphere study: its table, CSV (2 methods × 1 size × 2 seeds × 6 samples, and a header)
+# and figure; an impossible value is bad input naming the option.
+"$bin" hemisphere --out "$tmp/hemi" --drones 6 --seeds 2 --iterations 5 > "$tmp/hemi.txt" || fail "hemisphere failed"
+[ "$(wc -l < "$tmp/hemi/hemisphere.csv")" -eq 25 ] || fail "hemisphere.csv should have 24 rows"
+grep -q '^intrinsic  *6 ' "$tmp/hemi.txt" || fail "hemisphere table"
+[ -s "$tmp/hemi/hemisphere.svg" ] || fail "hemisphere.svg missing"
+set +e
+"$bin" hemisphere --out "$tmp/hemi" --reference-lat 95 2> "$tmp/err.txt"
+status=$?
+set -e
+[ $status -eq 2 ] || fail "hemisphere with a bad reference latitude exited $status"
+grep -q "reference_lat" "$tmp/err.txt" || fail "hemisphere's error does not name the value"
 
 echo "cli smoke test passed"

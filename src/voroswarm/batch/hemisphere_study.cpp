@@ -1,0 +1,114 @@
+#include "voroswarm/batch/hemisphere_study.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "voroswarm/coverage/sphere/planar_projection.hpp"
+#include "voroswarm/coverage/sphere/sphere_coverage.hpp"
+#include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/report/svg.hpp"
+
+namespace voroswarm::batch {
+namespace {
+
+// Uniform on the upper hemisphere, from its own stream per (team size, seed).
+std::vector<Vec3> random_start(int drones, int seed) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(drones) * 1000003u + static_cast<std::uint64_t>(seed));
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> out;
+  for (int i = 0; i < drones; ++i) {
+    const double z = u(rng), lon = 2.0 * std::numbers::pi * u(rng), r = std::sqrt(1.0 - z * z);  // z uniform: area-uniform
+    out.emplace_back(r * std::cos(lon), r * std::sin(lon), z);
+  }
+  return out;
+}
+
+}  // namespace
+
+void HemisphereStudy::validate() const {
+  if (drones.empty()) throw std::invalid_argument("drones: expected at least one team size");
+  for (const int n : drones)
+    if (n < 1) throw std::invalid_argument("drones: expected team sizes >= 1, got " + std::to_string(n));
+  if (seeds < 1) throw std::invalid_argument("seeds: expected a whole number >= 1, got " + std::to_string(seeds));
+  if (iterations < 0) throw std::invalid_argument("iterations: expected a whole number >= 0, got " + std::to_string(iterations));
+  if (!(radius_m > 0.0 && std::isfinite(radius_m))) throw std::invalid_argument("radius: expected a finite number > 0, got " + format_number(radius_m));
+  if (subdivisions < 0 || subdivisions > 8) throw std::invalid_argument("subdivisions: expected 0 to 8, got " + std::to_string(subdivisions));
+  if (!(std::abs(reference_lat_rad) < 0.5 * std::numbers::pi))
+    throw std::invalid_argument("reference_lat: expected a latitude inside (-90°, 90°), got " + format_number(reference_lat_rad) + " rad");
+  for (const density::sphere::GeodesicGaussian& g : density.gaussians)
+    if (!(g.sigma_rad > 0.0 && std::isfinite(g.sigma_rad))) throw std::invalid_argument("sigma: expected a finite angle > 0, got " + format_number(g.sigma_rad));
+}
+
+std::vector<HemisphereSample> run_hemisphere_study(const HemisphereStudy& study) {
+  study.validate();
+  const geometry::sphere::SphericalPolygon up = geometry::sphere::SphericalPolygon::hemisphere(Vec3::UnitZ());
+  const coverage::sphere::SphereCoverageProblem problem{&up, &study.density, study.subdivisions};
+  const coverage::sphere::EquirectangularMap map{study.reference_lat_rad, 0.0};
+  const double r2 = study.radius_m * study.radius_m;
+  std::vector<HemisphereSample> out;
+  coverage::sphere::SphereCoverage c;
+  for (const char* method : {"intrinsic", "projection"})
+    for (const int n : study.drones)
+      for (int seed = 1; seed <= study.seeds; ++seed) {
+        std::vector<Vec3> sites = random_start(n, seed);
+        for (int it = 0;; ++it) {
+          coverage::sphere::evaluate(sites, problem, c);
+          out.push_back({method, n, seed, it, c.H * r2 * r2, c.cvt_error * study.radius_m});
+          if (it == study.iterations) break;
+          sites = std::string(method) == "intrinsic" ? coverage::sphere::lloyd_step(sites, c)
+                                                     : coverage::sphere::projected_lloyd_step(sites, map);
+        }
+      }
+  return out;
+}
+
+void write_hemisphere_csv(std::ostream& out, const std::vector<HemisphereSample>& samples) {
+  out << "method,drones,seed,iteration,H,cvt_error\n";
+  for (const HemisphereSample& s : samples)
+    out << s.method << ',' << s.drones << ',' << s.seed << ',' << s.iteration << ',' << format_number(s.H) << ','
+        << format_number(s.cvt_error_m) << '\n';
+}
+
+std::string hemisphere_svg(const std::vector<HemisphereSample>& samples, const std::string& title) {
+  // (method, drones) -> per iteration: the values over seeds.
+  std::map<std::pair<std::string, int>, std::vector<std::vector<HemisphereSample>>> runs;
+  for (const HemisphereSample& s : samples) {
+    auto& per_iteration = runs[{s.method, s.drones}];
+    if (per_iteration.size() <= static_cast<std::size_t>(s.iteration)) per_iteration.resize(static_cast<std::size_t>(s.iteration) + 1);
+    per_iteration[static_cast<std::size_t>(s.iteration)].push_back(s);
+  }
+  const double w = 900, h = 300;
+  report::SvgDocument doc(w, 40 + 2 * h);
+  doc.text(w / 2, 20, title, 15, "middle");
+  for (int panel = 0; panel < 2; ++panel) {
+    report::Chart chart;
+    chart.title = panel == 0 ? "Coverage cost H (eq. 5.4), measured on the spherical cells" : "CVT error E_CVT (eqs. 5.13–5.14)";
+    chart.x_label = "Lloyd iteration";
+    chart.y_label = panel == 0 ? "H [φ·m⁴]" : "E_CVT [m]";
+    std::size_t colour = 0;
+    for (const auto& [key, per_iteration] : runs) {
+      report::Series s;
+      s.label = key.first + ", " + std::to_string(key.second) + " drones (mean ± std)";
+      s.color = report::palette_color(colour++);
+      for (std::size_t it = 0; it < per_iteration.size(); ++it) {
+        double sum = 0.0, squares = 0.0;
+        for (const HemisphereSample& x : per_iteration[it]) {
+          const double v = panel == 0 ? x.H : x.cvt_error_m;
+          sum += v, squares += v * v;
+        }
+        const double m = sum / static_cast<double>(per_iteration[it].size());
+        const double sd = std::sqrt(std::max(0.0, squares / static_cast<double>(per_iteration[it].size()) - m * m));
+        s.x.push_back(static_cast<double>(it)), s.y.push_back(m), s.band_lo.push_back(m - sd), s.band_hi.push_back(m + sd);
+      }
+      chart.series.push_back(std::move(s));
+    }
+    chart.legend = panel == 1;
+    doc.chart(chart, 0, 30 + panel * h, w, h);
+  }
+  return doc.str();
+}
+
+}  // namespace voroswarm::batch
