@@ -21,7 +21,9 @@ struct CubeGrid {
   std::size_t bucket(int i, int j, int k) const { return (static_cast<std::size_t>(i) * g + j) * g + k; }
 
   void build(std::span<const Vec3> sites) {
-    g = std::max(1, static_cast<int>(2.0 * std::cbrt(static_cast<double>(sites.size()))));
+    // Buckets about as wide as the first query radius (three sites' spacing): a query visits
+    // about 27 of them.
+    g = std::clamp(static_cast<int>(0.19 * std::sqrt(static_cast<double>(sites.size()))), 1, 1024);
     start.assign(static_cast<std::size_t>(g) * g * g + 1, 0);
     std::vector<std::size_t> of(sites.size());
     for (std::size_t s = 0; s < sites.size(); ++s) {
@@ -50,16 +52,19 @@ struct CubeGrid {
   }
 };
 
-// Largest chord from the site to a point of its cell (an empty cell stays empty: 0): at a
-// vertex, or inside an edge that passes the point of its great circle farthest from the site.
+// Largest chord from the site to a point of its cell. With every vertex within 90° of the site,
+// p · x is a positive, hence concave, piece of a cosine along each edge, so the farthest point is a
+// vertex; otherwise an edge may pass the point of its great circle farthest from the site.
 double reach(const SphericalCell& cell) {
   if (cell.whole_sphere) return 2.0;
   const Vec3& p = cell.site;
   const std::vector<Vec3>& v = cell.polygon.vertices;
-  double farthest = 0.0;
+  double farthest_sq = 0.0, least_dot = 1.0;
+  for (const Vec3& a : v) farthest_sq = std::max(farthest_sq, (a - p).squaredNorm()), least_dot = std::min(least_dot, p.dot(a));
+  double farthest = std::sqrt(farthest_sq);
+  if (least_dot > 0.0) return farthest;
   for (std::size_t k = 0; k < v.size(); ++k) {
     const Vec3 &a = v[k], &b = v[k + 1 == v.size() ? 0 : k + 1];
-    farthest = std::max(farthest, (a - p).norm());
     const Vec3 normal = a.cross(b);
     const Vec3 away = -(p - p.dot(normal) / normal.squaredNorm() * normal);  // towards the circle's farthest point
     if (away.squaredNorm() > 0.0 && a.cross(away).dot(normal) > 0.0 && away.cross(b).dot(normal) > 0.0)
@@ -78,7 +83,20 @@ bool clip_nearest_first(std::span<const Vec3> sites, std::size_t i, const std::v
   cell.whole_sphere = false;
   std::size_t first = 0;
   while (first < near.size() && near[first].first < 1e-15) ++first;  // at the site: no bisector
-  if (domain) {
+  if (radius < 1.0) {
+    // A small start: the spherical square around p whose sides pass 0.55 radius (chord) from it.
+    // Should it cut the cell, the cut leaves a point that far, so the cell will not pass as final.
+    const double t = std::tan(2.0 * std::asin(0.275 * radius));
+    const Vec3 e1 = p.cross(std::abs(p.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).normalized(), e2 = p.cross(e1);
+    const Vec3 sides[4] = {t * p - e1, t * p - e2, t * p + e1, t * p + e2};  // inward normals
+    if (domain) {
+      cell.polygon = *domain;
+      for (const Vec3& n : sides) clip(cell.polygon, n, scratch);
+    } else {
+      cell.polygon.vertices = {(p + t * (e1 + e2)).normalized(), (p + t * (e2 - e1)).normalized(), (p - t * (e1 + e2)).normalized(),
+                               (p + t * (e1 - e2)).normalized()};
+    }
+  } else if (domain) {
     cell.polygon = *domain;
   } else if (first == near.size()) {
     cell.polygon.vertices.clear();
@@ -112,8 +130,10 @@ void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* dom
   for (const std::uint32_t i : grid.order) {  // bucket by bucket: neighbours stay in cache
     for (double radius = first_radius;; radius = std::min(2.0, 2.0 * radius)) {
       near.clear();
+      const double radius_sq = radius * radius;  // the box's corners hold three times the ball's sites: keep the ball
       grid.for_each_near(sites[i], radius, [&](std::uint32_t s, const Vec3& q) {
-        if (s != i) near.emplace_back((q - sites[i]).norm(), s);
+        const double d2 = (q - sites[i]).squaredNorm();
+        if (s != i && d2 <= radius_sq) near.emplace_back(std::sqrt(d2), s);
       });
       std::sort(near.begin(), near.end());
       if (clip_nearest_first(sites, i, near, radius, domain, cells[i], scratch) || radius >= 2.0) break;
