@@ -1,9 +1,10 @@
 #pragma once
 // Every site's spherical Voronoi cell at once, each from its nearby sites only: the sites
-// bucketed in a uniform grid over the cube [−1, 1]³, and each cell clipped by its candidates in
-// order of distance within a chord radius ρ that doubles until the cell is provably final (no
-// site farther than twice the cell's farthest vertex from the site can cut it). Linear in n for
-// spread-out sites; the same cells as voronoi_cell against all the others.
+// bucketed in a uniform grid over the cube [−1, 1]³; each cell started from a small spherical
+// square around its site and clipped by the sites within a chord radius ρ, nearest first, ρ
+// doubling until the cell is provably final (no site farther than twice the cell's reach from
+// the site can cut it). Linear in n for spread-out sites; the same cells as voronoi_cell against
+// all the others.
 #include <span>
 #include <vector>
 
