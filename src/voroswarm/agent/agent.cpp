@@ -59,7 +59,7 @@ void Agent::update_view(double now_s) {
   view_.neighbours.clear();
   view_.neighbour_velocities_W.clear();
   view_.neighbour_stamps_s.clear();
-  for (const Beacon& b : inbox_.neighbours()) {
+  for (const NeighbourReport& b : inbox_.neighbours()) {
     view_.neighbours.push_back(geometry::NeighbourPosition{b.sender_id, b.p_W});
     view_.neighbour_velocities_W.push_back(b.v_W);
     view_.neighbour_stamps_s.push_back(b.sent_s);
@@ -99,7 +99,7 @@ void Agent::cover(double now_s) {
 
 void Agent::cover_in_cluster(double now_s) {
   const FormationConfig& f = config_.formation;
-  cluster_.update(f, id(), view_.p_W, inbox_.neighbours(), now_s - config_.neighbour_timeout_s);
+  cluster_.update(f, id(), view_.p_W, inbox_.neighbours(), inbox_.news(), now_s - config_.neighbour_timeout_s);
   cell_.clear();
   command_ = coverage::CoverageCommand{};
   if (cluster_.leads) advance_virtual_agent(now_s);

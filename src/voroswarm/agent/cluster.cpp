@@ -25,8 +25,8 @@ void FormationConfig::validate() const {
     throw std::invalid_argument("slack_weight: expected a finite number > 0, got " + format_number(slack_weight));
 }
 
-void ClusterView::update(const FormationConfig& config, AgentId self, const Vec2& p_W, std::span<const Beacon> heard,
-                         double oldest_s) {
+void ClusterView::update(const FormationConfig& config, AgentId self, const Vec2& p_W, std::span<const NeighbourReport> heard,
+                         std::span<const VirtualAgentNews> news, double oldest_s) {
   cluster = config.cluster_of(self);
   leads = true;
   mates.clear();
@@ -34,26 +34,27 @@ void ClusterView::update(const FormationConfig& config, AgentId self, const Vec2
   other_stamps_s_.clear();
   Vec2 sum_W = p_W;
   for (std::size_t j = 0; j < heard.size(); ++j) {
-    const Beacon& b = heard[j];
-    const std::int32_t theirs = config.cluster_of(b.sender_id);
-    const bool news = std::isfinite(b.psi_stamp_s);
-    if (theirs == cluster) {
-      if (b.sender_id < self) leads = false;
-      mates.push_back({j, config.desired_distance_m(config.slot_of(self), config.slot_of(b.sender_id))});
-      sum_W += b.p_W;
-      if (news && b.psi_stamp_s > psi_stamp_s) psi_W = b.psi_W, psi_stamp_s = b.psi_stamp_s;
-      continue;
-    }
-    if (!news || b.psi_stamp_s < oldest_s) continue;
-    // Beacons come sorted by sender, so a cluster's members are consecutive: one entry each.
-    if (!other_psis_W.empty() && other_psis_W.back().id == theirs) {
-      if (b.psi_stamp_s > other_stamps_s_.back()) other_psis_W.back().p_W = b.psi_W, other_stamps_s_.back() = b.psi_stamp_s;
-    } else {
-      other_psis_W.push_back({theirs, b.psi_W});
-      other_stamps_s_.push_back(b.psi_stamp_s);
-    }
+    if (config.cluster_of(heard[j].sender_id) != cluster) continue;
+    if (heard[j].sender_id < self) leads = false;
+    mates.push_back({j, config.desired_distance_m(config.slot_of(self), config.slot_of(heard[j].sender_id))});
+    sum_W += heard[j].p_W;
   }
   centroid_W = sum_W / static_cast<double>(mates.size() + 1);
+  for (const VirtualAgentNews& n : news) {
+    const std::int32_t theirs = config.cluster_of(n.sender_id);
+    if (theirs == cluster) {
+      if (n.psi_stamp_s > psi_stamp_s) psi_W = n.psi_W, psi_stamp_s = n.psi_stamp_s;
+      continue;
+    }
+    if (n.psi_stamp_s < oldest_s) continue;
+    // News comes sorted by sender, so a cluster's members are consecutive: one entry each.
+    if (!other_psis_W.empty() && other_psis_W.back().id == theirs) {
+      if (n.psi_stamp_s > other_stamps_s_.back()) other_psis_W.back().p_W = n.psi_W, other_stamps_s_.back() = n.psi_stamp_s;
+    } else {
+      other_psis_W.push_back({theirs, n.psi_W});
+      other_stamps_s_.push_back(n.psi_stamp_s);
+    }
+  }
 }
 
 }  // namespace voroswarm::agent

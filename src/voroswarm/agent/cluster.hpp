@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "voroswarm/agent/beacon.hpp"
+#include "voroswarm/agent/inbox.hpp"
 #include "voroswarm/agent/safety_filter.hpp"
 #include "voroswarm/density/targets.hpp"
 
@@ -55,10 +56,12 @@ struct ClusterView {
   /// The other clusters' virtual agents heard of (id: the cluster), each the freshest news.
   std::vector<geometry::NeighbourPosition> other_psis_W;
 
-  /// Folds in `heard` (the inbox's beacons, sorted by sender id, index j ↔ the LocalView's
-  /// neighbour j) for drone `self` at its estimate p_W. ψ_k is replaced by fresher news only; news
-  /// of another cluster's ψ older than oldest_s is ignored. Allocates only while buffers grow.
-  void update(const FormationConfig& config, AgentId self, const Vec2& p_W, std::span<const Beacon> heard, double oldest_s);
+  /// Folds in what the inbox holds for drone `self` at its estimate p_W: `heard`, the neighbours
+  /// (sorted by sender id, index j ↔ the LocalView's neighbour j), and `news`, of virtual agents
+  /// (sorted by sender id). ψ_k is replaced by fresher news only; news of another cluster's ψ
+  /// older than oldest_s is ignored. Allocates only while buffers grow.
+  void update(const FormationConfig& config, AgentId self, const Vec2& p_W, std::span<const NeighbourReport> heard,
+              std::span<const VirtualAgentNews> news, double oldest_s);
 
  private:
   std::vector<double> other_stamps_s_;  // beside other_psis_W

@@ -1,29 +1,56 @@
 #pragma once
-// What one agent has heard: the newest beacon of each neighbour, sorted by sender id. Beacons may
-// arrive in any order and at any time; they are folded in at the agent's next control tick.
+// What one agent has heard: the newest report of each neighbour, sorted by sender id, and, from
+// cluster mates and other clusters, the newest news of a virtual agent each sender carried.
+// Beacons may arrive in any order and at any time; they are folded in at the agent's next control
+// tick. The news is kept apart so that a drone outside any cluster holds 48 bytes a neighbour,
+// not the whole beacon.
+#include <cmath>
 #include <span>
-#include <vector>
 
 #include "voroswarm/agent/beacon.hpp"
+#include "voroswarm/agent/internal/latest_by_sender.hpp"
 
 namespace voroswarm::agent {
 
+/// What a drone keeps of a neighbour's beacon: who, where, how fast it means to fly, and when.
+struct NeighbourReport {
+  AgentId sender_id = 0;
+  Vec2 p_W = Vec2::Zero();  ///< [m]
+  Vec2 v_W = Vec2::Zero();  ///< [m/s]
+  double sent_s = 0.0;      ///< [s]
+};
+
+/// A beacon's news of its sender's virtual agent (thesis 4.2.5).
+struct VirtualAgentNews {
+  AgentId sender_id = 0;
+  double sent_s = 0.0;         ///< when the beacon was sent [s]
+  Vec2 psi_W = Vec2::Zero();   ///< [m]
+  double psi_stamp_s = 0.0;    ///< when the cluster's leader set it [s]
+};
+
 class Inbox {
  public:
-  void receive(const Beacon& beacon) { arrived_.push_back(beacon); }
+  void receive(const Beacon& b) {
+    reports_.receive(NeighbourReport{b.sender_id, b.p_W, b.v_W, b.sent_s});
+    if (std::isfinite(b.psi_stamp_s)) news_.receive(VirtualAgentNews{b.sender_id, b.sent_s, b.psi_W, b.psi_stamp_s});
+  }
 
-  /// Folds in what arrived since the last call and forgets neighbours last heard before
+  /// Folds in what arrived since the last call and forgets senders last heard before
   /// oldest_sent_s. Allocates only while the buffers grow to their working size.
-  void refresh(double oldest_sent_s);
+  void refresh(double oldest_sent_s) {
+    reports_.refresh(oldest_sent_s);
+    news_.refresh(oldest_sent_s);
+  }
 
   /// The neighbours as of the last refresh().
-  std::span<const Beacon> neighbours() const { return latest_; }
+  std::span<const NeighbourReport> neighbours() const { return reports_.latest(); }
+  /// The news of virtual agents in the newest beacon of each sender that carried any (a sender's
+  /// news only grows fresher, so this is the news in its newest beacon).
+  std::span<const VirtualAgentNews> news() const { return news_.latest(); }
 
  private:
-  void fold_in_arrived();
-  void merge_fresh(std::size_t fresh);  // the first `fresh` of arrived_: senders not yet held
-
-  std::vector<Beacon> latest_, arrived_;
+  internal::LatestBySender<NeighbourReport> reports_;
+  internal::LatestBySender<VirtualAgentNews> news_;
 };
 
 }  // namespace voroswarm::agent

@@ -46,9 +46,41 @@ TEST(Inbox, HoldsWhatAMapOfEachSendersNewestBeaconHolds) {
     ASSERT_EQ(inbox.neighbours().size(), newest.size()) << "round " << round;
     std::size_t k = 0;
     for (const auto& [id, b] : newest) {
-      const Beacon& got = inbox.neighbours()[k++];
+      const NeighbourReport& got = inbox.neighbours()[k++];
       EXPECT_EQ(got.sender_id, id);
       EXPECT_EQ(got.sent_s, b.sent_s);
+    }
+  }
+}
+
+// The news of virtual agents against a map of each sender's newest beacon that carried any:
+// beacons with and without news, in any order, senders timing out.
+TEST(Inbox, HoldsEachSendersNewestNewsOfAVirtualAgent) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> sender(0, 30), count(0, 20), coin(0, 1);
+  std::uniform_real_distribution<double> age(0.0, 1.5);
+  Inbox inbox;
+  std::map<AgentId, Beacon> newest;
+  for (int round = 0; round < 300; ++round) {
+    const double now = 0.1 * round;
+    for (int k = count(rng); k > 0; --k) {
+      const double sent = now - age(rng);
+      const bool news = coin(rng) == 1;
+      const Beacon b{sender(rng), Vec2(now, k), Vec2::Zero(), sent, Vec2(k, round), news ? sent - 0.05 : kNoPsiNews};
+      inbox.receive(b);
+      if (!news) continue;
+      auto [at, inserted] = newest.try_emplace(b.sender_id, b);
+      if (!inserted && b.sent_s >= at->second.sent_s) at->second = b;
+    }
+    inbox.refresh(now - 1.0);
+    std::erase_if(newest, [&](const auto& entry) { return entry.second.sent_s < now - 1.0; });
+    ASSERT_EQ(inbox.news().size(), newest.size()) << "round " << round;
+    std::size_t k = 0;
+    for (const auto& [id, b] : newest) {
+      const VirtualAgentNews& got = inbox.news()[k++];
+      EXPECT_EQ(got.sender_id, id);
+      EXPECT_EQ(got.psi_W, b.psi_W);
+      EXPECT_EQ(got.psi_stamp_s, b.psi_stamp_s);
     }
   }
 }

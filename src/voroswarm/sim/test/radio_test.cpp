@@ -35,7 +35,7 @@ struct Net {
     agent::Inbox& inbox = inboxes[ids[i]];
     inbox.refresh(oldest);
     std::vector<std::size_t> heard;
-    for (const agent::Beacon& b : inbox.neighbours())
+    for (const agent::NeighbourReport& b : inbox.neighbours())
       heard.push_back(static_cast<std::size_t>(std::find(ids.begin(), ids.end(), b.sender_id) - ids.begin()));
     std::sort(heard.begin(), heard.end());
     return heard;
