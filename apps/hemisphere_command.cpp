@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -24,21 +23,12 @@ struct HemisphereOptions {
   double reference_lat_deg = 30.0;
 };
 
-void print_table(const std::vector<batch::HemisphereSample>& samples, int iterations) {
-  std::map<std::pair<std::string, int>, std::vector<const batch::HemisphereSample*>> last;
-  for (const batch::HemisphereSample& s : samples)
-    if (s.iteration == iterations) last[{s.method, s.drones}].push_back(&s);
+void print_table(const std::vector<batch::HemisphereSample>& samples) {
   std::cout << "method      drones  E_CVT [m] mean ± std     H [φ·m⁴] mean ± std\n";
-  for (const auto& [key, runs] : last) {
-    auto stats = [&](auto field) {
-      double sum = 0.0, squares = 0.0;
-      for (const auto* r : runs) sum += field(*r), squares += field(*r) * field(*r);
-      const double m = sum / static_cast<double>(runs.size());
-      return std::pair(m, std::sqrt(std::max(0.0, squares / static_cast<double>(runs.size()) - m * m)));
-    };
-    const auto [e, e_sd] = stats([](const batch::HemisphereSample& s) { return s.cvt_error_m; });
-    const auto [h, h_sd] = stats([](const batch::HemisphereSample& s) { return s.H; });
-    std::printf("%-11s %6d  %9.4g ± %-9.3g  %12.6g ± %.3g\n", key.first.c_str(), key.second, e, e_sd, h, h_sd);
+  for (const auto& [key, per_iteration] : batch::hemisphere_summary(samples)) {
+    const batch::HemisphereStats& last = per_iteration.back();
+    std::printf("%-11s %6d  %9.4g ± %-9.3g  %12.6g ± %.3g\n", key.first.c_str(), key.second, last.cvt_error_m.mean,
+                last.cvt_error_m.spread, last.H.mean, last.H.spread);
   }
 }
 
@@ -63,7 +53,7 @@ void run_hemisphere(HemisphereOptions& o) {
   report::write_text_file(std::filesystem::path(o.out) / "hemisphere.svg",
                           batch::hemisphere_svg(samples, "Hemisphere R = " + format_number(o.study.radius_m) + " m, " + density +
                                                              ", " + std::to_string(o.study.seeds) + " seeds"));
-  print_table(samples, o.study.iterations);
+  print_table(samples);
 }
 
 }  // namespace

@@ -72,14 +72,26 @@ void write_hemisphere_csv(std::ostream& out, const std::vector<HemisphereSample>
         << format_number(s.cvt_error_m) << '\n';
 }
 
-std::string hemisphere_svg(const std::vector<HemisphereSample>& samples, const std::string& title) {
-  // (method, drones) -> per iteration: the values over seeds.
-  std::map<std::pair<std::string, int>, std::vector<std::vector<HemisphereSample>>> runs;
+std::map<std::pair<std::string, int>, std::vector<HemisphereStats>> hemisphere_summary(const std::vector<HemisphereSample>& samples) {
+  std::map<std::pair<std::string, int>, std::vector<std::vector<const HemisphereSample*>>> runs;  // per iteration, over seeds
   for (const HemisphereSample& s : samples) {
     auto& per_iteration = runs[{s.method, s.drones}];
     if (per_iteration.size() <= static_cast<std::size_t>(s.iteration)) per_iteration.resize(static_cast<std::size_t>(s.iteration) + 1);
-    per_iteration[static_cast<std::size_t>(s.iteration)].push_back(s);
+    per_iteration[static_cast<std::size_t>(s.iteration)].push_back(&s);
   }
+  std::map<std::pair<std::string, int>, std::vector<HemisphereStats>> out;
+  std::vector<double> H, cvt;
+  for (const auto& [key, per_iteration] : runs)
+    for (const auto& seeds : per_iteration) {
+      H.clear(), cvt.clear();
+      for (const HemisphereSample* s : seeds) H.push_back(s->H), cvt.push_back(s->cvt_error_m);
+      out[key].push_back({mean_and_spread(H), mean_and_spread(cvt)});
+    }
+  return out;
+}
+
+std::string hemisphere_svg(const std::vector<HemisphereSample>& samples, const std::string& title) {
+  const auto summary = hemisphere_summary(samples);
   const double w = 900, h = 300;
   report::SvgDocument doc(w, 40 + 2 * h);
   doc.text(w / 2, 20, title, 15, "middle");
@@ -89,19 +101,14 @@ std::string hemisphere_svg(const std::vector<HemisphereSample>& samples, const s
     chart.x_label = "Lloyd iteration";
     chart.y_label = panel == 0 ? "H [φ·m⁴]" : "E_CVT [m]";
     std::size_t colour = 0;
-    for (const auto& [key, per_iteration] : runs) {
+    for (const auto& [key, per_iteration] : summary) {
       report::Series s;
       s.label = key.first + ", " + std::to_string(key.second) + " drones (mean ± std)";
       s.color = report::palette_color(colour++);
       for (std::size_t it = 0; it < per_iteration.size(); ++it) {
-        double sum = 0.0, squares = 0.0;
-        for (const HemisphereSample& x : per_iteration[it]) {
-          const double v = panel == 0 ? x.H : x.cvt_error_m;
-          sum += v, squares += v * v;
-        }
-        const double m = sum / static_cast<double>(per_iteration[it].size());
-        const double sd = std::sqrt(std::max(0.0, squares / static_cast<double>(per_iteration[it].size()) - m * m));
-        s.x.push_back(static_cast<double>(it)), s.y.push_back(m), s.band_lo.push_back(m - sd), s.band_hi.push_back(m + sd);
+        const MeanSpread& m = panel == 0 ? per_iteration[it].H : per_iteration[it].cvt_error_m;
+        s.x.push_back(static_cast<double>(it)), s.y.push_back(m.mean);
+        s.band_lo.push_back(m.mean - m.spread), s.band_hi.push_back(m.mean + m.spread);
       }
       chart.series.push_back(std::move(s));
     }

@@ -5,10 +5,13 @@
 // planar-projection baseline (equirectangular map around a reference parallel); every iteration
 // measured intrinsically: H (eq. 5.4) and E_CVT (eqs. 5.13–5.14) on the true spherical cells.
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "voroswarm/batch/statistics.hpp"
 #include "voroswarm/density/sphere/spherical_density.hpp"
 
 namespace voroswarm::batch {
@@ -35,6 +38,15 @@ struct HemisphereSample {
 
 /// Every (method, drones, seed, iteration) sample, iteration 0 being the start.
 std::vector<HemisphereSample> run_hemisphere_study(const HemisphereStudy& study);
+
+/// Over the seeds, at one iteration of one method and team size.
+struct HemisphereStats {
+  MeanSpread H;            ///< [φ·m⁴]
+  MeanSpread cvt_error_m;  ///< [m]
+};
+
+/// For each (method, team size), the statistics at each iteration.
+std::map<std::pair<std::string, int>, std::vector<HemisphereStats>> hemisphere_summary(const std::vector<HemisphereSample>& samples);
 
 /// method,drones,seed,iteration,H,cvt_error rows.
 void write_hemisphere_csv(std::ostream& out, const std::vector<HemisphereSample>& samples);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "voroswarm/batch/statistics.hpp"
 #include "voroswarm/batch/sweep.hpp"
 #include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/report/metrics_csv.hpp"
@@ -79,15 +80,14 @@ struct PointStats {
 std::vector<PointStats> point_stats(const SweepPlan& plan, const std::vector<Collected>& runs) {
   std::vector<PointStats> points(plan.point_count());
   for (const Collected& c : runs) points[c.run.point].runs.push_back(&c);
+  std::vector<double> values;
   for (PointStats& point : points) {
-    const auto n = static_cast<double>(point.runs.size());
     for (std::size_t k = 0; k < std::size(kStatNames); ++k) {
-      double sum = 0, sum_sq = 0;
-      for (const Collected* c : point.runs) sum += c->stats[k];
-      const double mean = point.runs.empty() ? std::nan("") : sum / n;
-      for (const Collected* c : point.runs) sum_sq += std::pow(c->stats[k] - mean, 2);
-      point.mean.push_back(mean);
-      point.spread.push_back(point.runs.size() > 1 ? std::sqrt(sum_sq / (n - 1)) : point.runs.empty() ? std::nan("") : 0.0);
+      values.clear();
+      for (const Collected* c : point.runs) values.push_back(c->stats[k]);
+      const MeanSpread m = mean_and_spread(values);
+      point.mean.push_back(m.mean);
+      point.spread.push_back(m.spread);
     }
   }
   return points;

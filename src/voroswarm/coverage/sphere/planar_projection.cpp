@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "voroswarm/density/moments.hpp"
 #include "voroswarm/geometry/team_cells.hpp"
 
 namespace voroswarm::coverage::sphere {
@@ -15,19 +16,6 @@ double longitude_offset(double lon, double lon0) {
   double d = std::remainder(lon - lon0, 2.0 * kPi);
   if (d <= -kPi) d += 2.0 * kPi;
   return d;
-}
-
-// The area centroid of a polygon given counter-clockwise (the shoelace sums).
-Vec2 area_centroid(const std::vector<Vec2>& v) {
-  double twice_area = 0.0;
-  Vec2 sum = Vec2::Zero();
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    const Vec2 &a = v[k], &b = v[k + 1 == v.size() ? 0 : k + 1];
-    const double w = cross(a, b);
-    twice_area += w;
-    sum += w * (a + b);
-  }
-  return sum / (3.0 * twice_area);
 }
 
 }  // namespace
@@ -56,7 +44,7 @@ std::vector<Vec3> projected_lloyd_step(std::span<const Vec3> sites, const Equire
   geometry::build_team_cells(map.upper_hemisphere(), planar, geometry::kUnlimitedRange, cells);
   std::vector<Vec3> out(sites.begin(), sites.end());
   for (std::size_t i = 0; i < sites.size(); ++i)
-    if (cells[i].vertices_W.size() >= 3) out[i] = map.to_sphere(area_centroid(cells[i].vertices_W));
+    if (cells[i].vertices_W.size() >= 3) out[i] = map.to_sphere(density::uniform_moments(cells[i]).centroid_W());
   return out;
 }
 

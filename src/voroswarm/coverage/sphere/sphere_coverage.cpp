@@ -3,21 +3,18 @@
 #include <cmath>
 #include <numbers>
 
+#include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
+
 namespace voroswarm::coverage::sphere {
 
 void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem, SphereCoverage& out) {
   const std::size_t n = sites.size();
-  out.cells.resize(n);
   out.moments.assign(n, {});
   out.centroids.resize(n);
   out.H = 0.0, out.cvt_error = 0.0;
-  std::vector<Vec3> others, scratch;
+  geometry::sphere::build_sphere_cells(sites, problem.domain, out.cells);
   for (std::size_t i = 0; i < n; ++i) {
-    others.clear();
-    for (std::size_t j = 0; j < n; ++j)
-      if (j != i) others.push_back(sites[j]);
-    geometry::sphere::SphericalCell& cell = out.cells[i];
-    geometry::sphere::voronoi_cell(sites[i], others, problem.domain, cell, scratch);
+    const geometry::sphere::SphericalCell& cell = out.cells[i];
     const density::sphere::SphericalMoments m =
         cell.whole_sphere ? density::sphere::SphericalMoments{4.0 * std::numbers::pi * problem.density->uniform_weight, Vec3::Zero()}
                           : density::sphere::cell_moments(cell.polygon, sites[i], *problem.density, problem.subdivisions);

@@ -73,7 +73,7 @@ double reach(const SphericalCell& cell) {
   return farthest;
 }
 
-// The cell of sites[i] clipped by `near` (sorted by chord; complete up to `radius`) until the next
+// The cell of sites[i] clipped by `near` (every site within chord `radius`, sorted) until the next
 // is farther than twice the cell's reach: it cannot cut, nor can any after it. True when the cell
 // is final: its twice reach within `radius`, so that no site left out can cut it.
 bool clip_nearest_first(std::span<const Vec3> sites, std::size_t i, const std::vector<std::pair<double, std::uint32_t>>& near,
@@ -82,7 +82,7 @@ bool clip_nearest_first(std::span<const Vec3> sites, std::size_t i, const std::v
   cell.site = p;
   cell.whole_sphere = false;
   std::size_t first = 0;
-  while (first < near.size() && near[first].first < 1e-15) ++first;  // at the site: no bisector
+  while (first < near.size() && near[first].first < kCoincidentChord) ++first;  // at the site: no bisector
   if (radius < 1.0) {
     // A small start: the spherical square around p whose sides pass 0.55 radius (chord) from it.
     // Should it cut the cell, the cut leaves a point that far, so the cell will not pass as final.
@@ -106,9 +106,7 @@ bool clip_nearest_first(std::span<const Vec3> sites, std::size_t i, const std::v
     cell.polygon = SphericalPolygon::hemisphere(p - sites[near[first++].second]);
   }
   double twice_reach = 2.0 * reach(cell);
-  std::size_t k = first;
-  // The list is complete only up to `radius` (the box holds some sites beyond it).
-  for (; k < near.size() && near[k].first <= radius && near[k].first <= twice_reach && !cell.polygon.empty(); ++k) {
+  for (std::size_t k = first; k < near.size() && near[k].first <= twice_reach && !cell.polygon.empty(); ++k) {
     clip(cell.polygon, p - sites[near[k].second], scratch);
     twice_reach = 2.0 * reach(cell);
   }

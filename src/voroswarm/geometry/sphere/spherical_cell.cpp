@@ -11,13 +11,12 @@ void voronoi_cell(const Vec3& site, std::span<const Vec3> neighbours, const Sphe
   cell.site = site;
   cell.whole_sphere = false;
   cell.polygon.vertices.clear();
-  constexpr double kCoincident = 1e-15;
   std::size_t first = 0;
   if (domain) {
     cell.polygon = *domain;
   } else {
     // The cell lies in the hemisphere of the first bisector: start there.
-    while (first < neighbours.size() && (site - neighbours[first]).norm() < kCoincident) ++first;
+    while (first < neighbours.size() && (site - neighbours[first]).norm() < kCoincidentChord) ++first;
     if (first == neighbours.size()) {
       cell.whole_sphere = true;
       return;
@@ -27,7 +26,7 @@ void voronoi_cell(const Vec3& site, std::span<const Vec3> neighbours, const Sphe
   }
   for (std::size_t j = first; j < neighbours.size() && !cell.polygon.empty(); ++j) {
     const Vec3 normal = site - neighbours[j];
-    if (normal.norm() < kCoincident) continue;
+    if (normal.norm() < kCoincidentChord) continue;
     clip(cell.polygon, normal, scratch);
   }
   drop_straight_vertices(cell.polygon);

@@ -20,9 +20,12 @@ struct SphericalCell {
   double area() const;
 };
 
+/// A neighbour closer to the site than this (chord) has no bisector: it bounds nothing.
+inline constexpr double kCoincidentChord = 1e-15;
+
 /// The cell of `site` among `neighbours` (unit vectors), within `domain` when given (a convex
 /// spherical polygon: the hemisphere above a minimum elevation of 0, for instance). A neighbour
-/// at the site itself (closer than 1e-15) bounds nothing and is passed over.
+/// at the site itself (kCoincidentChord) is passed over.
 void voronoi_cell(const Vec3& site, std::span<const Vec3> neighbours, const SphericalPolygon* domain, SphericalCell& cell,
                   std::vector<Vec3>& scratch);
 
