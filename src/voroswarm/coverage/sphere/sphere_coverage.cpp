@@ -1,11 +1,25 @@
 #include "voroswarm/coverage/sphere/sphere_coverage.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
 
 namespace voroswarm::coverage::sphere {
+namespace {
+
+// A lone site's cell, the whole sphere: its two hemispheres, about the site and its antipode.
+density::sphere::SphericalMoments whole_sphere_moments(const Vec3& site, const SphereCoverageProblem& problem) {
+  using geometry::sphere::SphericalPolygon;
+  density::sphere::SphericalMoments m =
+      density::sphere::cell_moments(SphericalPolygon::hemisphere(site), site, *problem.density, problem.subdivisions);
+  const density::sphere::SphericalMoments other =
+      density::sphere::cell_moments(SphericalPolygon::hemisphere(-site), -site, *problem.density, problem.subdivisions);
+  m.mass += other.mass;
+  m.first += other.first;
+  return m;
+}
+
+}  // namespace
 
 void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem, SphereCoverage& out) {
   const std::size_t n = sites.size();
@@ -15,9 +29,8 @@ void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem,
   geometry::sphere::build_sphere_cells(sites, problem.domain, out.cells);
   for (std::size_t i = 0; i < n; ++i) {
     const geometry::sphere::SphericalCell& cell = out.cells[i];
-    const density::sphere::SphericalMoments m =
-        cell.whole_sphere ? density::sphere::SphericalMoments{4.0 * std::numbers::pi * problem.density->uniform_weight, Vec3::Zero()}
-                          : density::sphere::cell_moments(cell.polygon, sites[i], *problem.density, problem.subdivisions);
+    const density::sphere::SphericalMoments m = cell.whole_sphere ? whole_sphere_moments(sites[i], problem)
+                                                                  : density::sphere::cell_moments(cell.polygon, sites[i], *problem.density, problem.subdivisions);
     out.moments[i] = m;
     Vec3 c = sites[i];
     if (problem.method == CentroidMethod::vertex_mean && !cell.polygon.empty()) c = cell.polygon.vertex_mean();

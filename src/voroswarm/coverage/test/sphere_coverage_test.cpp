@@ -134,6 +134,26 @@ TEST(SphereCoverage, AGeodesicGaussiansMomentsMatchTheOneDimensionalIntegral) {
   EXPECT_NEAR(c.moments[0].first.head<2>().norm(), 0.0, 1e-5 * first);
 }
 
+// A drone alone on the whole sphere under a geodesic Gaussian: its cell is the sphere, of mass
+// ∫₀^π exp(−θ²/2σ²) 2π sin θ dθ (1-D Simpson), and its centroid is the Gaussian's mean.
+TEST(SphereCoverage, ALoneDroneOnTheWholeSphereWeighsTheWholeGaussian) {
+  const double sigma = 0.8;
+  const Vec3 mean = Vec3(1, 2, 2).normalized();
+  const density::sphere::SphericalDensity phi{0.0, {{mean, sigma, 1.0}}};
+  const int steps = 20000;
+  const double h = kPi / steps;
+  auto f = [&](double t) { return std::exp(-0.5 * t * t / (sigma * sigma)) * 2.0 * kPi * std::sin(t); };
+  double mass = f(0.0) + f(kPi);
+  for (int i = 1; i < steps; ++i) mass += (i % 2 ? 4.0 : 2.0) * f(i * h);
+  mass *= h / 3.0;
+  const std::vector<Vec3> one = {Vec3::UnitZ()};
+  SphereCoverage c;
+  evaluate(one, SphereCoverageProblem{nullptr, &phi, 7}, c);
+  ASSERT_TRUE(c.cells[0].whole_sphere);
+  EXPECT_NEAR(c.moments[0].mass / mass, 1.0, 1e-5);
+  EXPECT_LT((c.centroids[0] - mean).norm(), 1e-5);
+}
+
 // The map of eq. 5.15 and its inverse 5.16 round-trip, and a small map square's image on the
 // sphere has the map area over cos φ₀ / cos φ (the spherical polygon's exact area).
 TEST(PlanarProjection, RoundTripsAndDistortsAreasAsCosinesSay) {
