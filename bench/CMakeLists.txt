@@ -22,3 +22,7 @@ add_executable(sphere_bench sphere_bench.cpp)
 target_link_libraries(sphere_bench PRIVATE voroswarm::geometry benchmark::benchmark CGAL::CGAL)
 voroswarm_warnings(sphere_bench)
 target_compile_options(sphere_bench PRIVATE -Wno-conversion -Wno-shadow)  # CGAL's headers
+
+add_executable(perception_bench perception_bench.cpp)
+target_link_libraries(perception_bench PRIVATE voroswarm::perception benchmark::benchmark)
+voroswarm_warnings(perception_bench)

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libceres-dev
   clang libclang-rt-14-dev
 )
 

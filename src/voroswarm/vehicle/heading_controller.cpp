@@ -7,14 +7,6 @@
 
 namespace voroswarm::vehicle {
 
-double wrap_angle(double a) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double w = std::fmod(a, kTwoPi);  // (−2π, 2π)
-  if (w <= -std::numbers::pi) w += kTwoPi;
-  if (w > std::numbers::pi) w -= kTwoPi;
-  return w;
-}
-
 void HeadingPidGains::validate() const {
   if (!(k_p >= 0.0 && k_i >= 0.0 && k_d >= 0.0)) throw std::invalid_argument("vehicle.heading: PID gains must be >= 0");
   if (!(max_rate_rad_s > 0.0)) throw std::invalid_argument("vehicle.heading.max_rate: expected > 0");

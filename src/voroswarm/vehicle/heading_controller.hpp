@@ -3,10 +3,9 @@
 // gives a yaw rate, for "face the centroid", "face a point" and "keep heading".
 #include <limits>
 
-namespace voroswarm::vehicle {
+#include "voroswarm/geometry/angle.hpp"
 
-/// The angle in (−π, π] equal to a modulo 2π.
-double wrap_angle(double a_rad);
+namespace voroswarm::vehicle {
 
 struct HeadingPidGains {
   double k_p = 2.0;        ///< [1/s]

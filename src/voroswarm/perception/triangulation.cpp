@@ -1,0 +1,213 @@
+#include "voroswarm/perception/triangulation.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "voroswarm/geometry/angle.hpp"
+#include "voroswarm/geometry/number_text.hpp"
+
+namespace voroswarm::perception {
+namespace {
+
+void require(bool ok, const char* field, const char* expected, double value) {
+  if (!ok) throw std::invalid_argument(std::string(field) + ": expected " + expected + ", got " + format_number(value));
+}
+
+Eigen::Vector2d angle_residual(const Vec3& x_W, const Observation& z, Eigen::Matrix<double, 2, 3>* jacobian) {
+  const Bearing b = predicted_bearing(x_W, z.sensor_W, jacobian);
+  return {wrap_angle(b.azimuth_rad - z.bearing.azimuth_rad), b.elevation_rad - z.bearing.elevation_rad};
+}
+
+/// One view's two residuals of eq. 4.6 with their analytic Jacobian.
+class AngleResidual final : public ceres::SizedCostFunction<2, 3> {
+ public:
+  explicit AngleResidual(const Observation& z) : z_(z) {}
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const Vec3 x(parameters[0][0], parameters[0][1], parameters[0][2]);
+    Eigen::Matrix<double, 2, 3> J;
+    const Eigen::Vector2d r = angle_residual(x, z_, jacobians != nullptr && jacobians[0] != nullptr ? &J : nullptr);
+    residuals[0] = r.x();
+    residuals[1] = r.y();
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      Eigen::Map<Eigen::Matrix<double, 2, 3, Eigen::RowMajor>> out(jacobians[0]);
+      out = J;
+    }
+    return true;
+  }
+
+ private:
+  Observation z_;
+};
+
+/// Σ ρ(‖r_i‖²) with ρ(s) = c² log(1 + s/c²), Ceres' Cauchy loss.
+double robust_cost(const Vec3& x_W, std::span<const Observation> views, double scale_rad) {
+  const double c2 = scale_rad * scale_rad;
+  double cost = 0.0;
+  for (const Observation& z : views) cost += c2 * std::log1p(angle_residual(x_W, z, nullptr).squaredNorm() / c2);
+  return cost;
+}
+
+double widest_ray_angle(std::span<const Observation> views) {
+  double widest = 0.0;
+  for (std::size_t i = 0; i < views.size(); ++i)
+    for (std::size_t j = i + 1; j < views.size(); ++j) {
+      const Vec3 a = direction_of(views[i].bearing), b = direction_of(views[j].bearing);
+      widest = std::max(widest, std::atan2(a.cross(b).norm(), a.dot(b)));
+    }
+  return widest;
+}
+
+int in_front_of(const Vec3& x_W, std::span<const Observation> views) {
+  int n = 0;
+  for (const Observation& z : views) n += (x_W - z.sensor_W).dot(direction_of(z.bearing)) > 0.0 ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+void TriangulationConfig::validate() const {
+  require(std::isfinite(bearing_sigma_rad) && bearing_sigma_rad > 0.0, "bearing_sigma", "a finite number > 0", bearing_sigma_rad);
+  require(std::isfinite(robust_scale_rad) && robust_scale_rad > 0.0, "robust_scale", "a finite number > 0", robust_scale_rad);
+  require(min_ray_angle_rad >= 0.0 && min_ray_angle_rad < std::numbers::pi / 2, "min_ray_angle", "an angle in [0, pi/2)",
+          min_ray_angle_rad);
+  require(zenith_margin_rad >= 0.0 && zenith_margin_rad < std::numbers::pi / 2, "zenith_margin", "an angle in [0, pi/2)",
+          zenith_margin_rad);
+  require(max_age_s >= 0.0, "max_age", "a number >= 0", max_age_s);
+  require(max_iterations >= 1, "max_iterations", "a whole number >= 1", max_iterations);
+}
+
+const char* to_string(TriangulationStatus status) {
+  switch (status) {
+    case TriangulationStatus::ok: return "ok";
+    case TriangulationStatus::too_few_views: return "too_few_views";
+    case TriangulationStatus::zenith: return "zenith";
+    case TriangulationStatus::near_parallel: return "near_parallel";
+    case TriangulationStatus::behind: return "behind";
+    case TriangulationStatus::no_convergence: return "no_convergence";
+  }
+  return "?";
+}
+
+Bearing predicted_bearing(const Vec3& x_W, const Vec3& p_W, Eigen::Matrix<double, 2, 3>* jacobian) {
+  const Vec3 d = x_W - p_W;
+  const double h2 = d.x() * d.x() + d.y() * d.y(), h = std::sqrt(h2), r2 = h2 + d.z() * d.z();
+  if (jacobian != nullptr) {
+    // ∂α/∂x = (−d_y, d_x, 0)/h², ∂β/∂x = (−d_z d_x/h, −d_z d_y/h, h)/|d|²; straight above or below
+    // the sensor α has no gradient, and at the sensor neither angle has.
+    jacobian->setZero();
+    if (h2 > 0.0) jacobian->row(0) << -d.y() / h2, d.x() / h2, 0.0;
+    if (h2 > 0.0 && r2 > 0.0) jacobian->row(1) << -d.z() * d.x() / (h * r2), -d.z() * d.y() / (h * r2), h / r2;
+  }
+  return Bearing{std::atan2(d.y(), d.x()), std::atan2(d.z(), h)};
+}
+
+std::optional<Vec3> linear_triangulation(std::span<const Observation> views) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Vec3 rhs = Vec3::Zero();
+  for (const Observation& z : views) {
+    const Vec3 b = direction_of(z.bearing);
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - b * b.transpose();  // projects out the ray's direction
+    A += P;
+    rhs += P * z.sensor_W;
+  }
+  // A is singular exactly when every ray is parallel; near there its smallest eigenvalue (about
+  // the squared sine of the widest angle) vanishes.
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * A.trace())) return std::nullopt;
+  const Vec3 x = ldlt.solve(rhs);
+  if (!x.allFinite()) return std::nullopt;
+  return x;
+}
+
+Triangulation Triangulator::solve(std::span<const Observation> views, double now_s, const TriangulationConfig& config) {
+  Triangulation result;
+  fresh_.clear();
+  int fresh_views = 0;
+  const double zenith = std::numbers::pi / 2 - config.zenith_margin_rad;
+  for (const Observation& z : views) {
+    if (!(now_s - z.t_s <= config.max_age_s)) continue;
+    ++fresh_views;
+    if (std::abs(z.bearing.elevation_rad) < zenith) fresh_.push_back(z);
+  }
+  result.views = static_cast<int>(fresh_.size());
+  for (const Observation& z : fresh_) result.t_s = std::max(result.t_s, z.t_s);
+  if (fresh_views < 2) return result;  // too_few_views
+  if (fresh_.size() < 2) return result.status = TriangulationStatus::zenith, result;
+  if (widest_ray_angle(fresh_) <= config.min_ray_angle_rad) return result.status = TriangulationStatus::near_parallel, result;
+
+  // The start: the linear point of all views or of a leave-one-out subset, least robust cost.
+  std::optional<Vec3> start = linear_triangulation(fresh_);
+  double best = start ? robust_cost(*start, fresh_, config.robust_scale_rad) : std::numeric_limits<double>::infinity();
+  if (fresh_.size() >= 3) {
+    for (std::size_t out = 0; out < fresh_.size(); ++out) {
+      subset_.assign(fresh_.begin(), fresh_.end());
+      subset_.erase(subset_.begin() + static_cast<std::ptrdiff_t>(out));
+      const std::optional<Vec3> x = linear_triangulation(subset_);
+      if (!x) continue;
+      const double cost = robust_cost(*x, fresh_, config.robust_scale_rad);
+      if (cost < best) best = cost, start = x;
+    }
+  }
+  if (!start || in_front_of(*start, fresh_) < 2) return result.status = TriangulationStatus::behind, result;
+
+  double x[3] = {start->x(), start->y(), start->z()};
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  problem_options.enable_fast_removal = false;
+  ceres::Problem problem(problem_options);
+  ceres::CauchyLoss loss(config.robust_scale_rad);
+  for (const Observation& z : fresh_) problem.AddResidualBlock(new AngleResidual(z), &loss, x);
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = config.max_iterations;
+  options.function_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-16;
+  options.parameter_tolerance = 1e-12;
+  options.logging_type = ceres::SILENT;
+  options.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+
+  result.x_W = Vec3(x[0], x[1], x[2]);
+  result.status = summary.termination_type == ceres::CONVERGENCE ? TriangulationStatus::ok : TriangulationStatus::no_convergence;
+  if (!result.x_W.allFinite()) {
+    result.x_W = *start;
+    result.status = TriangulationStatus::no_convergence;
+  }
+
+  // The covariance and residual over the inliers.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  double squares = 0.0;
+  const double outlier = 3.0 * config.robust_scale_rad;
+  for (const Observation& z : fresh_) {
+    Eigen::Matrix<double, 2, 3> J;
+    const Eigen::Vector2d r = angle_residual(result.x_W, z, &J);
+    if (!(r.norm() <= outlier)) continue;
+    ++result.inliers;
+    squares += r.squaredNorm();
+    information += J.transpose() * J;
+  }
+  if (result.inliers > 0) result.residual_rms_rad = std::sqrt(squares / (2.0 * result.inliers));
+  const double sigma2 = config.bearing_sigma_rad * config.bearing_sigma_rad;
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(information);
+  if (lu.isInvertible()) {
+    result.covariance_m2 = sigma2 * lu.inverse();
+  } else {  // one inlier: depth unobservable
+    result.covariance_m2.setZero();
+    result.covariance_m2.diagonal().setConstant(std::numeric_limits<double>::infinity());
+  }
+  if (in_front_of(result.x_W, fresh_) < 2) result.status = TriangulationStatus::behind;
+  return result;
+}
+
+}  // namespace voroswarm::perception
