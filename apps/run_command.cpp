@@ -41,7 +41,7 @@ void run_command(const RunCommandOptions& o) {
   sim::Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
   const std::filesystem::path dir(o.out_dir);
   report::prepare_run_folder(dir, scenario::to_yaml(scenario), o.overwrite);
-  std::optional<report::OutputFile> trajectories, commands, cells;
+  std::optional<report::OutputFile> trajectories, commands, cells, perception;
   sim::RunOptions options;
   options.threads = o.threads;
   auto open = [&](bool wanted, std::optional<report::OutputFile>& file, const char* name, std::ostream*& into) {
@@ -51,6 +51,7 @@ void run_command(const RunCommandOptions& o) {
   open(!o.no_trajectories, trajectories, "trajectories.csv", options.trajectories_csv);
   open(o.commands, commands, "commands.csv", options.commands_csv);
   open(o.cells, cells, "cells.csv", options.cells_csv);
+  open(scenario.perception.enabled, perception, "perception.csv", options.perception_csv);
   const InterruptGuard interrupt;
   options.stop = &interrupt.stop_requested();
   const sim::RunResult result = [&] {
@@ -62,7 +63,7 @@ void run_command(const RunCommandOptions& o) {
     };
     return run_simulation(sim, options);
   }();
-  for (auto* file : {&trajectories, &commands, &cells})
+  for (auto* file : {&trajectories, &commands, &cells, &perception})
     if (*file) (*file)->commit();
   report::write_run_outputs(dir, scenario, result);
   warn_crashes(result.crashes);

@@ -28,5 +28,7 @@ for i in 4 13; do $bin sweep "$ex/quadrotor/oscillation_sweep.yaml" --out "$out/
 $bin run "$ex/formations/single_cluster.yaml" --out "$out/single_cluster" -q --set duration=40
 rm "$out/single_cluster/metrics.csv"  # H of its Gaussian differs in the last digit between -O2 and -O3 builds
 $bin run "$ex/formations/crossing.yaml" --out "$out/crossing" -q --set duration=60
+$bin run "$ex/perception/moving_vehicle.yaml" --out "$out/moving_vehicle" -q --set duration=80
+rm "$out/moving_vehicle/metrics.csv" "$out/moving_vehicle/summary.json"  # last digits of H and of the speed variation, likewise
 find "$out" -name summary.json -exec sed -i '/wall_time\|real_time_factor\|"status"/d' {} +
 find "$out" -name scenario.yaml -delete

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/geometry/angle.hpp"
 #include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::agent {
@@ -33,12 +35,13 @@ void AgentConfig::validate() const {
   prefixed("heading.", [&] { heading.validate(); });
   prefixed("safety.", [&] { safety.validate(); });
   prefixed("formation.", [&] { formation.validate(); });
+  if (perception.enabled) prefixed("perception.", [&] { perception.validate(); });
   if (!(control_period_s > 0.0 && std::isfinite(control_period_s)))
     throw std::invalid_argument("control_period: expected a finite number > 0, got " + format_number(control_period_s));
 }
 
 double relevance_range_m(const AgentConfig& c) {
-  if (c.formation.enabled()) return std::numeric_limits<double>::infinity();
+  if (c.formation.enabled() || c.perception.enabled) return std::numeric_limits<double>::infinity();
   const double speed_m_s = std::min(c.max_speed_m_s, c.law.max_speed);
   return 2.0 * c.sensing_range_m + 1.1 * speed_m_s * c.neighbour_timeout_s + 8.0 * std::sqrt(2.0) * c.position_sigma_m;
 }
@@ -50,6 +53,12 @@ Agent::Agent(AgentId id, AgentConfig config, DensityBelief belief) : config_(std
   view_.self_id = id;
   set_point_.altitude_m = config_.mission.altitude_m;
   relevance_m_ = agent::relevance_range_m(config_);
+}
+
+void Agent::see(std::span<const perception::Detection> detections) {
+  if (!config_.perception.enabled) return;
+  const Vec3 p_WB(measurement_.p_W.x(), measurement_.p_W.y(), measurement_.altitude_m);
+  tracker_.see(config_.perception, detections, perception::camera_pose(config_.perception.mount, p_WB, measurement_.q_WB));
 }
 
 void Agent::update_view(double now_s) {
@@ -74,6 +83,11 @@ double Agent::vertical_velocity(MissionPhase phase) const {
 
 const SetPoint& Agent::tick(double now_s) {
   update_view(now_s);
+  covers_estimate_ = false;
+  if (config_.perception.enabled) {
+    tracker_.update(config_.perception, inbox_.sightings(), now_s);
+    covers_estimate_ = tracker_.cover(config_.perception, belief_.density(), now_s);
+  }
   const MissionPhase phase = config_.mission.phase_at(now_s);
   set_point_.phase = phase;
   set_point_.velocity_W = Vec3(0.0, 0.0, vertical_velocity(phase));
@@ -91,10 +105,23 @@ const SetPoint& Agent::tick(double now_s) {
 }
 
 void Agent::cover(double now_s) {
-  const coverage::CoverageProblem problem{&config_.domain, &belief_.density(), config_.sensing_range_m, config_.law};
+  const coverage::CoverageProblem problem{&config_.domain, &covered_density(), config_.sensing_range_m, config_.law};
   command_ = coverage::agent_step(problem, view_, workspace_, cell_);
   set_point_.velocity_W.head<2>() = filter(command_.velocity_W, now_s);
-  set_point_.yaw_W_rad = heading_to_face(config_.heading, view_.p_W, command_.target_W);
+  set_point_.yaw_W_rad =
+      config_.perception.enabled ? perception_heading() : heading_to_face(config_.heading, view_.p_W, command_.target_W);
+}
+
+std::optional<double> Agent::perception_heading() const {
+  // Thesis 4.1.4: ψ* from the target's horizontal bearing; without an estimate, 45° ahead of the
+  // current heading, so that the drone turns on the spot at its heading controller's pace.
+  const Vec3 x_B = measurement_.q_WB * Vec3::UnitX();
+  const double yaw_now = std::atan2(x_B.y(), x_B.x());
+  if (!tracker_.estimate()) return wrap_angle(yaw_now + 0.25 * std::numbers::pi);
+  HeadingConfig camera = config_.heading;
+  camera.mode = HeadingMode::face_point;
+  camera.point_W = tracker_.estimate()->q_W;
+  return heading_to_face(camera, view_.p_W, view_.p_W);
 }
 
 void Agent::cover_in_cluster(double now_s) {
@@ -128,7 +155,7 @@ void Agent::advance_virtual_agent(double now_s) {
     virtual_view_.neighbours.assign(cluster_.other_psis_W.begin(), cluster_.other_psis_W.end());
     virtual_view_.neighbour_velocities_W.assign(cluster_.other_psis_W.size(), Vec2::Zero());
     virtual_view_.neighbour_stamps_s.assign(cluster_.other_psis_W.size(), now_s);
-    const coverage::CoverageProblem problem{&config_.domain, &belief_.density(), f.radius_m, config_.law};
+    const coverage::CoverageProblem problem{&config_.domain, &covered_density(), f.radius_m, config_.law};
     const coverage::CoverageCommand moved = coverage::agent_step(problem, virtual_view_, workspace_, cell_);
     *cluster_.psi_W += config_.control_period_s * moved.velocity_W;
     command_.mass = moved.mass;
@@ -161,8 +188,16 @@ Vec2 Agent::filter(const Vec2& velocity_W, double now_s, const FormationTerms& f
 
 Beacon Agent::beacon(double now_s) const {
   const bool news = cluster_.psi_W.has_value();
-  return Beacon{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s, cluster_.psi_W.value_or(Vec2::Zero()),
-                news ? cluster_.psi_stamp_s : kNoPsiNews};
+  Beacon b{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s, cluster_.psi_W.value_or(Vec2::Zero()),
+           news ? cluster_.psi_stamp_s : kNoPsiNews};
+  const std::optional<perception::Observation>& seen = tracker_.sighting();
+  if (seen && now_s - seen->t_s <= config_.perception.triangulation.max_age_s) {
+    b.seen_from_W = seen->sensor_W;
+    b.seen_azimuth_rad = seen->bearing.azimuth_rad;
+    b.seen_elevation_rad = seen->bearing.elevation_rad;
+    b.seen_s = seen->t_s;
+  }
+  return b;
 }
 
 }  // namespace voroswarm::agent

@@ -19,6 +19,7 @@
 #include "voroswarm/agent/inbox.hpp"
 #include "voroswarm/agent/mission.hpp"
 #include "voroswarm/agent/safety_filter.hpp"
+#include "voroswarm/agent/target_tracker.hpp"
 #include "voroswarm/coverage/agent_step.hpp"
 #include "voroswarm/density/density.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
@@ -39,6 +40,7 @@ struct AgentConfig {
   HeadingConfig heading;                     ///< camera pointing (thesis 4.1.4)
   SafetyConfig safety;                       ///< the safety filter (thesis 4.2.4.1)
   FormationConfig formation;                 ///< clusters and their virtual agents (thesis 4.2.4–4.2.5)
+  PerceptionConfig perception;               ///< camera, triangulation, density from estimates (thesis 4.1.3)
   double control_period_s = 0.1;             ///< how long a set-point holds [s]
 
   /// Throws std::invalid_argument naming the field of the first value out of range.
@@ -65,6 +67,8 @@ struct Measurement {
   double t_s = 0.0;            ///< time of the measurement [s]
   Vec2 p_W = Vec2::Zero();     ///< horizontal position estimate (GNSS), world frame [m]
   double altitude_m = 0.0;     ///< altitude over the plane (altimeter), ENU z [m]
+  /// Attitude, body (FLU) to world, from the autopilot's attitude estimator.
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
 };
 
 /// What the flight stack is asked to do until the next tick.
@@ -83,8 +87,8 @@ struct SetPoint {
 /// out: 2r (eq. 4.23: a bisector farther than r from p misses the disk), plus the way the agent
 /// itself can fly in a neighbour timeout (its cap, +10 % for a flight stack's overshoot), plus
 /// 8√2 σ for the difference of two position fixes. Infinite for an unlimited range, an uncapped
-/// speed or a drone in a cluster (its news of virtual agents comes from anywhere): then every
-/// beacon is kept.
+/// speed, a drone in a cluster (its news of virtual agents comes from anywhere) or one with
+/// perception (a sighting is worth as much from afar): then every beacon is kept.
 double relevance_range_m(const AgentConfig& config);
 
 class Agent {
@@ -107,8 +111,11 @@ class Agent {
   void see_obstacles(std::span<const Obstacle> obstacles) { obstacles_.assign(obstacles.begin(), obstacles.end()); }
   /// The agent's own state estimate, kept until the next one.
   void measure(const Measurement& measurement) { measurement_ = measurement, measured_ = true; }
-  /// Replaces the density the agent believes.
+  /// Replaces the density the agent believes (with perception: the operator's part of it).
   void update_belief(DensityBelief belief) { belief_ = std::move(belief); }
+  /// With perception: the boxes the detector found in the image taken with the latest
+  /// measurement's pose; at most one becomes the drone's sighting, shared in its beacons.
+  void see(std::span<const perception::Detection> detections);
 
   /// One control tick at now_s: neighbours not heard for neighbour_timeout_s are forgotten, then
   /// the pipeline runs on what the agent holds. Never throws; allocates only while its buffers grow.
@@ -129,6 +136,10 @@ class Agent {
   const SafetyOutcome& safety() const { return safety_outcome_; }
   /// In a cluster: what the drone knew of it at the last tick (its virtual agent, its mates).
   const ClusterView& cluster() const { return cluster_; }
+  /// With perception: its sightings and estimate of the target at the last tick.
+  const TargetTracker& tracker() const { return tracker_; }
+  /// The density the last tick covered: the belief, with perception plus the estimate's Gaussian.
+  const density::Density& covered_density() const { return covers_estimate_ ? tracker_.covered() : belief_.density(); }
 
  private:
   void update_view(double now_s);
@@ -139,6 +150,8 @@ class Agent {
   /// The safety filter (thesis 4.2.4.1): the identity unless config.safety.enabled or a formation.
   Vec2 filter(const Vec2& velocity_W, double now_s, const FormationTerms& formation = {});
   double vertical_velocity(MissionPhase phase) const;
+  /// With perception: the camera on the estimate, or without one turning to search.
+  std::optional<double> perception_heading() const;
 
   AgentConfig config_;
   double relevance_m_ = std::numeric_limits<double>::infinity();
@@ -157,6 +170,8 @@ class Agent {
   ClusterView cluster_;
   coverage::LocalView virtual_view_;  // the leader's: ψ_k among the other clusters' ψ_j
   std::vector<Obstacle> obstacles_;
+  TargetTracker tracker_;
+  bool covers_estimate_ = false;  // covered_density() is the tracker's, not the belief
   coverage::CoverageCommand command_;
   SetPoint set_point_;
 };

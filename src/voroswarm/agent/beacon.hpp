@@ -1,7 +1,9 @@
 #pragma once
 // What one drone tells its neighbours (thesis 3.2.2): its id, where it believes it is, how fast it
 // means to fly, and when it said so; in a cluster, also the freshest news of its cluster's
-// virtual agent (thesis 4.2.5). The only message between agents; every transport carries it.
+// virtual agent (thesis 4.2.5); with perception, its latest sighting of the target (thesis 4.1.4:
+// "each vehicle broadcasts its observation, sensor pose and LoS angles, to its neighbors"). The
+// only message between agents; every transport carries it.
 #include <cstdint>
 #include <limits>
 
@@ -14,6 +16,8 @@ using AgentId = std::int32_t;
 
 /// The stamp of a beacon that carries no news of a virtual agent.
 inline constexpr double kNoPsiNews = -std::numeric_limits<double>::infinity();
+/// The capture time of a beacon that carries no sighting.
+inline constexpr double kNoSighting = -std::numeric_limits<double>::infinity();
 
 struct Beacon {
   AgentId sender_id = 0;    ///< who sent it
@@ -24,6 +28,11 @@ struct Beacon {
   /// leader set it (−∞: no news) [m, s]. The cluster is the sender's id's (FormationConfig).
   Vec2 psi_W = Vec2::Zero();
   double psi_stamp_s = kNoPsiNews;
+  /// With perception: where the sender's camera was and the azimuth and elevation of the target
+  /// it saw, and when (kNoSighting: none) [m, rad, s] (eq. 4.5).
+  Vec3 seen_from_W = Vec3::Zero();
+  double seen_azimuth_rad = 0.0, seen_elevation_rad = 0.0;
+  double seen_s = kNoSighting;
 };
 
 }  // namespace voroswarm::agent

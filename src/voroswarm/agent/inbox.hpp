@@ -2,13 +2,15 @@
 // What one agent has heard: the newest report of each neighbour, sorted by sender id, and, from
 // cluster mates and other clusters, the newest news of a virtual agent each sender carried.
 // Beacons may arrive in any order and at any time; they are folded in at the agent's next control
-// tick. The news is kept apart so that a drone outside any cluster holds 48 bytes a neighbour,
-// not the whole beacon.
+// tick. The news and the neighbours' sightings of the target are kept apart, only from senders
+// that carry any, so that a drone outside any cluster and without perception holds 48 bytes a
+// neighbour, not the whole beacon.
 #include <cmath>
 #include <span>
 
 #include "voroswarm/agent/beacon.hpp"
 #include "voroswarm/agent/internal/latest_by_sender.hpp"
+#include "voroswarm/perception/observation.hpp"
 
 namespace voroswarm::agent {
 
@@ -28,11 +30,21 @@ struct VirtualAgentNews {
   double psi_stamp_s = 0.0;    ///< when the cluster's leader set it [s]
 };
 
+/// A beacon's sighting of the target (eq. 4.5).
+struct SharedSighting {
+  AgentId sender_id = 0;
+  double sent_s = 0.0;             ///< when the beacon was sent [s]
+  perception::Observation seen;    ///< the sender's observation, with its capture time
+};
+
 class Inbox {
  public:
   void receive(const Beacon& b) {
     reports_.receive(NeighbourReport{b.sender_id, b.p_W, b.v_W, b.sent_s});
     if (std::isfinite(b.psi_stamp_s)) news_.receive(VirtualAgentNews{b.sender_id, b.sent_s, b.psi_W, b.psi_stamp_s});
+    if (std::isfinite(b.seen_s))
+      sightings_.receive(SharedSighting{b.sender_id, b.sent_s,
+                                        perception::Observation{b.seen_from_W, {b.seen_azimuth_rad, b.seen_elevation_rad}, b.seen_s}});
   }
 
   /// Folds in what arrived since the last call and forgets senders last heard before
@@ -40,6 +52,7 @@ class Inbox {
   void refresh(double oldest_sent_s) {
     reports_.refresh(oldest_sent_s);
     news_.refresh(oldest_sent_s);
+    sightings_.refresh(oldest_sent_s);
   }
 
   /// The neighbours as of the last refresh().
@@ -47,10 +60,13 @@ class Inbox {
   /// The news of virtual agents in the newest beacon of each sender that carried any (a sender's
   /// news only grows fresher, so this is the news in its newest beacon).
   std::span<const VirtualAgentNews> news() const { return news_.latest(); }
+  /// The sighting in the newest beacon of each sender that carried one.
+  std::span<const SharedSighting> sightings() const { return sightings_.latest(); }
 
  private:
   internal::LatestBySender<NeighbourReport> reports_;
   internal::LatestBySender<VirtualAgentNews> news_;
+  internal::LatestBySender<SharedSighting> sightings_;
 };
 
 }  // namespace voroswarm::agent

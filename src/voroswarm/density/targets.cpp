@@ -106,4 +106,11 @@ std::optional<Vec2> TimeVaryingDensity::target_centroid_W(double t_s) const {
   return Vec2(sum / weight);
 }
 
+TimeVaryingDensity TimeVaryingDensity::without_detectable() const {
+  TimeVaryingDensity out{fixed, {}};
+  for (const MovingTarget& t : targets)
+    if (!t.detectable) out.targets.push_back(t);
+  return out;
+}
+
 }  // namespace voroswarm::density

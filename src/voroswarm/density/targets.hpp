@@ -61,6 +61,8 @@ struct MovingTarget {
   Schedule sigma_schedule;   ///< σ(t) [m] when it has knots: Σ = σ(t)² I (instead of covariance_m2)
   double appear_s = 0.0;                                      ///< present from [s]
   double disappear_s = std::numeric_limits<double>::infinity();  ///< until, exclusive [s]
+  /// A physical object cameras can see (perception), rather than an area the operator marks.
+  bool detectable = false;
 
   bool present(double t_s) const { return t_s >= appear_s && t_s < disappear_s; }
   Vec2 mean_W(double t_s) const { return path.position(t_s - appear_s, t_s); }
@@ -77,6 +79,8 @@ struct TimeVaryingDensity {
   Density at(double t_s) const;
   /// Writes φ(·, t) into `out`, reusing its storage.
   void at(double t_s, Density& out) const;
+  /// The same without the detectable targets: what an operator who marks areas knows.
+  TimeVaryingDensity without_detectable() const;
   /// The weighted mean of the present targets' means at t, or nothing when none is present.
   std::optional<Vec2> target_centroid_W(double t_s) const;
 };

@@ -28,11 +28,11 @@ void EstimateDensityConfig::validate() const {
   require(std::isfinite(fallback_weight) && fallback_weight >= 0.0, "fallback_weight", "a finite number >= 0", fallback_weight);
 }
 
-TargetEstimate to_estimate(const Triangulation& t, double bearing_sigma_rad) {
+TargetEstimate to_estimate(const Triangulation& t) {
   const Eigen::Matrix2d horizontal = t.covariance_m2.topLeftCorner<2, 2>();
   double variance = std::numeric_limits<double>::infinity();
   if (horizontal.allFinite()) variance = std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(horizontal).eigenvalues().maxCoeff());
-  const double disagreement = t.residual_rms_rad / bearing_sigma_rad;
+  const double disagreement = t.noise_rms_rad > 0.0 ? t.residual_rms_rad / t.noise_rms_rad : 1.0;
   variance *= std::max(1.0, disagreement * disagreement);
   return TargetEstimate{t.x_W.head<2>(), std::sqrt(variance), t.t_s};
 }

@@ -2,7 +2,7 @@
 // The density an estimate gives (thesis 4.1.3, eqs. 4.7–4.8): the estimate projected onto the
 // coverage plane, q₀ = Π(x̂) (its horizontal coordinates), and a Gaussian A exp(−‖q − q₀‖²/(2σ²))
 // around it whose σ grows with the estimate's uncertainty:
-//   s² = λ_max(Σ_xy) · max(1, (residual_rms / bearing_sigma)²)      (the horizontal variance,
+//   s² = λ_max(Σ_xy) · max(1, (residual_rms / noise_rms)²)          (the horizontal variance,
 //        inflated when the views disagree more than the noise model allows),
 //   σ  = min(σ_max, √(σ_min² + (k s)²)),
 // monotone in both the covariance and the residual. Without a fresher estimate the last one fades:
@@ -35,7 +35,7 @@ struct TargetEstimate {
 };
 
 /// The estimate of a triangulation (it must have one), projected and with its spread s.
-TargetEstimate to_estimate(const Triangulation& triangulation, double bearing_sigma_rad);
+TargetEstimate to_estimate(const Triangulation& triangulation);
 
 /// σ of an estimate of spread s: min(σ_max, √(σ_min² + (k s)²)).
 double density_sigma_m(const EstimateDensityConfig& config, double spread_m);

@@ -75,6 +75,7 @@ int in_front_of(const Vec3& x_W, std::span<const Observation> views) {
 
 void TriangulationConfig::validate() const {
   require(std::isfinite(bearing_sigma_rad) && bearing_sigma_rad > 0.0, "bearing_sigma", "a finite number > 0", bearing_sigma_rad);
+  require(std::isfinite(sensor_sigma_m) && sensor_sigma_m >= 0.0, "sensor_sigma", "a finite number >= 0", sensor_sigma_m);
   require(std::isfinite(robust_scale_rad) && robust_scale_rad > 0.0, "robust_scale", "a finite number > 0", robust_scale_rad);
   require(min_ray_angle_rad >= 0.0 && min_ray_angle_rad < std::numbers::pi / 2, "min_ray_angle", "an angle in [0, pi/2)",
           min_ray_angle_rad);
@@ -187,7 +188,8 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
 
   // The covariance and residual over the inliers.
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-  double squares = 0.0;
+  double squares = 0.0, variances = 0.0;
+  const double sigma2 = config.bearing_sigma_rad * config.bearing_sigma_rad;
   const double outlier = 3.0 * config.robust_scale_rad;
   for (const Observation& z : fresh_) {
     Eigen::Matrix<double, 2, 3> J;
@@ -195,13 +197,18 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
     if (!(r.norm() <= outlier)) continue;
     ++result.inliers;
     squares += r.squaredNorm();
-    information += J.transpose() * J;
+    const double lever = config.sensor_sigma_m / (result.x_W - z.sensor_W).norm();
+    const double variance = sigma2 + lever * lever;
+    variances += variance;
+    information += J.transpose() * J / variance;
   }
-  if (result.inliers > 0) result.residual_rms_rad = std::sqrt(squares / (2.0 * result.inliers));
-  const double sigma2 = config.bearing_sigma_rad * config.bearing_sigma_rad;
+  if (result.inliers > 0) {
+    result.residual_rms_rad = std::sqrt(squares / (2.0 * result.inliers));
+    result.noise_rms_rad = std::sqrt(variances / result.inliers);
+  }
   const Eigen::FullPivLU<Eigen::Matrix3d> lu(information);
   if (lu.isInvertible()) {
-    result.covariance_m2 = sigma2 * lu.inverse();
+    result.covariance_m2 = lu.inverse();
   } else {  // one inlier: depth unobservable
     result.covariance_m2.setZero();
     result.covariance_m2.diagonal().setConstant(std::numeric_limits<double>::infinity());

@@ -20,6 +20,9 @@ struct TriangulationConfig {
   /// 1σ of each measured angle, for the covariance; a camera with σ_px of pixel noise and focal
   /// length f gives about σ_px / f [rad].
   double bearing_sigma_rad = 0.005;
+  /// 1σ of each sensor position per axis (the drones' position fixes), for the covariance: at
+  /// range d it adds (σ_p / d)² to a view's angle variance [m].
+  double sensor_sigma_m = 0.0;
   /// Scale of the Cauchy loss: a view whose angles disagree by more than this counts less and
   /// less; a view beyond 3× it is an outlier (not an inlier of the result) [rad].
   double robust_scale_rad = 0.05;
@@ -47,9 +50,11 @@ const char* to_string(TriangulationStatus status);
 struct Triangulation {
   TriangulationStatus status = TriangulationStatus::too_few_views;
   Vec3 x_W = Vec3::Zero();  ///< the estimate x̂ [m]; meaningful for ok and no_convergence
-  /// σ² (JᵀJ)⁻¹ over the inliers, J the angles' Jacobian at x̂, σ = bearing_sigma_rad: the
-  /// Cramér–Rao bound of the estimate under that noise [m²].
+  /// (Σ_i J_iᵀ J_i / σ_i²)⁻¹ over the inliers, J_i a view's angle Jacobian at x̂ and
+  /// σ_i² = bearing_sigma² + (sensor_sigma / d_i)²: the Cramér–Rao bound of the estimate under
+  /// that noise [m²].
   Eigen::Matrix3d covariance_m2 = Eigen::Matrix3d::Zero();
+  double noise_rms_rad = 0.0;     ///< RMS of the inliers' σ_i: what residual_rms_rad should be [rad]
   double residual_rms_rad = 0.0;  ///< RMS of the inliers' angle residuals [rad]
   int views = 0;                  ///< fresh views used (after the zenith rule)
   int inliers = 0;                ///< views within 3 robust_scale_rad of x̂

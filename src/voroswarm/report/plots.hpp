@@ -22,6 +22,10 @@ std::string commands_svg(const scenario::Scenario& scenario, const sim::RunResul
 /// in clusters, its formation CLF ν and slack ε (thesis fig. 4.15); lines per drone as above.
 std::string safety_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
 
+/// With perception: the target's true coordinates against the drones' estimates, the team's mean
+/// estimate with ±2 s, and each drone's error, over time.
+std::string perception_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);
+
 /// Quadrotor runs: altitude, tilt and rotor thrust against time, per vehicle (the team's mean and
 /// range for more than eight), with the mission's phases, altitude, hover thrust and rotor limit.
 std::string flight_svg(const scenario::Scenario& scenario, const sim::RunResult& result, const std::string& title);

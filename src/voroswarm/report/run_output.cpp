@@ -89,6 +89,15 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
                         {"longest_link", {{"distance", r.longest_link_m}, {"t", r.longest_link_t_s}}},
                         {"link_range", std::isfinite(s.clusters.link_range_m) ? nlohmann::json(s.clusters.link_range_m) : nlohmann::json(nullptr)},
                         {"formation_error", r.formation_error_m}};
+  if (s.perception.enabled) {
+    const sim::PerceptionStats& p = r.perception;
+    out["perception"] = {{"samples", p.samples},
+                         {"estimated_fraction", p.estimated_fraction},
+                         {"median_error", p.median_error_m},
+                         {"p95_error", p.p95_error_m},
+                         {"median_spread", p.median_spread_m},
+                         {"sightings", p.sightings}};
+  }
   out["wall_time"] = r.wall_s;
   out["real_time_factor"] = r.real_time_factor();
   return out.dump(2) + "\n";
@@ -107,6 +116,7 @@ void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenari
   if (!r.flight.empty()) write_text_file(dir / "flight.svg", flight_svg(s, r, title + ": flight"));
   if (cells_figure && !r.commands_W.empty()) write_text_file(dir / "commands.svg", commands_svg(s, r, title + ": commands"));
   if (cells_figure && !r.safety.empty()) write_text_file(dir / "safety.svg", safety_svg(s, r, title + ": safety filter"));
+  if (cells_figure && !r.estimates.empty()) write_text_file(dir / "perception.svg", perception_svg(s, r, title + ": the target's estimates"));
   write_text_file(dir / "summary.json", summary_json(s, r));
 }
 

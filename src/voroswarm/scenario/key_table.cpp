@@ -8,6 +8,7 @@
 #include <cmath>
 #include <algorithm>
 #include <limits>
+#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -35,6 +36,9 @@ constexpr Range kPositive{"a number > 0", [](double v) { return v > 0.0; }};
 constexpr Range kFinitePositive{"a finite number > 0", [](double v) { return v > 0.0 && std::isfinite(v); }};
 constexpr Range kNonNegative{"a finite number >= 0", [](double v) { return v >= 0.0 && std::isfinite(v); }};
 constexpr Range kProbability{"a probability in [0, 1]", [](double v) { return v >= 0.0 && v <= 1.0; }};
+constexpr Range kFieldOfView{"an angle in (0, 3.14159)", [](double v) { return v > 0.0 && v < std::numbers::pi; }};
+constexpr Range kTilt{"an angle in [0, 1.5708]", [](double v) { return v >= 0.0 && v <= 0.5 * std::numbers::pi; }};
+constexpr Range kAcuteAngle{"an angle in [0, 1.5708)", [](double v) { return v >= 0.0 && v < 0.5 * std::numbers::pi; }};
 
 std::string value_text(const Range& r) {
   std::string t = r.expected;
@@ -157,6 +161,12 @@ Key clustered_only(Key k) {
   return k;
 }
 
+Key perceiving_only(Key k) {
+  k.applies = [](const Scenario& s) { return s.perception.enabled; };
+  k.applies_doc = "applies with perception.enabled only";
+  return k;
+}
+
 Key spawned_only(Key k) {
   k.applies = [](const Scenario& s) { return s.team.positions_W.empty(); };
   k.applies_doc = "applies to a spawned team only, not with team.positions";
@@ -166,6 +176,79 @@ Key spawned_only(Key k) {
 Key derived(Key k, std::function<void(Scenario&)> derive) {
   k.derive_default = std::move(derive);
   return k;
+}
+
+// The perception keys (thesis 4.1.3–4.1.4): the camera, the simulated detector, triangulation and
+// the density an estimate gives.
+std::vector<Key> perception_keys() {
+  std::vector<Key> keys = {
+      boolean("perception.enabled", "false",
+              "every drone detects the detectable targets with its camera, shares its sightings in its beacons, triangulates "
+              "them and covers the density its estimate gives; its heading faces the estimate, or turns to search",
+              [](Scenario& s) -> auto& { return s.perception.enabled; }),
+  };
+  auto add = [&](Key k) { keys.push_back(perceiving_only(std::move(k))); };
+  add(number("perception.from", kNonNegative, "s", "0", "the estimate shapes the density from this time on; before, the operator's alone",
+             [](Scenario& s) -> auto& { return s.perception.from_s; }));
+  add(number("perception.camera.fov", kFieldOfView, "rad", "1.5708", "horizontal field of view of the pinhole camera",
+             [](Scenario& s) -> auto& { return s.perception.fov_rad; }));
+  add(number("perception.camera.width", kFinitePositive, "px", "1280", "image width", [](Scenario& s) -> auto& { return s.perception.width_px; }));
+  add(number("perception.camera.height", kFinitePositive, "px", "720", "image height", [](Scenario& s) -> auto& { return s.perception.height_px; }));
+  add(number("perception.camera.tilt", kTilt, "rad", "0.35", "the optical axis below the body's forward axis (π/2: straight down)",
+             [](Scenario& s) -> auto& { return s.perception.tilt_rad; }));
+  add(number("perception.detector.pixel_sigma", kNonNegative, "px", "2", "std of each axis of a box centre",
+             [](Scenario& s) -> auto& { return s.perception.detector.pixel_sigma_px; }));
+  add(number("perception.detector.probability", kProbability, "", "0.95", "the chance of a detection close by on the optical axis",
+             [](Scenario& s) -> auto& { return s.perception.detector.probability; }));
+  add(number("perception.detector.half_range", kPositive, "m", "150", "range at which the chance of a detection halves",
+             [](Scenario& s) -> auto& { return s.perception.detector.half_range_m; }));
+  add(number("perception.detector.max_range", kPositive, "m", "400", "no detection beyond",
+             [](Scenario& s) -> auto& { return s.perception.detector.max_range_m; }));
+  add(number("perception.detector.edge_factor", kProbability, "", "0.5", "the chance's factor for a target imaged at a corner of the image",
+             [](Scenario& s) -> auto& { return s.perception.detector.edge_factor; }));
+  add(number("perception.detector.false_rate", kProbability, "", "0.02", "chance of a false box, at a uniform pixel, per image",
+             [](Scenario& s) -> auto& { return s.perception.detector.false_rate; }));
+  add(number("perception.detector.target_size", kFinitePositive, "m", "4", "the target's size, for its boxes",
+             [](Scenario& s) -> auto& { return s.perception.detector.target_size_m; }));
+  add(number("perception.detector.target_height", kNonNegative, "m", "0.75", "height of the point detected above the target's position",
+             [](Scenario& s) -> auto& { return s.perception.detector.target_height_m; }));
+  add(number("perception.min_score", kProbability, "", "0.5", "boxes scoring less are ignored",
+             [](Scenario& s) -> auto& { return s.perception.min_score; }));
+  add(derived(number("perception.triangulation.sigma", kFinitePositive, "rad", "pixel_sigma / focal length (at least 1e-4)",
+                     "1σ of each angle, for the estimate's covariance",
+                     [](Scenario& s) -> auto& { return s.perception.triangulation.bearing_sigma_rad; }),
+              [](Scenario& s) {
+                const double f = 0.5 * s.perception.width_px / std::tan(0.5 * s.perception.fov_rad);
+                s.perception.triangulation.bearing_sigma_rad = std::max(1e-4, s.perception.detector.pixel_sigma_px / f);
+              }));
+  add(derived(number("perception.triangulation.sensor_sigma", kNonNegative, "m", "noise.position",
+                     "1σ of each sensor position per axis, for the estimate's covariance",
+                     [](Scenario& s) -> auto& { return s.perception.triangulation.sensor_sigma_m; }),
+              [](Scenario& s) { s.perception.triangulation.sensor_sigma_m = s.noise.position_m; }));
+  add(number("perception.triangulation.robust_scale", kFinitePositive, "rad", "0.05",
+             "scale of the Cauchy loss: a view disagreeing by more counts less and less, beyond 3× it is an outlier",
+             [](Scenario& s) -> auto& { return s.perception.triangulation.robust_scale_rad; }));
+  add(number("perception.triangulation.min_ray_angle", kAcuteAngle, "rad", "0.035",
+             "the widest angle between two views' rays must exceed this, or depth is unobservable",
+             [](Scenario& s) -> auto& { return s.perception.triangulation.min_ray_angle_rad; }));
+  add(number("perception.triangulation.window", kNonNegative, "s", "1", "sightings older than this are dropped",
+             [](Scenario& s) -> auto& { return s.perception.triangulation.max_age_s; }));
+  add(number("perception.density.weight", kNonNegative, "", "1", "A of eq. 4.8",
+             [](Scenario& s) -> auto& { return s.perception.density.weight; }));
+  add(number("perception.density.sigma_min", kFinitePositive, "m", "5", "σ of a perfect estimate",
+             [](Scenario& s) -> auto& { return s.perception.density.sigma_min_m; }));
+  add(number("perception.density.sigma_max", kFinitePositive, "m", "50", "the widest σ",
+             [](Scenario& s) -> auto& { return s.perception.density.sigma_max_m; }));
+  add(number("perception.density.gain", kNonNegative, "", "3",
+             "k of σ = min(σ_max, √(σ_min² + (k s)²)), s the estimate's horizontal std inflated by the views' disagreement",
+             [](Scenario& s) -> auto& { return s.perception.density.sigma_gain; }));
+  add(number("perception.density.fade_time", kFinitePositive, "s", "5", "an estimate's weight falls by e in this time without a fresher one",
+             [](Scenario& s) -> auto& { return s.perception.density.fade_time_s; }));
+  add(number("perception.density.target_speed", kNonNegative, "m/s", "2", "how fast the target may move: an old estimate widens at this rate",
+             [](Scenario& s) -> auto& { return s.perception.density.target_speed_m_s; }));
+  add(number("perception.density.fallback", kNonNegative, "", "0", "the uniform level an old estimate fades to",
+             [](Scenario& s) -> auto& { return s.perception.density.fallback_weight; }));
+  return keys;
 }
 
 // ---- the kinds that need more than one value ----
@@ -488,6 +571,10 @@ std::vector<Key> make_keys() {
       number("wind.gust_time_constant", kPositive, "s", "2", "correlation time of the gusts",
              [](Scenario& s) -> auto& { return s.wind.gust_time_constant_s; }),
   };
+  // Perception after the clusters, before the noise and the vehicle.
+  const auto at = std::find_if(keys.begin(), keys.end(), [](const Key& k) { return k.path == "noise.position"; });
+  const std::vector<Key> perception = perception_keys();
+  keys.insert(at, perception.begin(), perception.end());
   return keys;
 }
 

@@ -130,7 +130,7 @@ Path read_path(const YamlReader& in, const YAML::Node& n, const std::string& key
 density::MovingTarget read_target(const YamlReader& in, const YAML::Node& n, const std::string& key) {
   if (!n.IsMap()) in.fail(n, key, "expected a mapping {at | waypoints | line | circle | lissajous, sigma, ...}");
   in.only_keys(n, key, {"at", "waypoints", "line", "circle", "lissajous", "speed", "loop", "clockwise", "phase", "jumps", "sigma",
-                        "covariance", "weight", "appear", "disappear"});
+                        "covariance", "weight", "appear", "disappear", "detectable"});
   density::MovingTarget t;
   t.path = read_path(in, n, key);
   t.covariance_m2 = read_spread(in, n, key, t.sigma_schedule);
@@ -142,6 +142,8 @@ density::MovingTarget read_target(const YamlReader& in, const YAML::Node& n, con
     if (!std::isfinite(t.weight)) in.fail(n["weight"], key + ".weight", "expected a finite number >= 0");
   }
   if (n["appear"]) t.appear_s = in.non_negative(n["appear"], key + ".appear");
+  if (n["detectable"] && (!n["detectable"].IsScalar() || !YAML::convert<bool>::decode(n["detectable"], t.detectable)))
+    in.fail(n["detectable"], key + ".detectable", "expected true or false, got " + YamlReader::shown(n["detectable"]));
   if (n["disappear"]) {
     t.disappear_s = in.positive(n["disappear"], key + ".disappear");
     if (!(t.disappear_s > t.appear_s))
@@ -235,6 +237,7 @@ void emit_target(YAML::Emitter& out, const density::MovingTarget& t) {
   }
   if (t.appear_s != 0.0) key_number("appear", t.appear_s);
   if (std::isfinite(t.disappear_s)) key_number("disappear", t.disappear_s);
+  if (t.detectable) out << YAML::Key << "detectable" << YAML::Value << true;
   out << YAML::EndMap;
 }
 
@@ -244,13 +247,14 @@ Key targets_key() {
   Key k = described("density.targets",
                     "list of {at: [x, y] | waypoints: [[x, y], ...] | line: [[x, y], [x, y]] | circle: {center, radius} | "
                     "lissajous: {center, amplitude, frequency}, speed, loop, clockwise, phase, jumps: [{t, to}], sigma | covariance, weight, "
-                    "appear, disappear}; sigma and weight may be schedules [[t, value], ...]",
+                    "appear, disappear, detectable}; sigma and weight may be schedules [[t, value], ...]",
                     "m, s", "[]",
                     "Gaussians that move (waypoints at speed, stopping at the last or looping; a line back and forth; a circle "
                     "counter-clockwise, or clockwise; a Lissajous figure x = a_x sin(2π f_x τ + phase), y = a_y sin(2π f_y τ)), jump (at "
                     "absolute times, from 'at'), appear and disappear (present on [appear, disappear)); τ is the time since "
                     "the target appeared; a schedule [[t, value], ...] varies sigma or weight linearly between its knots (held "
-                    "before the first and after the last); with none present φ is density.uniform alone");
+                    "before the first and after the last); with none present φ is density.uniform alone; a detectable target is an "
+                    "object the cameras see (perception.enabled), known to the drones only through them");
   k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) {
     if (!n.IsSequence()) in.fail(n, "density.targets", "expected a list, got " + YamlReader::shown(n));
     s.coverage.targets.clear();

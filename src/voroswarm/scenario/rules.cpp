@@ -149,6 +149,19 @@ std::vector<Rule> make_rules() {
              }
              return std::nullopt;
            }},
+      Rule{"perception.enabled", "", "(with perception) some target is detectable: there is something for the cameras to see",
+           [](const Scenario& s) -> std::optional<std::string> {
+             if (!s.perception.enabled) return std::nullopt;
+             for (const density::MovingTarget& t : s.coverage.targets)
+               if (t.detectable) return std::nullopt;
+             return std::string("no target of density.targets is detectable: mark the one the cameras see `detectable: true`");
+           }},
+      Rule{"perception.density.sigma_max", "", "(with perception) σ_max is at least σ_min",
+           [](const Scenario& s) -> std::optional<std::string> {
+             const perception::EstimateDensityConfig& d = s.perception.density;
+             if (!s.perception.enabled || d.sigma_max_m >= d.sigma_min_m) return std::nullopt;
+             return format_number(d.sigma_max_m) + " m is below perception.density.sigma_min = " + format_number(d.sigma_min_m) + " m";
+           }},
       Rule{"events", "", "events are in time order, fail drones of the team once, and join inside the domain",
            [](const Scenario& s) -> std::optional<std::string> {
              std::int32_t ids = s.team.count;  // joined drones take the next ids

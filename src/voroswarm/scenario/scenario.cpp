@@ -114,6 +114,15 @@ agent::AgentConfig agent_config(const Scenario& s) {
   a.heading = s.vehicle.heading;
   a.safety = s.safety;
   a.formation = s.clusters;
+  a.perception.enabled = s.perception.enabled;
+  if (s.perception.enabled) {
+    a.perception.camera = s.perception.camera();
+    a.perception.mount.tilt_down_rad = s.perception.tilt_rad;
+    a.perception.triangulation = s.perception.triangulation;
+    a.perception.density = s.perception.density;
+    a.perception.min_score = s.perception.min_score;
+    a.perception.from_s = s.perception.from_s;
+  }
   a.control_period_s = 1.0 / s.controller.rate_hz;
   return a;
 }

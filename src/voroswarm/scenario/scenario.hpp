@@ -111,6 +111,43 @@ struct TeamEvent {
   Vec2 at_W = Vec2::Zero();  ///< join: where the new drone appears [m]
 };
 
+/// The simulated object detector standing in for the onboard network (thesis 4.1.4): for each
+/// detectable target in the camera's view it gives one box, its centre the true image point plus
+/// N(0, σ²) pixels per axis, with the probability
+///   p = probability · 1/(1 + (d/half_range)²) · (1 − (1 − edge_factor) · o),
+/// d the range to the target, o ∈ [0, 1] how far from the image centre towards a corner it images;
+/// nothing beyond max_range, behind the camera or outside the image. Each image also holds a false
+/// box at a uniform pixel with probability false_rate. Boxes are target_size across at range d.
+struct DetectorConfig {
+  double pixel_sigma_px = 2.0;     ///< [px]
+  double probability = 0.95;       ///< on the axis, close by
+  double half_range_m = 150.0;     ///< [m]
+  double max_range_m = 400.0;      ///< [m]
+  double edge_factor = 0.5;        ///< the probability's factor at an image corner
+  double false_rate = 0.02;        ///< false boxes per image
+  double target_size_m = 4.0;      ///< [m]
+  double target_height_m = 0.75;   ///< the point detected, above the target's ground position [m]
+};
+
+/// Perception in the loop (thesis 4.1.3): a forward camera on every drone, the detector above,
+/// triangulation of the shared sightings and the density from the estimate. The drones'
+/// operator then knows only the targets that are not detectable; the detectable ones reach the
+/// drones' densities only through their cameras.
+struct PerceptionSetup {
+  bool enabled = false;
+  double from_s = 0.0;                 ///< the estimates shape the density from this time on [s]
+  double fov_rad = 1.5708;             ///< the camera's horizontal field of view [rad]
+  double width_px = 1280.0, height_px = 720.0;  ///< image size [px]
+  double tilt_rad = 0.35;              ///< the optical axis below the body's x axis [rad]
+  double min_score = 0.5;              ///< boxes scoring less are ignored
+  DetectorConfig detector;
+  perception::TriangulationConfig triangulation;
+  perception::EstimateDensityConfig density;
+
+  /// The camera of these settings.
+  perception::PinholeCamera camera() const { return perception::PinholeCamera::from_field_of_view(fov_rad, width_px, height_px); }
+};
+
 struct NoiseConfig {
   double position_m = 0.0;  ///< std of each axis of an agent's own position estimate [m] (thesis: 1)
 
@@ -169,6 +206,7 @@ struct Scenario {
   UplinkConfig uplink;
   agent::SafetyConfig safety;  ///< the safety filter every drone runs (thesis 4.2.4.1)
   agent::FormationConfig clusters;  ///< clustered formations and their virtual agents (thesis 4.2.4–4.2.5)
+  PerceptionSetup perception;       ///< cameras, detection, triangulation (thesis 4.1.3)
   std::vector<agent::Obstacle> obstacles;  ///< discs in the world, seen by drones within sensing range
   std::vector<TeamEvent> events;  ///< in time order; joined drones get ids team.count, team.count + 1, ...
   /// Where each key given in text was given ("file:line", or "--set key=value"), so that what is

@@ -1,5 +1,5 @@
 voroswarm_module(sim
-  SOURCES radio.cpp uplink.cpp spawn.cpp simulation.cpp run.cpp
+  SOURCES radio.cpp uplink.cpp spawn.cpp detector.cpp simulation.cpp run.cpp
   DEPS voroswarm::agent voroswarm::scenario voroswarm::coverage voroswarm::vehicle
   TESTS test/random_test.cpp test/radio_test.cpp test/spawn_test.cpp test/simulation_test.cpp test/oscillation_test.cpp test/one_rule_test.cpp test/steady_state_test.cpp test/tracking_test.cpp test/safety_test.cpp test/formation_test.cpp)
 if(TARGET sim_test)

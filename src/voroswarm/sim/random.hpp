@@ -19,7 +19,7 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 
 /// Stream ids of the different kinds of draws, so that e.g. turning noise on does not change
 /// which beacons are lost.
-enum class RandomPurpose : std::uint64_t { spawn = 1, position_noise = 2, radio_loss = 3, wind = 4, uplink_loss = 5 };
+enum class RandomPurpose : std::uint64_t { spawn = 1, position_noise = 2, radio_loss = 3, wind = 4, uplink_loss = 5, detection = 6 };
 
 class RandomStream {
  public:

@@ -102,6 +102,97 @@ void write_cell_rows(std::ostream& out, const Simulation& sim, double t_s, paral
   });
 }
 
+// The first detectable target present at t: what the perception figures and statistics compare with.
+std::optional<Vec3> perceived_target_W(const Simulation& sim, double t_s) {
+  const std::vector<Vec3> targets = sim.detectable_targets_W(t_s);
+  if (targets.empty()) return std::nullopt;
+  return targets.front();
+}
+
+void write_perception_rows(std::ostream& out, const Simulation& sim, double t_s, parallel::ThreadPool* pool,
+                           std::vector<std::string>& pieces) {
+  const std::optional<Vec3> target = perceived_target_W(sim, t_s);
+  write_rows(out, sim.size(), pool, pieces, [&](std::size_t i, std::string& line) {
+    if (!sim.in_mission()[i]) return;
+    const agent::TargetTracker& tracker = sim.agent(i).tracker();
+    const perception::Triangulation& last = tracker.last_triangulation();
+    append_fixed(line, t_s, 3);
+    line += ',' + std::to_string(sim.agent(i).id()) + ',' + perception::to_string(last.status);
+    line += ',' + std::to_string(last.views) + ',' + std::to_string(last.inliers);
+    const bool known = tracker.estimate().has_value();
+    for (int k = 0; k < 3; ++k) {
+      line += ',';
+      if (known) append_fixed(line, tracker.estimate_W()[k], 4);
+    }
+    line += ',';
+    if (known) append_fixed(line, tracker.estimate()->spread_m, 4);
+    line += ',';
+    if (last.has_estimate()) append_fixed(line, last.residual_rms_rad, 7);
+    for (int k = 0; k < 2; ++k) {
+      line += ',';
+      if (target) append_fixed(line, (*target)[k], 4);
+    }
+    line += ',';
+    if (known && target) append_fixed(line, (tracker.estimate()->q_W - target->head<2>()).norm(), 4);
+    line += '\n';
+  });
+}
+
+// The drones' estimates against the truth (PerceptionStats), and the series of the figure.
+class PerceptionRecorder {
+ public:
+  void after_control_tick(const Simulation& sim) {
+    for (std::size_t i = 0; i < sim.size(); ++i) {
+      const std::optional<perception::Observation>& seen = sim.agent(i).tracker().sighting();
+      if (sim.in_mission()[i] && seen && seen->t_s == sim.agent(i).measurement().t_s) ++sightings_;
+    }
+  }
+
+  // At t_s, just after the control tick at t_s (as the commands' rows).
+  void sample(const Simulation& sim, double t_s, RunResult& result, bool keep_series) {
+    const std::optional<Vec3> target = perceived_target_W(sim, t_s);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<PerceptionSample> row(sim.size(), PerceptionSample{nan, nan, nan});
+    for (std::size_t i = 0; i < sim.size(); ++i) {
+      const std::optional<perception::TargetEstimate>& e = sim.agent(i).tracker().estimate();
+      if (!sim.in_mission()[i]) continue;
+      if (e) row[i] = PerceptionSample{static_cast<float>(e->q_W.x()), static_cast<float>(e->q_W.y()), static_cast<float>(e->spread_m)};
+      if (!target || t_s < sim.scenario().perception.from_s) continue;
+      ++samples_;
+      if (!e) continue;
+      errors_.push_back((e->q_W - target->head<2>()).norm());
+      spreads_.push_back(e->spread_m);
+    }
+    if (!keep_series) return;
+    result.perception_t_s.push_back(t_s);
+    result.target_W.push_back(target ? Vec2(target->head<2>()) : Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+    result.estimates.push_back(std::move(row));
+  }
+
+  PerceptionStats stats() {
+    PerceptionStats out;
+    out.samples = samples_;
+    out.sightings = sightings_;
+    if (samples_ > 0) out.estimated_fraction = static_cast<double>(errors_.size()) / static_cast<double>(samples_);
+    out.median_error_m = quantile(errors_, 0.5);
+    out.p95_error_m = quantile(errors_, 0.95);
+    out.median_spread_m = quantile(spreads_, 0.5);
+    return out;
+  }
+
+ private:
+  static double quantile(std::vector<double>& v, double q) {
+    if (v.empty()) return 0.0;
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;  // nearest rank
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+  }
+
+  std::size_t samples_ = 0;
+  std::uint64_t sightings_ = 0;
+  std::vector<double> errors_, spreads_;
+};
+
 std::vector<FlightState> flight_states(const Simulation& sim) {
   std::vector<FlightState> out(sim.size());
   for (std::size_t i = 0; i < sim.size(); ++i) {
@@ -320,6 +411,8 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   MetricsRecorder recorder(scenario);
   FormationRecorder formation_recorder;
   CommandRecorder command_recorder;
+  PerceptionRecorder perception_recorder;
+  const bool perceiving = scenario.perception.enabled;
   // The pool lives for this run; the simulation forgets it on the way out, however that is.
   std::optional<parallel::ThreadPool> pool;
   if (parallel::thread_count(options.threads) > 1 && sim.size() > 1) pool.emplace(options.threads);
@@ -340,6 +433,8 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
                                       : "t,id,x,y,z,vx,vy,vz\n");
   if (options.commands_csv) *options.commands_csv << "t,id,phase,vx,vy,vz,yaw,target_x,target_y,mass,neighbours\n";
   if (options.cells_csv) *options.cells_csv << "t,id,cx,cy,r,piece,x,y,label\n";
+  if (options.perception_csv && perceiving)
+    *options.perception_csv << "t,id,status,views,inliers,x,y,z,spread,residual,target_x,target_y,error\n";
   std::vector<std::string> pieces;  // rows being formatted, kept from tick to tick
   auto last_progress = wall_start;
   while (true) {
@@ -378,10 +473,15 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
     }
     const double t_s = sim.time_s();
     sim.step();
-    if (Simulation::on_tick(k, sim.control_period())) command_recorder.after_control_tick(sim);
+    if (Simulation::on_tick(k, sim.control_period())) {
+      command_recorder.after_control_tick(sim);
+      if (perceiving) perception_recorder.after_control_tick(sim);
+    }
     if (Simulation::on_tick(k, sim.log_period())) {
       if (options.commands_csv) write_command_rows(*options.commands_csv, sim, t_s, threads, pieces);
       if (options.cells_csv) write_cell_rows(*options.cells_csv, sim, t_s, threads, pieces);
+      if (options.perception_csv && perceiving) write_perception_rows(*options.perception_csv, sim, t_s, threads, pieces);
+      if (perceiving) perception_recorder.sample(sim, t_s, result, keep_tracks);
     }
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
@@ -407,6 +507,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.formation_error_m = formation_recorder.error_m();
   result.updates_sent = sim.uplink_sent();
   result.updates_delivered = sim.uplink_delivered();
+  if (perceiving) result.perception = perception_recorder.stats();
   result.commands = command_recorder.stats(static_cast<double>(sim.control_period()) * scenario.time_step_s);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

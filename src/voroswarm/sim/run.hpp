@@ -51,6 +51,23 @@ struct SafetySample {
   float slack = 0.0f;    ///< ε, how far the formation condition was relaxed
 };
 
+/// One drone's estimate of the target at one instant, for the perception figure; NaN without one.
+struct PerceptionSample {
+  float x_m = 0.0f, y_m = 0.0f;  ///< the estimate's horizontal point q₀ [m]
+  float spread_m = 0.0f;         ///< its horizontal 1σ s, inflated by the views' disagreement [m]
+};
+
+/// How well the drones knew where the target was, over the log samples from perception.from on at
+/// which a detectable target was present: each drone in the mission a sample.
+struct PerceptionStats {
+  std::size_t samples = 0;              ///< drone samples counted
+  double estimated_fraction = 0.0;      ///< of them, with an estimate
+  double median_error_m = 0.0;          ///< horizontal distance estimate–truth, median over those with one [m]
+  double p95_error_m = 0.0;             ///< its 95th percentile [m]
+  double median_spread_m = 0.0;         ///< the estimates' median s [m]
+  std::uint64_t sightings = 0;          ///< control ticks at which a drone had a fresh sighting of its own
+};
+
 struct RunOptions {
   /// t,id,x,y,z,vx,vy,vz rows at the log rate, if set; a quadrotor adds its attitude
   /// quaternion qw,qx,qy,qz (body FLU to world ENU) and rotor thrusts f1..f4 [N].
@@ -61,6 +78,10 @@ struct RunOptions {
   /// t,id,cx,cy,r,piece,x,y,label rows at the log rate, if set: each boundary piece of the cell
   /// each agent built at its latest control tick at or before t, in the coverage phase.
   std::ostream* cells_csv = nullptr;
+  /// With perception, t,id,status,views,inliers,x,y,z,spread,residual,target_x,target_y,error rows
+  /// at the log rate, if set: each agent's last triangulation and the estimate it covers
+  /// (docs/perception.md).
+  std::ostream* perception_csv = nullptr;
   std::size_t track_limit = 256;             ///< keep tracks for the plot only for teams up to this size
   /// Threads for the run's per-agent work (the step and the observer), the caller's included; 0:
   /// every core. The outputs are the same bytes for any count.
@@ -114,6 +135,12 @@ struct RunResult {
   /// With clusters, for small teams, at the log rate: each cluster's virtual agent as the freshest
   /// news among its members in the mission has it (NaN: none) [m].
   std::vector<std::vector<Vec2>> virtual_tracks_W;
+  /// With perception: the statistics above; for small teams, at the log rate, the true target
+  /// (NaN when none is present) and each drone's PerceptionSample.
+  PerceptionStats perception;
+  std::vector<double> perception_t_s;
+  std::vector<Vec2> target_W;
+  std::vector<std::vector<PerceptionSample>> estimates;
   double real_time_factor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
 };
 

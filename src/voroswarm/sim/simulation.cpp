@@ -21,7 +21,7 @@ namespace {
 std::unique_ptr<vehicle::Vehicle> make_vehicle(const scenario::Scenario& s, const std::optional<vehicle::QuadrotorConfig>& flight,
                                                const Vec3& start_W) {
   if (flight) return std::make_unique<vehicle::Quadrotor>(*flight, start_W, 0.0);
-  return std::make_unique<vehicle::SingleIntegrator>(start_W, scenario::vehicle_speed_cap(s));
+  return std::make_unique<vehicle::SingleIntegrator>(start_W, scenario::vehicle_speed_cap(s), s.vehicle.quadrotor.heading);
 }
 
 const char* divergence_hint(const scenario::Scenario& s) {
@@ -96,6 +96,8 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   config_ = agent_config(s);
   mission_ = config_.mission;
   field_ = s.coverage.field();
+  operator_field_ = s.perception.enabled ? field_.without_detectable() : field_;
+  if (s.perception.enabled) detector_.emplace(s.perception);
   total_steps_ = static_cast<std::int64_t>(std::llround(s.duration_s / s.time_step_s));
   control_period_ = scenario::steps_per_period(s.controller.rate_hz, s.time_step_s, "controller.rate");
   beacon_period_ = scenario::steps_per_period(s.radio.rate_hz, s.time_step_s, "radio.rate");
@@ -118,10 +120,11 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   landing_.assign(n, 0);
   gust_W_.assign(n, Vec3::Zero());
   seen_.resize(n);
+  if (detector_) boxes_.resize(n);
   if (s.vehicle.model == scenario::VehicleModel::quadrotor) flight_ = scenario::quadrotor_config(s);
   // One snapshot of the mission's density, shared by every agent's belief (never the truth the
   // observer measures on, which stays in the scenario); with targets, the density at take-off.
-  briefing_ = std::make_shared<const density::Density>(field_.at(0.0));
+  briefing_ = std::make_shared<const density::Density>(operator_field_.at(0.0));
   for (auto* v : {&alive_, &in_mission_, &landing_}) v->reserve(n + joins);
   gust_W_.reserve(n + joins);
   p_true_W_.reserve(n + joins);
@@ -134,6 +137,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
     agents_.emplace_back(id, config_, agent::DensityBelief{briefing_, 0.0});
     noise_.emplace_back(s.seed, RandomPurpose::position_noise, i);
     wind_noise_.emplace_back(s.seed, RandomPurpose::wind, i);
+    if (detector_) detection_noise_.emplace_back(s.seed, RandomPurpose::detection, i);
     const Vec3 start_W(p_true_W_[i].x(), p_true_W_[i].y(), s.vehicle.takeoff ? 0.0 : s.vehicle.altitude_m);
     vehicles_.push_back(make_vehicle(s, flight_, start_W));
   }
@@ -193,10 +197,11 @@ void Simulation::join(const Vec2& at_W, double now_s) {
   ids_.push_back(id);
   if (slot_of_id_.size() <= static_cast<std::size_t>(id)) slot_of_id_.resize(static_cast<std::size_t>(id) + 1, -1);
   slot_of_id_[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(slot);
-  const auto briefing = field_.is_static() ? briefing_ : std::make_shared<const density::Density>(field_.at(now_s));
+  const auto briefing = operator_field_.is_static() ? briefing_ : std::make_shared<const density::Density>(operator_field_.at(now_s));
   agents_.emplace_back(id, config_, agent::DensityBelief{briefing, now_s});
   noise_.emplace_back(scenario_.seed, RandomPurpose::position_noise, slot);
   wind_noise_.emplace_back(scenario_.seed, RandomPurpose::wind, slot);
+  if (detector_) detection_noise_.emplace_back(scenario_.seed, RandomPurpose::detection, slot), boxes_.emplace_back();
   gust_W_.push_back(Vec3::Zero());
   seen_.emplace_back();
   p_true_W_.push_back(at_W);
@@ -210,21 +215,36 @@ void Simulation::join(const Vec2& at_W, double now_s) {
 // The ground station: a snapshot of the truth at its rate, and what is due handed to the drones
 // that still listen.
 void Simulation::uplink(double now_s) {
-  if (on_tick(step_, uplink_period_)) uplink_->send(now_s, field_.at(now_s));
+  if (on_tick(step_, uplink_period_)) uplink_->send(now_s, operator_field_.at(now_s));
   uplink_->deliver(now_s, ids_, p_true_W_, in_mission_, [this](std::size_t slot, const agent::DensityBelief& belief) {
     agents_[slot].update_belief(belief);
     if (uplink_listener_) uplink_listener_(ids_[slot], belief.stamp_s);
   });
 }
 
+std::vector<Vec3> Simulation::detectable_targets_W(double t_s) const {
+  std::vector<Vec3> out;
+  for (const density::MovingTarget& t : field_.targets)
+    if (t.detectable && t.present(t_s)) out.emplace_back(t.mean_W(t_s).x(), t.mean_W(t_s).y(), scenario_.perception.detector.target_height_m);
+  return out;
+}
+
+// Each drone's fix (and attitude, exact: the autopilot's estimator), the obstacles in its range
+// and, with perception, the boxes of its camera's image.
 void Simulation::sense(double now_s) {
   const double sigma = scenario_.noise.position_m;
+  if (detector_) targets_now_W_ = detectable_targets_W(now_s);
   parallel::for_each_chunk(pool_, size(), kFlightsPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
     for (std::size_t i = from; i < to; ++i) {
       if (!in_mission_[i]) continue;
       const Vec2 p_W = sigma > 0.0 ? Vec2(p_true_W_[i] + sigma * noise_[i].normal2()) : p_true_W_[i];
-      agents_[i].measure(agent::Measurement{now_s, p_W, vehicles_[i]->state().p_W.z()});
+      const vehicle::VehicleState& truth = vehicles_[i]->state();
+      agents_[i].measure(agent::Measurement{now_s, p_W, truth.p_W.z(), truth.q_WB});
       if (!scenario_.obstacles.empty()) see_obstacles(i);
+      if (detector_) {
+        detector_->detect(truth, targets_now_W_, now_s, detection_noise_[i], boxes_[i]);
+        agents_[i].see(boxes_[i]);
+      }
     }
   });
 }

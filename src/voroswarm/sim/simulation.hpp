@@ -25,6 +25,7 @@
 #include "voroswarm/agent/agent.hpp"
 #include "voroswarm/parallel/thread_pool.hpp"
 #include "voroswarm/scenario/scenario.hpp"
+#include "voroswarm/sim/detector.hpp"
 #include "voroswarm/sim/radio.hpp"
 #include "voroswarm/sim/random.hpp"
 #include "voroswarm/sim/uplink.hpp"
@@ -84,8 +85,11 @@ class Simulation {
   std::span<const std::uint8_t> in_mission() const { return in_mission_; }
   /// Where each slot's drone started: its spawn position, or where it joined [m].
   std::span<const Vec2> start_positions_W() const { return start_W_; }
-  /// The true density now: what the observer measures on and the ground station sends.
+  /// The true density now: what the observer measures on. The ground station sends it, less the
+  /// detectable targets when the drones perceive them.
   const density::TimeVaryingDensity& field() const { return field_; }
+  /// With perception: where the detectable targets present at t are (their detected points) [m].
+  std::vector<Vec3> detectable_targets_W(double t_s) const;
   density::Density true_density() const { return field_.at(time_s()); }
   /// Updates the ground station sent and delivered (zero without targets).
   std::uint64_t uplink_sent() const { return uplink_ ? uplink_->sent() : 0; }
@@ -138,6 +142,11 @@ class Simulation {
   std::shared_ptr<const density::Density> briefing_;  // the density a drone is briefed with, when static
   std::optional<vehicle::QuadrotorConfig> flight_;
   density::TimeVaryingDensity field_;
+  density::TimeVaryingDensity operator_field_;  // what the ground station knows and sends
+  std::optional<Detector> detector_;
+  std::vector<RandomStream> detection_noise_;
+  std::vector<std::vector<perception::Detection>> boxes_;  // sense(): each drone's image
+  std::vector<Vec3> targets_now_W_;
   std::optional<Uplink> uplink_;
   std::int64_t uplink_period_ = 1;
   std::function<void(agent::AgentId, double)> uplink_listener_;

@@ -13,6 +13,7 @@ Triangulation estimate_with(const Eigen::Matrix3d& covariance, double residual_r
   t.x_W = Vec3(30.0, -12.0, 1.5);
   t.covariance_m2 = covariance;
   t.residual_rms_rad = residual_rms_rad;
+  t.noise_rms_rad = 0.005;
   t.t_s = 10.0;
   return t;
 }
@@ -20,15 +21,15 @@ Triangulation estimate_with(const Eigen::Matrix3d& covariance, double residual_r
 TEST(TargetDensity, SpreadIsTheWidestHorizontalStdInflatedByDisagreement) {
   Eigen::Matrix3d covariance;
   covariance << 5.0, 2.0, 0.3, 2.0, 2.0, 0.1, 0.3, 0.1, 40.0;  // horizontal eigenvalues 6 and 1
-  const TargetEstimate agreeing = to_estimate(estimate_with(covariance, 0.004), 0.005);
+  const TargetEstimate agreeing = to_estimate(estimate_with(covariance, 0.004));
   EXPECT_NEAR(agreeing.spread_m, std::sqrt(6.0), 1e-12);
   EXPECT_EQ(agreeing.q_W, Vec2(30.0, -12.0));  // eq. 4.7: the horizontal coordinates
   EXPECT_EQ(agreeing.t_s, 10.0);
-  const TargetEstimate disagreeing = to_estimate(estimate_with(covariance, 0.02), 0.005);
+  const TargetEstimate disagreeing = to_estimate(estimate_with(covariance, 0.02));
   EXPECT_NEAR(disagreeing.spread_m, 4.0 * std::sqrt(6.0), 1e-12);
   Eigen::Matrix3d unknown = Eigen::Matrix3d::Zero();
   unknown.diagonal().setConstant(std::numeric_limits<double>::infinity());
-  EXPECT_EQ(to_estimate(estimate_with(unknown, 0.0), 0.005).spread_m, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(to_estimate(estimate_with(unknown, 0.0)).spread_m, std::numeric_limits<double>::infinity());
 }
 
 TEST(TargetDensity, SigmaGrowsWithTheSpreadBetweenItsBounds) {

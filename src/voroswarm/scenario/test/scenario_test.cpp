@@ -358,12 +358,13 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
   std::ostringstream text;
   text << file.rdbuf();
   EXPECT_EQ(text.str(), scenario_reference_markdown()) << "regenerate it: build/release/apps/voroswarm keys > docs/scenario.md";
-  // A spawned quadrotor team facing a point, with a spawn centre, a name, a target, an event and
-  // a ground station, obstacles and clusters, writes every key there is but team.positions, which
+  // A spawned quadrotor team facing a point, with a spawn centre, a name, a detectable target
+  // and perception, an event and a ground station, obstacles and clusters, writes every key there
+  // is but team.positions, which
   // excludes team.spawn.
   const Scenario s = parse_scenario(std::string(kFullScenario) + "description: d\n", "s.yaml", std::vector<std::string>{
       "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}", "team={count: 2, spawn: {center: [25, 25]}}",
-      "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2}]", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]", "obstacles=[{center: [9, 9], radius: 1}]",
+      "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2, detectable: true}]", "perception.enabled=true", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]", "obstacles=[{center: [9, 9], radius: 1}]",
       "clusters={size: 3, radius: 4, paths: [{circle: {center: [5, 5], radius: 2}, speed: 1, clockwise: true}]}"});
   std::vector<std::string> paths;
   leaf_paths(YAML::Load(to_yaml(s)), "", paths);
@@ -371,7 +372,7 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
   for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
   EXPECT_EQ(paths.size() + 1, rows);
   EXPECT_EQ(std::count(paths.begin(), paths.end(), "team.positions"), 0);
-  EXPECT_EQ(rows, 79u);  // 10 at the top level, 69 in the sections (counted by hand in docs/scenario.md)
+  EXPECT_EQ(rows, 106u);  // 10 at the top level, 96 in the sections (counted by hand in docs/scenario.md)
   for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
     const std::string key = path == "domain.polygon" ? "domain" : path;
     EXPECT_NE(text.str().find("| `" + key + "` |"), std::string::npos) << key << " is not in docs/scenario.md";

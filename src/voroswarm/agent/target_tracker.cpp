@@ -1,0 +1,69 @@
+#include "voroswarm/agent/target_tracker.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "voroswarm/geometry/number_text.hpp"
+
+namespace voroswarm::agent {
+namespace {
+
+void prefixed(const char* prefix, auto&& check) {
+  try {
+    check();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(prefix) + e.what());
+  }
+}
+
+double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+}  // namespace
+
+void PerceptionConfig::validate() const {
+  prefixed("camera.", [&] { camera.validate(); });
+  prefixed("mount.", [&] { mount.validate(); });
+  prefixed("triangulation.", [&] { triangulation.validate(); });
+  prefixed("density.", [&] { density.validate(); });
+  if (!(min_score >= 0.0 && min_score <= 1.0)) throw std::invalid_argument("min_score: expected a number in [0, 1], got " + format_number(min_score));
+  if (!std::isfinite(from_s)) throw std::invalid_argument("from: expected a finite time, got " + format_number(from_s));
+  if (!(gate_rad > 0.0 && gate_rad <= 3.2)) throw std::invalid_argument("gate: expected an angle in (0, pi], got " + format_number(gate_rad));
+}
+
+void TargetTracker::see(const PerceptionConfig& config, std::span<const perception::Detection> detections,
+                        const perception::CameraPose& pose_WC) {
+  const perception::Detection* chosen = nullptr;
+  double best = -1.0;
+  const bool gated = estimate_.has_value();
+  for (const perception::Detection& d : detections) {
+    if (!(d.score >= config.min_score)) continue;
+    const perception::Observation z = perception::observe(d, config.camera, pose_WC);
+    // Nearer the predicted line of sight is better (a higher `goodness`); without an estimate, a higher score.
+    double goodness = d.score;
+    if (gated) {
+      const double off = angle_between(perception::direction_of(z.bearing), estimate_W_ - pose_WC.p_WC);
+      goodness = off <= config.gate_rad ? 2.0 + (config.gate_rad - off) : d.score;
+    }
+    if (goodness > best) best = goodness, chosen = &d;
+  }
+  if (chosen != nullptr) sighting_ = perception::observe(*chosen, config.camera, pose_WC);
+}
+
+void TargetTracker::update(const PerceptionConfig& config, std::span<const SharedSighting> heard, double now_s) {
+  views_.clear();
+  if (sighting_) views_.push_back(*sighting_);
+  for (const SharedSighting& s : heard) views_.push_back(s.seen);
+  last_ = triangulator_.solve(views_, now_s, config.triangulation);
+  if (!last_.has_estimate() || last_.inliers < 2) return;
+  estimate_ = perception::to_estimate(last_);
+  estimate_W_ = last_.x_W;
+}
+
+bool TargetTracker::cover(const PerceptionConfig& config, const density::Density& operator_density, double now_s) {
+  if (!estimate_ || now_s < config.from_s) return false;
+  density_ = perception::estimate_density(operator_density, *estimate_, now_s, config.density);
+  return true;
+}
+
+}  // namespace voroswarm::agent
