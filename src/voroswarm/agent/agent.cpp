@@ -85,7 +85,7 @@ const SetPoint& Agent::tick(double now_s) {
   update_view(now_s);
   covers_estimate_ = false;
   if (config_.perception.enabled) {
-    tracker_.update(config_.perception, inbox_.sightings(), now_s);
+    tracker_.update(config_.perception, config_.domain, inbox_.sightings(), now_s);
     covers_estimate_ = tracker_.cover(config_.perception, belief_.density(), now_s);
   }
   const MissionPhase phase = config_.mission.phase_at(now_s);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "voroswarm/agent/inbox.hpp"
+#include "voroswarm/geometry/convex_polygon.hpp"
 #include "voroswarm/perception/camera.hpp"
 #include "voroswarm/perception/target_density.hpp"
 #include "voroswarm/perception/triangulation.hpp"
@@ -23,9 +24,13 @@ struct PerceptionConfig {
   double min_score = 0.5;  ///< detections scoring less are ignored
   /// From this time on the estimate shapes the density; before it, the operator's alone [s].
   double from_s = 0.0;
-  /// Several boxes in one image: the one nearest the estimate's predicted bearing is taken, when
-  /// within this angle of it; otherwise, and without an estimate, the highest score [rad].
+  /// With an estimate fresher than density.fade_time, only a box within this angle of its
+  /// predicted line of sight is taken, the nearest; without one, the box of the highest score, so
+  /// that an estimate gone wrong is given up within a fade time [rad].
   double gate_rad = 0.2;
+  /// The target is on the ground: an estimate farther above or below it than this, or outside the
+  /// domain, is not believed [m].
+  double height_tolerance_m = 10.0;
 
   /// Throws std::invalid_argument naming the field of the first value out of range.
   void validate() const;
@@ -37,9 +42,10 @@ class TargetTracker {
   /// becomes the drone's sighting.
   void see(const PerceptionConfig& config, std::span<const perception::Detection> detections, const perception::CameraPose& pose_WC);
 
-  /// Triangulates the own sighting and the neighbours' fresh ones at now_s; an estimate from at
-  /// least two agreeing views replaces the last.
-  void update(const PerceptionConfig& config, std::span<const SharedSighting> heard, double now_s);
+  /// Triangulates the own sighting and the neighbours' fresh ones at now_s; an estimate on which
+  /// at least two views and a majority of them agree (its inliers), on the ground in the domain,
+  /// replaces the last.
+  void update(const PerceptionConfig& config, const geometry::ConvexPolygon& domain, std::span<const SharedSighting> heard, double now_s);
 
   /// Builds the density to cover at now_s, `operator_density` plus the estimate's Gaussian (faded
   /// by its age), and says whether there is one: not before config.from_s nor without an estimate.

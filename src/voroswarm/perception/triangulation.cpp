@@ -65,6 +65,10 @@ double widest_ray_angle(std::span<const Observation> views) {
   return widest;
 }
 
+// Up to this many views, every pair's linear point is a candidate start too: a start among the
+// inliers even when a third of the views are false.
+constexpr std::size_t kPairViews = 12;
+
 int in_front_of(const Vec3& x_W, std::span<const Observation> views) {
   int n = 0;
   for (const Observation& z : views) n += (x_W - z.sensor_W).dot(direction_of(z.bearing)) > 0.0 ? 1 : 0;
@@ -144,20 +148,32 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
   if (fresh_.size() < 2) return result.status = TriangulationStatus::zenith, result;
   if (widest_ray_angle(fresh_) <= config.min_ray_angle_rad) return result.status = TriangulationStatus::near_parallel, result;
 
-  // The start: the linear point of all views or of a leave-one-out subset, least robust cost.
-  std::optional<Vec3> start = linear_triangulation(fresh_);
-  double best = start ? robust_cost(*start, fresh_, config.robust_scale_rad) : std::numeric_limits<double>::infinity();
+  // The start: the linear point of all views, of each leave-one-out subset or of each pair (up to
+  // kPairViews views), whichever has the least robust cost over all views.
+  std::optional<Vec3> start;
+  double best = std::numeric_limits<double>::infinity();
+  auto consider = [&](std::span<const Observation> subset) {
+    const std::optional<Vec3> x = linear_triangulation(subset);
+    if (!x || in_front_of(*x, subset) < 2) return;
+    const double cost = robust_cost(*x, fresh_, config.robust_scale_rad);
+    if (cost < best) best = cost, start = x;
+  };
+  consider(fresh_);
   if (fresh_.size() >= 3) {
     for (std::size_t out = 0; out < fresh_.size(); ++out) {
       subset_.assign(fresh_.begin(), fresh_.end());
       subset_.erase(subset_.begin() + static_cast<std::ptrdiff_t>(out));
-      const std::optional<Vec3> x = linear_triangulation(subset_);
-      if (!x) continue;
-      const double cost = robust_cost(*x, fresh_, config.robust_scale_rad);
-      if (cost < best) best = cost, start = x;
+      consider(subset_);
     }
   }
-  if (!start || in_front_of(*start, fresh_) < 2) return result.status = TriangulationStatus::behind, result;
+  if (fresh_.size() >= 4 && fresh_.size() <= kPairViews) {
+    for (std::size_t a = 0; a < fresh_.size(); ++a)
+      for (std::size_t b = a + 1; b < fresh_.size(); ++b) {
+        const Observation pair[2] = {fresh_[a], fresh_[b]};
+        consider(pair);
+      }
+  }
+  if (!start) return result.status = TriangulationStatus::behind, result;
 
   double x[3] = {start->x(), start->y(), start->z()};
   ceres::Problem::Options problem_options;

@@ -4,9 +4,9 @@
 //   x̂ = argmin_x Σ_i ρ(‖[wrap(α(x; p_i) − α_i), β(x; p_i) − β_i]‖²),
 // by Levenberg–Marquardt (Ceres) with a Cauchy loss ρ of scale `robust_scale_rad`, so that a false
 // detection among good ones costs little and pulls little. It starts from the closed-form point
-// nearest every ray in the least-squares sense (linear_triangulation), taken over all views and
-// over each leave-one-out subset, whichever has the lowest robust cost: a single outlier can drag
-// the all-views start but not all of the others.
+// nearest every ray in the least-squares sense (linear_triangulation), taken over all views, over
+// each leave-one-out subset and, up to 12 views, over each pair, whichever has the lowest robust
+// cost: outliers drag the all-views start, but some pair holds none of them.
 #include <Eigen/Core>
 #include <optional>
 #include <span>
