@@ -77,6 +77,16 @@ int in_front_of(const Vec3& x_W, std::span<const Observation> views) {
 
 }  // namespace
 
+std::optional<Vec3> solve_normal_equations(const NormalEquations& e) {
+  // A is singular exactly when every ray is parallel; near there its smallest eigenvalue (about
+  // the squared sine of the widest angle) vanishes.
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(e.A);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * e.A.trace())) return std::nullopt;
+  const Vec3 x = ldlt.solve(e.rhs);
+  if (!x.allFinite()) return std::nullopt;
+  return x;
+}
+
 void TriangulationConfig::validate() const {
   require(std::isfinite(bearing_sigma_rad) && bearing_sigma_rad > 0.0, "bearing_sigma", "a finite number > 0", bearing_sigma_rad);
   require(std::isfinite(sensor_sigma_m) && sensor_sigma_m >= 0.0, "sensor_sigma", "a finite number >= 0", sensor_sigma_m);
@@ -115,21 +125,14 @@ Bearing predicted_bearing(const Vec3& x_W, const Vec3& p_W, Eigen::Matrix<double
 }
 
 std::optional<Vec3> linear_triangulation(std::span<const Observation> views) {
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Vec3 rhs = Vec3::Zero();
+  NormalEquations sum{Eigen::Matrix3d::Zero(), Vec3::Zero()};
   for (const Observation& z : views) {
     const Vec3 b = direction_of(z.bearing);
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - b * b.transpose();  // projects out the ray's direction
-    A += P;
-    rhs += P * z.sensor_W;
+    sum.A += P;
+    sum.rhs += P * z.sensor_W;
   }
-  // A is singular exactly when every ray is parallel; near there its smallest eigenvalue (about
-  // the squared sine of the widest angle) vanishes.
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * A.trace())) return std::nullopt;
-  const Vec3 x = ldlt.solve(rhs);
-  if (!x.allFinite()) return std::nullopt;
-  return x;
+  return solve_normal_equations(sum);
 }
 
 Triangulation Triangulator::solve(std::span<const Observation> views, double now_s, const TriangulationConfig& config) {
@@ -149,43 +152,51 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
   if (widest_ray_angle(fresh_) <= config.min_ray_angle_rad) return result.status = TriangulationStatus::near_parallel, result;
 
   // The start: the linear point of all views, of each leave-one-out subset or of each pair (up to
-  // kPairViews views), whichever has the least robust cost over all views.
+  // kPairViews views), whichever has the least robust cost over all views. Each view's normal
+  // equations (I − b bᵀ) x = (I − b bᵀ) p are formed once and summed per subset.
+  directions_.clear();
+  normals_.clear();
+  for (const Observation& z : fresh_) {
+    const Vec3 b = direction_of(z.bearing);
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - b * b.transpose();
+    directions_.push_back(b);
+    normals_.push_back(NormalEquations{P, P * z.sensor_W});
+  }
+  NormalEquations all{Eigen::Matrix3d::Zero(), Vec3::Zero()};
+  for (const NormalEquations& e : normals_) all.A += e.A, all.rhs += e.rhs;
   std::optional<Vec3> start;
   double best = std::numeric_limits<double>::infinity();
-  auto consider = [&](std::span<const Observation> subset) {
-    const std::optional<Vec3> x = linear_triangulation(subset);
-    if (!x || in_front_of(*x, subset) < 2) return;
+  auto consider = [&](const NormalEquations& subset, auto&& in_subset) {
+    const std::optional<Vec3> x = solve_normal_equations(subset);
+    if (!x) return;
+    int ahead = 0;
+    for (std::size_t i = 0; i < fresh_.size(); ++i) ahead += in_subset(i) && (*x - fresh_[i].sensor_W).dot(directions_[i]) > 0.0 ? 1 : 0;
+    if (ahead < 2) return;
     const double cost = robust_cost(*x, fresh_, config.robust_scale_rad);
     if (cost < best) best = cost, start = x;
   };
-  consider(fresh_);
-  if (fresh_.size() >= 3) {
-    for (std::size_t out = 0; out < fresh_.size(); ++out) {
-      subset_.assign(fresh_.begin(), fresh_.end());
-      subset_.erase(subset_.begin() + static_cast<std::ptrdiff_t>(out));
-      consider(subset_);
-    }
-  }
-  if (fresh_.size() >= 4 && fresh_.size() <= kPairViews) {
-    for (std::size_t a = 0; a < fresh_.size(); ++a)
-      for (std::size_t b = a + 1; b < fresh_.size(); ++b) {
-        const Observation pair[2] = {fresh_[a], fresh_[b]};
-        consider(pair);
-      }
-  }
+  consider(all, [](std::size_t) { return true; });
+  const std::size_t n = fresh_.size();
+  for (std::size_t out = 0; n >= 3 && out < n; ++out)
+    consider(NormalEquations{all.A - normals_[out].A, all.rhs - normals_[out].rhs}, [&](std::size_t i) { return i != out; });
+  for (std::size_t a = 0; n >= 4 && n <= kPairViews && a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      consider(NormalEquations{normals_[a].A + normals_[b].A, normals_[a].rhs + normals_[b].rhs},
+               [&](std::size_t i) { return i == a || i == b; });
   if (!start) return result.status = TriangulationStatus::behind, result;
 
   double x[3] = {start->x(), start->y(), start->z()};
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_options.enable_fast_removal = false;
+  problem_options.disable_all_safety_checks = true;  // the blocks are ours, built right here
   ceres::Problem problem(problem_options);
   ceres::CauchyLoss loss(config.robust_scale_rad);
   for (const Observation& z : fresh_) problem.AddResidualBlock(new AngleResidual(z), &loss, x);
   ceres::Solver::Options options;
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ceres::DENSE_QR;
+  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: JᵀJ is 3 × 3
   options.max_num_iterations = config.max_iterations;
   options.function_tolerance = 1e-14;
   options.gradient_tolerance = 1e-16;

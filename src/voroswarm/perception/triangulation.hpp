@@ -67,6 +67,14 @@ struct Triangulation {
 /// nothing when the rays are all parallel. Exact for exact, non-parallel rays.
 std::optional<Vec3> linear_triangulation(std::span<const Observation> views);
 
+/// The normal equations A x = rhs of linear_triangulation, summed over some views, and their
+/// solution (nothing when A is singular: the views' rays all parallel).
+struct NormalEquations {
+  Eigen::Matrix3d A;
+  Vec3 rhs;
+};
+std::optional<Vec3> solve_normal_equations(const NormalEquations& equations);
+
 /// Triangulates from the views no older than config.max_age_s at now_s. Reuses its buffers: one
 /// Triangulator per agent.
 class Triangulator {
@@ -74,7 +82,9 @@ class Triangulator {
   Triangulation solve(std::span<const Observation> views, double now_s, const TriangulationConfig& config);
 
  private:
-  std::vector<Observation> fresh_, subset_;
+  std::vector<Observation> fresh_;
+  std::vector<Vec3> directions_;
+  std::vector<NormalEquations> normals_;
 };
 
 /// The angles of the ray from p_W to x_W, and their Jacobian with respect to x (rows α, β).
