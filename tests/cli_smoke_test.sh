@@ -61,6 +61,13 @@ for example in "$root"/examples/*/*.yaml "$root"/examples/*.yaml; do
   "$bin" run "$example" --out "$tmp/example" --set duration=$duration --no-trajectories --overwrite -q || fail "example $example failed"
 done
 
+# A run with perception writes the drones' estimates and their figure.
+"$bin" run "$root/examples/perception/moving_vehicle.yaml" --out "$tmp/perceive" --set duration=5 -q || fail "perception run failed"
+for f in perception.csv perception.svg; do [ -s "$tmp/perceive/$f" ] || fail "a perception run did not write $f"; done
+head -1 "$tmp/perceive/perception.csv" | grep -q '^t,id,status,views,inliers,x,y,z,spread,residual,target_x,target_y,error$' \
+  || fail "perception.csv header: $(head -1 "$tmp/perceive/perception.csv")"
+grep -q '"perception"' "$tmp/perceive/summary.json" || fail "summary.json has no perception section"
+
 # A quadrotor run carries attitude and rotor thrusts, takes off and lands.
 "$bin" run "$root/examples/quadrotor/field_test.yaml" --out "$tmp/quad" --set duration=40 -q || fail "quadrotor run failed"
 head -1 "$tmp/quad/trajectories.csv" | grep -q "qw,qx,qy,qz,f1,f2,f3,f4" || fail "quadrotor trajectories lack attitude and thrusts"

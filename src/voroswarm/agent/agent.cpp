@@ -7,20 +7,12 @@
 #include <string>
 
 #include "voroswarm/geometry/angle.hpp"
+#include "voroswarm/agent/internal/prefixed.hpp"
 #include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::agent {
-namespace {
 
-void prefixed(const char* prefix, auto&& check) {
-  try {
-    check();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(prefix) + e.what());
-  }
-}
-
-}  // namespace
+using internal::prefixed;
 
 void AgentConfig::validate() const {
   if (!(sensing_range_m > 0.0))

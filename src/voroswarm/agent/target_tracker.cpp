@@ -1,21 +1,18 @@
 #include "voroswarm/agent/target_tracker.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/agent/internal/prefixed.hpp"
 #include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::agent {
-namespace {
 
-void prefixed(const char* prefix, auto&& check) {
-  try {
-    check();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(prefix) + e.what());
-  }
-}
+using internal::prefixed;
+
+namespace {
 
 double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
@@ -28,7 +25,7 @@ void PerceptionConfig::validate() const {
   prefixed("density.", [&] { density.validate(); });
   if (!(min_score >= 0.0 && min_score <= 1.0)) throw std::invalid_argument("min_score: expected a number in [0, 1], got " + format_number(min_score));
   if (!std::isfinite(from_s)) throw std::invalid_argument("from: expected a finite time, got " + format_number(from_s));
-  if (!(gate_rad > 0.0 && gate_rad <= 3.2)) throw std::invalid_argument("gate: expected an angle in (0, pi], got " + format_number(gate_rad));
+  if (!(gate_rad > 0.0 && gate_rad <= std::numbers::pi)) throw std::invalid_argument("gate: expected an angle in (0, pi], got " + format_number(gate_rad));
   if (!(height_tolerance_m > 0.0))
     throw std::invalid_argument("height_tolerance: expected a number > 0, got " + format_number(height_tolerance_m));
 }

@@ -6,16 +6,11 @@
 #include <string>
 
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/perception/internal/require.hpp"
 
 namespace voroswarm::perception {
 
-namespace {
-
-void require(bool ok, const char* field, const std::string& expected, double value) {
-  if (!ok) throw std::invalid_argument(std::string(field) + ": expected " + expected + ", got " + format_number(value));
-}
-
-}  // namespace
+using internal::require;
 
 PinholeCamera PinholeCamera::from_field_of_view(double horizontal_fov_rad, double width_px, double height_px) {
   if (!(horizontal_fov_rad > 0.0 && horizontal_fov_rad < std::numbers::pi))

@@ -8,16 +8,11 @@
 #include <string>
 
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/perception/internal/require.hpp"
 
 namespace voroswarm::perception {
-namespace {
 
-void require(bool ok, const char* field, const char* expected, double value) {
-  if (!ok) throw std::invalid_argument(std::string(field) + ": expected " + expected + ", got " + format_number(value));
-}
-
-}  // namespace
-
+using internal::require;
 void EstimateDensityConfig::validate() const {
   require(std::isfinite(weight) && weight >= 0.0, "weight", "a finite number >= 0", weight);
   require(std::isfinite(sigma_min_m) && sigma_min_m > 0.0, "sigma_min", "a finite number > 0", sigma_min_m);

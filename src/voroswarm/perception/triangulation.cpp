@@ -13,13 +13,12 @@
 
 #include "voroswarm/geometry/angle.hpp"
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/perception/internal/require.hpp"
 
 namespace voroswarm::perception {
-namespace {
 
-void require(bool ok, const char* field, const char* expected, double value) {
-  if (!ok) throw std::invalid_argument(std::string(field) + ": expected " + expected + ", got " + format_number(value));
-}
+using internal::require;
+namespace {
 
 Eigen::Vector2d angle_residual(const Vec3& x_W, const Observation& z, Eigen::Matrix<double, 2, 3>* jacobian) {
   const Bearing b = predicted_bearing(x_W, z.sensor_W, jacobian);
