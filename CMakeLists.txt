@@ -10,6 +10,12 @@ option(VOROSWARM_WERROR "Treat compiler warnings as errors" OFF)
 option(VOROSWARM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VOROSWARM_BUILD_BENCH "Build the Google Benchmark binaries (needs CGAL)" OFF)
 option(VOROSWARM_BUILD_FUZZ "Build the libFuzzer harnesses (needs clang; see the fuzz preset)" OFF)
+option(VOROSWARM_BUILD_PYTHON "Build the Python module (pybind11, for VOROSWARM_PYTHON)" OFF)
+set(VOROSWARM_PYTHON /usr/bin/python3 CACHE FILEPATH "The interpreter the Python module is built for: Debian's, with its NumPy")
+# The libraries go into the Python extension too: position-independent code.
+if(VOROSWARM_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/voroswarm_module.cmake)
 
@@ -40,6 +46,9 @@ add_subdirectory(src/voroswarm/sim)
 add_subdirectory(src/voroswarm/report)
 add_subdirectory(src/voroswarm/batch)
 add_subdirectory(apps)
+if(VOROSWARM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(VOROSWARM_BUILD_TESTS)
   add_subdirectory(tests)

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "voroswarm/coverage/agent_step.hpp"
+#include "voroswarm/coverage/metrics.hpp"
 #include "voroswarm/geometry/spatial_grid.hpp"
 #include "voroswarm/geometry/team_cells.hpp"
 
@@ -111,6 +112,19 @@ void BM_TeamStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+// The batch call of the Python bindings (voroswarm.cell_moments): every agent's limited cell
+// summarized (area, mass, centroid), the workspace built afresh as each Python call builds it.
+void BM_SummarizeTeamCells(benchmark::State& state) {
+  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+  std::vector<coverage::AgentCellSummary> out(w.positions.size());
+  for (auto _ : state) {
+    geometry::TeamCellsWorkspace workspace;
+    coverage::summarize_team_cells(w.domain, w.density, w.positions, kRange_m, workspace, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 void BM_TeamStepThreads(benchmark::State& state) {
   const World w = make_world(static_cast<std::size_t>(state.range(0)));
   const coverage::CoverageProblem problem = w.problem();
@@ -148,6 +162,7 @@ double fastest(const std::vector<double>& times) { return *std::min_element(time
 // afresh every step (the one-shot call).
 BENCHMARK(BM_TeamStep)->ArgsProduct({{100, 1'000, 10'000, 100'000, 1'000'000}, {1}})->Args({1'000'000, 0})
     ->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_SummarizeTeamCells)->Arg(100'000)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_TeamStepThreads)->ArgsProduct({{1'000'000}, {1, 2}})->ArgNames({"n", "threads"})->UseRealTime()
     ->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_CgalDelaunay)->RangeMultiplier(10)->Range(100, 1'000'000)->Unit(benchmark::kMillisecond)

@@ -2,8 +2,9 @@
 # Installs every build and test dependency of voroswarm from Debian's apt. Idempotent: packages
 # already present are left alone. This is the only place dependencies come from.
 #
-# Python note: when bindings and plots arrive they must use Debian's interpreter, /usr/bin/python3,
-# with Debian's python3-* packages added here; a `python3` earlier on the PATH is a separate one.
+# Python: the bindings, their tests and the plots use Debian's interpreter, /usr/bin/python3, with
+# Debian's python3-* packages below; a `python3` earlier on the PATH is a separate interpreter
+# that does not see them.
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev
+  pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   clang libclang-rt-14-dev
 )
 

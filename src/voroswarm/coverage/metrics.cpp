@@ -23,6 +23,24 @@ geometry::Cell domain_as_cell(const geometry::ConvexPolygon& domain) {
 
 }  // namespace
 
+void summarize_team_cells(const geometry::ConvexPolygon& domain, const density::Density& density, std::span<const Vec2> positions_W,
+                          double range_m, geometry::TeamCellsWorkspace& workspace, std::span<AgentCellSummary> out,
+                          parallel::ThreadPool* pool) {
+  geometry::fill_from_team_cells(
+      domain, positions_W, range_m, workspace, out,
+      [&](const geometry::Cell& cell, AgentCellSummary& agent) {
+        agent = AgentCellSummary{};
+        agent.centroid_W = cell.center_W;
+        agent.empty = cell.empty();
+        if (agent.empty) return;
+        const density::DensityAndArea moments = density::density_and_area_moments(cell, density, false);
+        agent.area_m2 = moments.area.mass;
+        agent.mass = moments.density.mass;
+        choose_target(moments.density, moments.area, agent.centroid_W);
+      },
+      pool);
+}
+
 CoverageObserver::CoverageObserver(const geometry::ConvexPolygon& domain, const density::Density& density, double range_m)
     : domain_(domain), density_(density), range_m_(range_m) {
   domain_mass_ = density::cell_moments(domain_as_cell(domain), density, false).mass;

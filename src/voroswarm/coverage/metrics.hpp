@@ -31,6 +31,13 @@ struct CoverageMetrics {
   std::vector<AgentCellSummary> agents;  ///< limited cells, in input order
 };
 
+/// Every agent's limited cell V_i ∩ Q ∩ B(p_i, r) summarized (area, mass, centroid: the target of
+/// its command) from the positions of the whole team, out[i] for positions_W[i], no cell stored:
+/// the batch call of the Python bindings. The workspace is kept between calls as in a loop.
+void summarize_team_cells(const geometry::ConvexPolygon& domain, const density::Density& density, std::span<const Vec2> positions_W,
+                          double range_m, geometry::TeamCellsWorkspace& workspace, std::span<AgentCellSummary> out,
+                          parallel::ThreadPool* pool = nullptr);
+
 /// Reusable observer: keeps its cell buffers between calls, and ∫_Q φ, which does not change.
 class CoverageObserver {
  public:

@@ -163,7 +163,7 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
   }
   NormalEquations all{Eigen::Matrix3d::Zero(), Vec3::Zero()};
   for (const NormalEquations& e : normals_) all.A += e.A, all.rhs += e.rhs;
-  std::optional<Vec3> start;
+  Vec3 start = Vec3::Zero();  // valid once best is finite
   double best = std::numeric_limits<double>::infinity();
   auto consider = [&](const NormalEquations& subset, auto&& in_subset) {
     const std::optional<Vec3> x = solve_normal_equations(subset);
@@ -172,7 +172,7 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
     for (std::size_t i = 0; i < fresh_.size(); ++i) ahead += in_subset(i) && (*x - fresh_[i].sensor_W).dot(directions_[i]) > 0.0 ? 1 : 0;
     if (ahead < 2) return;
     const double cost = robust_cost(*x, fresh_, config.robust_scale_rad);
-    if (cost < best) best = cost, start = x;
+    if (cost < best) best = cost, start = *x;
   };
   consider(all, [](std::size_t) { return true; });
   const std::size_t n = fresh_.size();
@@ -182,9 +182,9 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
     for (std::size_t b = a + 1; b < n; ++b)
       consider(NormalEquations{normals_[a].A + normals_[b].A, normals_[a].rhs + normals_[b].rhs},
                [&](std::size_t i) { return i == a || i == b; });
-  if (!start) return result.status = TriangulationStatus::behind, result;
+  if (!(best < std::numeric_limits<double>::infinity())) return result.status = TriangulationStatus::behind, result;
 
-  double x[3] = {start->x(), start->y(), start->z()};
+  double x[3] = {start.x(), start.y(), start.z()};
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   problem_options.enable_fast_removal = false;
@@ -208,7 +208,7 @@ Triangulation Triangulator::solve(std::span<const Observation> views, double now
   result.x_W = Vec3(x[0], x[1], x[2]);
   result.status = summary.termination_type == ceres::CONVERGENCE ? TriangulationStatus::ok : TriangulationStatus::no_convergence;
   if (!result.x_W.allFinite()) {
-    result.x_W = *start;
+    result.x_W = start;
     result.status = TriangulationStatus::no_convergence;
   }
 

@@ -71,6 +71,13 @@ class Simulation {
   bool finished() const { return step_ >= total_steps_; }
   void step();
 
+  /// Replaces the velocity set-point of slot's vehicle until its agent's next control tick: a
+  /// controller outside the agent (a script) flies the drone instead. The agent still sends its
+  /// own command in its beacons. Ignored for a slot out of the mission.
+  void override_velocity(std::size_t slot, const Vec3& v_W) {
+    if (slot < size() && in_mission_[slot]) vehicles_[slot]->set_velocity_reference(v_W);
+  }
+
   /// Threads to share each step's per-agent work over (sensing, the agents' ticks, the radio's
   /// delivery, the flight), or none: this thread alone. The pool must outlive its use here. Any
   /// pool gives the same states, bit for bit: each agent's work touches only its own state and
