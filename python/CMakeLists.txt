@@ -28,8 +28,9 @@ add_dependencies(_voroswarm voroswarm_python_package)
 
 if(VOROSWARM_BUILD_TESTS)
   add_test(NAME python.pytest
-           COMMAND ${VOROSWARM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/examples
+           COMMAND ${VOROSWARM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};VOROSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg" TIMEOUT 600)
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};VOROSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};VOROSWARM_EXAMPLES_DIR=${PROJECT_BINARY_DIR}/examples;MPLBACKEND=Agg"
+    TIMEOUT 600)
 endif()

@@ -33,9 +33,15 @@ void bind_scenario(py::module_& m) {
           py::arg("overrides"), "A copy with `key=value` overrides applied, e.g. ['team.count=12', 'seed=3'].")
       .def("warnings", &scenario::scenario_warnings, "What is allowed but probably not meant, one sentence each.");
 
-  m.def("parse_scenario", &scenario::parse_scenario, py::arg("text"), py::arg("source") = "(text)",
+  m.def("parse_scenario",
+        [](const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+          return scenario::parse_scenario(text, source, overrides);
+        },
+        py::arg("text"), py::arg("source") = "(text)",
         py::arg("overrides") = std::vector<std::string>{}, "A scenario from YAML text; `source` names it in error messages.");
-  m.def("load_scenario", &scenario::load_scenario, py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
+  m.def("load_scenario",
+        [](const std::string& path, const std::vector<std::string>& overrides) { return scenario::load_scenario(path, overrides); },
+        py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
         "A scenario from a YAML file, with `key=value` overrides.");
   m.def("scenario_reference", &scenario::scenario_reference_markdown, "The reference of every scenario key (docs/scenario.md) as Markdown.");
 }

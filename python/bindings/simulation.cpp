@@ -65,13 +65,12 @@ py::dict run_summary(const sim::RunResult& r) {
   return out;
 }
 
-// Steps until one step with a control tick has run, or the end.
+// Runs to the next step with a control tick and through its thinking half: the agents have
+// ticked, their set-points are not flown yet (the step flies at the next call).
 void step_control(sim::Simulation& sim) {
-  while (!sim.finished()) {
-    const bool tick = sim::Simulation::on_tick(sim.step_index(), sim.control_period());
-    sim.step();
-    if (tick) return;
-  }
+  if (sim.between_halves()) sim.fly();  // the step the last call stopped in
+  while (!sim.finished() && !sim::Simulation::on_tick(sim.step_index(), sim.control_period())) sim.step();
+  sim.think();
 }
 
 }  // namespace
@@ -96,9 +95,9 @@ void bind_simulation(py::module_& m) {
       "'wall_time' [s], 'beacons_sent', 'beacons_delivered', 'interrupted'.");
 
   py::class_<sim::Simulation>(m, "Simulation",
-                              "The world of a scenario stepped from Python (thesis 3.2). After step_control() every agent in the "
-                              "mission has just ticked: set_points() is what each commanded, and set_velocities() replaces it until "
-                              "its next tick, so a controller written in Python can fly the team.")
+                              "The world of a scenario stepped from Python (thesis 3.2). step_control() stops where every agent in "
+                              "the mission has just ticked and nothing has flown yet: set_points() is what each commanded, and "
+                              "set_velocities() replaces it until its next tick, so a controller written in Python can fly the team.")
       .def(py::init([](const scenario::Scenario& s) { return sim::Simulation(s); }), py::arg("scenario"))
       .def("step", [](sim::Simulation& sim, int steps) {
              py::gil_scoped_release release;
@@ -107,7 +106,7 @@ void bind_simulation(py::module_& m) {
       .def("step_control", [](sim::Simulation& sim) {
              py::gil_scoped_release release;
              step_control(sim);
-           }, "Advances to just after the next step on which the agents ticked.")
+           }, "Advances to the next control tick: the agents have ticked, their set-points are about to be flown.")
       .def_property_readonly("time", &sim::Simulation::time_s, "[s]")
       .def_property_readonly("finished", &sim::Simulation::finished)
       .def_property_readonly("control_period", [](const sim::Simulation& sim) { return static_cast<double>(sim.control_period()) * sim.scenario().time_step_s; },

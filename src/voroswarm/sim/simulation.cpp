@@ -320,6 +320,12 @@ void Simulation::fly_vehicles() {
 
 void Simulation::step() {
   if (finished()) return;
+  if (!thought_) think();
+  fly();
+}
+
+void Simulation::think() {
+  if (finished() || thought_) return;
   const double now_s = time_s();
   apply_events(now_s);
   const bool control_tick = on_tick(step_, control_period_);
@@ -332,8 +338,15 @@ void Simulation::step() {
   });
   if (uplink_) uplink(now_s);
   if (control_tick) control(now_s);
+  thought_ = true;
+}
+
+void Simulation::fly() {
+  if (finished()) return;
+  if (!thought_) think();
   if (scenario_.wind.gust_std_m_s > 0.0 || !scenario_.wind.velocity_W.isZero()) blow_wind();
   fly_vehicles();
+  thought_ = false;
   ++step_;
 }
 

@@ -69,7 +69,16 @@ class Simulation {
   std::int64_t step_index() const { return step_; }
   double time_s() const { return static_cast<double>(step_) * scenario_.time_step_s; }
   bool finished() const { return step_ >= total_steps_; }
+  /// One step: think(), then fly().
   void step();
+  /// The step in two halves, for a controller outside the agents: think() runs the step's events,
+  /// sensing, radio and (on a control tick) the agents' ticks, which set the vehicles' set-points;
+  /// fly() integrates the vehicles over the step and ends it. Between the two, override_velocity()
+  /// replaces a set-point before it is flown. Each calls the other half when it is due.
+  void think();
+  void fly();
+  /// think() has run for the current step and fly() has not.
+  bool between_halves() const { return thought_; }
 
   /// Replaces the velocity set-point of slot's vehicle until its agent's next control tick: a
   /// controller outside the agent (a script) flies the drone instead. The agent still sends its
@@ -131,6 +140,7 @@ class Simulation {
   scenario::Scenario scenario_;
   agent::MissionPlan mission_;
   std::int64_t step_ = 0, total_steps_ = 0;
+  bool thought_ = false;  // think() ran for step_, fly() has not
   std::int64_t control_period_ = 1, beacon_period_ = 1, log_period_ = 1, metrics_period_ = 1;
   std::vector<std::unique_ptr<vehicle::Vehicle>> vehicles_;
   std::vector<agent::Agent> agents_;

@@ -1,0 +1,10 @@
+# The numbered examples' C++ halves, run as tests; their Python twins run in python/tests.
+foreach(example 01_cells/cells 02_lloyd/lloyd)
+  get_filename_component(name ${example} NAME)
+  add_executable(example_${name} ${example}.cpp)
+  target_link_libraries(example_${name} PRIVATE voroswarm::coverage)
+  voroswarm_warnings(example_${name})
+  if(VOROSWARM_BUILD_TESTS)
+    add_test(NAME example.${name} COMMAND example_${name})
+  endif()
+endforeach()

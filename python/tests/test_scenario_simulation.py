@@ -1,0 +1,84 @@
+"""Scenarios, whole runs and a simulation stepped from Python."""
+import numpy as np
+import pytest
+
+import voroswarm as vs
+
+SMALL = """
+name: small
+duration: 10
+domain: {square: 50}
+sensing: {range: 15}
+team: {count: 6, spawn: {center: [25, 25], radius: 8}}
+controller: {max_speed: 2}
+"""
+
+
+def test_scenario_errors_name_the_source_line_and_key():
+    with pytest.raises(vs.ScenarioError, match=r"mine\.yaml:3.*sensing\.range"):
+        vs.parse_scenario("duration: 5\ndomain: {square: 50}\nsensing: {range: -1}\n", "mine.yaml")
+    with pytest.raises(vs.ScenarioError, match="team.count"):
+        vs.parse_scenario(SMALL, overrides=["team.count=many"])
+
+
+def test_overrides_and_the_resolved_yaml():
+    s = vs.parse_scenario(SMALL, "small.yaml")
+    t = s.with_overrides(["team.count=9", "seed=4"])
+    assert (s.team_size, t.team_size, t.seed) == (6, 9, 4)
+    assert vs.parse_scenario(t.to_yaml()).to_yaml() == t.to_yaml()
+    assert s.domain.area == pytest.approx(2500.0)
+
+
+def test_run_returns_the_time_series():
+    s = vs.parse_scenario(SMALL)
+    r = vs.run(s)
+    m = r["metrics"]
+    assert len(m["t"]) == 101  # 10 Hz over 10 s, and the end
+    assert m["t"][-1] == pytest.approx(10.0)
+    assert r["final_positions"].shape == (6, 2)
+    assert len(r["tracks"]) == 6 and r["tracks"][0].shape[1] == 2
+    assert m["cvt_error"][-1] < m["cvt_error"][0]
+    np.testing.assert_array_equal(vs.run(s, threads=2)["final_positions"], r["final_positions"])
+
+
+def test_stepping_from_python_is_the_same_run():
+    s = vs.parse_scenario(SMALL)
+    sim = vs.Simulation(s)
+    while not sim.finished:
+        sim.step_control()
+    np.testing.assert_array_equal(sim.positions, vs.run(s)["final_positions"])
+
+
+def test_a_controller_written_in_python_flies_the_team():
+    s = vs.parse_scenario(SMALL)
+    # Holding still: every agent's command replaced by zero after each of its ticks.
+    sim = vs.Simulation(s)
+    start = sim.positions.copy()
+    while not sim.finished:
+        sim.step_control()
+        sim.set_velocities(np.zeros((sim.size, 2)))
+    np.testing.assert_allclose(sim.positions, start, atol=1e-12)
+    # Replaying the agents' own commands changes nothing.
+    sim = vs.Simulation(s)
+    while not sim.finished:
+        sim.step_control()
+        sim.set_velocities(sim.set_points())
+    np.testing.assert_array_equal(sim.positions, vs.run(s)["final_positions"])
+    # Our own law: half the agents' gain towards the same centroids; the team still converges.
+    sim = vs.Simulation(s)
+    first = sim.metrics()["cvt_error"]
+    while not sim.finished:
+        sim.step_control()
+        sim.set_velocities(0.5 * (sim.targets() - sim.positions))
+    assert sim.metrics()["cvt_error"] < first
+    with pytest.raises(ValueError, match=r"velocities: expected an array of shape \(6, 2\)"):
+        sim.set_velocities(np.zeros((5, 2)))
+
+
+def test_perception_estimates_are_visible(source_dir):
+    s = vs.load_scenario(str(source_dir / "examples/perception/moving_vehicle.yaml"), ["duration=5"])
+    sim = vs.Simulation(s)
+    while not sim.finished:
+        sim.step_control()
+    e = sim.estimates()
+    assert e.shape == (6, 2) and np.isfinite(e).all()
