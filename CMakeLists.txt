@@ -35,6 +35,7 @@ endif()
 # Modules, bottom to top; each may use only those above it in this list (see docs/architecture.md).
 add_subdirectory(src/voroswarm/parallel)
 add_subdirectory(src/voroswarm/geometry)
+add_subdirectory(src/voroswarm/geo)
 add_subdirectory(src/voroswarm/density)
 add_subdirectory(src/voroswarm/qp)
 add_subdirectory(src/voroswarm/coverage)

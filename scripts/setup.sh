@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libceres-dev
+  libceres-dev libgeographiclib-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   clang libclang-rt-14-dev
 )

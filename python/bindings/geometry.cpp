@@ -21,32 +21,6 @@ py::array_t<double> vertex_array(const std::vector<Vec2>& vertices) {
   return out;
 }
 
-// The boundary as a polyline: straight pieces by their ends, arcs by points at most
-// max_step_rad apart (for plotting; the library integrates arcs exactly).
-py::array_t<double> outline(const geometry::Cell& cell, double max_step_rad) {
-  std::vector<Vec2> points;
-  const double r = cell.radius_m;
-  auto arc = [&](const Vec2& from, double sweep) {
-    const double a0 = std::atan2(from.y() - cell.center_W.y(), from.x() - cell.center_W.x());
-    const int steps = std::max(1, static_cast<int>(std::ceil(sweep / max_step_rad)));
-    for (int s = 0; s < steps; ++s) {
-      const double a = a0 + sweep * s / steps;
-      points.push_back(cell.center_W + r * Vec2(std::cos(a), std::sin(a)));
-    }
-  };
-  if (cell.full_disk) {
-    arc(cell.center_W + Vec2(r, 0.0), 2.0 * std::numbers::pi);
-  } else {
-    for (std::size_t k = 0; k < cell.piece_count(); ++k) {
-      if (cell.is_arc(k))
-        arc(cell.piece_start(k), geometry::arc_sweep(cell, k));
-      else
-        points.push_back(cell.piece_start(k));
-    }
-  }
-  return vertex_array(points);
-}
-
 }  // namespace
 
 void bind_geometry(py::module_& m) {
@@ -80,7 +54,7 @@ void bind_geometry(py::module_& m) {
       .def_property_readonly("labels", [](const geometry::Cell& c) { return py::array_t<std::int32_t>(static_cast<py::ssize_t>(c.labels.size()), c.labels.data()); },
                              "Per piece: the neighbour's index whose bisector it lies on, DOMAIN_EDGE, or ARC_PIECE.")
       .def_property_readonly("empty", &geometry::Cell::empty, "The cell is empty (its agent outside Q or behind its neighbours).")
-      .def("outline", &outline, py::arg("max_step") = 0.05,
+      .def("outline", [](const geometry::Cell& c, double max_step) { return vertex_array(geometry::outline(c, max_step)); }, py::arg("max_step") = 0.05,
            "The boundary as an (m, 2) polyline, arcs by points at most max_step [rad] apart (for plotting).");
 
   m.def(

@@ -44,6 +44,10 @@ struct Cell {
 /// Counter-clockwise angle swept by arc piece k, in [0, 2π) [rad].
 double arc_sweep(const Cell& cell, std::size_t k);
 
+/// The boundary as a polyline for drawing and export: straight pieces by their start vertices,
+/// arcs by points at most max_step_rad apart (the library integrates arcs exactly, never this).
+std::vector<Vec2> outline(const Cell& cell, double max_step_rad);
+
 /// q lies in the closed cell: left of every straight piece and, if the cell has arcs, in the disk.
 /// (The cell is convex, so the half-planes of the pieces it kept and the disk define it.)
 bool cell_contains(const Cell& cell, const Vec2& q_W);

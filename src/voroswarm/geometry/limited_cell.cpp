@@ -60,6 +60,28 @@ double arc_sweep(const Cell& cell, std::size_t k) {
   return angle >= 0.0 ? angle : angle + 2.0 * std::numbers::pi;
 }
 
+std::vector<Vec2> outline(const Cell& cell, double max_step_rad) {
+  std::vector<Vec2> points;
+  auto arc = [&](const Vec2& from, double sweep) {
+    const double a0 = std::atan2(from.y() - cell.center_W.y(), from.x() - cell.center_W.x());
+    const int steps = std::max(1, static_cast<int>(std::ceil(sweep / max_step_rad)));
+    for (int s = 0; s < steps; ++s) {
+      const double a = a0 + sweep * s / steps;
+      points.push_back(cell.center_W + cell.radius_m * Vec2(std::cos(a), std::sin(a)));
+    }
+  };
+  if (cell.full_disk) {
+    arc(cell.center_W + Vec2(cell.radius_m, 0.0), 2.0 * std::numbers::pi);
+    return points;
+  }
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    if (cell.is_arc(k))
+      arc(cell.piece_start(k), arc_sweep(cell, k));
+    else
+      points.push_back(cell.piece_start(k));
+  }
+  return points;
+}
 
 bool cell_contains(const Cell& cell, const Vec2& q_W) {
   if (cell.full_disk) return (q_W - cell.center_W).norm() <= cell.radius_m;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/report/geojson_output.hpp"
 #include "voroswarm/report/metrics_csv.hpp"
 #include "voroswarm/report/plots.hpp"
 #include "voroswarm/report/run_folder.hpp"
@@ -117,6 +118,7 @@ void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenari
   if (cells_figure && !r.commands_W.empty()) write_text_file(dir / "commands.svg", commands_svg(s, r, title + ": commands"));
   if (cells_figure && !r.safety.empty()) write_text_file(dir / "safety.svg", safety_svg(s, r, title + ": safety filter"));
   if (cells_figure && !r.estimates.empty()) write_text_file(dir / "perception.svg", perception_svg(s, r, title + ": the target's estimates"));
+  if (s.geo) write_text_file(dir / "geo.geojson", run_geojson(s, r));
   write_text_file(dir / "summary.json", summary_json(s, r));
 }
 

@@ -1,6 +1,6 @@
 voroswarm_module(scenario
   SOURCES key_table.cpp mission_keys.cpp rules.cpp scenario_reader.cpp scenario.cpp reference.cpp positions_csv.cpp yaml_reader.cpp
-  DEPS voroswarm::agent voroswarm::coverage voroswarm::vehicle yaml-cpp
+  DEPS voroswarm::geo voroswarm::agent voroswarm::coverage voroswarm::vehicle yaml-cpp
   TESTS test/scenario_test.cpp)
 if(TARGET scenario_test)
   target_compile_definitions(scenario_test PRIVATE VOROSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

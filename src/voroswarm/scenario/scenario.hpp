@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "voroswarm/agent/agent.hpp"
+#include "voroswarm/geo/local_frame.hpp"
 #include "voroswarm/coverage/control_law.hpp"
 #include "voroswarm/density/density.hpp"
 #include "voroswarm/density/targets.hpp"
@@ -186,6 +187,14 @@ struct WindConfig {
   void validate() const;
 };
 
+/// A domain given on the globe (a field polygon in WGS84): its vertices, and the reference point
+/// of the local east-north-up frame the coverage works in (geo/local_frame.hpp). The outputs are
+/// mapped back through it (geo.geojson).
+struct GeoDomain {
+  geo::GeoPoint reference;
+  std::vector<geo::GeoPoint> vertices;
+};
+
 struct Scenario {
   explicit Scenario(CoverageScenario coverage_problem) : coverage(std::move(coverage_problem)) {}
 
@@ -207,6 +216,7 @@ struct Scenario {
   agent::SafetyConfig safety;  ///< the safety filter every drone runs (thesis 4.2.4.1)
   agent::FormationConfig clusters;  ///< clustered formations and their virtual agents (thesis 4.2.4–4.2.5)
   PerceptionSetup perception;       ///< cameras, detection, triangulation (thesis 4.1.3)
+  std::optional<GeoDomain> geo;     ///< set when the domain was given in WGS84
   std::vector<agent::Obstacle> obstacles;  ///< discs in the world, seen by drones within sensing range
   std::vector<TeamEvent> events;  ///< in time order; joined drones get ids team.count, team.count + 1, ...
   /// Where each key given in text was given ("file:line", or "--set key=value"), so that what is

@@ -48,6 +48,8 @@ class YamlReader {
   /// Where the value at `key` came from: "--set key=value" when an override gave it, else
   /// "file:line" (or the file alone for a node without a line).
   std::string origin(const YAML::Node& at, const std::string& key) const;
+  /// The name of the text being read (a file's path, or a label).
+  const std::string& source() const { return source_; }
 
   static std::string shown(const YAML::Node& n);
 

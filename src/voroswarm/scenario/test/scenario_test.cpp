@@ -147,7 +147,7 @@ TEST(SimulationScenario, ErrorsBlameTheFileLineOrTheOverride) {
   EXPECT_NE(scenario_error(kFullScenario, {"controller.law=pid"}).find("controller.law"), std::string::npos);
   EXPECT_NE(scenario_error(kFullScenario, {"vehicle.model=boat"}).find("expected single_integrator or quadrotor, got 'boat'"),
             std::string::npos);
-  EXPECT_NE(scenario_error("domain: {square: 5, polygon: [[0,0],[1,0],[0,1]]}\n").find("exactly one of 'polygon' and 'square'"),
+  EXPECT_NE(scenario_error("domain: {square: 5, polygon: [[0,0],[1,0],[0,1]]}\n").find("exactly one of 'polygon', 'square', 'wgs84' and 'geojson'"),
             std::string::npos);
   EXPECT_NE(scenario_error(kFullScenario, {"vehicle.mass=2"}).find("vehicle.mass: applies to model quadrotor only"),
             std::string::npos);
