@@ -9,7 +9,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/voroswarm)
 pybind11_add_module(_voroswarm
-  bindings/module.cpp bindings/geometry.cpp bindings/density.cpp bindings/coverage.cpp bindings/scenario.cpp
+  bindings/module.cpp bindings/geometry.cpp bindings/geo.cpp bindings/density.cpp bindings/coverage.cpp bindings/scenario.cpp
   bindings/simulation.cpp)
 target_link_libraries(_voroswarm PRIVATE voroswarm::report)
 target_include_directories(_voroswarm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -31,6 +31,6 @@ if(VOROSWARM_BUILD_TESTS)
            COMMAND ${VOROSWARM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};VOROSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};VOROSWARM_EXAMPLES_DIR=${PROJECT_BINARY_DIR}/examples;MPLBACKEND=Agg"
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};VOROSWARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};VOROSWARM_EXAMPLES_DIR=${PROJECT_BINARY_DIR}/examples;VOROSWARM_BIN=$<TARGET_FILE:voroswarm>;MPLBACKEND=Agg"
     TIMEOUT 600)
 endif()

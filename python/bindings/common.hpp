@@ -30,6 +30,7 @@ inline py::array_t<double> new_positions(std::size_t n) {
 
 /// Bindings of each part, called by the module.
 void bind_geometry(py::module_& m);
+void bind_geo(py::module_& m);
 void bind_density(py::module_& m);
 void bind_coverage(py::module_& m);
 void bind_scenario(py::module_& m);

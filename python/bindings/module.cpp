@@ -5,6 +5,7 @@ PYBIND11_MODULE(_voroswarm, m) {
   m.doc() = "voroswarm: decentralized Voronoi coverage control for drone swarms (the C++ library's bindings)";
   using namespace voroswarm::python;
   bind_geometry(m);
+  bind_geo(m);
   bind_density(m);
   bind_coverage(m);
   bind_scenario(m);

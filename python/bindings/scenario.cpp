@@ -24,6 +24,10 @@ void bind_scenario(py::module_& m) {
       .def_property_readonly("density", [](const scenario::Scenario& s) { return s.coverage.field().at(0.0); }, "φ at t = 0 (the truth)")
       .def_property_readonly("range", [](const scenario::Scenario& s) { return s.coverage.range_m; }, "the sensing range r [m]")
       .def_property_readonly("team_size", [](const scenario::Scenario& s) { return s.team.count; })
+      .def_property_readonly("geo_reference", [](const scenario::Scenario& s) -> py::object {
+             if (!s.geo) return py::none();
+             return py::make_tuple(s.geo->reference.latitude_deg, s.geo->reference.longitude_deg);
+           }, "(latitude, longitude) [deg] of the local frame when the domain was given on the globe, else None")
       .def("to_yaml", &scenario::to_yaml, "The resolved scenario as YAML; parse_scenario() reads it back equal.")
       .def(
           "with_overrides",

@@ -21,6 +21,7 @@ from ._voroswarm import (  # noqa: F401
     Density,
     Domain,
     Gaussian,
+    LocalFrame,
     Metrics,
     Scenario,
     ScenarioError,
@@ -38,7 +39,7 @@ from ._voroswarm import __doc__ as _extension_doc  # noqa: F401
 
 __all__ = [
     "ARC_PIECE", "DOMAIN_EDGE", "UNLIMITED_RANGE", "Cell", "CellMoments", "CellSummaries", "Density", "Domain",
-    "Gaussian", "Metrics", "Scenario", "ScenarioError", "Simulation", "cell_moments", "cells", "load_scenario",
+    "Gaussian", "LocalFrame", "Metrics", "Scenario", "ScenarioError", "Simulation", "cell_moments", "cells", "load_scenario",
     "metrics", "moments", "parse_scenario", "run", "scenario_reference", "lloyd_step",
 ]
 
