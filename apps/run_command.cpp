@@ -12,6 +12,7 @@
 #include "apps/default_scenario.hpp"
 #include "apps/interrupt.hpp"
 #include "apps/progress.hpp"
+#include "voroswarm/report/mcap_output.hpp"
 #include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/run.hpp"
@@ -26,6 +27,7 @@ struct RunCommandOptions {
   bool no_trajectories = false;
   bool commands = false;
   bool cells = false;
+  bool mcap = false;
   bool overwrite = false;
   bool quiet = false;
   std::size_t threads = 0;
@@ -66,6 +68,11 @@ void run_command(const RunCommandOptions& o) {
   for (auto* file : {&trajectories, &commands, &cells, &perception})
     if (*file) (*file)->commit();
   report::write_run_outputs(dir, scenario, result);
+  if (o.mcap) {
+    report::OutputFile file(dir / "run.mcap");
+    report::write_run_mcap(file.stream(), scenario, result);
+    file.commit();
+  }
   warn_crashes(result.crashes);
   if (result.failed()) {
     char t[32];
@@ -106,6 +113,8 @@ void register_run(CLI::App& app) {
   run->add_flag("--commands", o->commands,
                 "Also write commands.csv: each agent's set-point, target and view size at the log rate");
   run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");
+  run->add_flag("--mcap", o->mcap,
+                "Also write run.mcap for Foxglove: the drones and their cells on /scene (foxglove.SceneUpdate), the metrics on /metrics");
   run->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   run->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   add_threads_option(*run, o->threads);

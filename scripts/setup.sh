@@ -24,12 +24,22 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-sudo_cmd=()
-[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# npm: the MCAP project's own reader, for the test that reads run.mcap back (tests/mcap_test.sh),
+# pinned by tests/mcap/package-lock.json.
+mcap_reader="$(cd "$(dirname "$0")/.." && pwd)/tests/mcap"
+if [ ! -d "$mcap_reader/node_modules/@mcap/core" ]; then
+  command -v npm > /dev/null || { echo "setup: npm is needed for tests/mcap (Node.js 18 or later)" >&2; exit 1; }
+  echo "setup: npm ci in tests/mcap"
+  (cd "$mcap_reader" && npm ci --no-audit --no-fund --silent)
+else
+  echo "setup: tests/mcap's npm packages already installed"
+fi

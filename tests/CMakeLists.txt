@@ -8,3 +8,6 @@ gtest_discover_tests(architecture_test DISCOVERY_TIMEOUT 60)
 # The example scenarios' outputs, byte for byte against recorded hashes.
 add_test(NAME ExampleOutputs.SameBytesAsRecorded
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/example_outputs_test.sh $<TARGET_FILE:voroswarm>)
+
+# run.mcap read back by an independent reader (npm @mcap/core).
+add_test(NAME Mcap.ReadBackByTheMcapReader COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mcap_test.sh $<TARGET_FILE:voroswarm>)

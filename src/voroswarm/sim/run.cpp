@@ -448,8 +448,12 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
       if (options.trajectories_csv) write_trajectory_rows(*options.trajectories_csv, sim, threads, pieces);
       if (keep_tracks) {
         result.tracks_W.resize(sim.size());
-        for (std::size_t i = 0; i < sim.size(); ++i)
-          if (sim.alive()[i]) result.tracks_W[i].push_back(sim.true_positions_W()[i]);
+        result.track_first_sample.resize(sim.size(), 0);
+        for (std::size_t i = 0; i < sim.size(); ++i) {
+          if (!sim.alive()[i]) continue;
+          if (result.tracks_W[i].empty()) result.track_first_sample[i] = result.command_t_s.size();
+          result.tracks_W[i].push_back(sim.true_positions_W()[i]);
+        }
         result.command_t_s.push_back(sim.time_s());
         result.commands_W.push_back(commanded_velocities(sim));
       }

@@ -98,6 +98,9 @@ struct RunResult {
   /// True positions at start (a drone that joined: where it joined) and at the end [m].
   std::vector<Vec2> initial_W, final_W;
   std::vector<std::vector<Vec2>> tracks_W;        ///< per agent at the log rate while in the world; empty for large teams
+  /// Per agent: the log sample (an index of command_t_s) of its track's first point; a track is
+  /// the samples from there on while the agent is in the world.
+  std::vector<std::size_t> track_first_sample;
   /// At the log rate, for teams small enough to keep tracks: the sample times [s] and each drone's
   /// commanded horizontal velocity [m/s], NaN out of the mission or before coverage.
   std::vector<double> command_t_s;
