@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "voroswarm/geometry/angle.hpp"
 #include "voroswarm/agent/internal/prefixed.hpp"
+#include "voroswarm/geometry/angle.hpp"
 #include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::agent {
