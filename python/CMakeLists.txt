@@ -9,7 +9,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/voroswarm)
 pybind11_add_module(_voroswarm
-  bindings/module.cpp bindings/geometry.cpp bindings/geo.cpp bindings/density.cpp bindings/coverage.cpp bindings/scenario.cpp
+  bindings/module.cpp bindings/geometry.cpp bindings/geo.cpp bindings/density.cpp bindings/coverage.cpp bindings/sphere.cpp bindings/perception.cpp bindings/scenario.cpp
   bindings/simulation.cpp)
 target_link_libraries(_voroswarm PRIVATE voroswarm::report)
 target_include_directories(_voroswarm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

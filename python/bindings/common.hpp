@@ -34,6 +34,8 @@ void bind_geo(py::module_& m);
 void bind_density(py::module_& m);
 void bind_coverage(py::module_& m);
 void bind_scenario(py::module_& m);
+void bind_sphere(py::module_& m);
+void bind_perception(py::module_& m);
 void bind_simulation(py::module_& m);
 
 }  // namespace voroswarm::python

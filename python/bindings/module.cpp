@@ -8,6 +8,8 @@ PYBIND11_MODULE(_voroswarm, m) {
   bind_geo(m);
   bind_density(m);
   bind_coverage(m);
+  bind_sphere(m);
+  bind_perception(m);
   bind_scenario(m);
   bind_simulation(m);
 }

@@ -21,11 +21,13 @@ from ._voroswarm import (  # noqa: F401
     Density,
     Domain,
     Gaussian,
+    GeodesicGaussian,
     LocalFrame,
     Metrics,
     Scenario,
     ScenarioError,
     Simulation,
+    SphericalDensity,
     cell_moments,
     cells,
     load_scenario,
@@ -34,13 +36,17 @@ from ._voroswarm import (  # noqa: F401
     parse_scenario,
     run,
     scenario_reference,
+    sphere_coverage,
+    sphere_lloyd_step,
+    triangulate,
 )
 from ._voroswarm import __doc__ as _extension_doc  # noqa: F401
 
 __all__ = [
     "ARC_PIECE", "DOMAIN_EDGE", "UNLIMITED_RANGE", "Cell", "CellMoments", "CellSummaries", "Density", "Domain",
     "Gaussian", "LocalFrame", "Metrics", "Scenario", "ScenarioError", "Simulation", "cell_moments", "cells", "load_scenario",
-    "metrics", "moments", "parse_scenario", "run", "scenario_reference", "lloyd_step",
+    "metrics", "moments", "parse_scenario", "run", "scenario_reference", "lloyd_step", "GeodesicGaussian", "SphericalDensity",
+    "sphere_coverage", "sphere_lloyd_step", "triangulate",
 ]
 
 
