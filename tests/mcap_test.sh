@@ -9,4 +9,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$1" run --out "$tmp/run" --set duration=10 --mcap -q
 "$1" run "$here/../examples/formations/crossing.yaml" --out "$tmp/crossing" --set duration=5 --mcap -q  # clusters, obstacles
-for run in run crossing; do node "$here/mcap/read_mcap.mjs" "$tmp/$run"; done
+"$1" run "$here/../examples/perception/moving_vehicle.yaml" --out "$tmp/perceive" --set duration=5 --mcap -q
+node "$here/mcap/read_mcap.mjs" "$tmp/run" 0
+node "$here/mcap/read_mcap.mjs" "$tmp/crossing" 2  # two clusters
+node "$here/mcap/read_mcap.mjs" "$tmp/perceive" 0

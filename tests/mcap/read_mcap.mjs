@@ -1,5 +1,5 @@
 // Reads a run.mcap with @mcap/core's stream reader and checks it against the run's CSV files:
-//   node read_mcap.mjs RUN_DIR
+//   node read_mcap.mjs RUN_DIR [VIRTUAL_AGENTS]
 // Every record must parse; the header names voroswarm; /scene holds foxglove.SceneUpdate JSON
 // with one entity per drone, the last positions those of final_positions.csv; /metrics one
 // message per row of metrics.csv with the same H. Prints a one-line summary, exits 1 on a mismatch.
@@ -55,6 +55,20 @@ if (logged.length !== metrics.length - 1) fail(`${logged.length} metrics message
 logged.forEach((m, k) => {
   if (Math.abs(m.data.H - Number(metrics[k + 1][H])) > 1e-9 * Math.abs(m.data.H)) fail(`H at row ${k}`);
 });
+// With perception, the last scene with the target has every drone's estimate beside it; in
+// clusters, the scenes hold the virtual agents.
+const idsOf = (scene) => scene.data.entities.map((e) => e.id);
+const withTarget = messages.get("/scene").filter((m) => idsOf(m).includes("target"));
+const perceiving = withTarget.length > 0;
+if (perceiving) {
+  const ids = idsOf(withTarget[withTarget.length - 1]);
+  const estimates = ids.filter((id) => id.startsWith("estimate ")).length;
+  const seen = ids.filter((id) => id.startsWith("drone ")).length;
+  if (estimates !== seen) fail(`${estimates} estimates for ${seen} drones`);
+}
+const virtualAgents = idsOf(messages.get("/scene").at(-1)).filter((id) => id.startsWith("virtual agent ")).length;
+if (process.argv[3] !== undefined && virtualAgents !== Number(process.argv[3])) fail(`${virtualAgents} virtual agents, expected ${process.argv[3]}`);
 const times = [...messages.values()].flat().map((m) => m.time).sort((a, b) => (a < b ? -1 : a > b ? 1 : 0));
 console.log(`read_mcap: ${messages.get("/scene").length} scenes, ${logged.length} metrics, ${drones.length} drones, ` +
+            `${perceiving ? "estimates, " : ""}${virtualAgents} virtual agents, ` +
             `${times[0]}..${times[times.length - 1]} ns`);

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -61,6 +62,15 @@ nlohmann::json line_strip(const std::vector<Vec2>& ring, const nlohmann::json& r
           {"colors", nlohmann::json::array()}, {"indices", nlohmann::json::array()}};
 }
 
+// An entity of one sphere of the given diameter at (p, z).
+nlohmann::json marker(const std::string& id, double t_s, const Vec2& p, double z, double diameter_m, const nlohmann::json& rgba) {
+  nlohmann::json e = entity(id, t_s);
+  e["spheres"].push_back({{"pose", {{"position", point(p, z)}, {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}}}},
+                          {"size", {{"x", diameter_m}, {"y", diameter_m}, {"z", diameter_m}}},
+                          {"color", rgba}});
+  return e;
+}
+
 std::uint64_t nanoseconds(double t_s) { return static_cast<std::uint64_t>(std::llround(t_s * 1e9)); }
 
 }  // namespace
@@ -77,6 +87,20 @@ void write_run_mcap(std::ostream& out, const scenario::Scenario& s, const sim::R
     mcap.add_message(metrics, nanoseconds(m.t_s), sample.dump());
   };
   const double altitude_m = s.vehicle.altitude_m;
+  // With perception: at the sample of the same time, the true target and each drone's estimate,
+  // a sphere of diameter 2 s (its spread) on the ground.
+  std::size_t next_estimate = 0;
+  auto add_perception = [&](nlohmann::json& entities, std::size_t, double t_s) {
+    while (next_estimate < r.perception_t_s.size() && r.perception_t_s[next_estimate] < t_s - 1e-9) ++next_estimate;
+    if (next_estimate >= r.perception_t_s.size() || std::abs(r.perception_t_s[next_estimate] - t_s) > 1e-9) return;
+    const Vec2& target = r.target_W[next_estimate];
+    if (target.allFinite()) entities.push_back(marker("target", t_s, target, 0.0, 2.0, {{"r", 0.8}, {"g", 0.0}, {"b", 0.0}, {"a", 1.0}}));
+    const std::vector<sim::PerceptionSample>& row = r.estimates[next_estimate];
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (std::isfinite(row[i].x_m))
+        entities.push_back(marker("estimate " + std::to_string(i), t_s, Vec2(row[i].x_m, row[i].y_m), 0.0,
+                                  std::max(0.5, 2.0 * static_cast<double>(row[i].spread_m)), color(i, 0.4)));
+  };
   std::vector<Vec2> positions;
   std::vector<std::size_t> drones;
   std::vector<geometry::Cell> cells;
@@ -93,13 +117,14 @@ void write_run_mcap(std::ostream& out, const scenario::Scenario& s, const sim::R
     domain["lines"].push_back(line_strip(s.coverage.domain.vertices(), {{"r", 0.2}, {"g", 0.2}, {"b", 0.2}, {"a", 1.0}}, 2.0));
     entities.push_back(std::move(domain));
     for (std::size_t j = 0; j < drones.size(); ++j) {
-      nlohmann::json e = entity("drone " + std::to_string(drones[j]), t_s);
-      e["spheres"].push_back({{"pose", {{"position", point(positions[j], altitude_m)}, {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}}}},
-                              {"size", {{"x", 1.0}, {"y", 1.0}, {"z", 1.0}}},
-                              {"color", color(drones[j], 1.0)}});
+      nlohmann::json e = marker("drone " + std::to_string(drones[j]), t_s, positions[j], altitude_m, 1.0, color(drones[j], 1.0));
       if (!cells[j].empty()) e["lines"].push_back(line_strip(geometry::outline(cells[j], std::numbers::pi / 36.0), color(drones[j], 0.8), 1.5));
       entities.push_back(std::move(e));
     }
+    add_perception(entities, k, t_s);
+    for (std::size_t c = 0; c < r.virtual_tracks_W.size(); ++c)  // clusters' virtual agents ψ_k
+      if (k < r.virtual_tracks_W[c].size() && r.virtual_tracks_W[c][k].allFinite())
+        entities.push_back(marker("virtual agent " + std::to_string(c), t_s, r.virtual_tracks_W[c][k], altitude_m, 0.6, color(c, 0.5)));
     const nlohmann::json update = {{"deletions", nlohmann::json::array()}, {"entities", std::move(entities)}};
     // The metrics due by this sample first: the messages go out in time order.
     for (; next_metrics < r.metrics.size() && r.metrics[next_metrics].t_s <= t_s; ++next_metrics) write_metrics(r.metrics[next_metrics]);
