@@ -62,6 +62,26 @@ py::dict run_summary(const sim::RunResult& r) {
   out["beacons_sent"] = r.beacons_sent;
   out["beacons_delivered"] = r.beacons_delivered;
   out["interrupted"] = r.interrupted;
+  if (!r.perception_t_s.empty()) {  // with perception: the estimates against the truth
+    const std::size_t k = r.perception_t_s.size(), n = r.estimates.empty() ? 0 : r.estimates.back().size();
+    py::array_t<double> t(static_cast<py::ssize_t>(k)), target = new_positions(k);
+    py::array_t<double> estimates({static_cast<py::ssize_t>(k), static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(3)});
+    auto e = estimates.mutable_unchecked<3>();
+    for (std::size_t j = 0; j < k; ++j) {
+      t.mutable_data()[j] = r.perception_t_s[j];
+      target.mutable_data()[2 * j] = r.target_W[j].x(), target.mutable_data()[2 * j + 1] = r.target_W[j].y();
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool known = i < r.estimates[j].size();
+        const sim::PerceptionSample p = known ? r.estimates[j][i] : sim::PerceptionSample{std::nanf(""), std::nanf(""), std::nanf("")};
+        e(j, i, 0) = p.x_m, e(j, i, 1) = p.y_m, e(j, i, 2) = p.spread_m;
+      }
+    }
+    py::dict perception;
+    perception["t"] = t, perception["target"] = target, perception["estimates"] = estimates;
+    perception["estimated_fraction"] = r.perception.estimated_fraction;
+    perception["median_error"] = r.perception.median_error_m, perception["p95_error"] = r.perception.p95_error_m;
+    out["perception"] = perception;
+  }
   return out;
 }
 
@@ -92,7 +112,8 @@ void bind_simulation(py::module_& m) {
       "Runs the scenario to its end, as `voroswarm run` does without files. Returns a dict: 'metrics' (columns t [s], H, A, E, "
       "cvt_error [m], alive, lag [m], NaN where undefined), 'initial_positions' and 'final_positions' (n, 2) [m], 'tracks' "
       "(per drone, (k, 2) at the log rate, for teams up to 256), 'log_t' [s], 'crashes' [(id, t, reason)], 'simulated_time', "
-      "'wall_time' [s], 'beacons_sent', 'beacons_delivered', 'interrupted'.");
+      "'wall_time' [s], 'beacons_sent', 'beacons_delivered', 'interrupted'; with perception 'perception': t [s], target (k, 2) [m], "
+      "estimates (k, n, 3) rows [x, y, spread] [m] (NaN without one), estimated_fraction, median_error, p95_error [m].");
 
   py::class_<sim::Simulation>(m, "Simulation",
                               "The world of a scenario stepped from Python (thesis 3.2). step_control() stops where every agent in "

@@ -82,3 +82,20 @@ def test_perception_estimates_are_visible(source_dir):
         sim.step_control()
     e = sim.estimates()
     assert e.shape == (6, 2) and np.isfinite(e).all()
+
+
+def test_a_run_with_perception_returns_the_estimates(source_dir):
+    r = vs.run(vs.load_scenario(str(source_dir / "examples/perception/moving_vehicle.yaml"), ["duration=65"]))
+    p = r["perception"]
+    k, n = len(p["t"]), 6
+    assert p["estimates"].shape == (k, n, 3) and p["target"].shape == (k, 2)
+    late = p["t"] >= 60
+    error = np.hypot(*(p["estimates"][late, :, :2] - p["target"][late, None, :]).transpose(2, 0, 1))
+    errors = np.sort(error[np.isfinite(error)])
+    nearest_rank = errors[int(np.ceil(0.5 * len(errors))) - 1]  # the summary's median, recomputed (float32 samples)
+    assert nearest_rank == pytest.approx(p["median_error"], rel=1e-5)
+    from voroswarm import plot
+    import matplotlib
+
+    matplotlib.use("Agg")
+    assert len(plot.estimates(p)[0].lines) == n + 1

@@ -99,6 +99,25 @@ def mean_band(t, runs, ax=None, label=None, color=None):
     return ax
 
 
+def estimates(perception, axes=None):
+    """With perception (``run()['perception']``): the target's true east and north coordinates
+    against each drone's estimate over time, and each drone's horizontal error."""
+    if axes is None:
+        _, axes = plt.subplots(3, 1, sharex=True, figsize=(7, 7))
+    t, target, e = perception["t"], perception["target"], perception["estimates"]
+    for axis, ax in enumerate(axes[:2]):
+        for i in range(e.shape[1]):
+            ax.plot(t, e[:, i, axis], color=f"C{i % 10}", linewidth=0.8)
+        ax.plot(t, target[:, axis], color="black", linewidth=1.5, label="target")
+        ax.set_ylabel("x [m]" if axis == 0 else "y [m]")
+    error = np.hypot(e[:, :, 0] - target[:, None, 0], e[:, :, 1] - target[:, None, 1])
+    for i in range(e.shape[1]):
+        axes[2].plot(t, error[:, i], color=f"C{i % 10}", linewidth=0.8)
+    axes[2].set_ylabel("error [m]")
+    axes[2].set_xlabel("t [s]")
+    return axes
+
+
 def hemisphere(points, radius=1.0, ax=None, resolution=24):
     """Points on a hemisphere of the given radius [m] (rows (x, y, z) about its centre) over its
     wire frame, in 3-D."""
