@@ -47,6 +47,10 @@ for (const e of drones) {
   const [, x, y] = final[id].map(Number);
   if (Math.hypot(p.x - x, p.y - y) > 1e-9) fail(`drone ${id} at (${p.x}, ${p.y}), final_positions.csv (${x}, ${y})`);
   if (e.lines.length !== 1 || e.lines[0].points.length < 4) fail(`drone ${id}'s cell`);
+  for (const a of e.arrows) {  // the commanded velocity: length |u| · 1 s along its heading
+    const q = a.pose.orientation;
+    if (Math.abs(q.x) + Math.abs(q.y) > 0 || Math.abs(Math.hypot(q.z, q.w) - 1) > 1e-12) fail(`drone ${id}'s arrow is not a turn about z`);
+  }
 }
 const metrics = csv("metrics.csv");
 const H = metrics[0].indexOf("H");
@@ -66,6 +70,8 @@ if (perceiving) {
   const seen = ids.filter((id) => id.startsWith("drone ")).length;
   if (estimates !== seen) fail(`${estimates} estimates for ${seen} drones`);
 }
+const arrows = messages.get("/scene").reduce((n, m) => n + m.data.entities.reduce((k, e) => k + e.arrows.length, 0), 0);
+if (arrows === 0) fail("no drone ever shows a commanded velocity");
 const virtualAgents = idsOf(messages.get("/scene").at(-1)).filter((id) => id.startsWith("virtual agent ")).length;
 if (process.argv[3] !== undefined && virtualAgents !== Number(process.argv[3])) fail(`${virtualAgents} virtual agents, expected ${process.argv[3]}`);
 const times = [...messages.values()].flat().map((m) => m.time).sort((a, b) => (a < b ? -1 : a > b ? 1 : 0));

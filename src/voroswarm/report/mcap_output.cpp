@@ -119,6 +119,15 @@ void write_run_mcap(std::ostream& out, const scenario::Scenario& s, const sim::R
     for (std::size_t j = 0; j < drones.size(); ++j) {
       nlohmann::json e = marker("drone " + std::to_string(drones[j]), t_s, positions[j], altitude_m, 1.0, color(drones[j], 1.0));
       if (!cells[j].empty()) e["lines"].push_back(line_strip(geometry::outline(cells[j], std::numbers::pi / 36.0), color(drones[j], 0.8), 1.5));
+      // The horizontal velocity it commanded at its latest tick: an arrow 1 s of flight long.
+      const Vec2 u = k < r.commands_W.size() && drones[j] < r.commands_W[k].size() ? r.commands_W[k][drones[j]] : Vec2::Zero();
+      if (u.allFinite() && u.norm() > 1e-3) {
+        const double yaw = std::atan2(u.y(), u.x());
+        e["arrows"].push_back({{"pose", {{"position", point(positions[j], altitude_m)},
+                                          {"orientation", {{"x", 0}, {"y", 0}, {"z", std::sin(0.5 * yaw)}, {"w", std::cos(0.5 * yaw)}}}}},
+                               {"shaft_length", 0.8 * u.norm()}, {"shaft_diameter", 0.15},
+                               {"head_length", 0.2 * u.norm()}, {"head_diameter", 0.4}, {"color", color(drones[j], 1.0)}});
+      }
       entities.push_back(std::move(e));
     }
     add_perception(entities, k, t_s);
