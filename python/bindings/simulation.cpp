@@ -155,6 +155,11 @@ void bind_simulation(py::module_& m) {
              for (std::size_t i = 0; i < sim.size(); ++i) t.push_back(sim.agent(i).coverage_command().target_W);
              return positions_of(t);
            }, "the point each agent steered to at its last tick (its cell's centroid), (n, 2) [m]")
+      .def("cells", [](const sim::Simulation& sim) {
+             std::vector<geometry::Cell> cells;
+             for (std::size_t i = 0; i < sim.size(); ++i) cells.push_back(sim.agent(i).cell());
+             return cells;
+           }, "the cell each agent built at its last tick from what it heard (bisector labels are agent ids)")
       .def("estimates", [](const sim::Simulation& sim) {
              std::vector<Vec2> e;
              for (std::size_t i = 0; i < sim.size(); ++i) {

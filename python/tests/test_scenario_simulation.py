@@ -99,3 +99,17 @@ def test_a_run_with_perception_returns_the_estimates(source_dir):
 
     matplotlib.use("Agg")
     assert len(plot.estimates(p)[0].lines) == n + 1
+
+
+def test_each_agents_own_cell_is_its_cell_in_the_team():
+    # A perfect radio at the control rate: at a tick every agent heard every other's position of
+    # that tick, so the cell it built is its cell among the true positions (computed here by the
+    # observer's path, geometry's team cells).
+    s = vs.parse_scenario(SMALL)
+    sim = vs.Simulation(s)
+    for _ in range(5):
+        sim.step_control()
+    own = sim.cells()
+    team = vs.cells(sim.positions, s.domain, s.range)
+    for a, b in zip(own, team):
+        np.testing.assert_allclose(a.outline(0.01), b.outline(0.01), atol=1e-9)
