@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <span>
 #include <string>
 
@@ -26,6 +27,13 @@ inline std::span<const Vec2> as_positions(const PositionArray& a, const char* na
 /// A new (n, 2) array.
 inline py::array_t<double> new_positions(std::size_t n) {
   return py::array_t<double>({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(2)});
+}
+
+/// The points as a new (n, 2) array.
+inline py::array_t<double> positions_array(std::span<const Vec2> p) {
+  py::array_t<double> out = new_positions(p.size());
+  std::copy_n(reinterpret_cast<const double*>(p.data()), 2 * p.size(), out.mutable_data());
+  return out;
 }
 
 /// Bindings of each part, called by the module.

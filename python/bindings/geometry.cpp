@@ -12,17 +12,6 @@
 
 namespace voroswarm::python {
 
-namespace {
-
-py::array_t<double> vertex_array(const std::vector<Vec2>& vertices) {
-  py::array_t<double> out = new_positions(vertices.size());
-  auto view = out.mutable_unchecked<2>();
-  for (std::size_t k = 0; k < vertices.size(); ++k) view(k, 0) = vertices[k].x(), view(k, 1) = vertices[k].y();
-  return out;
-}
-
-}  // namespace
-
 void bind_geometry(py::module_& m) {
   m.attr("UNLIMITED_RANGE") = geometry::kUnlimitedRange;
   m.attr("DOMAIN_EDGE") = geometry::kDomainEdge;
@@ -35,7 +24,7 @@ void bind_geometry(py::module_& m) {
                   "The rectangle [x0, x1] × [y0, y1] [m].")
       .def_static("square", [](double side) { return geometry::ConvexPolygon::rectangle(0.0, 0.0, side, side); }, py::arg("side"),
                   "The square [0, side]² [m].")
-      .def_property_readonly("vertices", [](const geometry::ConvexPolygon& q) { return vertex_array(q.vertices()); },
+      .def_property_readonly("vertices", [](const geometry::ConvexPolygon& q) { return positions_array(q.vertices()); },
                              "The vertices, counter-clockwise, (n, 2) [m].")
       .def_property_readonly("area", &geometry::ConvexPolygon::area, "[m²]")
       .def_property_readonly("centroid", [](const geometry::ConvexPolygon& q) { const Vec2 c = q.centroid(); return py::make_tuple(c.x(), c.y()); },
@@ -50,11 +39,11 @@ void bind_geometry(py::module_& m) {
       .def_property_readonly("center", [](const geometry::Cell& c) { return py::make_tuple(c.center_W.x(), c.center_W.y()); }, "p_i [m]")
       .def_readonly("radius", &geometry::Cell::radius_m, "r [m]; infinite for a plain Voronoi cell")
       .def_readonly("full_disk", &geometry::Cell::full_disk, "The boundary is the whole circle (no vertices).")
-      .def_property_readonly("vertices", [](const geometry::Cell& c) { return vertex_array(c.vertices_W); }, "(k, 2) [m]")
+      .def_property_readonly("vertices", [](const geometry::Cell& c) { return positions_array(c.vertices_W); }, "(k, 2) [m]")
       .def_property_readonly("labels", [](const geometry::Cell& c) { return py::array_t<std::int32_t>(static_cast<py::ssize_t>(c.labels.size()), c.labels.data()); },
                              "Per piece: the neighbour's index whose bisector it lies on, DOMAIN_EDGE, or ARC_PIECE.")
       .def_property_readonly("empty", &geometry::Cell::empty, "The cell is empty (its agent outside Q or behind its neighbours).")
-      .def("outline", [](const geometry::Cell& c, double max_step) { return vertex_array(geometry::outline(c, max_step)); }, py::arg("max_step") = 0.05,
+      .def("outline", [](const geometry::Cell& c, double max_step) { return positions_array(geometry::outline(c, max_step)); }, py::arg("max_step") = 0.05,
            "The boundary as an (m, 2) polyline, arcs by points at most max_step [rad] apart (for plotting).");
 
   m.def(

@@ -16,11 +16,6 @@
 namespace voroswarm::python {
 namespace {
 
-py::array_t<double> positions_of(std::span<const Vec2> p) {
-  py::array_t<double> out = new_positions(p.size());
-  std::copy_n(reinterpret_cast<const double*>(p.data()), 2 * p.size(), out.mutable_data());
-  return out;
-}
 
 py::array_t<double> column(const std::vector<sim::MetricsSample>& samples, auto&& value) {
   py::array_t<double> out(static_cast<py::ssize_t>(samples.size()));
@@ -46,10 +41,10 @@ py::dict metrics_columns(const std::vector<sim::MetricsSample>& m) {
 py::dict run_summary(const sim::RunResult& r) {
   py::dict out;
   out["metrics"] = metrics_columns(r.metrics);
-  out["initial_positions"] = positions_of(r.initial_W);
-  out["final_positions"] = positions_of(r.final_W);
+  out["initial_positions"] = positions_array(r.initial_W);
+  out["final_positions"] = positions_array(r.final_W);
   py::list tracks;
-  for (const std::vector<Vec2>& track : r.tracks_W) tracks.append(positions_of(track));
+  for (const std::vector<Vec2>& track : r.tracks_W) tracks.append(positions_array(track));
   out["tracks"] = tracks;
   py::array_t<double> log_t(static_cast<py::ssize_t>(r.command_t_s.size()));
   std::copy(r.command_t_s.begin(), r.command_t_s.end(), log_t.mutable_data());
@@ -138,7 +133,7 @@ void bind_simulation(py::module_& m) {
              for (std::size_t i = 0; i < sim.size(); ++i) ids.push_back(sim.agent(i).id());
              return ids;
            })
-      .def_property_readonly("positions", [](const sim::Simulation& sim) { return positions_of(sim.true_positions_W()); },
+      .def_property_readonly("positions", [](const sim::Simulation& sim) { return positions_array(sim.true_positions_W()); },
                              "true horizontal positions, (n, 2) [m] (the observer's view)")
       .def_property_readonly("in_mission", [](const sim::Simulation& sim) {
              return std::vector<bool>(sim.in_mission().begin(), sim.in_mission().end());
@@ -153,7 +148,7 @@ void bind_simulation(py::module_& m) {
       .def("targets", [](const sim::Simulation& sim) {
              std::vector<Vec2> t;
              for (std::size_t i = 0; i < sim.size(); ++i) t.push_back(sim.agent(i).coverage_command().target_W);
-             return positions_of(t);
+             return positions_array(t);
            }, "the point each agent steered to at its last tick (its cell's centroid), (n, 2) [m]")
       .def("cells", [](const sim::Simulation& sim) {
              std::vector<geometry::Cell> cells;
@@ -166,7 +161,7 @@ void bind_simulation(py::module_& m) {
                const auto& estimate = sim.agent(i).tracker().estimate();
                e.push_back(estimate ? estimate->q_W : Vec2::Constant(kNaN));
              }
-             return positions_of(e);
+             return positions_array(e);
            }, "with perception: each agent's estimate of the target, (n, 2) [m], NaN without one")
       .def("set_velocities", [](sim::Simulation& sim, const py::array_t<double, py::array::c_style | py::array::forcecast>& v) {
              const auto n = static_cast<py::ssize_t>(sim.size());

@@ -318,11 +318,7 @@ void Simulation::fly_vehicles() {
   }
 }
 
-void Simulation::step() {
-  if (finished()) return;
-  if (!thought_) think();
-  fly();
-}
+void Simulation::step() { fly(); }  // fly() thinks first when the step has not
 
 void Simulation::think() {
   if (finished() || thought_) return;

@@ -32,8 +32,9 @@ inline Key described(std::string path, std::string value, std::string unit, std:
   return k;
 }
 
-/// density.targets, events, obstacles, clusters.paths and uplink.position: lists and optional
-/// points with their own readers and writers.
+/// domain (domain_key.cpp); density.targets, events, obstacles, clusters.paths and
+/// uplink.position: lists and optional points with their own readers and writers.
+Key domain_key();
 Key targets_key();
 Key cluster_paths_key();
 Key events_key();

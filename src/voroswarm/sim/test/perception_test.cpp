@@ -105,7 +105,7 @@ TEST(Detector, SeesNothingBehindBeyondRangeOrOutOfView) {
 TEST(SingleIntegrator, TurnsToItsHeadingReferenceAtThePidsRate) {
   vehicle::SingleIntegrator v(Vec3(0.0, 0.0, 10.0), 5.0, vehicle::HeadingPidGains{});
   EXPECT_EQ(v.state().q_WB.coeffs(), Eigen::Quaterniond::Identity().coeffs());
-  v.set_heading_reference(-2.5);  // the short way is clockwise across ±π? no: −2.5 is 143° clockwise
+  v.set_heading_reference(-2.5);  // 143° clockwise, the short way round
   double yaw = 0.0;
   for (int k = 0; k < 100; ++k) {  // 1 s at the rate limit of 1.5 rad/s
     v.step(0.01);
