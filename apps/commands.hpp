@@ -2,6 +2,7 @@
 // Sub-commands of the `voroswarm` command line; each registers its options on the app.
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <span>
 #include <stdexcept>
@@ -39,5 +40,10 @@ void register_run(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_keys(CLI::App& app);
 void register_hemisphere(CLI::App& app);
+void register_view(CLI::App& app);
+
+/// Writes `page` (default: run_dir/run.html), the replay of the run in run_dir, whole or not at
+/// all; returns its path.
+std::filesystem::path write_replay_page(const std::filesystem::path& run_dir, const std::filesystem::path& page = {});
 
 }  // namespace voroswarm::apps

@@ -10,6 +10,7 @@
 #include "apps/commands.hpp"
 #include "voroswarm/batch/hemisphere_study.hpp"
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/report/replay.hpp"
 #include "voroswarm/report/run_output.hpp"
 
 namespace voroswarm::apps {
@@ -21,6 +22,7 @@ struct HemisphereOptions {
   double sigma_deg = 0.0;          // 0: uniform
   double bias_elevation_deg = 90.0;
   double reference_lat_deg = 30.0;
+  bool html = false;
 };
 
 void print_table(const std::vector<batch::HemisphereSample>& samples) {
@@ -35,6 +37,7 @@ void print_table(const std::vector<batch::HemisphereSample>& samples) {
 void run_hemisphere(HemisphereOptions& o) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   o.study.reference_lat_rad = o.reference_lat_deg * kDeg;
+  if (o.html) report::require_replay_viewer();
   if (o.sigma_deg > 0.0) {
     const double el = o.bias_elevation_deg * kDeg;
     o.study.density = density::sphere::SphericalDensity{0.0, {{Vec3(std::cos(el), 0.0, std::sin(el)), o.sigma_deg * kDeg, 1.0}}};
@@ -53,6 +56,10 @@ void run_hemisphere(HemisphereOptions& o) {
   report::write_text_file(std::filesystem::path(o.out) / "hemisphere.svg",
                           batch::hemisphere_svg(samples, "Hemisphere R = " + format_number(o.study.radius_m) + " m, " + density +
                                                              ", " + std::to_string(o.study.seeds) + " seeds"));
+  if (o.html)
+    report::write_text_file(std::filesystem::path(o.out) / "hemisphere.html",
+                            report::replay_html(batch::hemisphere_replays(o.study), "voroswarm hemisphere: R = " +
+                                                                                   format_number(o.study.radius_m) + " m, " + density));
   print_table(samples);
 }
 
@@ -70,6 +77,7 @@ void register_hemisphere(CLI::App& app) {
   c->add_option("--bias-elevation", o->bias_elevation_deg, "Elevation of the Gaussian's preferred direction [deg]")->capture_default_str();
   c->add_option("--subdivisions", o->study.subdivisions, "Gaussian integration: 4^s triangles per fan triangle")->capture_default_str();
   c->add_option("--reference-lat", o->reference_lat_deg, "The projection's reference parallel φ₀ [deg]")->capture_default_str();
+  c->add_flag("--html", o->html, "Also write hemisphere.html: each team size's first seed replayed on the hemisphere, both methods");
   set_action(*c, [o] { run_hemisphere(*o); }, "internal error");
 }
 

@@ -13,6 +13,7 @@
 #include "apps/interrupt.hpp"
 #include "apps/progress.hpp"
 #include "voroswarm/report/mcap_output.hpp"
+#include "voroswarm/report/replay.hpp"
 #include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/run.hpp"
@@ -28,6 +29,7 @@ struct RunCommandOptions {
   bool commands = false;
   bool cells = false;
   bool mcap = false;
+  bool html = false;
   bool overwrite = false;
   bool quiet = false;
   std::size_t threads = 0;
@@ -40,6 +42,8 @@ void run_command(const RunCommandOptions& o) {
               : scenario::load_scenario(o.scenario_path, o.overrides);
   for (const std::string& w : scenario::scenario_warnings(scenario))
     std::cerr << "warning: " << (builtin ? "(built-in default scenario)" : o.scenario_path) << ": " << w << "\n";
+  if (o.html && o.no_trajectories) throw scenario::ScenarioError("--html replays trajectories.csv: drop --no-trajectories");
+  if (o.html) report::require_replay_viewer();  // before the run, not after
   sim::Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
   const std::filesystem::path dir(o.out_dir);
   report::prepare_run_folder(dir, scenario::to_yaml(scenario), o.overwrite);
@@ -73,6 +77,7 @@ void run_command(const RunCommandOptions& o) {
     report::write_run_mcap(file.stream(), scenario, result);
     file.commit();
   }
+  if (o.html) write_replay_page(dir);
   warn_crashes(result.crashes);
   if (result.failed()) {
     char t[32];
@@ -115,6 +120,8 @@ void register_run(CLI::App& app) {
   run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");
   run->add_flag("--mcap", o->mcap,
                 "Also write run.mcap for Foxglove: the drones and their cells on /scene (foxglove.SceneUpdate), the metrics on /metrics");
+  run->add_flag("--html", o->html,
+                "Also write run.html, a replay viewer: drones, cells and the density over time, the metrics linked to the time cursor");
   run->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   run->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   add_threads_option(*run, o->threads);

@@ -15,6 +15,7 @@ packages=(
   libceres-dev libgeographiclib-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   clang libclang-rt-14-dev
+  chromium
 )
 
 missing=()
@@ -33,13 +34,18 @@ else
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# npm: the MCAP project's own reader, for the test that reads run.mcap back (tests/mcap_test.sh),
-# pinned by tests/mcap/package-lock.json.
-mcap_reader="$(cd "$(dirname "$0")/.." && pwd)/tests/mcap"
-if [ ! -d "$mcap_reader/node_modules/@mcap/core" ]; then
-  command -v npm > /dev/null || { echo "setup: npm is needed for tests/mcap (Node.js 18 or later)" >&2; exit 1; }
-  echo "setup: npm ci in tests/mcap"
-  (cd "$mcap_reader" && npm ci --no-audit --no-fund --silent)
-else
-  echo "setup: tests/mcap's npm packages already installed"
-fi
+# npm, pinned by each folder's package-lock.json: the replay viewer's packages (three.js, uPlot;
+# esbuild bundles them into the library at build time; puppeteer-core and pngjs drive Debian's
+# chromium in its test), and the MCAP project's own reader for the test that reads run.mcap back.
+root="$(cd "$(dirname "$0")/.." && pwd)"
+npm_install() {  # folder, a package that shows it is installed
+  if [ -d "$1/node_modules/$2" ]; then
+    echo "setup: ${1#"$root"/}'s npm packages already installed"
+    return
+  fi
+  command -v npm > /dev/null || { echo "setup: npm is needed for ${1#"$root"/} (Node.js 18 or later)" >&2; exit 1; }
+  echo "setup: npm ci in ${1#"$root"/}"
+  (cd "$1" && npm ci --no-audit --no-fund --silent)
+}
+npm_install "$root/viewer" puppeteer-core
+npm_install "$root/tests/mcap" @mcap/core

@@ -11,3 +11,6 @@ add_test(NAME ExampleOutputs.SameBytesAsRecorded
 
 # run.mcap read back by an independent reader (npm @mcap/core).
 add_test(NAME Mcap.ReadBackByTheMcapReader COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mcap_test.sh $<TARGET_FILE:voroswarm>)
+
+# The replay page (run --html, hemisphere --html) in headless Chromium.
+add_test(NAME Viewer.ReplayInHeadlessChromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:voroswarm>)

@@ -38,7 +38,7 @@ set +e
 status=$?
 set -e
 [ "$status" -eq 2 ] || fail "an unknown command exited $status, expected 2"
-grep -q "unknown command 'frob' (expected one of: eval, run, sweep, keys, hemisphere)" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
+grep -q "unknown command 'frob' (expected one of: eval, run, sweep, keys, hemisphere, view)" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
 
 # --- run -------------------------------------------------------------------------------------
 "$bin" run --out "$tmp/run" --set duration=5 -q || fail "default run failed"
@@ -155,5 +155,28 @@ status=$?
 set -e
 [ $status -eq 2 ] || fail "hemisphere with a bad reference latitude exited $status"
 grep -q "reference_lat" "$tmp/err.txt" || fail "hemisphere's error does not name the value"
+
+# The replay page: `view` of a run folder is the page `run --html` wrote; a folder it cannot read
+# and --html without trajectories are bad input, named, with nothing written.
+"$bin" run --out "$tmp/html" --set duration=5 --html -q || fail "run --html failed"
+"$bin" view "$tmp/html" --out "$tmp/view.html" -q || fail "view failed"
+cmp -s "$tmp/html/run.html" "$tmp/view.html" || fail "view's page differs from run --html's"
+grep -q '"format":"voroswarm-replay"' "$tmp/view.html" || fail "the page lacks its replay data"
+mkdir -p "$tmp/broken" && cp "$tmp/html/scenario.yaml" "$tmp/html/metrics.csv" "$tmp/broken/"
+printf 't,id,x,y,z,vx,vy,vz\n0.000,0,1,2,10,0,0,0\n0.100,x,1,2,10,0,0,0\n' > "$tmp/broken/trajectories.csv"
+set +e
+"$bin" view "$tmp/broken" 2> "$tmp/err.txt"
+status=$?
+set -e
+[ $status -eq 2 ] || fail "view of a broken trajectories.csv exited $status"
+grep -q "trajectories.csv:3: expected t,id,x,y,z" "$tmp/err.txt" || fail "view's error: $(cat "$tmp/err.txt")"
+[ -e "$tmp/broken/run.html" ] && fail "view wrote a page of a broken run"
+set +e
+"$bin" run --out "$tmp/nohtml" --html --no-trajectories 2> "$tmp/err.txt"
+status=$?
+set -e
+[ $status -eq 2 ] || fail "run --html --no-trajectories exited $status"
+grep -q -- "--no-trajectories" "$tmp/err.txt" || fail "run --html's error: $(cat "$tmp/err.txt")"
+[ -e "$tmp/nohtml" ] && fail "run --html --no-trajectories wrote a folder"
 
 echo "cli smoke test passed"

@@ -1,5 +1,6 @@
 #include "voroswarm/batch/hemisphere_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -42,26 +43,85 @@ void HemisphereStudy::validate() const {
     if (!(g.sigma_rad > 0.0 && std::isfinite(g.sigma_rad))) throw std::invalid_argument("sigma: expected a finite angle > 0, got " + format_number(g.sigma_rad));
 }
 
-std::vector<HemisphereSample> run_hemisphere_study(const HemisphereStudy& study) {
-  study.validate();
+namespace {
+
+// One seeded Lloyd run of a method: on_iterate(iteration, sites, coverage) at the start and after
+// each step, the coverage evaluated on the true spherical cells.
+template <class OnIterate>
+void run_lloyd(const HemisphereStudy& study, const std::string& method, int drones, int seed, OnIterate&& on_iterate) {
   const geometry::sphere::SphericalPolygon up = geometry::sphere::SphericalPolygon::hemisphere(Vec3::UnitZ());
   const coverage::sphere::SphereCoverageProblem problem{&up, &study.density, study.subdivisions};
   const coverage::sphere::EquirectangularMap map{study.reference_lat_rad, 0.0};
+  coverage::sphere::SphereCoverage c;
+  std::vector<Vec3> sites = random_start(drones, seed);
+  for (int it = 0;; ++it) {
+    coverage::sphere::evaluate(sites, problem, c);
+    on_iterate(it, sites, c);
+    if (it == study.iterations) break;
+    sites = method == "intrinsic" ? coverage::sphere::lloyd_step(sites, c) : coverage::sphere::projected_lloyd_step(sites, map);
+  }
+}
+
+// A spherical polygon's outline with its great-circle edges in pieces of at most 2°.
+std::vector<Vec3> arc_outline(const geometry::sphere::SphericalPolygon& polygon, double radius) {
+  std::vector<Vec3> out;
+  const std::size_t n = polygon.vertices.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3& a = polygon.vertices[k];
+    const Vec3& b = polygon.vertices[(k + 1) % n];
+    const double angle = geometry::sphere::geodesic_distance(a, b);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(angle / (std::numbers::pi / 90.0))));
+    for (int j = 0; j < pieces; ++j) {  // slerp; an edge is shorter than π
+      const double f = static_cast<double>(j) / pieces;
+      const Vec3 p = angle > 1e-12 ? (std::sin((1 - f) * angle) * a + std::sin(f * angle) * b) / std::sin(angle) : a;
+      out.push_back(radius * p.normalized());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<HemisphereSample> run_hemisphere_study(const HemisphereStudy& study) {
+  study.validate();
   const double r2 = study.radius_m * study.radius_m;
   std::vector<HemisphereSample> out;
-  coverage::sphere::SphereCoverage c;
   for (const char* method : {"intrinsic", "projection"})
     for (const int n : study.drones)
-      for (int seed = 1; seed <= study.seeds; ++seed) {
-        std::vector<Vec3> sites = random_start(n, seed);
-        for (int it = 0;; ++it) {
-          coverage::sphere::evaluate(sites, problem, c);
+      for (int seed = 1; seed <= study.seeds; ++seed)
+        run_lloyd(study, method, n, seed, [&](int it, const std::vector<Vec3>&, const coverage::sphere::SphereCoverage& c) {
           out.push_back({method, n, seed, it, c.H * r2 * r2, c.cvt_error * study.radius_m});
-          if (it == study.iterations) break;
-          sites = std::string(method) == "intrinsic" ? coverage::sphere::lloyd_step(sites, c)
-                                                     : coverage::sphere::projected_lloyd_step(sites, map);
-        }
-      }
+        });
+  return out;
+}
+
+std::vector<report::ReplayRun> hemisphere_replays(const HemisphereStudy& study, int seed) {
+  study.validate();
+  const double R = study.radius_m, r2 = R * R;
+  std::vector<report::ReplayRun> out;
+  for (const int n : study.drones)
+    for (const char* method : {"intrinsic", "projection"}) {
+      report::ReplayRun& r = out.emplace_back();
+      r.name = std::to_string(n) + " drones, " + method + (std::string(method) == "intrinsic" ? " (spherical cells)" : " (planar projection)") +
+               ", seed " + std::to_string(seed);
+      r.surface = report::ReplayRun::Surface::hemisphere;
+      r.time_label = "Lloyd iteration";
+      r.radius_m = R;
+      r.drones = static_cast<std::size_t>(n);
+      r.sphere_densities = {study.density};
+      report::ReplaySeries H{"H [φ·m⁴] (eq. 5.4)", {}}, cvt{"E_CVT [m] (eqs. 5.13–5.14)", {}};
+      run_lloyd(study, method, n, seed, [&](int it, const std::vector<Vec3>& sites, const coverage::sphere::SphereCoverage& c) {
+        r.t.push_back(it);
+        r.positions_W.emplace_back();
+        for (const Vec3& p : sites) r.positions_W.back().push_back(R * p);
+        r.cells_W.emplace_back();
+        for (const geometry::sphere::SphericalCell& cell : c.cells) r.cells_W.back().push_back(arc_outline(cell.polygon, R));
+        r.density_of_frame.push_back(0);
+        r.metrics_t.push_back(it);
+        H.values.push_back(c.H * r2 * r2), cvt.values.push_back(c.cvt_error * R);
+      });
+      r.metrics = {std::move(H), std::move(cvt)};
+    }
   return out;
 }
 

@@ -13,6 +13,7 @@
 
 #include "voroswarm/batch/statistics.hpp"
 #include "voroswarm/density/sphere/spherical_density.hpp"
+#include "voroswarm/report/replay.hpp"
 
 namespace voroswarm::batch {
 
@@ -38,6 +39,11 @@ struct HemisphereSample {
 
 /// Every (method, drones, seed, iteration) sample, iteration 0 being the start.
 std::vector<HemisphereSample> run_hemisphere_study(const HemisphereStudy& study);
+
+/// The runs of one seed for the replay viewer: for each team size the intrinsic method and the
+/// projection, a frame per iteration with the sites and their true spherical cells on the
+/// hemisphere of radius R, and H and E_CVT.
+std::vector<report::ReplayRun> hemisphere_replays(const HemisphereStudy& study, int seed = 1);
 
 /// Over the seeds, at one iteration of one method and team size.
 struct HemisphereStats {

@@ -14,9 +14,9 @@ namespace voroswarm::report {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr std::array<std::string_view, 17> kRunFiles = {
+constexpr std::array<std::string_view, 18> kRunFiles = {
     "scenario.yaml", "metrics.csv", "trajectories.csv", "commands.csv", "cells.csv", "perception.csv", "initial_positions.csv",
-    "final_positions.csv", "metrics.svg", "cells.svg", "commands.svg", "flight.svg", "safety.svg", "perception.svg", "geo.geojson", "run.mcap", "summary.json"};
+    "final_positions.csv", "metrics.svg", "cells.svg", "commands.svg", "flight.svg", "safety.svg", "perception.svg", "geo.geojson", "run.mcap", "run.html", "summary.json"};
 
 bool is_run_file(const std::string& name) {
   for (const std::string_view f : kRunFiles)

@@ -1,0 +1,20 @@
+#pragma once
+// A recorded run folder (as `voroswarm run` leaves it) as the replay viewer shows it.
+#include <filesystem>
+
+#include "voroswarm/report/replay.hpp"
+
+namespace voroswarm::report {
+
+struct RunReplayOptions {
+  std::size_t max_frames = 2000;  ///< longer runs show every k-th log sample (and the last)
+  std::size_t max_cells = 256;    ///< larger teams are shown without their cells
+};
+
+/// Reads dir's scenario.yaml, trajectories.csv and metrics.csv: a frame per log sample (fewer
+/// for long runs), each drone in the world at its true position with its true cell V_i ∩ Q ∩
+/// B(p_i, r) among the others (geometry::build_team_cells), the true density φ(·, t). Throws
+/// scenario::ScenarioError naming the file (and line) that is missing or malformed.
+ReplayRun read_run_replay(const std::filesystem::path& dir, const RunReplayOptions& options = {});
+
+}  // namespace voroswarm::report
