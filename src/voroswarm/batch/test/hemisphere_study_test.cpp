@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -28,6 +31,38 @@ TEST(HemisphereStudy, RunsEverySampleAndTheIntrinsicMethodEndsCentroidal) {
   for (const int n : study.drones) {
     EXPECT_LT((final_error[{"intrinsic", n}]), 0.05) << n;  // [m], on R = 15 m
     EXPECT_GT((final_error[{"projection", n}]), 1.0) << n;
+  }
+}
+
+// The replay's frames: the sites on the sphere of radius R, every point of a cell's outline no
+// farther (in angle) from its own site than from any other (brute force), and its metrics those
+// of the study's first seed.
+TEST(HemisphereStudy, ReplaysShowTheSitesAndTheirVoronoiCells) {
+  HemisphereStudy study;
+  study.drones = {7};
+  study.seeds = 1;
+  study.iterations = 4;
+  const std::vector<report::ReplayRun> runs = hemisphere_replays(study);
+  ASSERT_EQ(runs.size(), 2u);  // intrinsic, projection
+  const std::vector<HemisphereSample> samples = run_hemisphere_study(study);
+  for (std::size_t m = 0; m < runs.size(); ++m) {
+    const report::ReplayRun& r = runs[m];
+    ASSERT_EQ(r.t.size(), 5u);
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      EXPECT_EQ(r.metrics[0].values[k], samples[m * 5 + k].H);
+      const std::vector<Vec3>& sites = r.positions_W[k];
+      for (std::size_t i = 0; i < sites.size(); ++i) {
+        EXPECT_NEAR(sites[i].norm(), study.radius_m, 1e-9);
+        EXPECT_GE(r.cells_W[k][i].size(), 3u);
+        for (const Vec3& q : r.cells_W[k][i]) {
+          EXPECT_NEAR(q.norm(), study.radius_m, 1e-9);
+          EXPECT_GE(q.z(), -1e-9);  // on the upper hemisphere
+          const double own = std::acos(std::clamp(q.dot(sites[i]) / (study.radius_m * study.radius_m), -1.0, 1.0));
+          for (const Vec3& other : sites)
+            EXPECT_LE(own, std::acos(std::clamp(q.dot(other) / (study.radius_m * study.radius_m), -1.0, 1.0)) + 1e-7);
+        }
+      }
+    }
   }
 }
 
