@@ -3,7 +3,8 @@
 import uPlot from 'uplot';
 
 // Axis numbers in at most four or five characters: 1.5e5, 0.05, 12.
-const tick = (v) => (v !== 0 && (Math.abs(v) >= 1e4 || Math.abs(v) < 1e-2) ? v.toExponential(1) : String(Number(v.toPrecision(3))));
+const tick = (v) => (v !== 0 && (Math.abs(v) >= 1e4 || Math.abs(v) < 1e-2)
+  ? v.toExponential(1).replace('e+', 'e') : String(Number(v.toPrecision(3))));
 
 export class MetricCharts {
   constructor(container, onSeek) {
@@ -33,7 +34,7 @@ export class MetricCharts {
         legend: { show: false },
         cursor: { drag: { x: false, y: false } },
         scales: { x: { time: false } },
-        axes: [{ label: run.time_label, size: 36 }, { size: 56, values: (u, splits) => splits.map(tick) }],
+        axes: [{ label: run.time_label, size: 36 }, { size: 60, values: (u, splits) => splits.map(tick) }],
         series: [{}, { stroke: '#0072b2', width: 1.5, spanGaps: false }],
         hooks: { draw: [(u) => this.drawCursor(u)] },
       }, [m.t, values], box);

@@ -24,7 +24,7 @@ export class HemisphereSurface {
   }
 
   // Drones sit a little outside the surface, so that its translucent colour does not veil them.
-  dronePoint(x, y, z) { return new THREE.Vector3(x, y, z).multiplyScalar(1 + 0.6 * this.droneRadius() / this.run.radius); }
+  dronePoint(x, y, z) { return new THREE.Vector3(x, y, z).multiplyScalar(1 + 0.6 * this.droneRadius(this.run.drones) / this.run.radius); }
   cellLift() { return 0.003 * this.run.radius; }
 
   show(k) {
@@ -52,5 +52,5 @@ export class HemisphereSurface {
     controls.update();
   }
 
-  droneRadius() { return 0.04 * this.run.radius; }
+  droneRadius(drones) { return Math.min(0.04, 0.5 / Math.sqrt(Math.max(1, drones))) * this.run.radius; }
 }

@@ -51,6 +51,7 @@ class Viewer {
   }
 
   show(k) {
+    k = Math.min(Math.max(Math.round(k), 0), this.run.t.length - 1);
     this.frame = k;
     this.scrubber.value = k;
     const t = this.run.t[k], end = this.run.t[this.run.t.length - 1];

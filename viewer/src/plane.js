@@ -76,8 +76,9 @@ export class PlaneSurface {
     controls.update();
   }
 
-  droneRadius() {
+  // Big enough to see in a small team, a quarter of the spacing in a large one.
+  droneRadius(drones) {
     const size = this.box.getSize(new THREE.Vector2());
-    return 0.008 * Math.max(size.x, size.y);
+    return Math.min(0.008 * Math.max(size.x, size.y), 0.25 * Math.sqrt((size.x * size.y) / Math.max(1, drones)));
   }
 }

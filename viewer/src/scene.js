@@ -6,6 +6,9 @@ import { droneColor } from './density.js';
 import { PlaneSurface } from './plane.js';
 import { HemisphereSurface } from './hemisphere.js';
 
+// Larger teams are drawn without trails: thousands of lines would hide the drones, and slow the page.
+const MAX_TRAILS = 256;
+
 export class ReplayScene {
   constructor(container) {
     this.container = container;
@@ -30,12 +33,12 @@ export class ReplayScene {
     this.dim = run.surface === 'hemisphere' ? 3 : 2;
 
     const n = run.drones;
-    this.drones = new THREE.InstancedMesh(new THREE.SphereGeometry(this.surface.droneRadius(), 20, 12),
+    this.drones = new THREE.InstancedMesh(new THREE.SphereGeometry(this.surface.droneRadius(n), 20, 12),
       new THREE.MeshLambertMaterial(), n);
     for (let i = 0; i < n; ++i) this.drones.setColorAt(i, new THREE.Color(droneColor(i)));
     group.add(this.drones);
     this.trails = [];
-    for (let i = 0; i < n; ++i) {
+    for (let i = 0; i < (n <= MAX_TRAILS ? n : 0); ++i) {
       const trail = this.trail(i);
       if (trail) group.add(trail.line), this.trails.push(trail);
     }

@@ -1,5 +1,6 @@
 #include "voroswarm/report/run_replay.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -106,7 +107,8 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
   r.altitude_m = s.vehicle.altitude_m;
   for (const auto& frame : rows.positions_W) r.drones = std::max(r.drones, frame.size());
   const std::size_t samples = rows.t.size();
-  const std::size_t stride = options.max_frames > 0 ? (samples + options.max_frames - 1) / options.max_frames : 1;
+  const std::size_t frames = std::max<std::size_t>(2, std::min(options.max_frames, options.max_positions / std::max<std::size_t>(1, r.drones)));
+  const std::size_t stride = (samples + frames - 1) / frames;
   const density::TimeVaryingDensity field = s.coverage.field();
   for (std::size_t k = 0; k < samples; k += stride) {
     if (k + stride >= samples) k = samples - 1;  // the last sample always

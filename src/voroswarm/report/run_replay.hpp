@@ -7,8 +7,11 @@
 namespace voroswarm::report {
 
 struct RunReplayOptions {
-  std::size_t max_frames = 2000;  ///< longer runs show every k-th log sample (and the last)
-  std::size_t max_cells = 256;    ///< larger teams are shown without their cells
+  /// Longer runs show every k-th log sample (and the last): at most max_frames frames, and at
+  /// most max_positions drone positions over all frames (a 10 000-drone run: 100 frames).
+  std::size_t max_frames = 2000;
+  std::size_t max_positions = 1'000'000;
+  std::size_t max_cells = 256;  ///< larger teams are shown without their cells
 };
 
 /// Reads dir's scenario.yaml, trajectories.csv and metrics.csv: a frame per log sample (fewer
