@@ -45,7 +45,7 @@ export class HemisphereSurface {
 
   frameCamera(camera, controls) {
     const R = this.run.radius;
-    camera.position.set(2.2 * R, -2.6 * R, 1.9 * R);
+    camera.position.set(1.7 * R, -2.0 * R, 1.5 * R);
     camera.near = R / 100, camera.far = R * 100;
     camera.updateProjectionMatrix();
     controls.target.set(0, 0, 0.3 * R);

@@ -8,6 +8,15 @@ import { HemisphereSurface } from './hemisphere.js';
 
 // Larger teams are drawn without trails: thousands of lines would hide the drones, and slow the page.
 const MAX_TRAILS = 256;
+const PIECES = 16;
+
+// The point a fraction f of the way from a to b along their great circle (same radius).
+function slerp(a, b, f) {
+  const angle = a.angleTo(b);
+  if (angle < 1e-9) return b.clone();
+  return a.clone().multiplyScalar(Math.sin((1 - f) * angle) / Math.sin(angle))
+    .add(b.clone().multiplyScalar(Math.sin(f * angle) / Math.sin(angle)));
+}
 
 export class ReplayScene {
   constructor(container) {
@@ -26,7 +35,11 @@ export class ReplayScene {
   load(run) {
     this.run = run;
     this.scene = new THREE.Scene();
-    this.scene.add(new THREE.AmbientLight(0xffffff, 1.6), new THREE.DirectionalLight(0xffffff, 1.8));
+    // Mostly ambient, so the density's colours read true; a light from above and behind the
+    // default camera shades the hemisphere and the drones just enough to show their shape.
+    const sun = new THREE.DirectionalLight(0xffffff, 1.2);
+    sun.position.set(1, -1, 2);
+    this.scene.add(new THREE.AmbientLight(0xffffff, 2.0), sun);
     const group = new THREE.Group();
     this.scene.add(group);
     this.surface = run.surface === 'hemisphere' ? new HemisphereSurface(group, run) : new PlaneSurface(group, run);
@@ -56,19 +69,23 @@ export class ReplayScene {
   }
 
   // A line through every frame from the drone's first in the world; frames it missed since then
-  // repeat its last point.
+  // repeat its last point. On the hemisphere each step follows the great circle, in PIECES parts.
   trail(i) {
-    const frames = this.run.positions.length;
+    const frames = this.run.positions.length, pieces = this.dim === 3 ? PIECES : 1;
     let first = 0;
     while (first < frames && !this.position(first, i)) ++first;
     if (first === frames) return null;
-    const points = [];
     let last = this.position(first, i);
-    for (let k = first; k < frames; ++k) points.push((last = this.position(k, i) ?? last));
+    const points = [last];
+    for (let k = first + 1; k < frames; ++k) {
+      const p = this.position(k, i) ?? last;
+      for (let j = 1; j <= pieces; ++j) points.push(pieces === 1 ? p : slerp(last, p, j / pieces));
+      last = p;
+    }
     const color = new THREE.Color(droneColor(i));
     const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
       new THREE.LineBasicMaterial({ color, transparent: true, opacity: 0.55 }));
-    return { line, first };
+    return { line, first, pieces };
   }
 
   show(k) {
@@ -81,7 +98,7 @@ export class ReplayScene {
     }
     this.drones.instanceMatrix.needsUpdate = true;
     this.drones.computeBoundingSphere();
-    for (const t of this.trails) t.line.geometry.setDrawRange(0, Math.max(0, k - t.first + 1));
+    for (const t of this.trails) t.line.geometry.setDrawRange(0, k < t.first ? 0 : (k - t.first) * t.pieces + 1);
     this.showCells(k);
     this.requestRender();
   }
