@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(voroswarm VERSION 0.1.0 LANGUAGES CXX)
+project(voroswarm VERSION 0.1.0 LANGUAGES C CXX)  # C: the DDS types idlc generates
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,6 +44,7 @@ add_subdirectory(src/voroswarm/perception)
 add_subdirectory(src/voroswarm/agent)
 add_subdirectory(src/voroswarm/scenario)
 add_subdirectory(src/voroswarm/sim)
+add_subdirectory(src/voroswarm/net)
 add_subdirectory(src/voroswarm/report)
 add_subdirectory(src/voroswarm/batch)
 add_subdirectory(apps)

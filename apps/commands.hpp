@@ -41,6 +41,9 @@ void register_sweep(CLI::App& app);
 void register_keys(CLI::App& app);
 void register_hemisphere(CLI::App& app);
 void register_view(CLI::App& app);
+void register_world(CLI::App& app);
+void register_agent(CLI::App& app);
+void register_launch(CLI::App& app);
 
 /// Writes `page` (default: run_dir/run.html), the replay of the run in run_dir, whole or not at
 /// all; returns its path.

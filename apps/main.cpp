@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   voroswarm::apps::register_keys(app);
   voroswarm::apps::register_hemisphere(app);
   voroswarm::apps::register_view(app);
+  voroswarm::apps::register_world(app);
+  voroswarm::apps::register_agent(app);
+  voroswarm::apps::register_launch(app);
   // A first word that is no command would otherwise read as "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

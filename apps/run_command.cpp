@@ -1,5 +1,6 @@
 // `voroswarm run [SCENARIO] [--out DIR] [--set key=value ...]`: one simulated mission, its
-// metrics, trajectories, summary and pictures.
+// metrics, trajectories, summary and pictures. `voroswarm world` is the same run with each
+// drone's software in its own process (`voroswarm agent`), reached over DDS.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,7 +12,10 @@
 #include "apps/commands.hpp"
 #include "apps/default_scenario.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/network_options.hpp"
 #include "apps/progress.hpp"
+#include "voroswarm/net/agent_node.hpp"
+#include "voroswarm/net/dds_crew.hpp"
 #include "voroswarm/report/mcap_output.hpp"
 #include "voroswarm/report/replay.hpp"
 #include "voroswarm/report/run_folder.hpp"
@@ -33,7 +37,24 @@ struct RunCommandOptions {
   bool overwrite = false;
   bool quiet = false;
   std::size_t threads = 0;
+  bool world = false;  ///< the drones' software elsewhere, over DDS
+  net::CrewOptions crew;
 };
+
+// The drones of the simulation, in their own processes: waits until each has shown up.
+std::unique_ptr<net::DdsCrew> remote_crew(sim::Simulation& sim, const RunCommandOptions& o) {
+  net::require_distributable(sim.scenario());
+  std::vector<agent::AgentId> ids;
+  for (std::size_t i = 0; i < sim.size(); ++i) ids.push_back(sim.agent(i).id());
+  if (!o.quiet) std::cerr << "world: waiting for " << ids.size() << " drones on DDS domain " << o.crew.network.domain_id << "\n";
+  try {
+    auto crew = std::make_unique<net::DdsCrew>(ids, sim.scenario().time_step_s, o.crew);
+    sim.set_remote_crew(crew.get());
+    return crew;
+  } catch (const std::invalid_argument& e) {
+    throw scenario::ScenarioError(e.what());
+  }
+}
 
 void run_command(const RunCommandOptions& o) {
   const bool builtin = o.scenario_path.empty();
@@ -45,6 +66,7 @@ void run_command(const RunCommandOptions& o) {
   if (o.html && o.no_trajectories) throw scenario::ScenarioError("--html replays trajectories.csv: drop --no-trajectories");
   if (o.html) report::require_replay_viewer();  // before the run, not after
   sim::Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
+  const std::unique_ptr<net::DdsCrew> crew = o.world ? remote_crew(sim, o) : nullptr;
   const std::filesystem::path dir(o.out_dir);
   report::prepare_run_folder(dir, scenario::to_yaml(scenario), o.overwrite);
   std::optional<report::OutputFile> trajectories, commands, cells, perception;
@@ -92,6 +114,9 @@ void run_command(const RunCommandOptions& o) {
                           "/ holds the run up to there (summary.json: \"status\": \"interrupted\")",
                       interrupt.signal_number());
   }
+  if (crew && crew->stats().missed > 0)
+    std::cerr << "warning: world: " << crew->stats().missed << " of " << crew->stats().requests
+              << " requests to the drones went unanswered in time (those drones held still); " << crew->stats().rejoins << " rejoins\n";
   if (!o.quiet) {
     const sim::MetricsSample& last = result.metrics.back();
     std::string files;
@@ -106,26 +131,47 @@ void run_command(const RunCommandOptions& o) {
   }
 }
 
+// The options run and world share.
+void add_run_options(CLI::App& c, RunCommandOptions& o) {
+  c.add_option("scenario", o.scenario_path, "Scenario YAML (default: the built-in thesis 3.2.2 field test)");
+  c.add_option("--out", o.out_dir, "Output directory")->capture_default_str();
+  c.add_option("--set", o.overrides, "Override a scenario key, e.g. --set controller.gain=2 (repeatable)");
+  c.add_flag("--no-trajectories", o.no_trajectories, "Do not write trajectories.csv");
+  c.add_flag("--mcap", o.mcap,
+             "Also write run.mcap for Foxglove: the drones and their cells on /scene (foxglove.SceneUpdate), the metrics on /metrics");
+  c.add_flag("--html", o.html,
+             "Also write run.html, a replay viewer: drones, cells and the density over time, the metrics linked to the time cursor");
+  c.add_flag("--overwrite", o.overwrite, "Replace an earlier run of another scenario in the output directory");
+  c.add_flag("--quiet,-q", o.quiet, "Print nothing on success");
+  add_threads_option(c, o.threads);
+}
+
 }  // namespace
 
 void register_run(CLI::App& app) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* run = app.add_subcommand("run", "Simulate one mission and write its metrics, trajectories, summary and plots");
-  run->add_option("scenario", o->scenario_path, "Scenario YAML (default: the built-in thesis 3.2.2 field test)");
-  run->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
-  run->add_option("--set", o->overrides, "Override a scenario key, e.g. --set controller.gain=2 (repeatable)");
-  run->add_flag("--no-trajectories", o->no_trajectories, "Do not write trajectories.csv");
+  add_run_options(*run, *o);
   run->add_flag("--commands", o->commands,
                 "Also write commands.csv: each agent's set-point, target and view size at the log rate");
   run->add_flag("--cells", o->cells, "Also write cells.csv: the cell each agent built, piece by piece, at the log rate");
-  run->add_flag("--mcap", o->mcap,
-                "Also write run.mcap for Foxglove: the drones and their cells on /scene (foxglove.SceneUpdate), the metrics on /metrics");
-  run->add_flag("--html", o->html,
-                "Also write run.html, a replay viewer: drones, cells and the density over time, the metrics linked to the time cursor");
-  run->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
-  run->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
-  add_threads_option(*run, o->threads);
   set_action(*run, [o] { run_command(*o); });
+}
+
+void register_world(CLI::App& app) {
+  auto o = std::make_shared<RunCommandOptions>();
+  o->world = true;
+  o->out_dir = "voroswarm-world";
+  CLI::App* c = app.add_subcommand("world", "The physics, sensors and radio of a run whose drones run as `voroswarm agent` processes over DDS");
+  add_run_options(*c, *o);
+  add_network_options(*c, o->crew.network);
+  c->add_option("--reply-timeout", o->crew.reply_timeout_s, "How long a drone may take to answer before it is flown on hold [s]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--startup-timeout", o->crew.startup_timeout_s, "How long the drones have to show up [s]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  set_action(*c, [o] { run_command(*o); });
 }
 
 }  // namespace voroswarm::apps

@@ -215,7 +215,7 @@ std::vector<FlightState> flight_states(const Simulation& sim) {
 std::vector<Vec2> commanded_velocities(const Simulation& sim) {
   std::vector<Vec2> out(sim.size(), Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
   for (std::size_t i = 0; i < sim.size(); ++i) {
-    const agent::SetPoint& sp = sim.agent(i).set_point();
+    const agent::SetPoint& sp = sim.set_point(i);
     if (sim.in_mission()[i] && sp.phase == agent::MissionPhase::coverage) out[i] = sp.velocity_W.head<2>();
   }
   return out;
@@ -345,7 +345,7 @@ class CommandRecorder {
     last_.resize(sim.size(), Vec2::Zero());
     known_.resize(sim.size(), 0);
     for (std::size_t i = 0; i < sim.size(); ++i) {
-      const agent::SetPoint& sp = sim.agent(i).set_point();
+      const agent::SetPoint& sp = sim.set_point(i);
       if (!sim.in_mission()[i] || sp.phase != agent::MissionPhase::coverage) {
         known_[i] = 0;
         continue;

@@ -142,6 +142,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
     vehicles_.push_back(make_vehicle(s, flight_, start_W));
   }
   next_join_id_ = static_cast<agent::AgentId>(n);
+  set_points_.resize(n);
 }
 
 void Simulation::set_thread_pool(parallel::ThreadPool* pool) {
@@ -199,6 +200,7 @@ void Simulation::join(const Vec2& at_W, double now_s) {
   slot_of_id_[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(slot);
   const auto briefing = operator_field_.is_static() ? briefing_ : std::make_shared<const density::Density>(operator_field_.at(now_s));
   agents_.emplace_back(id, config_, agent::DensityBelief{briefing, now_s});
+  set_points_.emplace_back();
   noise_.emplace_back(scenario_.seed, RandomPurpose::position_noise, slot);
   wind_noise_.emplace_back(scenario_.seed, RandomPurpose::wind, slot);
   if (detector_) detection_noise_.emplace_back(scenario_.seed, RandomPurpose::detection, slot), boxes_.emplace_back();
@@ -239,7 +241,9 @@ void Simulation::sense(double now_s) {
       if (!in_mission_[i]) continue;
       const Vec2 p_W = sigma > 0.0 ? Vec2(p_true_W_[i] + sigma * noise_[i].normal2()) : p_true_W_[i];
       const vehicle::VehicleState& truth = vehicles_[i]->state();
-      agents_[i].measure(agent::Measurement{now_s, p_W, truth.p_W.z(), truth.q_WB});
+      const agent::Measurement measurement{now_s, p_W, truth.p_W.z(), truth.q_WB};
+      if (crew_) crew_->measure(i, measurement);
+      else agents_[i].measure(measurement);
       if (!scenario_.obstacles.empty()) see_obstacles(i);
       if (detector_) {
         detector_->detect(truth, targets_now_W_, now_s, detection_noise_[i], boxes_[i]);
@@ -260,18 +264,36 @@ void Simulation::see_obstacles(std::size_t i) {
 
 void Simulation::broadcast(double now_s) {
   transport_->place_antennas(ids_, p_true_W_, in_mission_);
+  if (crew_) {
+    crew_->beacons(step_, now_s, in_mission_, beacons_);
+    for (std::size_t i = 0; i < size(); ++i)
+      if (in_mission_[i] && beacons_[i]) transport_->send(*beacons_[i]);
+    return;
+  }
   for (std::size_t i = 0; i < size(); ++i)
     if (in_mission_[i]) transport_->send(agents_[i].beacon(now_s));
 }
 
 void Simulation::control(double now_s) {
-  parallel::for_each_chunk(pool_, size(), kTicksPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
-    for (std::size_t i = from; i < to; ++i) {
+  set_points_.resize(size());
+  auto fly_on = [&](std::size_t i, const agent::SetPoint& set_point) {
+    set_points_[i] = set_point;
+    vehicles_[i]->set_velocity_reference(set_point.velocity_W);
+    if (set_point.yaw_W_rad) vehicles_[i]->set_heading_reference(*set_point.yaw_W_rad);
+  };
+  if (crew_) {
+    crew_->tick(step_, now_s, in_mission_, answers_);
+    for (std::size_t i = 0; i < size(); ++i) {
       if (!in_mission_[i]) continue;
-      const agent::SetPoint& set_point = agents_[i].tick(now_s);
-      vehicles_[i]->set_velocity_reference(set_point.velocity_W);
-      if (set_point.yaw_W_rad) vehicles_[i]->set_heading_reference(*set_point.yaw_W_rad);
+      agent::SetPoint hold = set_points_[i];  // no answer: hold still, heading held
+      hold.velocity_W = Vec3::Zero(), hold.yaw_W_rad.reset();
+      fly_on(i, answers_[i] ? *answers_[i] : hold);
     }
+    return;
+  }
+  parallel::for_each_chunk(pool_, size(), kTicksPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+    for (std::size_t i = from; i < to; ++i)
+      if (in_mission_[i]) fly_on(i, agents_[i].tick(now_s));
   });
 }
 
@@ -326,11 +348,15 @@ void Simulation::think() {
   apply_events(now_s);
   const bool control_tick = on_tick(step_, control_period_);
   if (control_tick) sense(now_s);
+  if (control_tick && crew_) crew_->sensed(step_, now_s, in_mission_);
   if (on_tick(step_, beacon_period_)) broadcast(now_s);
   transport_->deliver(now_s, [this](agent::AgentId receiver, const agent::Beacon& beacon) {
     const auto id = static_cast<std::size_t>(receiver);
-    if (id < slot_of_id_.size() && slot_of_id_[id] >= 0 && in_mission_[static_cast<std::size_t>(slot_of_id_[id])])
-      agents_[static_cast<std::size_t>(slot_of_id_[id])].receive(beacon);
+    if (id >= slot_of_id_.size() || slot_of_id_[id] < 0) return;
+    const auto slot = static_cast<std::size_t>(slot_of_id_[id]);
+    if (!in_mission_[slot]) return;
+    if (crew_) crew_->receive(slot, beacon);
+    else agents_[slot].receive(beacon);
   });
   if (uplink_) uplink(now_s);
   if (control_tick) control(now_s);

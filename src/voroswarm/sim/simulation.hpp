@@ -28,6 +28,7 @@
 #include "voroswarm/sim/detector.hpp"
 #include "voroswarm/sim/radio.hpp"
 #include "voroswarm/sim/random.hpp"
+#include "voroswarm/sim/remote_crew.hpp"
 #include "voroswarm/sim/uplink.hpp"
 #include "voroswarm/vehicle/vehicle.hpp"
 
@@ -86,6 +87,14 @@ class Simulation {
   void override_velocity(std::size_t slot, const Vec3& v_W) {
     if (slot < size() && in_mission_[slot]) vehicles_[slot]->set_velocity_reference(v_W);
   }
+
+  /// The drones' software runs elsewhere from now on (before the first step): the crew gets
+  /// their inputs and gives their beacons and set-points, and the agents here stay as briefed.
+  /// A drone whose answer does not come flies on hold (zero velocity) and sends no beacon. The
+  /// crew must outlive the simulation's steps; nullptr: the agents here again.
+  void set_remote_crew(RemoteCrew* crew) { crew_ = crew; }
+  /// The set-point slot's vehicle flies on, from its agent's last tick (here or elsewhere).
+  const agent::SetPoint& set_point(std::size_t slot) const { return set_points_[slot]; }
 
   /// Threads to share each step's per-agent work over (sensing, the agents' ticks, the radio's
   /// delivery, the flight), or none: this thread alone. The pool must outlive its use here. Any
@@ -154,6 +163,10 @@ class Simulation {
   std::vector<Crash> crashes_;
   double runaway_margin_m_ = 0.0, ceiling_m_ = 0.0;
   std::unique_ptr<SimulatedTransport> transport_;
+  RemoteCrew* crew_ = nullptr;
+  std::vector<agent::SetPoint> set_points_;            // control(): each slot's latest
+  std::vector<std::optional<agent::Beacon>> beacons_;  // broadcast() with a crew
+  std::vector<std::optional<agent::SetPoint>> answers_;  // control() with a crew
   parallel::ThreadPool* pool_ = nullptr;
   agent::AgentConfig config_;  // every drone's briefing, joined ones' too
   std::shared_ptr<const density::Density> briefing_;  // the density a drone is briefed with, when static

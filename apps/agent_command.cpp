@@ -1,0 +1,48 @@
+// `voroswarm agent --id K [SCENARIO]`: one drone's software as its own process, over DDS.
+#include <iostream>
+#include <memory>
+
+#include "apps/commands.hpp"
+#include "apps/default_scenario.hpp"
+#include "apps/interrupt.hpp"
+#include "apps/network_options.hpp"
+#include "voroswarm/net/agent_node.hpp"
+
+namespace voroswarm::apps {
+namespace {
+
+struct AgentCommandOptions {
+  std::string scenario_path;
+  std::vector<std::string> overrides;
+  net::AgentNodeOptions node;
+  bool quiet = false;
+};
+
+void agent_command(AgentCommandOptions& o) {
+  const bool builtin = o.scenario_path.empty();
+  const scenario::Scenario scenario = builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
+                                              : scenario::load_scenario(o.scenario_path, o.overrides);
+  const InterruptGuard interrupt;
+  o.node.stop = &interrupt.stop_requested();
+  const net::AgentNodeResult r = net::run_agent_node(scenario, o.node);
+  if (!o.quiet)
+    std::cerr << "agent " << o.node.id << ": " << r.ticks << " ticks, " << r.beacons << " beacons, "
+              << (r.ended_by_host ? "the run is over" : interrupt.signal_number() ? "stopped" : "the world fell silent") << "\n";
+  if (interrupt.signal_number()) throw Interrupted("agent " + std::to_string(o.node.id) + " stopped", interrupt.signal_number());
+}
+
+}  // namespace
+
+void register_agent(CLI::App& app) {
+  auto o = std::make_shared<AgentCommandOptions>();
+  CLI::App* c = app.add_subcommand("agent", "Run one drone's software as its own process over DDS (with `voroswarm world`)");
+  c->add_option("scenario", o->scenario_path, "Scenario YAML (default: the built-in thesis 3.2.2 field test)");
+  c->add_option("--id", o->node.id, "The drone's id in the team")->required()->check(CLI::NonNegativeNumber);
+  c->add_option("--set", o->overrides, "Override a scenario key, as for run (repeatable)");
+  c->add_option("--idle-timeout", o->node.idle_timeout_s, "Stop after this long without input [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
+  add_network_options(*c, o->node.network);
+  set_action(*c, [o] { agent_command(*o); });
+}
+
+}  // namespace voroswarm::apps

@@ -1,0 +1,113 @@
+// `voroswarm launch [SCENARIO]`: the world and one agent process per drone on this machine, over
+// DDS on the loopback interface under a tag of this launch's own, stopped cleanly: a signal to
+// the launch goes to every process, and none outlives it.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "apps/commands.hpp"
+#include "apps/default_scenario.hpp"
+#include "apps/interrupt.hpp"
+#include "apps/network_options.hpp"
+
+namespace voroswarm::apps {
+namespace {
+
+struct LaunchOptions {
+  std::string scenario_path, out_dir = "voroswarm-world";
+  std::vector<std::string> overrides;
+  net::NetworkConfig network;
+  bool html = false, mcap = false, overwrite = false, quiet = false;
+};
+
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("cannot start a process (fork failed)");
+  if (pid == 0) {
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits for pid until the deadline; its exit status, or -1 when it is still running.
+int wait_until(pid_t pid, std::chrono::steady_clock::time_point deadline) {
+  while (true) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (std::chrono::steady_clock::now() >= deadline) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+void launch(LaunchOptions& o) {
+  const bool builtin = o.scenario_path.empty();
+  const scenario::Scenario scenario = builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
+                                              : scenario::load_scenario(o.scenario_path, o.overrides);
+  const int drones = scenario.team.count;
+  o.network.loopback = true;
+  if (o.network.tag.empty()) o.network.tag = "voroswarm-" + std::to_string(getpid());
+  o.network.max_participants = std::max(o.network.max_participants, drones + 4);
+  std::vector<std::string> common;
+  if (!builtin) common.push_back(o.scenario_path);
+  for (const std::string& s : o.overrides) common.insert(common.end(), {"--set", s});
+  const std::vector<std::string> network = network_arguments(o.network);
+  common.insert(common.end(), network.begin(), network.end());
+
+  const InterruptGuard interrupt;
+  std::vector<pid_t> agents;
+  for (int id = 0; id < drones; ++id) {
+    std::vector<std::string> args = {"voroswarm", "agent", "--id", std::to_string(id), "-q"};
+    args.insert(args.end(), common.begin(), common.end());
+    agents.push_back(spawn(args));
+  }
+  std::vector<std::string> world = {"voroswarm", "world", "--out", o.out_dir};
+  world.insert(world.end(), common.begin(), common.end());
+  for (const auto& [on, flag] : {std::pair{o.html, "--html"}, {o.mcap, "--mcap"}, {o.overwrite, "--overwrite"}, {o.quiet, "-q"}})
+    if (on) world.push_back(flag);
+  const pid_t world_pid = spawn(world);
+  if (!o.quiet) std::cerr << "launch: the world and " << drones << " agents on tag " << o.network.tag << "\n";
+
+  int status = -1;
+  bool forwarded = false;
+  while (status < 0) {
+    if (interrupt.signal_number() && !forwarded) {  // to every process: each winds down as it would alone
+      for (const pid_t p : agents) kill(p, interrupt.signal_number());
+      kill(world_pid, interrupt.signal_number());
+      forwarded = true;
+    }
+    status = wait_until(world_pid, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
+  }
+  // The world told the agents the run is over; what is left after a few seconds is stopped.
+  const auto grace = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  for (const pid_t p : agents)
+    if (wait_until(p, grace) < 0) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+  if (status != 0) throw RunFailed("the world process ended with status " + std::to_string(status));
+}
+
+}  // namespace
+
+void register_launch(CLI::App& app) {
+  auto o = std::make_shared<LaunchOptions>();
+  CLI::App* c = app.add_subcommand("launch", "Run the world and one agent process per drone on this machine, over DDS (loopback)");
+  c->add_option("scenario", o->scenario_path, "Scenario YAML (default: the built-in thesis 3.2.2 field test)");
+  c->add_option("--out", o->out_dir, "Output directory (the world's)")->capture_default_str();
+  c->add_option("--set", o->overrides, "Override a scenario key, as for run (repeatable)");
+  c->add_flag("--html", o->html, "Also write run.html");
+  c->add_flag("--mcap", o->mcap, "Also write run.mcap");
+  c->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
+  c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
+  c->add_option("--domain", o->network.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 232));
+  c->add_option("--tag", o->network.tag, "Discovery tag (default: one of this launch's own)");
+  set_action(*c, [o] { launch(*o); });
+}
+
+}  // namespace voroswarm::apps

@@ -1,0 +1,31 @@
+# The distributed runtime: the only module that knows DDS (Eclipse Cyclone DDS, Debian
+# cyclonedds-dev; idlc from cyclonedds-tools turns msg/*.idl into C types and descriptors).
+find_package(CycloneDDS REQUIRED)
+find_program(VOROSWARM_IDLC idlc REQUIRED)
+
+set(idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/msg)
+set(idl_out ${CMAKE_CURRENT_BINARY_DIR}/msg)
+set(idl_types builtin_interfaces/msg/Time std_msgs/msg/Header geometry_msgs/msg/Point geometry_msgs/msg/Vector3
+              geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
+              voroswarm_msgs/msg/Beacon voroswarm_msgs/msg/AgentInput voroswarm_msgs/msg/SetPoint)
+file(GLOB_RECURSE idl_files CONFIGURE_DEPENDS ${idl_dir}/*.idl)
+set(idl_sources)
+foreach(type ${idl_types})
+  get_filename_component(folder ${type} DIRECTORY)
+  # Plain CDR as ROS 2's Cyclone layer writes it: final types, no type information.
+  add_custom_command(
+    OUTPUT ${idl_out}/${type}.c ${idl_out}/${type}.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${idl_out}/${folder}
+    COMMAND ${VOROSWARM_IDLC} -t -x final -I ${idl_dir} -o ${idl_out}/${folder} ${idl_dir}/${type}.idl
+    DEPENDS ${idl_files}
+    COMMENT "idlc ${type}.idl")
+  list(APPEND idl_sources ${idl_out}/${type}.c)
+endforeach()
+add_library(voroswarm_net_msgs STATIC ${idl_sources})
+target_include_directories(voroswarm_net_msgs PUBLIC ${idl_out})
+target_link_libraries(voroswarm_net_msgs PUBLIC CycloneDDS::ddsc)
+
+voroswarm_module(net
+  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp
+  DEPS voroswarm::sim voroswarm_net_msgs CycloneDDS::ddsc
+  TESTS test/net_test.cpp)

@@ -1,0 +1,90 @@
+#include "voroswarm/net/agent_node.hpp"
+
+#include <chrono>
+#include <memory>
+
+#include "voroswarm/net/messages.hpp"
+
+namespace voroswarm::net {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+void require_distributable(const scenario::Scenario& s) {
+  auto refuse = [&](const char* key, const char* what) {
+    throw scenario::ScenarioError(scenario::blame(s, key, {key}) + what + " does not reach drones in their own processes yet; " +
+                                  "run this scenario with `voroswarm run`");
+  };
+  if (s.perception.enabled) refuse("perception.enabled", "perception (camera images)");
+  if (!s.obstacles.empty()) refuse("obstacles", "sensing obstacles");
+  if (!s.coverage.targets.empty()) refuse("density.targets", "the ground station's density updates");
+  for (const scenario::TeamEvent& e : s.events)
+    if (e.kind == scenario::TeamEvent::Kind::join) refuse("events", "a drone joining mid-run");
+}
+
+AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptions& o) {
+  scenario::validate(s);
+  require_distributable(s);
+  if (o.id < 0 || o.id >= s.team.count)
+    throw scenario::ScenarioError("--id: expected a drone of the team, 0 to " + std::to_string(s.team.count - 1) + ", got " + std::to_string(o.id));
+  // Briefed before take-off with the mission's density, as the simulator briefs its drones.
+  agent::Agent agent(o.id, scenario::agent_config(s), agent::DensityBelief{std::make_shared<const density::Density>(s.coverage.field().at(0.0)), 0.0});
+  const Participant participant(o.network);
+  const Reader input(participant, voroswarm_msgs_msg_dds__AgentInput__desc, topic(o.id, "input"));
+  const Writer beacons(participant, voroswarm_msgs_msg_dds__Beacon__desc, topic(o.id, "beacon"));
+  const Writer set_points(participant, voroswarm_msgs_msg_dds__SetPoint__desc, topic(o.id, "set_point"));
+  WaitSet wake(participant);
+  wake.attach(input);
+
+  AgentNodeResult result;
+  auto last_input = std::chrono::steady_clock::now();
+  bool running = true;
+  // A drone that has not measured itself yet (started, or restarted, mid-run) has nothing to say.
+  bool measured = false;
+  auto handle = [&](const void* sample) {
+    const auto& in = *static_cast<const voroswarm_msgs_msg_dds__AgentInput_*>(sample);
+    ++result.inputs;
+    // Times as the simulator computes them: step × dt, exactly.
+    const double now_s = static_cast<double>(in.step) * s.time_step_s;
+    for (std::uint32_t k = 0; k < in.beacons._length; ++k) {
+      const voroswarm_msgs_msg_dds__Beacon_& b = in.beacons._buffer[k];
+      agent.receive(from_message(b, static_cast<double>(b.step) * s.time_step_s));
+    }
+    if (in.has_measurement) agent.measure(from_message(in.measurement, now_s)), measured = true;
+    const auto request = static_cast<Request>(in.request);
+    if (!measured && (request == Request::beacon || request == Request::set_point)) return;
+    switch (request) {
+      case Request::beacon: {
+        voroswarm_msgs_msg_dds__Beacon_ out{};
+        to_message(agent.beacon(now_s), in.step, out);
+        beacons.write(&out);
+        ++result.beacons;
+        break;
+      }
+      case Request::set_point: {
+        voroswarm_msgs_msg_dds__SetPoint_ out{};
+        to_message(agent.tick(now_s), in.step, now_s, out);
+        set_points.write(&out);
+        ++result.ticks;
+        break;
+      }
+      case Request::end:
+        running = false, result.ended_by_host = true;
+        break;
+      case Request::none:
+        break;
+    }
+  };
+  while (running) {
+    if (o.stop && o.stop->load()) break;
+    if (wake.wait(0.2) && input.take(handle) > 0) last_input = std::chrono::steady_clock::now();
+    if (seconds_since(last_input) > o.idle_timeout_s) break;
+  }
+  return result;
+}
+
+}  // namespace voroswarm::net

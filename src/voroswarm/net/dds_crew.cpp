@@ -1,0 +1,174 @@
+#include "voroswarm/net/dds_crew.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "voroswarm/net/messages.hpp"
+
+namespace voroswarm::net {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_until(Clock::time_point t) { return std::chrono::duration<double>(t - Clock::now()).count(); }
+
+Clock::time_point after(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+}  // namespace
+
+struct DdsCrew::Drone {
+  agent::AgentId id;
+  Writer input;
+  Reader beacon, set_point;
+  // Since the last input: the beacons heard (with the step each was sent at) and the measurement.
+  std::vector<voroswarm_msgs_msg_dds__Beacon_> heard;
+  bool measured = false;
+  agent::Measurement measurement;
+  bool responsive = true;
+  // The answer to the current request, when it came.
+  std::optional<agent::Beacon> beacon_answer;
+  std::optional<agent::SetPoint> set_point_answer;
+
+  Drone(const Participant& p, agent::AgentId drone)
+      : id(drone),
+        input(p, voroswarm_msgs_msg_dds__AgentInput__desc, topic(drone, "input")),
+        beacon(p, voroswarm_msgs_msg_dds__Beacon__desc, topic(drone, "beacon")),
+        set_point(p, voroswarm_msgs_msg_dds__SetPoint__desc, topic(drone, "set_point")) {}
+
+  bool present() const { return input.matched() > 0 && beacon.matched() > 0 && set_point.matched() > 0; }
+};
+
+void CrewOptions::validate() const {
+  network.validate();
+  for (const auto& [name, v] : {std::pair{"reply_timeout", reply_timeout_s}, {"rejoin_wait", rejoin_wait_s}, {"startup_timeout", startup_timeout_s}})
+    if (!(v >= 0.0 && std::isfinite(v))) throw std::invalid_argument(std::string(name) + ": expected a finite time >= 0 s, got " + std::to_string(v));
+}
+
+DdsCrew::DdsCrew(std::span<const agent::AgentId> ids, double time_step_s, const CrewOptions& options)
+    : options_((options.validate(), options)), time_step_s_(time_step_s), participant_(options.network), replies_(participant_) {
+  for (const agent::AgentId id : ids) {
+    drones_.push_back(std::make_unique<Drone>(participant_, id));
+    replies_.attach(drones_.back()->beacon);
+    replies_.attach(drones_.back()->set_point);
+  }
+  const Clock::time_point deadline = after(options_.startup_timeout_s);
+  while (true) {
+    std::string missing;
+    for (const auto& d : drones_)
+      if (!d->present()) missing += (missing.empty() ? "" : ", ") + std::to_string(d->id);
+    if (missing.empty()) break;
+    if (seconds_until(deadline) <= 0.0)
+      throw std::runtime_error("drones " + missing + " did not show up within " + std::to_string(options_.startup_timeout_s) +
+                               " s (is each `voroswarm agent --id K` running, with the same --domain and --tag?)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+DdsCrew::~DdsCrew() {
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot) {
+    try {
+      send(slot, 0, 0.0, static_cast<std::uint8_t>(Request::end));
+    } catch (const std::exception&) {  // the run's result stands; a drone left over times out
+    }
+  }
+}
+
+void DdsCrew::measure(std::size_t slot, const agent::Measurement& m) {
+  drones_[slot]->measurement = m;
+  drones_[slot]->measured = true;
+}
+
+void DdsCrew::receive(std::size_t slot, const agent::Beacon& beacon) {
+  voroswarm_msgs_msg_dds__Beacon_ b{};
+  // Sent at a step of the world's clock: its index carries the stamp exactly.
+  to_message(beacon, static_cast<std::uint64_t>(std::llround(beacon.sent_s / time_step_s_)), b);
+  drones_[slot]->heard.push_back(b);
+}
+
+void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8_t request) {
+  Drone& d = *drones_[slot];
+  voroswarm_msgs_msg_dds__AgentInput_ in{};
+  stamp(in.header, now_s);
+  in.step = static_cast<std::uint64_t>(step);
+  in.beacons._buffer = d.heard.data();
+  in.beacons._length = in.beacons._maximum = static_cast<std::uint32_t>(d.heard.size());
+  in.beacons._release = false;
+  in.has_measurement = d.measured;
+  if (d.measured) to_message(d.measurement, in.measurement);
+  in.request = request;
+  d.input.write(&in);
+  d.heard.clear();
+  d.measured = false;
+}
+
+void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot)
+    if (in_mission[slot] && drones_[slot]->measured) send(slot, step, now_s, static_cast<std::uint8_t>(Request::none));
+}
+
+void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t> asked) {
+  const auto at = static_cast<std::uint64_t>(step);
+  auto take = [&](Drone& d) {
+    if (want == Want::beacon)
+      d.beacon.take([&](const void* sample) {
+        const auto& b = *static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(sample);
+        if (b.step == at) d.beacon_answer = from_message(b, 0.0);
+      });
+    else
+      d.set_point.take([&](const void* sample) {
+        const auto& sp = *static_cast<const voroswarm_msgs_msg_dds__SetPoint_*>(sample);
+        if (sp.step == at) d.set_point_answer = from_message(sp);
+      });
+    return want == Want::beacon ? d.beacon_answer.has_value() : d.set_point_answer.has_value();
+  };
+  const Clock::time_point deadline = after(options_.reply_timeout_s), brief = after(options_.rejoin_wait_s);
+  while (true) {
+    bool waiting_responsive = false, waiting_any = false;
+    for (std::size_t slot = 0; slot < drones_.size(); ++slot) {
+      if (!asked[slot] || take(*drones_[slot])) continue;
+      waiting_any = true;
+      waiting_responsive |= drones_[slot]->responsive;
+    }
+    const double left = waiting_responsive ? seconds_until(deadline) : seconds_until(brief);
+    if (!waiting_any || left <= 0.0) break;
+    replies_.wait(left);
+  }
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot) {
+    if (!asked[slot]) continue;
+    Drone& d = *drones_[slot];
+    const bool answered = want == Want::beacon ? d.beacon_answer.has_value() : d.set_point_answer.has_value();
+    ++stats_.requests;
+    if (!answered) ++stats_.missed;
+    if (answered && !d.responsive) ++stats_.rejoins;
+    d.responsive = answered;
+  }
+}
+
+void DdsCrew::beacons(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission,
+                      std::vector<std::optional<agent::Beacon>>& out) {
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot)
+    if (in_mission[slot]) drones_[slot]->beacon_answer.reset(), send(slot, step, now_s, static_cast<std::uint8_t>(Request::beacon));
+  collect(step, Want::beacon, in_mission);
+  out.assign(drones_.size(), std::nullopt);
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot)
+    if (in_mission[slot] && drones_[slot]->beacon_answer) {
+      out[slot] = *drones_[slot]->beacon_answer;
+      out[slot]->sent_s = now_s;
+    }
+}
+
+void DdsCrew::tick(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission,
+                   std::vector<std::optional<agent::SetPoint>>& out) {
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot)
+    if (in_mission[slot]) drones_[slot]->set_point_answer.reset(), send(slot, step, now_s, static_cast<std::uint8_t>(Request::set_point));
+  collect(step, Want::set_point, in_mission);
+  out.assign(drones_.size(), std::nullopt);
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot)
+    if (in_mission[slot]) out[slot] = drones_[slot]->set_point_answer;
+}
+
+}  // namespace voroswarm::net

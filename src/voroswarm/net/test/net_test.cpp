@@ -1,0 +1,168 @@
+// The distributed runtime in one process: messages that carry every value bit for bit, DDS on the
+// loopback interface, and a run whose drones answer over DDS from their own threads equal to the
+// simulator's run with the drones inside it.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+#include <thread>
+
+#include "voroswarm/net/agent_node.hpp"
+#include "voroswarm/net/dds_crew.hpp"
+#include "voroswarm/net/messages.hpp"
+#include "voroswarm/sim/simulation.hpp"
+
+namespace voroswarm::net {
+namespace {
+
+// A tag of this test process's own: parallel test runs on the machine do not see each other.
+NetworkConfig loopback(const std::string& name) {
+  NetworkConfig c;
+  c.loopback = true;
+  c.tag = "net-test-" + name + "-" + std::to_string(::getpid());
+  c.max_participants = 40;
+  return c;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Messages, CarryEveryValueBitForBit) {
+  agent::Beacon b;
+  b.sender_id = 7, b.p_W = Vec2(1.0 / 3.0, -2e-300), b.v_W = Vec2(0.1, std::nextafter(1.0, 2.0));
+  b.psi_W = Vec2(5.5, -6.25), b.psi_stamp_s = agent::kNoPsiNews, b.seen_from_W = Vec3(1, 2, 3);
+  b.seen_azimuth_rad = -3.0, b.seen_elevation_rad = 0.7, b.seen_s = 12.3;
+  voroswarm_msgs_msg_dds__Beacon_ m{};
+  to_message(b, 1234, m);
+  EXPECT_EQ(m.step, 1234u);
+  const agent::Beacon back = from_message(m, 12.34);
+  EXPECT_EQ(back.sender_id, 7);
+  for (const auto& [x, y] : {std::pair{b.p_W.x(), back.p_W.x()}, {b.p_W.y(), back.p_W.y()}, {b.v_W.y(), back.v_W.y()},
+                             {b.psi_stamp_s, back.psi_stamp_s}, {b.seen_s, back.seen_s}, {b.seen_azimuth_rad, back.seen_azimuth_rad}})
+    EXPECT_TRUE(same_bits(x, y)) << x << " " << y;
+  EXPECT_EQ(back.sent_s, 12.34);
+
+  agent::Measurement meas{3.0, Vec2(0.1, 0.2), 9.99, Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5)};
+  geometry_msgs_msg_dds__Pose_ pose{};
+  to_message(meas, pose);
+  const agent::Measurement mb = from_message(pose, 3.0);
+  EXPECT_EQ(mb.p_W, meas.p_W);
+  EXPECT_EQ(mb.altitude_m, 9.99);
+  EXPECT_EQ(mb.q_WB.coeffs(), meas.q_WB.coeffs());
+
+  agent::SetPoint sp;
+  sp.phase = agent::MissionPhase::coverage, sp.velocity_W = Vec3(0.3, -0.4, 0.01), sp.altitude_m = 10.0;
+  voroswarm_msgs_msg_dds__SetPoint_ s{};
+  to_message(sp, 9, 0.9, s);
+  EXPECT_TRUE(from_message(s).velocity_W == sp.velocity_W);
+  EXPECT_FALSE(from_message(s).yaw_W_rad.has_value());
+  sp.yaw_W_rad = -1.25;
+  to_message(sp, 9, 0.9, s);
+  EXPECT_EQ(*from_message(s).yaw_W_rad, -1.25);
+  EXPECT_EQ(from_message(s).phase, agent::MissionPhase::coverage);
+}
+
+TEST(Messages, HeaderStampsCarryIntoTheNextSecond) {
+  std_msgs_msg_dds__Header_ h{};
+  stamp(h, 12.9999999999);
+  EXPECT_EQ(h.stamp.sec, 13);
+  EXPECT_EQ(h.stamp.nanosec, 0u);
+  stamp(h, 0.25);
+  EXPECT_EQ(h.stamp.sec, 0);
+  EXPECT_EQ(h.stamp.nanosec, 250000000u);
+  EXPECT_STREQ(h.frame_id, "world");
+  EXPECT_EQ(topic(3, "beacon"), "rt/uav3/beacon");
+}
+
+TEST(NetworkConfig, LoopbackAndTagInCyclonesTerms) {
+  NetworkConfig c = loopback("xml");
+  const std::string xml = c.cyclone_xml();
+  for (const char* part : {"<NetworkInterface name=\"lo\"/>", "<AllowMulticast>false</AllowMulticast>", "<Peer address=\"127.0.0.1\"/>",
+                           "<MaxAutoParticipantIndex>40</MaxAutoParticipantIndex>", "<Tag>net-test-xml-"})
+    EXPECT_NE(xml.find(part), std::string::npos) << part;
+  c.tag = "a b";
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c.tag = "";
+  c.domain_id = 300;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+TEST(Dds, ABeaconWrittenIsTheBeaconRead) {
+  const Participant p(loopback("pubsub"));
+  const Writer w(p, voroswarm_msgs_msg_dds__Beacon__desc, "rt/uav1/beacon");
+  const Reader r(p, voroswarm_msgs_msg_dds__Beacon__desc, "rt/uav1/beacon");
+  WaitSet ws(p);
+  ws.attach(r);
+  for (int k = 0; k < 200 && (w.matched() == 0 || r.matched() == 0); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  agent::Beacon b;
+  b.sender_id = 1, b.p_W = Vec2(4, 5);
+  voroswarm_msgs_msg_dds__Beacon_ m{};
+  to_message(b, 42, m);
+  w.write(&m);
+  ASSERT_TRUE(ws.wait(5.0));
+  std::vector<agent::Beacon> got;
+  r.take([&](const void* s) { got.push_back(from_message(*static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(s), 4.2)); });
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].p_W, Vec2(4, 5));
+}
+
+constexpr const char* kTeam = R"(
+duration: 6
+domain: {square: 60}
+density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}
+sensing: {range: 20}
+team: {count: 5, spawn: {radius: 15}}
+radio: {range: 40, loss: 0.2, latency: 0.05}
+noise: {position: 0.5}
+controller: {max_speed: 3}
+)";
+
+TEST(DistributedRun, DronesOverDdsFlyTheSimulatorsRunBitForBit) {
+  const scenario::Scenario s = scenario::parse_scenario(kTeam, "team.yaml");
+  sim::Simulation inside(s);
+  while (!inside.finished()) inside.step();
+
+  const NetworkConfig network = loopback("run");
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> drones;
+  std::vector<AgentNodeResult> results(5);
+  for (int id = 0; id < 5; ++id)
+    drones.emplace_back([&, id] {
+      AgentNodeOptions o;
+      o.id = id, o.network = network, o.stop = &stop, o.idle_timeout_s = 20.0;
+      results[static_cast<std::size_t>(id)] = run_agent_node(s, o);
+    });
+  {
+    sim::Simulation outside(s);
+    std::vector<agent::AgentId> ids = {0, 1, 2, 3, 4};
+    CrewOptions o;
+    o.network = network, o.startup_timeout_s = 20.0;
+    DdsCrew crew(ids, s.time_step_s, o);
+    outside.set_remote_crew(&crew);
+    while (!outside.finished()) outside.step();
+    EXPECT_EQ(crew.stats().missed, 0u);
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_TRUE(outside.vehicle_state(i).p_W == inside.vehicle_state(i).p_W) << i;  // bit for bit
+      EXPECT_GT((outside.vehicle_state(i).p_W.head<2>() - outside.start_positions_W()[i]).norm(), 0.5) << "drone " << i << " never moved";
+    }
+  }  // the crew ends the run
+  for (std::thread& t : drones) t.join();
+  for (const AgentNodeResult& r : results) {
+    EXPECT_TRUE(r.ended_by_host);
+    EXPECT_EQ(r.ticks, 60u);  // 6 s at 10 Hz
+  }
+}
+
+TEST(DistributedRun, WhatTheRuntimeCannotCarryIsRefusedByKey) {
+  scenario::Scenario s = scenario::parse_scenario(std::string(kTeam) + "obstacles: [{center: [30, 30], radius: 2}]\n", "team.yaml");
+  try {
+    require_distributable(s);
+    FAIL() << "obstacles accepted";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("team.yaml:10: obstacles: sensing obstacles does not reach drones"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace voroswarm::net
