@@ -2,6 +2,7 @@
 // DDS on the loopback interface under a tag of this launch's own, stopped cleanly: a signal to
 // the launch goes to every process, and none outlives it.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include "apps/default_scenario.hpp"
 #include "apps/interrupt.hpp"
 #include "apps/network_options.hpp"
+#include "apps/progress.hpp"
 
 namespace voroswarm::apps {
 namespace {
@@ -23,6 +25,7 @@ struct LaunchOptions {
   std::vector<std::string> overrides;
   net::NetworkConfig network;
   bool html = false, mcap = false, overwrite = false, quiet = false;
+  std::string pace;
 };
 
 pid_t spawn(const std::vector<std::string>& args) {
@@ -38,11 +41,16 @@ pid_t spawn(const std::vector<std::string>& args) {
   return pid;
 }
 
-// Waits for pid until the deadline; its exit status, or -1 when it is still running.
-int wait_until(pid_t pid, std::chrono::steady_clock::time_point deadline) {
+// Waits for pid until the deadline; its exit status, or -1 when it is still running. Adds the
+// CPU time it used to cpu_s.
+int wait_until(pid_t pid, std::chrono::steady_clock::time_point deadline, double* cpu_s = nullptr) {
   while (true) {
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    struct rusage usage {};
+    if (wait4(pid, &status, WNOHANG, &usage) == pid) {
+      if (cpu_s) *cpu_s += static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) + 1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
     if (std::chrono::steady_clock::now() >= deadline) return -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -73,6 +81,8 @@ void launch(LaunchOptions& o) {
   world.insert(world.end(), common.begin(), common.end());
   for (const auto& [on, flag] : {std::pair{o.html, "--html"}, {o.mcap, "--mcap"}, {o.overwrite, "--overwrite"}, {o.quiet, "-q"}})
     if (on) world.push_back(flag);
+  if (!o.pace.empty()) world.insert(world.end(), {"--pace", o.pace});
+  const auto start = std::chrono::steady_clock::now();
   const pid_t world_pid = spawn(world);
   if (!o.quiet) std::cerr << "launch: the world and " << drones << " agents on tag " << o.network.tag << "\n";
 
@@ -87,9 +97,15 @@ void launch(LaunchOptions& o) {
     status = wait_until(world_pid, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
   }
   // The world told the agents the run is over; what is left after a few seconds is stopped.
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto grace = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  double cpu_s = 0.0;
   for (const pid_t p : agents)
-    if (wait_until(p, grace) < 0) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+    if (wait_until(p, grace, &cpu_s) < 0) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+  if (!o.quiet)
+    std::cerr << "launch: each agent process used " << shown(100.0 * cpu_s / (static_cast<double>(drones) * wall_s))
+              << " % of a core on average over the world's " << shown(wall_s) << " s\n";
+  if (interrupt.signal_number()) throw Interrupted("launch: stopped; the world's folder holds the run up to there", interrupt.signal_number());
   if (status != 0) throw RunFailed("the world process ended with status " + std::to_string(status));
 }
 
@@ -105,6 +121,7 @@ void register_launch(CLI::App& app) {
   c->add_flag("--mcap", o->mcap, "Also write run.mcap");
   c->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
+  c->add_option("--pace", o->pace, "Simulated seconds per wall-clock second at most, as for world");
   c->add_option("--domain", o->network.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 232));
   c->add_option("--tag", o->network.tag, "Discovery tag (default: one of this launch's own)");
   set_action(*c, [o] { launch(*o); });

@@ -41,6 +41,18 @@ struct RunCommandOptions {
   net::CrewOptions crew;
 };
 
+// How the drones answered: misses as a warning; latencies unless quiet.
+void report_crew(const net::CrewStats& c, bool quiet) {
+  if (c.missed > 0)
+    std::cerr << "warning: world: " << c.missed << " of " << c.requests << " requests to the drones went unanswered in time "
+              << "(those drones held still); " << c.rejoins << " rejoins\n";
+  if (quiet) return;
+  std::cerr << "world: " << c.requests << " requests, " << c.missed << " unanswered; beacon latency median "
+            << shown(net::quantile(c.beacon_latency_ms, 0.5)) << " ms, 99th percentile " << shown(net::quantile(c.beacon_latency_ms, 0.99))
+            << " ms; set-point round trip median " << shown(net::quantile(c.set_point_round_trip_ms, 0.5)) << " ms, 99th percentile "
+            << shown(net::quantile(c.set_point_round_trip_ms, 0.99)) << " ms\n";
+}
+
 // The drones of the simulation, in their own processes: waits until each has shown up.
 std::unique_ptr<net::DdsCrew> remote_crew(sim::Simulation& sim, const RunCommandOptions& o) {
   net::require_distributable(sim.scenario());
@@ -114,9 +126,7 @@ void run_command(const RunCommandOptions& o) {
                           "/ holds the run up to there (summary.json: \"status\": \"interrupted\")",
                       interrupt.signal_number());
   }
-  if (crew && crew->stats().missed > 0)
-    std::cerr << "warning: world: " << crew->stats().missed << " of " << crew->stats().requests
-              << " requests to the drones went unanswered in time (those drones held still); " << crew->stats().rejoins << " rejoins\n";
+  if (crew) report_crew(crew->stats(), o.quiet);
   if (!o.quiet) {
     const sim::MetricsSample& last = result.metrics.back();
     std::string files;
@@ -169,6 +179,9 @@ void register_world(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   c->add_option("--startup-timeout", o->crew.startup_timeout_s, "How long the drones have to show up [s]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--pace", o->crew.pace, "Simulated seconds per wall-clock second at most (1: real time); 0: as fast as the drones answer")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   set_action(*c, [o] { run_command(*o); });

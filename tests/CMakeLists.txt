@@ -14,3 +14,7 @@ add_test(NAME Mcap.ReadBackByTheMcapReader COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/m
 
 # The replay page (run --html, hemisphere --html) in headless Chromium.
 add_test(NAME Viewer.ReplayInHeadlessChromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:voroswarm>)
+
+# The distributed runtime: agent processes over DDS against the simulator, an agent killed and
+# restarted, a launch interrupted.
+add_test(NAME Runtime.AgentProcessesOverDds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_test.sh $<TARGET_FILE:voroswarm>)

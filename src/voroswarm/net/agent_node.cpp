@@ -45,7 +45,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   bool running = true;
   // A drone that has not measured itself yet (started, or restarted, mid-run) has nothing to say.
   bool measured = false;
-  auto handle = [&](const void* sample) {
+  auto handle = [&](const void* sample, std::int64_t) {
     const auto& in = *static_cast<const voroswarm_msgs_msg_dds__AgentInput_*>(sample);
     ++result.inputs;
     // Times as the simulator computes them: step × dt, exactly.

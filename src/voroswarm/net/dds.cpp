@@ -115,7 +115,9 @@ Reader::Reader(const Participant& participant, const dds_topic_descriptor_t& typ
   condition_ = Entity(checked(dds_create_readcondition(reader_.handle(), DDS_ANY_STATE), "creating a read condition on " + topic));
 }
 
-std::size_t Reader::take(const std::function<void(const void*)>& sample) const {
+std::int64_t wall_clock_ns() { return dds_time(); }
+
+std::size_t Reader::take(const std::function<void(const void*, std::int64_t)>& sample) const {
   constexpr std::size_t kBatch = 16;
   std::size_t taken = 0;
   while (true) {
@@ -124,7 +126,7 @@ std::size_t Reader::take(const std::function<void(const void*)>& sample) const {
     const dds_return_t n = dds_take(reader_.handle(), samples, infos, kBatch, kBatch);
     if (n < 0) throw DdsError("taking samples", n);
     for (dds_return_t k = 0; k < n; ++k)
-      if (infos[k].valid_data) sample(samples[k]), ++taken;
+      if (infos[k].valid_data) sample(samples[k], infos[k].source_timestamp), ++taken;
     if (n > 0) dds_return_loan(reader_.handle(), samples, n);
     if (n < static_cast<dds_return_t>(kBatch)) return taken;
   }

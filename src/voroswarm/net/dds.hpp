@@ -84,8 +84,9 @@ class Reader {
  public:
   Reader(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& topic,
          Reliability reliability = Reliability::reliable);
-  /// Takes every sample waiting and hands each valid one to `sample` (the generated C struct).
-  std::size_t take(const std::function<void(const void* sample)>& sample) const;
+  /// Takes every sample waiting and hands each valid one to `sample` (the generated C struct),
+  /// with the time its writer wrote it (the writer's clock, ns since the epoch).
+  std::size_t take(const std::function<void(const void* sample, std::int64_t written_ns)>& sample) const;
   /// Writers matched now.
   std::uint32_t matched() const;
   dds_entity_t handle() const { return reader_.handle(); }
@@ -94,6 +95,9 @@ class Reader {
  private:
   Entity topic_, reader_, condition_;
 };
+
+/// The clock DDS stamps samples with: ns since the epoch.
+std::int64_t wall_clock_ns();
 
 /// Wakes when any of its readers has data.
 class WaitSet {

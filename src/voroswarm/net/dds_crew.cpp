@@ -1,5 +1,6 @@
 #include "voroswarm/net/dds_crew.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -20,6 +21,13 @@ Clock::time_point after(double seconds) {
 
 }  // namespace
 
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::clamp(std::ceil(q * static_cast<double>(values.size())) - 1.0, 0.0, static_cast<double>(values.size() - 1)));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
 struct DdsCrew::Drone {
   agent::AgentId id;
   Writer input;
@@ -29,6 +37,7 @@ struct DdsCrew::Drone {
   bool measured = false;
   agent::Measurement measurement;
   bool responsive = true;
+  std::int64_t asked_ns = 0;  // when the last input went out
   // The answer to the current request, when it came.
   std::optional<agent::Beacon> beacon_answer;
   std::optional<agent::SetPoint> set_point_answer;
@@ -44,7 +53,8 @@ struct DdsCrew::Drone {
 
 void CrewOptions::validate() const {
   network.validate();
-  for (const auto& [name, v] : {std::pair{"reply_timeout", reply_timeout_s}, {"rejoin_wait", rejoin_wait_s}, {"startup_timeout", startup_timeout_s}})
+  for (const auto& [name, v] : {std::pair{"reply_timeout", reply_timeout_s}, {"rejoin_wait", rejoin_wait_s}, {"startup_timeout", startup_timeout_s},
+                                {"pace", pace}})
     if (!(v >= 0.0 && std::isfinite(v))) throw std::invalid_argument(std::string(name) + ": expected a finite time >= 0 s, got " + std::to_string(v));
 }
 
@@ -100,12 +110,17 @@ void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8
   in.has_measurement = d.measured;
   if (d.measured) to_message(d.measurement, in.measurement);
   in.request = request;
+  d.asked_ns = wall_clock_ns();
   d.input.write(&in);
   d.heard.clear();
   d.measured = false;
 }
 
 void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {
+  if (options_.pace > 0.0) {  // no faster than the pace: the drones live in wall-clock time
+    if (step == 0) started_ = Clock::now();
+    std::this_thread::sleep_until(started_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(now_s / options_.pace)));
+  }
   for (std::size_t slot = 0; slot < drones_.size(); ++slot)
     if (in_mission[slot] && drones_[slot]->measured) send(slot, step, now_s, static_cast<std::uint8_t>(Request::none));
 }
@@ -114,14 +129,18 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
   const auto at = static_cast<std::uint64_t>(step);
   auto take = [&](Drone& d) {
     if (want == Want::beacon)
-      d.beacon.take([&](const void* sample) {
+      d.beacon.take([&](const void* sample, std::int64_t written_ns) {
         const auto& b = *static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(sample);
-        if (b.step == at) d.beacon_answer = from_message(b, 0.0);
+        if (b.step != at) return;  // a late answer to an earlier request
+        d.beacon_answer = from_message(b, 0.0);
+        stats_.beacon_latency_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - written_ns));
       });
     else
-      d.set_point.take([&](const void* sample) {
+      d.set_point.take([&](const void* sample, std::int64_t) {
         const auto& sp = *static_cast<const voroswarm_msgs_msg_dds__SetPoint_*>(sample);
-        if (sp.step == at) d.set_point_answer = from_message(sp);
+        if (sp.step != at) return;
+        d.set_point_answer = from_message(sp);
+        stats_.set_point_round_trip_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - d.asked_ns));
       });
     return want == Want::beacon ? d.beacon_answer.has_value() : d.set_point_answer.has_value();
   };

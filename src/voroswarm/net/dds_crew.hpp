@@ -6,6 +6,7 @@
 // every drone answers. A drone that does not answer in time is flown on hold (zero velocity) and
 // sends no beacon; it is waited for only briefly from then on, and is back when it answers again
 // (a restarted process rejoins with a fresh mind).
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -22,6 +23,9 @@ struct CrewOptions {
   double reply_timeout_s = 2.0;     ///< how long a drone that answers may take [s, wall]
   double rejoin_wait_s = 0.02;      ///< how long one that did not is waited for [s, wall]
   double startup_timeout_s = 60.0;  ///< how long the drones have to show up [s, wall]
+  /// Simulated seconds per wall-clock second at most (1: real time, as in the field); 0: as
+  /// fast as the drones answer.
+  double pace = 0.0;
   void validate() const;
 };
 
@@ -30,7 +34,13 @@ struct CrewStats {
   std::uint64_t requests = 0;   ///< beacons and set-points asked for
   std::uint64_t missed = 0;     ///< of them, not answered in time
   std::uint64_t rejoins = 0;    ///< drones that answered again after missing
+  /// Each beacon's way from its drone's writer to the world's reader, and each set-point's from
+  /// the world's request to the answer read (the drone's tick included) [ms, wall].
+  std::vector<double> beacon_latency_ms, set_point_round_trip_ms;
 };
+
+/// The q-quantile (0 ≤ q ≤ 1, nearest rank) of the values; 0 for none.
+double quantile(std::vector<double> values, double q);
 
 class DdsCrew final : public sim::RemoteCrew {
  public:
@@ -65,6 +75,7 @@ class DdsCrew final : public sim::RemoteCrew {
   WaitSet replies_;
   std::vector<std::unique_ptr<Drone>> drones_;
   CrewStats stats_;
+  std::chrono::steady_clock::time_point started_;  // wall clock at step 0, for the pace
 };
 
 }  // namespace voroswarm::net

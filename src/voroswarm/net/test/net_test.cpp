@@ -102,7 +102,7 @@ TEST(Dds, ABeaconWrittenIsTheBeaconRead) {
   w.write(&m);
   ASSERT_TRUE(ws.wait(5.0));
   std::vector<agent::Beacon> got;
-  r.take([&](const void* s) { got.push_back(from_message(*static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(s), 4.2)); });
+  r.take([&](const void* s, std::int64_t) { got.push_back(from_message(*static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(s), 4.2)); });
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].p_W, Vec2(4, 5));
 }

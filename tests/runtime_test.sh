@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The distributed runtime end to end, each drone its own process over DDS on the loopback
+# interface (a tag of this test's own, so parallel runs do not meet):
+#  - 12 agent processes under `launch`, with 30 % of the beacons lost, write the simulator's
+#    metrics.csv and trajectories.csv byte for byte, and leave no process behind;
+#  - an agent killed mid-run: its drone holds still, the others carry on, it rejoins when
+#    restarted, and the run completes;
+#  - SIGINT to launch stops every process, the run's files whole and marked interrupted.
+# Usage: runtime_test.sh VOROSWARM
+set -euo pipefail
+bin=$1
+tmp=$(mktemp -d)
+tag="runtime-test-$$"
+cleanup() { pkill -KILL -f -- "--tag $tag" 2> /dev/null || true; rm -rf "$tmp"; }
+trap cleanup EXIT
+fail() { echo "runtime_test: $*" >&2; exit 1; }
+left_over() { pgrep -f -- "--tag $tag" > /dev/null; }
+
+# 1. The same answer as the simulator.
+set12=(--set team.count=12 --set duration=20 --set radio.loss=0.3)
+"$bin" run --out "$tmp/inside" "${set12[@]}" -q
+"$bin" launch --out "$tmp/outside" "${set12[@]}" --tag "$tag-a" -q
+for f in metrics.csv trajectories.csv final_positions.csv; do
+  cmp -s "$tmp/inside/$f" "$tmp/outside/$f" || fail "$f of 12 agent processes differs from the simulator's"
+done
+pgrep -f -- "--tag $tag-a" > /dev/null && fail "launch left processes behind"
+
+# 2. An agent killed and restarted.
+net=(--loopback --tag "$tag" --max-participants 20)
+for id in $(seq 0 11); do "$bin" agent --id "$id" "${set12[@]}" "${net[@]}" -q & done
+"$bin" world --out "$tmp/fault" "${set12[@]}" "${net[@]}" --pace 5 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
+world=$!
+sleep 1.5
+pkill -KILL -f -- "agent --id 3 .*--tag $tag" || fail "no agent 3 to kill"
+sleep 1.5
+"$bin" agent --id 3 "${set12[@]}" "${net[@]}" -q &
+wait $world || fail "the world failed after an agent was killed: $(cat "$tmp/world.txt")"
+grep -q '"status": "complete"' "$tmp/fault/summary.json" || fail "the run with a killed agent did not complete"
+grep -Eq "unanswered in time .* [1-9][0-9]* rejoins" "$tmp/world.txt" || fail "no miss and rejoin reported: $(cat "$tmp/world.txt")"
+# While its process was gone drone 3 held still: a second or more of samples at one point.
+held=$(awk -F, '$2 == 3 { key = $3 "," $4; run = (key == last) ? run + 1 : 0; if (run > best) best = run; last = key } END { print best + 0 }' "$tmp/fault/trajectories.csv")
+[ "$held" -ge 10 ] || fail "drone 3 never held still while its process was gone (longest run of equal samples: $held)"
+moved=$(awk -F, '$2 == 3 && NR > 2 { if (!seen) { x = $3; y = $4; seen = 1 } else if ($3 != x || $4 != y) n++ } END { print n + 0 }' "$tmp/fault/trajectories.csv")
+[ "$moved" -gt 0 ] || fail "drone 3 never flew"
+final_cvt=$(tail -1 "$tmp/fault/metrics.csv" | cut -d, -f5)
+awk -v e="$final_cvt" 'BEGIN { exit !(e < 10) }' || fail "the team did not reconverge after the rejoin: final cvt_error $final_cvt m"
+sleep 0.5
+left_over && fail "agents outlived their world"
+
+# 3. SIGINT to launch.
+"$bin" launch --out "$tmp/stopped" --set duration=600 --pace 1 --tag "$tag-c" -q &
+launch=$!
+sleep 3
+kill -INT $launch
+set +e
+wait $launch
+status=$?
+set -e
+[ $status -ne 0 ] || fail "an interrupted launch exited 0"
+grep -q '"status": "interrupted"' "$tmp/stopped/summary.json" || fail "the interrupted run's summary does not say so"
+sleep 0.5
+pgrep -f -- "--tag $tag-c" > /dev/null && fail "an interrupted launch left processes behind"
+echo "runtime test passed"
