@@ -112,6 +112,27 @@ TEST(Architecture, EveryIncludeFollowsTheDependencyRule) {
   for (const std::string& v : violations(source / "src/voroswarm", rules)) ADD_FAILURE() << v;
 }
 
+// Only net/ knows the middleware: nothing else in the library or the command line includes DDS.
+TEST(Architecture, OnlyTheNetModuleIncludesDds) {
+  const fs::path source(VOROSWARM_SOURCE_DIR);
+  std::size_t in_net = 0;
+  for (const char* tree : {"src/voroswarm", "apps", "python"})
+    for (const auto& entry : fs::recursive_directory_iterator(source / tree)) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".hpp" && ext != ".cpp")) continue;
+      std::ifstream in(entry.path());
+      const bool net = fs::relative(entry.path(), source / "src/voroswarm").string().rfind("net/", 0) == 0;
+      std::size_t number = 0;
+      for (std::string line; std::getline(in, line);) {
+        ++number;
+        if (line.find("#include <dds/") == std::string::npos && line.find("#include \"dds/") == std::string::npos) continue;
+        if (net) ++in_net;
+        else ADD_FAILURE() << fs::relative(entry.path(), source).string() << ":" << number << ": includes DDS outside net/";
+      }
+    }
+  EXPECT_GE(in_net, 1u) << "net/ was expected to include DDS";
+}
+
 TEST(Architecture, TheCheckFindsAnUpwardIncludeAndAnotherModulesInternals) {
   const fs::path root =
       fs::temp_directory_path() / ("voroswarm_arch_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));

@@ -37,6 +37,8 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   const Reader input(participant, voroswarm_msgs_msg_dds__AgentInput__desc, topic(o.id, "input"));
   const Writer beacons(participant, voroswarm_msgs_msg_dds__Beacon__desc, topic(o.id, "beacon"));
   const Writer set_points(participant, voroswarm_msgs_msg_dds__SetPoint__desc, topic(o.id, "set_point"));
+  // The drone's own pose estimate as every ROS 2 tool reads one (sensor-data QoS).
+  const Writer pose(participant, geometry_msgs_msg_dds__PoseStamped__desc, topic(o.id, "pose"), Reliability::best_effort);
   WaitSet wake(participant);
   wake.attach(input);
 
@@ -54,7 +56,14 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
       const voroswarm_msgs_msg_dds__Beacon_& b = in.beacons._buffer[k];
       agent.receive(from_message(b, static_cast<double>(b.step) * s.time_step_s));
     }
-    if (in.has_measurement) agent.measure(from_message(in.measurement, now_s)), measured = true;
+    if (in.has_measurement) {
+      agent.measure(from_message(in.measurement, now_s));
+      measured = true;
+      geometry_msgs_msg_dds__PoseStamped_ out{};
+      stamp(out.header, now_s);
+      out.pose = in.measurement;
+      pose.write(&out);
+    }
     const auto request = static_cast<Request>(in.request);
     if (!measured && (request == Request::beacon || request == Request::set_point)) return;
     switch (request) {

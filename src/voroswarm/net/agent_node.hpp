@@ -2,7 +2,8 @@
 // One drone's software as its own process (thesis 3.2.2: every drone runs its own controller):
 // the same agent::Agent as in the simulator, fed by the AgentInput messages its host (the world
 // process, or a flight stack's bridge) sends on rt/uav<id>/input, answering with its beacon on
-// rt/uav<id>/beacon and its set-point on rt/uav<id>/set_point.
+// rt/uav<id>/beacon and its set-point on rt/uav<id>/set_point; its pose estimate goes out as a
+// geometry_msgs/PoseStamped on rt/uav<id>/pose for ROS 2 tools.
 #include <atomic>
 #include <cstdint>
 
