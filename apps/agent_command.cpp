@@ -15,6 +15,7 @@ struct AgentCommandOptions {
   std::string scenario_path;
   std::vector<std::string> overrides;
   net::AgentNodeOptions node;
+  NetworkOptions network;
   bool quiet = false;
 };
 
@@ -22,6 +23,7 @@ void agent_command(AgentCommandOptions& o) {
   const bool builtin = o.scenario_path.empty();
   const scenario::Scenario scenario = builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
                                               : scenario::load_scenario(o.scenario_path, o.overrides);
+  o.node.network = o.network.resolved(net::drone_enclave(o.node.id));
   const InterruptGuard interrupt;
   o.node.stop = &interrupt.stop_requested();
   const net::AgentNodeResult r = net::run_agent_node(scenario, o.node);
@@ -41,7 +43,7 @@ void register_agent(CLI::App& app) {
   c->add_option("--set", o->overrides, "Override a scenario key, as for run (repeatable)");
   c->add_option("--idle-timeout", o->node.idle_timeout_s, "Stop after this long without input [s]")->capture_default_str()->check(CLI::PositiveNumber);
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
-  add_network_options(*c, o->node.network);
+  add_network_options(*c, o->network);
   set_action(*c, [o] { agent_command(*o); });
 }
 

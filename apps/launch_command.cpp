@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -16,6 +17,7 @@
 #include "apps/interrupt.hpp"
 #include "apps/network_options.hpp"
 #include "apps/progress.hpp"
+#include "voroswarm/net/security.hpp"
 
 namespace voroswarm::apps {
 namespace {
@@ -23,7 +25,7 @@ namespace {
 struct LaunchOptions {
   std::string scenario_path, out_dir = "voroswarm-world";
   std::vector<std::string> overrides;
-  net::NetworkConfig network;
+  NetworkOptions network;
   bool html = false, mcap = false, overwrite = false, quiet = false;
   std::string pace;
 };
@@ -61,9 +63,14 @@ void launch(LaunchOptions& o) {
   const scenario::Scenario scenario = builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
                                               : scenario::load_scenario(o.scenario_path, o.overrides);
   const int drones = scenario.team.count;
-  o.network.loopback = true;
-  if (o.network.tag.empty()) o.network.tag = "voroswarm-" + std::to_string(getpid());
-  o.network.max_participants = std::max(o.network.max_participants, drones + 4);
+  net::NetworkConfig& n = o.network.network;
+  n.loopback = true;
+  if (n.tag.empty()) n.tag = "voroswarm-" + std::to_string(getpid());
+  n.max_participants = std::max(n.max_participants, drones + 4);
+  if (!o.network.keystore.empty() && !std::filesystem::exists(o.network.keystore)) {
+    net::create_keystore(o.network.keystore, drones);
+    if (!o.quiet) std::cerr << "launch: created the keystore " << o.network.keystore << "\n";
+  }
   std::vector<std::string> common;
   if (!builtin) common.push_back(o.scenario_path);
   for (const std::string& s : o.overrides) common.insert(common.end(), {"--set", s});
@@ -84,7 +91,7 @@ void launch(LaunchOptions& o) {
   if (!o.pace.empty()) world.insert(world.end(), {"--pace", o.pace});
   const auto start = std::chrono::steady_clock::now();
   const pid_t world_pid = spawn(world);
-  if (!o.quiet) std::cerr << "launch: the world and " << drones << " agents on tag " << o.network.tag << "\n";
+  if (!o.quiet) std::cerr << "launch: the world and " << drones << " agents on tag " << n.tag << "\n";
 
   int status = -1;
   bool forwarded = false;
@@ -122,8 +129,9 @@ void register_launch(CLI::App& app) {
   c->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   c->add_option("--pace", o->pace, "Simulated seconds per wall-clock second at most, as for world");
-  c->add_option("--domain", o->network.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 232));
-  c->add_option("--tag", o->network.tag, "Discovery tag (default: one of this launch's own)");
+  c->add_option("--domain", o->network.network.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 230));
+  c->add_option("--tag", o->network.network.tag, "Discovery tag (default: one of this launch's own)");
+  c->add_option("--keystore", o->network.keystore, "DDS Security with this swarm keystore (created for the team when missing)");
   set_action(*c, [o] { launch(*o); });
 }
 

@@ -6,10 +6,20 @@
 
 namespace voroswarm::apps {
 
-/// --domain, --loopback, --tag, --max-participants.
-void add_network_options(CLI::App& command, net::NetworkConfig& network);
+struct NetworkOptions {
+  net::NetworkConfig network;
+  std::string keystore;  ///< with DDS Security: the swarm keystore (voroswarm keys create)
+  std::string enclave;   ///< the identity in it; empty: the process's own (uav<id>, world)
 
-/// The same options as arguments for a child process.
-std::vector<std::string> network_arguments(const net::NetworkConfig& network);
+  /// The network with the enclave's security files when a keystore is given; throws
+  /// ScenarioError naming what is missing.
+  net::NetworkConfig resolved(const std::string& own_enclave) const;
+};
+
+/// --domain, --loopback, --tag, --max-participants, --keystore, --enclave.
+void add_network_options(CLI::App& command, NetworkOptions& options);
+
+/// The same options as arguments for a child process (without --enclave).
+std::vector<std::string> network_arguments(const NetworkOptions& options);
 
 }  // namespace voroswarm::apps

@@ -39,6 +39,7 @@ struct RunCommandOptions {
   std::size_t threads = 0;
   bool world = false;  ///< the drones' software elsewhere, over DDS
   net::CrewOptions crew;
+  NetworkOptions network;
 };
 
 // How the drones answered: misses as a warning; latencies unless quiet.
@@ -56,11 +57,15 @@ void report_crew(const net::CrewStats& c, bool quiet) {
 // The drones of the simulation, in their own processes: waits until each has shown up.
 std::unique_ptr<net::DdsCrew> remote_crew(sim::Simulation& sim, const RunCommandOptions& o) {
   net::require_distributable(sim.scenario());
+  net::CrewOptions crew_options = o.crew;
+  crew_options.network = o.network.resolved(net::kWorldEnclave);
   std::vector<agent::AgentId> ids;
   for (std::size_t i = 0; i < sim.size(); ++i) ids.push_back(sim.agent(i).id());
-  if (!o.quiet) std::cerr << "world: waiting for " << ids.size() << " drones on DDS domain " << o.crew.network.domain_id << "\n";
+  if (!o.quiet)
+    std::cerr << "world: waiting for " << ids.size() << " drones on DDS domain " << o.network.network.domain_id
+              << (o.network.keystore.empty() ? "" : ", with DDS Security") << "\n";
   try {
-    auto crew = std::make_unique<net::DdsCrew>(ids, sim.scenario().time_step_s, o.crew);
+    auto crew = std::make_unique<net::DdsCrew>(ids, sim.scenario().time_step_s, crew_options);
     sim.set_remote_crew(crew.get());
     return crew;
   } catch (const std::invalid_argument& e) {
@@ -174,7 +179,7 @@ void register_world(CLI::App& app) {
   o->out_dir = "voroswarm-world";
   CLI::App* c = app.add_subcommand("world", "The physics, sensors and radio of a run whose drones run as `voroswarm agent` processes over DDS");
   add_run_options(*c, *o);
-  add_network_options(*c, o->crew.network);
+  add_network_options(*c, o->network);
   c->add_option("--reply-timeout", o->crew.reply_timeout_s, "How long a drone may take to answer before it is flown on hold [s]")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -18,3 +18,6 @@ add_test(NAME Viewer.ReplayInHeadlessChromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR
 # The distributed runtime: agent processes over DDS against the simulator, an agent killed and
 # restarted, a launch interrupted.
 add_test(NAME Runtime.AgentProcessesOverDds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_test.sh $<TARGET_FILE:voroswarm>)
+
+# DDS Security: the keystore, a secure run equal to the simulator, intruders refused.
+add_test(NAME Runtime.DdsSecurityRefusesIntruders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh $<TARGET_FILE:voroswarm>)

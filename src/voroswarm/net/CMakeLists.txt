@@ -26,6 +26,11 @@ target_include_directories(voroswarm_net_msgs PUBLIC ${idl_out})
 target_link_libraries(voroswarm_net_msgs PUBLIC CycloneDDS::ddsc)
 
 voroswarm_module(net
-  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp
+  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp security.cpp
   DEPS voroswarm::sim voroswarm_net_msgs CycloneDDS::ddsc
   TESTS test/net_test.cpp)
+# Debian keeps the security plugins beside libddsc in a folder of their own.
+find_file(VOROSWARM_DDS_SECURITY_AUTH libdds_security_auth.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian
+          /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH REQUIRED)
+get_filename_component(dds_security_dir ${VOROSWARM_DDS_SECURITY_AUTH} DIRECTORY)
+set_source_files_properties(security.cpp PROPERTIES COMPILE_DEFINITIONS VOROSWARM_DDS_SECURITY_DIR="${dds_security_dir}")

@@ -39,7 +39,7 @@ std::string xml_escaped(const std::string& text) {
 DdsError::DdsError(const std::string& what, dds_return_t code) : std::runtime_error(what + ": " + dds_strretcode(code)) {}
 
 void NetworkConfig::validate() const {
-  if (domain_id > 232) throw std::invalid_argument("domain: expected 0 to 232 (the DDS port mapping's limit), got " + std::to_string(domain_id));
+  if (domain_id > 230) throw std::invalid_argument("domain: expected 0 to 230, got " + std::to_string(domain_id));
   if (max_participants < 1 || max_participants > 120)
     throw std::invalid_argument("max_participants: expected 1 to 120, got " + std::to_string(max_participants));
   for (const char c : tag)
@@ -56,7 +56,9 @@ std::string NetworkConfig::cyclone_xml() const {
     xml += "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" + std::to_string(max_participants) +
            "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>";
   if (!tag.empty()) xml += "<Tag>" + xml_escaped(tag) + "</Tag>";
-  xml += "</Discovery></Domain></CycloneDDS>";
+  xml += "</Discovery>";
+  if (security) xml += security->cyclone_xml();
+  xml += "</Domain></CycloneDDS>";
   return xml;
 }
 
@@ -81,7 +83,7 @@ Participant::Participant(const NetworkConfig& config) {
   if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) throw DdsError("creating DDS domain " + std::to_string(config.domain_id), domain);
   if (domain > 0) domain_ = Entity(domain);
   dds_qos_t* qos = dds_create_qos();
-  const std::string enclave = "enclave=/;";  // as every ROS 2 participant
+  const std::string enclave = "enclave=/" + (config.security ? "voroswarm/" + config.enclave : std::string()) + ";";  // as ROS 2's
   dds_qset_userdata(qos, enclave.data(), enclave.size());
   const dds_entity_t p = dds_create_participant(config.domain_id, qos, nullptr);
   dds_delete_qos(qos);

@@ -6,8 +6,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "voroswarm/net/security.hpp"
 
 namespace voroswarm::net {
 
@@ -22,6 +25,10 @@ struct NetworkConfig {
   /// With loopback: how many participants may share this machine's ports (Cyclone's
   /// MaxAutoParticipantIndex, whose default of 9 is too small for a dozen drones).
   int max_participants = 32;
+  /// With DDS Security: this participant's identity and permissions (security.hpp), and its
+  /// enclave's name ("uav3"), which its USER_DATA carries as ROS 2's does.
+  std::optional<SecurityFiles> security;
+  std::string enclave;
 
   /// Throws std::invalid_argument naming the field that is out of range.
   void validate() const;
@@ -51,7 +58,8 @@ class Entity {
   dds_entity_t handle_ = 0;
 };
 
-/// A participant, with ROS 2's participant USER_DATA ("enclave=/;").
+/// A participant, with ROS 2's participant USER_DATA ("enclave=/;", or "enclave=/voroswarm/uav3;"
+/// with security).
 class Participant {
  public:
   /// Creates the domain with the configuration (once per process and domain), then the

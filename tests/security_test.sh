@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# DDS Security of the runtime: a swarm keystore made by `voroswarm keys create` (checked with
+# openssl), a secure launch equal to the simulator, and two intruders refused: a process
+# without a certificate, and one with a certificate but no permission for another drone's topics.
+# Each intruder flies drone 0 with a different gain, so that its answers, if taken, would change
+# the run. Usage: security_test.sh VOROSWARM
+set -euo pipefail
+bin=$1
+tmp=$(mktemp -d)
+tag="security-test-$$"
+cleanup() { pkill -KILL -f -- "--tag $tag" 2> /dev/null || true; rm -rf "$tmp"; }
+trap cleanup EXIT
+fail() { echo "security_test: $*" >&2; exit 1; }
+
+keys="$tmp/keystore"
+"$bin" keys create "$keys" --drones 4 -q || fail "keys create failed"
+for f in public/ca.cert.pem private/ca.key.pem enclaves/governance.xml enclaves/governance.p7s; do
+  [ -s "$keys/$f" ] || fail "the keystore lacks $f"
+done
+for e in uav0 uav3 world; do
+  d="$keys/enclaves/voroswarm/$e"
+  for f in cert.pem key.pem identity_ca.cert.pem permissions_ca.cert.pem governance.p7s permissions.xml permissions.p7s; do
+    [ -s "$d/$f" ] || fail "enclave $e lacks $f"
+  done
+  openssl verify -CAfile "$keys/public/ca.cert.pem" "$d/cert.pem" > /dev/null || fail "$e's certificate is not the CA's"
+  openssl x509 -in "$d/cert.pem" -noout -subject | grep -q "CN *= *$e" || fail "$e's certificate names someone else"
+  openssl smime -verify -in "$d/permissions.p7s" -CAfile "$keys/public/ca.cert.pem" -out /dev/null 2> /dev/null || fail "$e's permissions are not signed by the CA"
+done
+grep -q "<topic>rt/uav3/beacon</topic>" "$keys/enclaves/voroswarm/uav3/permissions.xml" || fail "uav3 may not publish its beacon"
+grep -q "rt/uav0/" "$keys/enclaves/voroswarm/uav3/permissions.xml" && fail "uav3 may touch drone 0's topics"
+
+# A secure run, with the two intruders running beside it.
+set4=(--set team.count=4 --set duration=8)
+net=(--loopback --tag "$tag" --max-participants 12)
+"$bin" run --out "$tmp/inside" "${set4[@]}" -q
+"$bin" agent --id 0 "${set4[@]}" --set controller.gain=3 "${net[@]}" -q --idle-timeout 5 > /dev/null 2>&1 &
+"$bin" agent --id 0 "${set4[@]}" --set controller.gain=3 "${net[@]}" --keystore "$keys" --enclave uav1 -q --idle-timeout 5 \
+  > /dev/null 2> "$tmp/intruder.txt" &
+intruder=$!
+for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" --keystore "$keys" -q & done
+"$bin" world --out "$tmp/secure" "${set4[@]}" "${net[@]}" --keystore "$keys" --startup-timeout 30 -q || fail "the secure world failed"
+for f in metrics.csv trajectories.csv; do
+  cmp -s "$tmp/inside/$f" "$tmp/secure/$f" || fail "an intruder changed the secure run's $f"
+done
+set +e
+wait $intruder
+status=$?
+set -e
+[ $status -ne 0 ] || fail "the intruder with uav1's certificate ran as drone 0"
+grep -qi "security" "$tmp/intruder.txt" || fail "the intruder's refusal does not say why: $(cat "$tmp/intruder.txt")"
+
+# Control: without security the same intruder does change the run (so the check above can fail).
+for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" -q & done
+"$bin" agent --id 0 "${set4[@]}" --set controller.gain=3 "${net[@]}" -q --idle-timeout 5 > /dev/null 2>&1 &
+"$bin" world --out "$tmp/open" "${set4[@]}" "${net[@]}" -q || fail "the open world failed"
+cmp -s "$tmp/inside/trajectories.csv" "$tmp/open/trajectories.csv" && fail "an open run's intruder changed nothing: the test cannot tell"
+echo "security test passed"
