@@ -30,9 +30,18 @@ net=(--loopback --tag "$tag" --max-participants 20)
 for id in $(seq 0 11); do "$bin" agent --id "$id" "${set12[@]}" "${net[@]}" -q & done
 "$bin" world --out "$tmp/fault" "${set12[@]}" "${net[@]}" --pace 5 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
 world=$!
-sleep 1.5
+# Up to the sample `t` of the world's trajectories (streamed while it runs), whatever the pace of
+# the machine and the build.
+wait_for_sample() {
+  for _ in $(seq 600); do
+    [ -f "$tmp/fault/trajectories.csv.partial" ] && grep -q "^$1," "$tmp/fault/trajectories.csv.partial" && return
+    sleep 0.1
+  done
+  fail "the world never reached t = $1 s"
+}
+wait_for_sample 4.000
 pkill -KILL -f -- "agent --id 3 .*--tag $tag" || fail "no agent 3 to kill"
-sleep 1.5
+wait_for_sample 9.000
 "$bin" agent --id 3 "${set12[@]}" "${net[@]}" -q &
 wait $world || fail "the world failed after an agent was killed: $(cat "$tmp/world.txt")"
 grep -q '"status": "complete"' "$tmp/fault/summary.json" || fail "the run with a killed agent did not complete"
