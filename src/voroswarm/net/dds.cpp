@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace voroswarm::net {
 namespace {
@@ -90,12 +92,23 @@ Participant::Participant(const NetworkConfig& config) {
   participant_ = Entity(checked(p, "creating the DDS participant"));
 }
 
-Writer::Writer(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& topic, Reliability reliability) {
-  topic_ = Entity(checked(dds_create_topic(participant.handle(), &type, topic.c_str(), nullptr, nullptr), "creating topic " + topic));
+namespace {
+
+// The topic, and on it the endpoint `create` makes (dds_create_writer or dds_create_reader).
+template <class Create>
+std::pair<Entity, Entity> endpoint(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& topic,
+                                   Reliability reliability, Create create, const char* what) {
+  Entity t(checked(dds_create_topic(participant.handle(), &type, topic.c_str(), nullptr, nullptr), "creating topic " + topic));
   dds_qos_t* qos = endpoint_qos(reliability);
-  const dds_entity_t w = dds_create_writer(participant.handle(), topic_.handle(), qos, nullptr);
+  const dds_entity_t e = create(participant.handle(), t.handle(), qos, nullptr);
   dds_delete_qos(qos);
-  writer_ = Entity(checked(w, "creating a writer on " + topic));
+  return {std::move(t), Entity(checked(e, std::string("creating ") + what + " on " + topic))};
+}
+
+}  // namespace
+
+Writer::Writer(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& topic, Reliability reliability) {
+  std::tie(topic_, writer_) = endpoint(participant, type, topic, reliability, dds_create_writer, "a writer");
 }
 
 void Writer::write(const void* sample) const {
@@ -109,11 +122,7 @@ std::uint32_t Writer::matched() const {
 }
 
 Reader::Reader(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& topic, Reliability reliability) {
-  topic_ = Entity(checked(dds_create_topic(participant.handle(), &type, topic.c_str(), nullptr, nullptr), "creating topic " + topic));
-  dds_qos_t* qos = endpoint_qos(reliability);
-  const dds_entity_t r = dds_create_reader(participant.handle(), topic_.handle(), qos, nullptr);
-  dds_delete_qos(qos);
-  reader_ = Entity(checked(r, "creating a reader on " + topic));
+  std::tie(topic_, reader_) = endpoint(participant, type, topic, reliability, dds_create_reader, "a reader");
   condition_ = Entity(checked(dds_create_readcondition(reader_.handle(), DDS_ANY_STATE), "creating a read condition on " + topic));
 }
 

@@ -167,11 +167,18 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
   }
 }
 
+void DdsCrew::ask(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission, Want want) {
+  for (std::size_t slot = 0; slot < drones_.size(); ++slot) {
+    if (!in_mission[slot]) continue;
+    drones_[slot]->beacon_answer.reset(), drones_[slot]->set_point_answer.reset();
+    send(slot, step, now_s, static_cast<std::uint8_t>(want == Want::beacon ? Request::beacon : Request::set_point));
+  }
+  collect(step, want, in_mission);
+}
+
 void DdsCrew::beacons(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission,
                       std::vector<std::optional<agent::Beacon>>& out) {
-  for (std::size_t slot = 0; slot < drones_.size(); ++slot)
-    if (in_mission[slot]) drones_[slot]->beacon_answer.reset(), send(slot, step, now_s, static_cast<std::uint8_t>(Request::beacon));
-  collect(step, Want::beacon, in_mission);
+  ask(step, now_s, in_mission, Want::beacon);
   out.assign(drones_.size(), std::nullopt);
   for (std::size_t slot = 0; slot < drones_.size(); ++slot)
     if (in_mission[slot] && drones_[slot]->beacon_answer) {
@@ -182,9 +189,7 @@ void DdsCrew::beacons(std::int64_t step, double now_s, std::span<const std::uint
 
 void DdsCrew::tick(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission,
                    std::vector<std::optional<agent::SetPoint>>& out) {
-  for (std::size_t slot = 0; slot < drones_.size(); ++slot)
-    if (in_mission[slot]) drones_[slot]->set_point_answer.reset(), send(slot, step, now_s, static_cast<std::uint8_t>(Request::set_point));
-  collect(step, Want::set_point, in_mission);
+  ask(step, now_s, in_mission, Want::set_point);
   out.assign(drones_.size(), std::nullopt);
   for (std::size_t slot = 0; slot < drones_.size(); ++slot)
     if (in_mission[slot]) out[slot] = drones_[slot]->set_point_answer;

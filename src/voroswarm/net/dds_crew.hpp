@@ -66,7 +66,9 @@ class DdsCrew final : public sim::RemoteCrew {
   struct Drone;
   enum class Want { beacon, set_point };
   void send(std::size_t slot, std::int64_t step, double now_s, std::uint8_t request);
-  /// Waits for the answers to `want` at `step` from the slots asked; false for those that missed.
+  /// Asks the drones in the mission for `want` at `step` and collects the answers.
+  void ask(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission, Want want);
+  /// Waits for the answers to `want` at `step` from the slots asked; marks those that missed.
   void collect(std::int64_t step, Want want, std::span<const std::uint8_t> asked);
 
   CrewOptions options_;
