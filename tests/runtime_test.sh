@@ -5,6 +5,7 @@
 #    metrics.csv and trajectories.csv byte for byte, and leave no process behind;
 #  - an agent killed mid-run: its drone holds still, the others carry on, it rejoins when
 #    restarted, and the run completes;
+#  - the world killed and started again: the agents wait, and the new run is the simulator's;
 #  - SIGINT to launch stops every process, the run's files whole and marked interrupted.
 # Usage: runtime_test.sh VOROSWARM
 set -euo pipefail
@@ -14,7 +15,11 @@ tag="runtime-test-$$"
 cleanup() { pkill -KILL -f -- "--tag $tag" 2> /dev/null || true; rm -rf "$tmp"; }
 trap cleanup EXIT
 fail() { echo "runtime_test: $*" >&2; exit 1; }
-left_over() { pgrep -f -- "--tag $tag" > /dev/null; }
+# Whether processes of the tag are still running 5 s on (a reliable writer lingers up to a second
+# for acknowledgements when its reader's process is gone).
+left_over() {
+  for _ in $(seq 50); do pgrep -f -- "--tag $1" > /dev/null || return 1; sleep 0.1; done
+}
 
 # 1. The same answer as the simulator.
 set12=(--set team.count=12 --set duration=20 --set radio.loss=0.3)
@@ -23,7 +28,7 @@ set12=(--set team.count=12 --set duration=20 --set radio.loss=0.3)
 for f in metrics.csv trajectories.csv final_positions.csv; do
   cmp -s "$tmp/inside/$f" "$tmp/outside/$f" || fail "$f of 12 agent processes differs from the simulator's"
 done
-pgrep -f -- "--tag $tag-a" > /dev/null && fail "launch left processes behind"
+left_over "$tag-a" && fail "launch left processes behind"
 
 # 2. An agent killed and restarted.
 net=(--loopback --tag "$tag" --max-participants 20)
@@ -53,10 +58,31 @@ moved=$(awk -F, '$2 == 3 && NR > 2 { if (!seen) { x = $3; y = $4; seen = 1 } els
 [ "$moved" -gt 0 ] || fail "drone 3 never flew"
 final_cvt=$(tail -1 "$tmp/fault/metrics.csv" | cut -d, -f5)
 awk -v e="$final_cvt" 'BEGIN { exit !(e < 10) }' || fail "the team did not reconverge after the rejoin: final cvt_error $final_cvt m"
-sleep 0.5
-left_over && fail "agents outlived their world"
+left_over "$tag " && fail "agents outlived their world"
 
-# 3. SIGINT to launch.
+# 3. The world restarting: the agents wait for it, and serve the new world afresh (its run starts
+#    over, as the simulated world keeps no checkpoint), which then equals the simulator's.
+net4=(--loopback --tag "$tag-r" --max-participants 12)
+set4=(--set team.count=4 --set duration=12)
+"$bin" run --out "$tmp/inside4" "${set4[@]}" -q
+for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net4[@]}" -q & done
+"$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --pace 4 -q 2> /dev/null &
+world=$!
+for _ in $(seq 600); do
+  [ -f "$tmp/restart/trajectories.csv.partial" ] && grep -q "^6.000," "$tmp/restart/trajectories.csv.partial" && break
+  sleep 0.1
+done
+kill -KILL $world
+wait $world 2> /dev/null || true
+sleep 1
+[ "$(pgrep -fc -- "agent .*--tag $tag-r")" -eq 4 ] || fail "the agents did not wait for their world"
+"$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --overwrite -q || fail "the restarted world failed"
+for f in metrics.csv trajectories.csv; do
+  cmp -s "$tmp/inside4/$f" "$tmp/restart/$f" || fail "the restarted world's $f differs from the simulator's"
+done
+left_over "$tag-r" && fail "agents outlived the restarted world"
+
+# 4. SIGINT to launch.
 "$bin" launch --out "$tmp/stopped" --set duration=600 --pace 1 --tag "$tag-c" -q &
 launch=$!
 sleep 3
@@ -67,6 +93,5 @@ status=$?
 set -e
 [ $status -ne 0 ] || fail "an interrupted launch exited 0"
 grep -q '"status": "interrupted"' "$tmp/stopped/summary.json" || fail "the interrupted run's summary does not say so"
-sleep 0.5
-pgrep -f -- "--tag $tag-c" > /dev/null && fail "an interrupted launch left processes behind"
+left_over "$tag-c" && fail "an interrupted launch left processes behind"
 echo "runtime test passed"

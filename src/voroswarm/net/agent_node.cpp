@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include "voroswarm/net/messages.hpp"
 
@@ -32,7 +33,10 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   if (o.id < 0 || o.id >= s.team.count)
     throw scenario::ScenarioError("--id: expected a drone of the team, 0 to " + std::to_string(s.team.count - 1) + ", got " + std::to_string(o.id));
   // Briefed before take-off with the mission's density, as the simulator briefs its drones.
-  agent::Agent agent(o.id, scenario::agent_config(s), agent::DensityBelief{std::make_shared<const density::Density>(s.coverage.field().at(0.0)), 0.0});
+  const agent::AgentConfig config = scenario::agent_config(s);
+  const auto briefing = std::make_shared<const density::Density>(s.coverage.field().at(0.0));
+  std::optional<agent::Agent> mind;
+  mind.emplace(o.id, config, agent::DensityBelief{briefing, 0.0});
   const Participant participant(o.network);
   const Reader input(participant, voroswarm_msgs_msg_dds__AgentInput__desc, topic(o.id, "input"));
   const Writer beacons(participant, voroswarm_msgs_msg_dds__Beacon__desc, topic(o.id, "beacon"));
@@ -47,9 +51,21 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   bool running = true;
   // A drone that has not measured itself yet (started, or restarted, mid-run) has nothing to say.
   bool measured = false;
+  std::uint64_t last_step = 0;
   auto handle = [&](const void* sample, std::int64_t) {
     const auto& in = *static_cast<const voroswarm_msgs_msg_dds__AgentInput_*>(sample);
     ++result.inputs;
+    if (static_cast<Request>(in.request) == Request::end) {
+      running = false, result.ended_by_host = true;
+      return;
+    }
+    if (in.step < last_step) {  // the host's clock went back: a new world, a new mission
+      mind.emplace(o.id, config, agent::DensityBelief{briefing, 0.0});
+      measured = false;
+      ++result.restarts;
+    }
+    last_step = in.step;
+    agent::Agent& agent = *mind;
     // Times as the simulator computes them: step × dt, exactly.
     const double now_s = static_cast<double>(in.step) * s.time_step_s;
     for (std::uint32_t k = 0; k < in.beacons._length; ++k) {
@@ -82,8 +98,6 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
         break;
       }
       case Request::end:
-        running = false, result.ended_by_host = true;
-        break;
       case Request::none:
         break;
     }

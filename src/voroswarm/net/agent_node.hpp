@@ -23,6 +23,7 @@ struct AgentNodeOptions {
 
 struct AgentNodeResult {
   std::uint64_t inputs = 0, ticks = 0, beacons = 0;
+  std::uint64_t restarts = 0;  ///< hosts that started over (their clock went back): each met with a fresh briefing
   bool ended_by_host = false;  ///< the host said the run is over (else: idle or stopped)
 };
 
@@ -31,7 +32,8 @@ struct AgentNodeResult {
 void require_distributable(const scenario::Scenario& scenario);
 
 /// Runs drone `id` of the scenario, briefed as the simulator briefs it, until its host ends the
-/// run, falls silent for idle_timeout_s, or `stop` is set. Throws ScenarioError for an id the
+/// run, falls silent for idle_timeout_s, or `stop` is set. A host that restarts (its steps start
+/// over, e.g. a world process started again) gets the drone anew, briefed as before take-off. Throws ScenarioError for an id the
 /// scenario has no drone for and DdsError when the middleware fails.
 AgentNodeResult run_agent_node(const scenario::Scenario& scenario, const AgentNodeOptions& options);
 
