@@ -27,7 +27,7 @@ struct LaunchOptions {
   std::vector<std::string> overrides;
   NetworkOptions network;
   bool html = false, mcap = false, overwrite = false, quiet = false;
-  std::string pace;
+  std::string pace, reply_timeout;
 };
 
 pid_t spawn(const std::vector<std::string>& args) {
@@ -89,6 +89,7 @@ void launch(LaunchOptions& o) {
   for (const auto& [on, flag] : {std::pair{o.html, "--html"}, {o.mcap, "--mcap"}, {o.overwrite, "--overwrite"}, {o.quiet, "-q"}})
     if (on) world.push_back(flag);
   if (!o.pace.empty()) world.insert(world.end(), {"--pace", o.pace});
+  if (!o.reply_timeout.empty()) world.insert(world.end(), {"--reply-timeout", o.reply_timeout});
   const auto start = std::chrono::steady_clock::now();
   const pid_t world_pid = spawn(world);
   if (!o.quiet) std::cerr << "launch: the world and " << drones << " agents on tag " << n.tag << "\n";
@@ -129,6 +130,7 @@ void register_launch(CLI::App& app) {
   c->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   c->add_option("--pace", o->pace, "Simulated seconds per wall-clock second at most, as for world");
+  c->add_option("--reply-timeout", o->reply_timeout, "How long a drone may take to answer, as for world [s]");
   c->add_option("--domain", o->network.network.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 230));
   c->add_option("--tag", o->network.network.tag, "Discovery tag (default: one of this launch's own)");
   c->add_option("--keystore", o->network.keystore, "DDS Security with this swarm keystore (created for the team when missing)");

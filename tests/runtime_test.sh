@@ -24,7 +24,7 @@ left_over() {
 # 1. The same answer as the simulator.
 set12=(--set team.count=12 --set duration=20 --set radio.loss=0.3)
 "$bin" run --out "$tmp/inside" "${set12[@]}" -q
-"$bin" launch --out "$tmp/outside" "${set12[@]}" --tag "$tag-a" -q
+"$bin" launch --out "$tmp/outside" "${set12[@]}" --tag "$tag-a" --reply-timeout 60 -q  # equal while every drone answers
 for f in metrics.csv trajectories.csv final_positions.csv; do
   cmp -s "$tmp/inside/$f" "$tmp/outside/$f" || fail "$f of 12 agent processes differs from the simulator's"
 done
@@ -76,7 +76,7 @@ kill -KILL $world
 wait $world 2> /dev/null || true
 sleep 1
 [ "$(pgrep -fc -- "agent .*--tag $tag-r")" -eq 4 ] || fail "the agents did not wait for their world"
-"$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --overwrite -q || fail "the restarted world failed"
+"$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --overwrite --reply-timeout 60 -q || fail "the restarted world failed"
 for f in metrics.csv trajectories.csv; do
   cmp -s "$tmp/inside4/$f" "$tmp/restart/$f" || fail "the restarted world's $f differs from the simulator's"
 done

@@ -38,7 +38,7 @@ net=(--loopback --tag "$tag" --max-participants 12)
   > /dev/null 2> "$tmp/intruder.txt" &
 intruder=$!
 for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" --keystore "$keys" -q & done
-"$bin" world --out "$tmp/secure" "${set4[@]}" "${net[@]}" --keystore "$keys" --startup-timeout 30 -q || fail "the secure world failed"
+"$bin" world --out "$tmp/secure" "${set4[@]}" "${net[@]}" --keystore "$keys" --startup-timeout 30 --reply-timeout 60 -q || fail "the secure world failed"
 for f in metrics.csv trajectories.csv; do
   cmp -s "$tmp/inside/$f" "$tmp/secure/$f" || fail "an intruder changed the secure run's $f"
 done
