@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev libgeographiclib-dev
   cyclonedds-dev cyclonedds-tools openssl
-  pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest python3-scipy
   clang libclang-rt-14-dev
   chromium
 )
