@@ -37,7 +37,7 @@ def main() -> None:
         mass = voroswarm.sphere_coverage(p)["mass"]  # uniform density: each cell's area
 
         def scipy_cells():
-            v = SphericalVoronoi(p, radius=1.0, center=np.zeros(3))
+            v = SphericalVoronoi(p, radius=1.0, center=np.zeros(3), threshold=1e-12)  # 10⁶ random sites come closer than its 1e-6
             v.sort_vertices_of_regions()
             return v.calculate_areas()
 
