@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # DDS Security of the runtime: a swarm keystore made by `voroswarm keys create` (checked with
-# openssl), a secure launch equal to the simulator, and two intruders refused: a process
-# without a certificate, and one with a certificate but no permission for another drone's topics.
+# openssl), a secure run equal to the simulator, and three intruders refused: a process
+# without a certificate, one with a certificate but no permission for another drone's topics,
+# and one whose signed permissions were rewritten to grant them.
 # Each intruder flies drone 0 with a different gain, so that its answers, if taken, would change
 # the run. Usage: security_test.sh VOROSWARM
 set -euo pipefail
@@ -48,6 +49,18 @@ status=$?
 set -e
 [ $status -ne 0 ] || fail "the intruder with uav1's certificate ran as drone 0"
 grep -qi "security" "$tmp/intruder.txt" || fail "the intruder's refusal does not say why: $(cat "$tmp/intruder.txt")"
+
+# A drone that rewrites its own signed permissions to take drone 0's topics is refused: the
+# signature no longer matches.
+forged="$tmp/forged"
+cp -r "$keys" "$forged"
+sed -i 's|rt/uav1/|rt/uav0/|g' "$forged/enclaves/voroswarm/uav1/permissions.p7s"
+set +e
+"$bin" agent --id 0 "${set4[@]}" "${net[@]}" --keystore "$forged" --enclave uav1 -q --idle-timeout 2 > /dev/null 2> "$tmp/forged.txt"
+status=$?
+set -e
+[ $status -ne 0 ] || fail "a drone with rewritten permissions ran as drone 0"
+grep -qi "participant\|permission" "$tmp/forged.txt" || fail "the rewritten permissions' refusal does not say why: $(cat "$tmp/forged.txt")"
 
 # Control: without security the same intruder does change the run (so the check above can fail).
 for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" -q & done
