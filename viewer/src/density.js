@@ -54,6 +54,14 @@ export function normaliser(values) {
   return span > 1e-12 * Math.max(1, Math.abs(hi)) ? (v) => (v - lo) / span : () => 0;
 }
 
-// Okabe–Ito, as the SVG figures and run.mcap.
+// Okabe–Ito for the first eight, as the SVG figures and run.mcap; then hues a golden angle apart.
 const PALETTE = [0x0072b2, 0xe69f00, 0x009e73, 0xcc79a7, 0x56b4e9, 0xd55e00, 0xf0e442, 0x000000];
-export const droneColor = (i) => PALETTE[i % PALETTE.length];
+export function droneColor(i) {
+  if (i < PALETTE.length) return PALETTE[i];
+  const h = ((i - PALETTE.length) * 137.508) % 360, s = 0.65, l = 0.45;
+  const f = (n) => {
+    const k = (n + h / 30) % 12;
+    return Math.round(255 * (l - s * Math.min(l, 1 - l) * Math.max(-1, Math.min(k - 3, 9 - k, 1))));
+  };
+  return (f(0) << 16) | (f(8) << 8) | f(4);
+}

@@ -1,6 +1,7 @@
-// The plane: the domain Q with the density as a heat map on the ground, and the obstacles.
+// The plane: the domain Q with the density as a heat map on the ground, the obstacles and, with
+// perception, the target and the drones' estimates of it.
 import * as THREE from 'three';
-import { planeDensity, rampColor, normaliser } from './density.js';
+import { planeDensity, rampColor, normaliser, droneColor } from './density.js';
 
 const TEXELS = 256;
 
@@ -34,6 +35,23 @@ export class PlaneSurface {
       group.add(disc);
     }
     this.shownDensity = -1;
+    // With perception: the true target, and each drone's estimate as a disc of radius 2 s.
+    // Both drawn no smaller than a fraction of the field, to be seen.
+    this.minimum = 0.008 * Math.max(size.x, size.y);
+    if (run.target) {
+      this.target = new THREE.Mesh(new THREE.RingGeometry(1.5 * this.minimum, 2.5 * this.minimum, 32),
+        new THREE.MeshBasicMaterial({ color: 0xcc0000 }));
+      this.target.position.z = 0.06;
+      group.add(this.target);
+      this.estimates = [];
+      for (let i = 0; i < run.drones; ++i) {
+        const disc = new THREE.Mesh(new THREE.CircleGeometry(1, 32),
+          new THREE.MeshBasicMaterial({ color: droneColor(i), transparent: true, opacity: 0.3, depthWrite: false }));
+        disc.position.z = 0.04;
+        group.add(disc);
+        this.estimates.push(disc);
+      }
+    }
   }
 
   // Where drones fly and cells lie: drones at the mission altitude, cells on the ground.
@@ -43,6 +61,16 @@ export class PlaneSurface {
   show(k) {
     const index = this.run.density_of_frame[k];
     if (index !== this.shownDensity) this.paintDensity(this.run.densities[index]), (this.shownDensity = index);
+    if (!this.target) return;
+    const t = this.run.target[k];
+    this.target.visible = !!t;
+    if (t) this.target.position.set(t[0], t[1], 0.06);
+    const e = this.run.estimates[k];
+    this.estimates.forEach((disc, i) => {
+      const x = e[3 * i];
+      disc.visible = x !== null && x !== undefined;
+      if (disc.visible) disc.position.set(x, e[3 * i + 1], 0.04), disc.scale.setScalar(Math.max(this.minimum, 2 * e[3 * i + 2]));
+    });
   }
 
   paintDensity(density) {

@@ -29,3 +29,6 @@ voroswarm_module(report
   DEPS voroswarm::sim nlohmann_json::nlohmann_json
   TESTS test/run_folder_test.cpp test/svg_test.cpp test/plots_test.cpp test/geojson_output_test.cpp test/replay_test.cpp)
 target_compile_definitions(voroswarm_report PRIVATE VOROSWARM_VERSION="${PROJECT_VERSION}")
+if(TARGET report_test)
+  target_compile_definitions(report_test PRIVATE VOROSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -72,6 +72,12 @@ json run_json(const ReplayRun& r) {
   else
     for (const density::sphere::SphericalDensity& d : r.sphere_densities) densities.push_back(sphere_density(d));
   out["density_of_frame"] = r.density_of_frame;
+  if (!r.target_W.empty()) {
+    json& target = out["target"] = json::array();
+    for (const Vec2& p : r.target_W) target.push_back(p.allFinite() ? json{mm(p.x()), mm(p.y())} : json(nullptr));
+    json& estimates = out["estimates"] = json::array();
+    for (const std::vector<Vec3>& frame : r.estimates_W) estimates.push_back(flat(frame, 3));
+  }
   json series = json::array();
   for (const ReplaySeries& s : r.metrics) series.push_back({{"label", s.label}, {"values", s.values}});
   out["metrics"] = {{"t", r.metrics_t}, {"series", std::move(series)}};
@@ -106,6 +112,9 @@ void ReplayRun::validate() const {
   require(density_of_frame.size() == frames, "density_of_frame: expected one index per frame");
   const std::size_t densities = surface == Surface::plane ? plane_densities.size() : sphere_densities.size();
   for (const std::size_t d : density_of_frame) require(d < densities, "density_of_frame: index past the densities");
+  require(target_W.empty() || target_W.size() == frames, "target_W: expected none or one entry per frame");
+  require(estimates_W.size() == target_W.size(), "estimates_W: expected one entry per frame with target_W");
+  for (const auto& frame : estimates_W) require(frame.size() == drones, "estimates_W: expected one estimate per drone per frame");
   for (const ReplaySeries& s : metrics) require(s.values.size() == metrics_t.size(), "metrics: '" + s.label + "' has not one value per sample");
   if (surface == Surface::plane) require(domain_W.size() >= 3, "domain_W: expected a polygon");
   else require(radius_m > 0.0 && std::isfinite(radius_m), "radius_m: expected a finite radius > 0");

@@ -43,6 +43,10 @@ struct ReplayRun {
   std::vector<density::Density> plane_densities;
   std::vector<density::sphere::SphericalDensity> sphere_densities;
   std::vector<std::size_t> density_of_frame;
+  /// With perception, per frame (or empty): the true target (NaN: none present) and each
+  /// drone's estimate of it as (x, y, its spread s) [m], NaN without one.
+  std::vector<Vec2> target_W;
+  std::vector<std::vector<Vec3>> estimates_W;
 
   std::vector<double> metrics_t;  ///< the metric samples' clock, the frames' units
   std::vector<ReplaySeries> metrics;

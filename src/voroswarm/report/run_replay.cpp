@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <numbers>
 
 #include "voroswarm/geometry/team_cells.hpp"
@@ -62,6 +63,42 @@ TrajectoryRows read_trajectories(const fs::path& path) {
   return rows;
 }
 
+// perception.csv by sample time: the true target and each drone's estimate (x, y, spread).
+struct PerceptionRows {
+  std::map<double, Vec2> target_W;
+  std::map<double, std::vector<Vec3>> estimates_W;
+};
+
+PerceptionRows read_perception(const fs::path& path) {
+  PerceptionRows rows;
+  std::ifstream in(path);
+  if (!in) return rows;
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("t,id,status,views,inliers,x,y,z,spread,residual,target_x,target_y", 0) != 0)
+    throw scenario::ScenarioError(path.string() + ":1: expected the header t,id,status,views,inliers,x,y,z,spread,residual,target_x,target_y,error");
+  std::vector<std::string> f;
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    f.clear();
+    std::size_t from = 0;
+    for (std::size_t at; (at = line.find(',', from)) != std::string::npos; from = at + 1) f.push_back(line.substr(from, at - from));
+    f.push_back(line.substr(from));
+    auto number_at = [&](std::size_t k) { return f[k].empty() ? kNaN : std::stod(f[k]); };
+    try {
+      if (f.size() != 13) throw std::invalid_argument("fields");
+      const double t = std::stod(f[0]);
+      const auto id = static_cast<std::size_t>(std::stoul(f[1]));
+      rows.target_W[t] = Vec2(number_at(10), number_at(11));
+      std::vector<Vec3>& estimates = rows.estimates_W[t];
+      if (estimates.size() <= id) estimates.resize(id + 1, Vec3::Constant(kNaN));
+      estimates[id] = Vec3(number_at(5), number_at(6), number_at(8));
+    } catch (const std::exception&) {
+      throw scenario::ScenarioError(path.string() + ":" + std::to_string(number) + ": expected 13 fields of a perception row, got '" + line + "'");
+    }
+  }
+  return rows;
+}
+
 void add_metrics(ReplayRun& r, const std::vector<sim::MetricsSample>& metrics) {
   ReplaySeries H{"H [φ·m⁴] (eq. 3.1)", {}}, A{"A (eq. 3.2)", {}}, E{"E (eq. 3.3)", {}}, cvt{"E_CVT [m] (eq. 5.14)", {}},
       alive{"drones in the mission", {}}, lag{"lag behind the targets [m]", {}};
@@ -110,6 +147,7 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
   const std::size_t frames = std::max<std::size_t>(2, std::min(options.max_frames, options.max_positions / std::max<std::size_t>(1, r.drones)));
   const std::size_t stride = (samples + frames - 1) / frames;
   const density::TimeVaryingDensity field = s.coverage.field();
+  const PerceptionRows seen = read_perception(dir / "perception.csv");
   for (std::size_t k = 0; k < samples; k += stride) {
     if (k + stride >= samples) k = samples - 1;  // the last sample always
     std::vector<Vec3>& frame = rows.positions_W[k];
@@ -119,6 +157,12 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
     r.positions_W.push_back(std::move(frame));
     if (!field.is_static() || r.plane_densities.empty()) r.plane_densities.push_back(field.at(rows.t[k]));
     r.density_of_frame.push_back(r.plane_densities.size() - 1);
+    if (seen.target_W.empty()) continue;
+    const auto target = seen.target_W.find(rows.t[k]);
+    const auto estimates = seen.estimates_W.find(rows.t[k]);
+    r.target_W.push_back(target == seen.target_W.end() ? Vec2::Constant(kNaN) : target->second);
+    r.estimates_W.push_back(estimates == seen.estimates_W.end() ? std::vector<Vec3>{} : estimates->second);
+    r.estimates_W.back().resize(r.drones, Vec3::Constant(kNaN));
   }
   add_metrics(r, read_metrics_csv(dir / "metrics.csv"));
   return r;

@@ -16,7 +16,8 @@ struct RunReplayOptions {
 
 /// Reads dir's scenario.yaml, trajectories.csv and metrics.csv: a frame per log sample (fewer
 /// for long runs), each drone in the world at its true position with its true cell V_i ∩ Q ∩
-/// B(p_i, r) among the others (geometry::build_team_cells), the true density φ(·, t). Throws
+/// B(p_i, r) among the others (geometry::build_team_cells), the true density φ(·, t), and with
+/// perception.csv the true target and each drone's estimate. Throws
 /// scenario::ScenarioError naming the file (and line) that is missing or malformed.
 ReplayRun read_run_replay(const std::filesystem::path& dir, const RunReplayOptions& options = {});
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_output.hpp"
@@ -24,15 +25,17 @@ struct RecordedRun {
   fs::path dir = fs::temp_directory_path() / ("voroswarm_replay_" + std::to_string(::getpid()));
   sim::RunResult result;
 
-  explicit RecordedRun(const std::string& yaml) {
+  explicit RecordedRun(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
     fs::remove_all(dir);
-    const scenario::Scenario s = scenario::parse_scenario(yaml, "replay.yaml");
+    const scenario::Scenario s = scenario::parse_scenario(yaml, "replay.yaml", overrides);
     prepare_run_folder(dir, scenario::to_yaml(s), false);
-    OutputFile trajectories(dir / "trajectories.csv");
+    OutputFile trajectories(dir / "trajectories.csv"), perception(dir / "perception.csv");
     sim::RunOptions options;
     options.trajectories_csv = &trajectories.stream();
+    if (s.perception.enabled) options.perception_csv = &perception.stream();
     result = sim::run_scenario(s, options);
     trajectories.commit();
+    if (s.perception.enabled) perception.commit();
     write_run_outputs(dir, s, result);
   }
   ~RecordedRun() { fs::remove_all(dir); }
@@ -87,6 +90,37 @@ TEST(RunReplay, TheDensityMovesAsTheTargetsPath) {
     EXPECT_NEAR(d.gaussians[0].sigma_max(), 10.0, 1e-12);
     EXPECT_EQ(d.uniform_weight, 0.01);
   }
+}
+
+// The target and the drones' estimates as the run recorded them in memory (RunResult), from
+// perception.csv.
+TEST(RunReplay, WithPerceptionTheTargetAndTheEstimatesAreTheRuns) {
+  std::ifstream in(std::string(VOROSWARM_SOURCE_DIR) + "/examples/perception/moving_vehicle.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const RecordedRun run(yaml, {"duration=70", "perception.from=0"});
+  const ReplayRun r = read_run_replay(run.dir);
+  ASSERT_EQ(r.target_W.size(), r.t.size());
+  std::size_t estimates = 0, matched = 0;
+  for (std::size_t j = 0; j < run.result.perception_t_s.size(); ++j) {
+    std::size_t k = 0;  // the frame of the run's sample j
+    while (k < r.t.size() && std::abs(r.t[k] - run.result.perception_t_s[j]) > 1e-6) ++k;
+    ASSERT_LT(k, r.t.size()) << "no frame at t = " << run.result.perception_t_s[j];
+    ++matched;
+    EXPECT_EQ(r.target_W[k].allFinite(), run.result.target_W[j].allFinite()) << k;
+    if (run.result.target_W[j].allFinite()) {
+      EXPECT_NEAR((r.target_W[k] - run.result.target_W[j]).norm(), 0.0, 1e-4);
+    }
+    for (std::size_t i = 0; i < r.drones; ++i) {
+      const sim::PerceptionSample& e = run.result.estimates[j][i];
+      ASSERT_EQ(std::isfinite(r.estimates_W[k][i].x()), std::isfinite(e.x_m)) << k << " " << i;
+      if (!std::isfinite(e.x_m)) continue;
+      ++estimates;
+      EXPECT_NEAR(r.estimates_W[k][i].x(), e.x_m, 1e-3);  // the run keeps floats
+      EXPECT_NEAR(r.estimates_W[k][i].z(), e.spread_m, 1e-3);
+    }
+  }
+  EXPECT_GE(matched, 690u);
+  EXPECT_GT(estimates, 100u) << "the drones never estimated the vehicle";
 }
 
 TEST(RunReplay, LongRunsKeepEveryKthSampleAndTheLast) {
