@@ -17,6 +17,7 @@
 #include "apps/interrupt.hpp"
 #include "apps/network_options.hpp"
 #include "apps/progress.hpp"
+#include "voroswarm/net/agent_node.hpp"
 #include "voroswarm/net/security.hpp"
 
 namespace voroswarm::apps {
@@ -62,6 +63,7 @@ void launch(LaunchOptions& o) {
   const bool builtin = o.scenario_path.empty();
   const scenario::Scenario scenario = builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
                                               : scenario::load_scenario(o.scenario_path, o.overrides);
+  net::require_distributable(scenario);  // refused here, before any process starts
   const int drones = scenario.team.count;
   net::NetworkConfig& n = o.network.network;
   n.loopback = true;
@@ -96,7 +98,17 @@ void launch(LaunchOptions& o) {
 
   int status = -1;
   bool forwarded = false;
+  double cpu_s = 0.0;
+  std::vector<bool> reaped(agents.size(), false);
   while (status < 0) {
+    for (std::size_t k = 0; k < agents.size(); ++k) {  // an agent gone early: the world carries on without it
+      if (reaped[k]) continue;
+      const int agent_status = wait_until(agents[k], std::chrono::steady_clock::now(), &cpu_s);
+      if (agent_status < 0) continue;
+      reaped[k] = true;
+      if (agent_status != 0 && !interrupt.signal_number())
+        std::cerr << "warning: launch: agent " << k << " ended with status " << agent_status << " while the world runs\n";
+    }
     if (interrupt.signal_number() && !forwarded) {  // to every process: each winds down as it would alone
       for (const pid_t p : agents) kill(p, interrupt.signal_number());
       kill(world_pid, interrupt.signal_number());
@@ -107,9 +119,8 @@ void launch(LaunchOptions& o) {
   // The world told the agents the run is over; what is left after a few seconds is stopped.
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto grace = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  double cpu_s = 0.0;
-  for (const pid_t p : agents)
-    if (wait_until(p, grace, &cpu_s) < 0) kill(p, SIGKILL), waitpid(p, nullptr, 0);
+  for (std::size_t k = 0; k < agents.size(); ++k)
+    if (!reaped[k] && wait_until(agents[k], grace, &cpu_s) < 0) kill(agents[k], SIGKILL), waitpid(agents[k], nullptr, 0);
   if (!o.quiet)
     std::cerr << "launch: each agent process used " << shown(100.0 * cpu_s / (static_cast<double>(drones) * wall_s))
               << " % of a core on average over the world's " << shown(wall_s) << " s\n";
