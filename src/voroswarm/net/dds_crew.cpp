@@ -127,21 +127,21 @@ void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8
 
 void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t> asked) {
   const auto at = static_cast<std::uint64_t>(step);
+  // Both readers every time: a late answer to an earlier request (a drone back from a stall) is
+  // taken and dropped, so that it does not keep waking the wait set.
   auto take = [&](Drone& d) {
-    if (want == Want::beacon)
-      d.beacon.take([&](const void* sample, std::int64_t written_ns) {
-        const auto& b = *static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(sample);
-        if (b.step != at) return;  // a late answer to an earlier request
-        d.beacon_answer = from_message(b, 0.0);
-        stats_.beacon_latency_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - written_ns));
-      });
-    else
-      d.set_point.take([&](const void* sample, std::int64_t) {
-        const auto& sp = *static_cast<const voroswarm_msgs_msg_dds__SetPoint_*>(sample);
-        if (sp.step != at) return;
-        d.set_point_answer = from_message(sp);
-        stats_.set_point_round_trip_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - d.asked_ns));
-      });
+    d.beacon.take([&](const void* sample, std::int64_t written_ns) {
+      const auto& b = *static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(sample);
+      if (want != Want::beacon || b.step != at) return;
+      d.beacon_answer = from_message(b, 0.0);
+      stats_.beacon_latency_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - written_ns));
+    });
+    d.set_point.take([&](const void* sample, std::int64_t) {
+      const auto& sp = *static_cast<const voroswarm_msgs_msg_dds__SetPoint_*>(sample);
+      if (want != Want::set_point || sp.step != at) return;
+      d.set_point_answer = from_message(sp);
+      stats_.set_point_round_trip_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - d.asked_ns));
+    });
     return want == Want::beacon ? d.beacon_answer.has_value() : d.set_point_answer.has_value();
   };
   const Clock::time_point deadline = after(options_.reply_timeout_s), brief = after(options_.rejoin_wait_s);
