@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -90,7 +91,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (a.mass < -1e-9 * q.area()) broken("a cell has negative area");
     area += a.mass;
   }
-  if (!std::isfinite(range) && std::abs(area - q.area()) > 1e-9 * q.area()) {
+  // The areas' rounding: a few ulps of the coordinates' magnitude times the perimeter, per cell
+  // (a needle of Q far from the origin has an area far below that product).
+  double reach = 0.0, perimeter = 0.0;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    reach = std::max(reach, q.vertex(k).cwiseAbs().maxCoeff());
+    perimeter += (q.vertex((k + 1) % q.size()) - q.vertex(k)).norm();
+  }
+  const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * reach * perimeter * static_cast<double>(std::max<std::size_t>(1, team.size()));
+  if (!std::isfinite(range) && std::abs(area - q.area()) > 1e-9 * q.area() + rounding) {
     std::fprintf(stderr, "scale %g n %zu area %.17g of %.17g\n", scale, team.size(), area, q.area());
     for (std::size_t i = 0; i < team.size(); ++i) std::fprintf(stderr, "  p %.17g %.17g area %.6g verts %zu\n", team[i].x(), team[i].y(), voroswarm::density::uniform_moments(cells[i]).mass, cells[i].vertices_W.size());
     for (std::size_t k = 0; k < q.size(); ++k) std::fprintf(stderr, "  q %.17g %.17g\n", q.vertex(k).x(), q.vertex(k).y());
