@@ -58,7 +58,8 @@ void run_lloyd(const HemisphereStudy& study, const std::string& method, int dron
     coverage::sphere::evaluate(sites, problem, c);
     on_iterate(it, sites, c);
     if (it == study.iterations) break;
-    sites = method == "intrinsic" ? coverage::sphere::lloyd_step(sites, c) : coverage::sphere::projected_lloyd_step(sites, map);
+    sites = method == "intrinsic" ? coverage::sphere::lloyd_step(sites, c)
+                                  : coverage::sphere::projected_lloyd_step(sites, map, study.density, study.subdivisions);
   }
 }
 

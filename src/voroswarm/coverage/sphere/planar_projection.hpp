@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "voroswarm/density/sphere/spherical_density.hpp"
 #include "voroswarm/geometry/convex_polygon.hpp"
 #include "voroswarm/geometry/vec2.hpp"
 
@@ -27,5 +28,13 @@ struct EquirectangularMap {
 /// One Lloyd step in the map: the sites' planar Voronoi cells within the hemisphere's image,
 /// each moved onto its cell's area centroid, mapped back to the sphere.
 std::vector<Vec3> projected_lloyd_step(std::span<const Vec3> sites, const EquirectangularMap& map);
+
+/// The same under a density: each cell's centroid of φ carried to the map, φ(map⁻¹(x)), weighted
+/// as a planner that takes the map for the plane weights it (no area element): by a fan of
+/// triangles from the cell's first vertex, 4^subdivisions sub-triangles each and the edge-midpoint
+/// rule on each (exact for quadratics). A density without Gaussians gives the area centroids of
+/// the step above, bit for bit.
+std::vector<Vec3> projected_lloyd_step(std::span<const Vec3> sites, const EquirectangularMap& map,
+                                       const density::sphere::SphericalDensity& density, int subdivisions);
 
 }  // namespace voroswarm::coverage::sphere

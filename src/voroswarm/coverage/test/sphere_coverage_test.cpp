@@ -171,6 +171,41 @@ TEST(PlanarProjection, RoundTripsAndDistortsAreasAsCosinesSay) {
   }
 }
 
+// Under a density, each site moves to the φ-weighted centroid of its map cell: against a brute
+// force that finds the cells by the nearest site at each point of a fine grid over the map's
+// rectangle and sums φ(map⁻¹(x)) there. Without Gaussians, the area-centroid step bit for bit.
+TEST(PlanarProjection, UnderADensityTheSitesGoToTheWeightedCentroidsOfTheirMapCells) {
+  const EquirectangularMap map{0.5, 0.0};
+  const std::vector<Vec3> sites = random_up(7, 4242);
+  const density::sphere::SphericalDensity uniform;
+  EXPECT_EQ(projected_lloyd_step(sites, map, uniform, 3), projected_lloyd_step(sites, map));
+  const density::sphere::SphericalDensity phi{0.2, {{Vec3(1, 0.5, 1).normalized(), 0.4, 1.0}}};
+  const std::vector<Vec3> moved = projected_lloyd_step(sites, map, phi, 5);
+  std::vector<Vec2> planar;
+  for (const Vec3& p : sites) planar.push_back(map.to_plane(p));
+  const geometry::ConvexPolygon box = map.upper_hemisphere();
+  const int nx = 1200, ny = 400;
+  std::vector<double> mass(sites.size(), 0.0);
+  std::vector<Vec2> first(sites.size(), Vec2::Zero());
+  for (int ix = 0; ix < nx; ++ix)
+    for (int iy = 0; iy < ny; ++iy) {
+      const Vec2 x = box.box_lo() + Vec2((ix + 0.5) / nx * (box.box_hi() - box.box_lo()).x(), (iy + 0.5) / ny * (box.box_hi() - box.box_lo()).y());
+      std::size_t nearest = 0;
+      for (std::size_t i = 1; i < planar.size(); ++i)
+        if ((x - planar[i]).squaredNorm() < (x - planar[nearest]).squaredNorm()) nearest = i;
+      const double f = phi.at(map.to_sphere(x));
+      mass[nearest] += f, first[nearest] += f * x;
+    }
+  const std::vector<Vec3> by_area = projected_lloyd_step(sites, map);
+  double pulled = 0.0;  // how far φ moved a centroid from the area centroid, at most
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const Vec2 expected = first[i] / mass[i];
+    EXPECT_LT((map.to_plane(moved[i]) - expected).norm(), 2e-3) << i;  // the grid's spacing is 5e-3
+    pulled = std::max(pulled, (map.to_plane(moved[i]) - map.to_plane(by_area[i])).norm());
+  }
+  EXPECT_GT(pulled, 0.05) << "the density made no difference";
+}
+
 // Thesis 5.3.3.3: Lloyd in the map converges to a planar CVT of the map, not to a spherical one.
 // Measured intrinsically (the true spherical cells), its final configurations stay farther from
 // their centroids than the intrinsic method's, for 6, 9 and 12 drones over seeded starts.
