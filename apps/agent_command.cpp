@@ -42,6 +42,9 @@ void register_agent(CLI::App& app) {
   c->add_option("--id", o->node.id, "The drone's id in the team")->required()->check(CLI::NonNegativeNumber);
   c->add_option("--set", o->overrides, "Override a scenario key, as for run (repeatable)");
   c->add_option("--idle-timeout", o->node.idle_timeout_s, "Stop after this long without input [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  c->add_option("--startup-timeout", o->node.startup_timeout_s, "Stop when the first input has not come after this long [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   add_network_options(*c, o->network);
   set_action(*c, [o] { agent_command(*o); });

@@ -105,7 +105,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   while (running) {
     if (o.stop && o.stop->load()) break;
     if (wake.wait(0.2) && input.take(handle) > 0) last_input = std::chrono::steady_clock::now();
-    if (seconds_since(last_input) > o.idle_timeout_s) break;
+    if (seconds_since(last_input) > (result.inputs > 0 ? o.idle_timeout_s : o.startup_timeout_s)) break;
   }
   return result;
 }

@@ -17,6 +17,8 @@ struct AgentNodeOptions {
   NetworkConfig network;
   /// Without input for this long the host is gone, and the node stops [s].
   double idle_timeout_s = 30.0;
+  /// How long the host has to send its first input (a world may start after its agents) [s].
+  double startup_timeout_s = 120.0;
   /// Set from a signal handler to stop at the next wake-up.
   const std::atomic<bool>* stop = nullptr;
 };

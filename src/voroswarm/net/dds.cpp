@@ -55,8 +55,10 @@ std::string NetworkConfig::cyclone_xml() const {
     xml += "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces><AllowMulticast>false</AllowMulticast></General>";
   xml += "<Discovery>";
   if (loopback)
+    // A process that starts after another hears of it at the next announcement: every second
+    // rather than Cyclone's 30 s, so that start order never costs a run its first half minute.
     xml += "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" + std::to_string(max_participants) +
-           "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>";
+           "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers><SPDPInterval>1s</SPDPInterval>";
   if (!tag.empty()) xml += "<Tag>" + xml_escaped(tag) + "</Tag>";
   xml += "</Discovery>";
   if (security) xml += security->cyclone_xml();

@@ -17,8 +17,9 @@ namespace voroswarm::net {
 /// Where the processes of one run meet.
 struct NetworkConfig {
   std::uint32_t domain_id = 0;  ///< the DDS domain (ROS_DOMAIN_ID)
-  /// This machine only: the loopback interface, no multicast, 127.0.0.1 as the one peer, for
-  /// tests and runs side by side that must not see each other or the network.
+  /// This machine only: the loopback interface, no multicast, 127.0.0.1 as the one peer (and a
+  /// participant announced every second), for tests and runs side by side that must not see each
+  /// other or the network.
   bool loopback = false;
   /// Participants with another tag do not see these (Cyclone's Discovery/Tag); empty: no tag.
   std::string tag;

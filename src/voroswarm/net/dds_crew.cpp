@@ -37,6 +37,7 @@ struct DdsCrew::Drone {
   bool measured = false;
   agent::Measurement measurement;
   bool responsive = true;
+  bool late = false;  // it answered an earlier request after its time
   std::int64_t asked_ns = 0;  // when the last input went out
   // The answer to the current request, when it came.
   std::optional<agent::Beacon> beacon_answer;
@@ -132,13 +133,13 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
   auto take = [&](Drone& d) {
     d.beacon.take([&](const void* sample, std::int64_t written_ns) {
       const auto& b = *static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(sample);
-      if (want != Want::beacon || b.step != at) return;
+      if (want != Want::beacon || b.step != at) return void(d.late = true);
       d.beacon_answer = from_message(b, 0.0);
       stats_.beacon_latency_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - written_ns));
     });
     d.set_point.take([&](const void* sample, std::int64_t) {
       const auto& sp = *static_cast<const voroswarm_msgs_msg_dds__SetPoint_*>(sample);
-      if (want != Want::set_point || sp.step != at) return;
+      if (want != Want::set_point || sp.step != at) return void(d.late = true);
       d.set_point_answer = from_message(sp);
       stats_.set_point_round_trip_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - d.asked_ns));
     });
@@ -163,7 +164,10 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
     ++stats_.requests;
     if (!answered) ++stats_.missed;
     if (answered && !d.responsive) ++stats_.rejoins;
-    d.responsive = answered;
+    // A late answer to an earlier request: alive but slow (a loaded machine), so waited for in full
+    // again; a drone that says nothing is waited for only briefly.
+    d.responsive = answered || d.late;
+    d.late = false;
   }
 }
 
