@@ -2,7 +2,6 @@
 // Sub-commands of the `voroswarm` command line; each registers its options on the app.
 #include <CLI/CLI.hpp>
 
-#include <filesystem>
 #include <functional>
 #include <span>
 #include <stdexcept>
@@ -45,8 +44,5 @@ void register_world(CLI::App& app);
 void register_agent(CLI::App& app);
 void register_launch(CLI::App& app);
 
-/// Writes `page` (default: run_dir/run.html), the replay of the run in run_dir, whole or not at
-/// all; returns its path.
-std::filesystem::path write_replay_page(const std::filesystem::path& run_dir, const std::filesystem::path& page = {});
 
 }  // namespace voroswarm::apps

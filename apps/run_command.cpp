@@ -19,6 +19,7 @@
 #include "voroswarm/report/mcap_output.hpp"
 #include "voroswarm/report/replay.hpp"
 #include "voroswarm/report/run_folder.hpp"
+#include "voroswarm/report/run_replay.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/sim/run.hpp"
 
@@ -116,7 +117,7 @@ void run_command(const RunCommandOptions& o) {
     report::write_run_mcap(file.stream(), scenario, result);
     file.commit();
   }
-  if (o.html) write_replay_page(dir);
+  if (o.html) report::write_replay_page(dir);
   warn_crashes(result.crashes);
   if (result.failed()) {
     char t[32];

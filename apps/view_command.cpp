@@ -3,8 +3,6 @@
 #include <memory>
 
 #include "apps/commands.hpp"
-#include "voroswarm/report/replay.hpp"
-#include "voroswarm/report/run_output.hpp"
 #include "voroswarm/report/run_replay.hpp"
 
 namespace voroswarm::apps {
@@ -18,13 +16,6 @@ struct ViewOptions {
 
 }  // namespace
 
-std::filesystem::path write_replay_page(const std::filesystem::path& run_dir, const std::filesystem::path& page) {
-  const report::ReplayRun run = report::read_run_replay(run_dir);
-  const std::filesystem::path out = page.empty() ? run_dir / "run.html" : page;
-  report::write_text_file(out, report::replay_html({run}, "voroswarm replay: " + run.name));
-  return out;
-}
-
 void register_view(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* c = app.add_subcommand("view", "Write the replay page of a recorded run (drones, cells, density, metrics over time)");
@@ -32,7 +23,7 @@ void register_view(CLI::App& app) {
   c->add_option("--out", o->page, "The page to write (default: RUN_DIR/run.html)");
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   set_action(*c, [o] {
-    const std::filesystem::path page = write_replay_page(o->run_dir, o->page);
+    const std::filesystem::path page = report::write_replay_page(o->run_dir, o->page);
     if (!o->quiet) std::cout << "wrote " << page.string() << " (open it in a browser)\n";
   });
 }

@@ -10,6 +10,7 @@
 
 #include "bindings/common.hpp"
 #include "voroswarm/coverage/metrics.hpp"
+#include "voroswarm/report/run_replay.hpp"
 #include "voroswarm/sim/run.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
@@ -109,6 +110,15 @@ void bind_simulation(py::module_& m) {
       "(per drone, (k, 2) at the log rate, for teams up to 256), 'log_t' [s], 'crashes' [(id, t, reason)], 'simulated_time', "
       "'wall_time' [s], 'beacons_sent', 'beacons_delivered', 'interrupted'; with perception 'perception': t [s], target (k, 2) [m], "
       "estimates (k, n, 3) rows [x, y, spread] [m] (NaN without one), estimated_fraction, median_error, p95_error [m].");
+
+  m.def(
+      "view",
+      [](const std::string& run_dir, std::optional<std::string> page) {
+        return report::write_replay_page(run_dir, page.value_or("")).string();
+      },
+      py::arg("run_dir"), py::arg("page") = std::nullopt,
+      "Writes the replay page of a recorded run folder (as `voroswarm view`; default run_dir/run.html) and returns its path: "
+      "drones, cells and the density over time, the metrics linked to the time shown (docs/viewer.md).");
 
   py::class_<sim::Simulation>(m, "Simulation",
                               "The world of a scenario stepped from Python (thesis 3.2). step_control() stops where every agent in "

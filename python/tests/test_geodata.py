@@ -51,3 +51,15 @@ def test_the_runs_geojson_reads_back_onto_its_positions(tmp_path):
             ring = frame.to_plane(np.ascontiguousarray(coordinates[0][:, ::-1]))
             assert np.all(np.isfinite(ring)) and len(ring) >= 4
     assert kinds == {"domain": 1, "trajectory": 8, "drone": 8, "cell": 8}
+
+
+@pytest.mark.skipif("VOROSWARM_BIN" not in os.environ, reason="needs the voroswarm binary (run through ctest)")
+def test_view_writes_the_page_the_command_line_writes(tmp_path):
+    run_dir = tmp_path / "run"
+    subprocess.run([os.environ["VOROSWARM_BIN"], "run", "--out", str(run_dir), "--set", "duration=5", "-q"], check=True)
+    subprocess.run([os.environ["VOROSWARM_BIN"], "view", str(run_dir), "--out", str(tmp_path / "cli.html"), "-q"], check=True)
+    assert vs.view(str(run_dir), str(tmp_path / "python.html")) == str(tmp_path / "python.html")
+    assert (tmp_path / "python.html").read_bytes() == (tmp_path / "cli.html").read_bytes()
+    assert vs.view(str(run_dir)) == str(run_dir / "run.html")
+    with pytest.raises(vs.ScenarioError, match="not a run folder"):
+        vs.view(str(tmp_path / "nowhere"))

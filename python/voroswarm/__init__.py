@@ -39,6 +39,7 @@ from ._voroswarm import (  # noqa: F401
     sphere_coverage,
     sphere_lloyd_step,
     triangulate,
+    view,
 )
 from ._voroswarm import __doc__ as _extension_doc  # noqa: F401
 
@@ -46,7 +47,7 @@ __all__ = [
     "ARC_PIECE", "DOMAIN_EDGE", "UNLIMITED_RANGE", "Cell", "CellMoments", "CellSummaries", "Density", "Domain",
     "Gaussian", "LocalFrame", "Metrics", "Scenario", "ScenarioError", "Simulation", "cell_moments", "cells", "load_scenario",
     "metrics", "moments", "parse_scenario", "run", "scenario_reference", "lloyd_step", "GeodesicGaussian", "SphericalDensity",
-    "sphere_coverage", "sphere_lloyd_step", "triangulate",
+    "sphere_coverage", "sphere_lloyd_step", "triangulate", "view",
 ]
 
 

@@ -21,7 +21,7 @@ class Viewer {
     replay.runs.forEach((r, i) => runs.append(element('option', { value: i, textContent: r.name })));
     runs.hidden = replay.runs.length < 2;
     runs.onchange = () => this.select(Number(runs.value));
-    this.play = element('button', { id: 'play', textContent: '▶', title: 'Play / pause (space)' });
+    this.play = element('button', { id: 'play', textContent: '▶', title: 'Play / pause (space); ← → a frame, with shift a tenth; Home, End' });
     this.play.onclick = () => this.toggle();
     this.scrubber = element('input', { id: 'scrubber', type: 'range', min: 0, value: 0, step: 1 });
     this.scrubber.oninput = () => this.show(Number(this.scrubber.value));
@@ -35,8 +35,13 @@ class Viewer {
       element('footer', {}, this.play, this.scrubber, this.speed, this.clock));
     this.scene = new ReplayScene(view);
     this.charts = new MetricCharts(charts, (t) => this.seek(t));
+    // Space plays and pauses; the arrows step a frame (with shift, a tenth of the run); Home, End.
     document.addEventListener('keydown', (e) => {
-      if (e.code === 'Space' && e.target.tagName !== 'SELECT') e.preventDefault(), this.toggle();
+      if (e.target.tagName === 'SELECT') return;
+      const last = this.run.t.length - 1, big = Math.max(1, Math.round(last / 10));
+      const to = { ArrowRight: this.frame + (e.shiftKey ? big : 1), ArrowLeft: this.frame - (e.shiftKey ? big : 1), Home: 0, End: last }[e.code];
+      if (e.code === 'Space') e.preventDefault(), this.toggle();
+      else if (to !== undefined) e.preventDefault(), this.pause(), this.show(to);
     });
     this.select(0);
   }

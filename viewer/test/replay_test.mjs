@@ -105,6 +105,14 @@ async function planeRun(browser) {
   check(played.frame > clicked.frame, `playing moved from frame ${clicked.frame} to ${played.frame}`);
   matchesTrajectories(played, times, rows, 'played');
 
+  // The keyboard: End shows the last frame, ← the one before.
+  await page.keyboard.press('End');
+  check((await shown(page)).frame === last, 'End did not show the last frame');
+  await page.keyboard.press('ArrowLeft');
+  const stepped = await shown(page);
+  check(stepped.frame === last - 1, `← after End shows frame ${stepped.frame}, not ${last - 1}`);
+  matchesTrajectories(stepped, times, rows, 'stepped back');
+
   // The last frame against the expected picture.
   await page.evaluate((k) => window.voroswarmViewer.show(k), last);
   await shown(page);

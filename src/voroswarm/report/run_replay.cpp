@@ -10,6 +10,7 @@
 
 #include "voroswarm/geometry/team_cells.hpp"
 #include "voroswarm/report/metrics_csv.hpp"
+#include "voroswarm/report/run_output.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::report {
@@ -166,6 +167,13 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
   }
   add_metrics(r, read_metrics_csv(dir / "metrics.csv"));
   return r;
+}
+
+fs::path write_replay_page(const fs::path& dir, const fs::path& page) {
+  const ReplayRun run = read_run_replay(dir);
+  const fs::path out = page.empty() ? dir / "run.html" : page;
+  write_text_file(out, replay_html({run}, "voroswarm replay: " + run.name));
+  return out;
 }
 
 }  // namespace voroswarm::report

@@ -21,4 +21,8 @@ struct RunReplayOptions {
 /// scenario::ScenarioError naming the file (and line) that is missing or malformed.
 ReplayRun read_run_replay(const std::filesystem::path& dir, const RunReplayOptions& options = {});
 
+/// Writes `page` (default: dir/run.html), the replay page of the run in dir, whole or not at all;
+/// returns its path. Throws as read_run_replay and replay_html do.
+std::filesystem::path write_replay_page(const std::filesystem::path& dir, const std::filesystem::path& page = {});
+
 }  // namespace voroswarm::report
