@@ -152,7 +152,7 @@ void bind_simulation(py::module_& m) {
              py::array_t<double> out({static_cast<py::ssize_t>(sim.size()), static_cast<py::ssize_t>(3)});
              auto v = out.mutable_unchecked<2>();
              for (std::size_t i = 0; i < sim.size(); ++i)
-               for (int k = 0; k < 3; ++k) v(i, k) = sim.agent(i).set_point().velocity_W[k];
+               for (int k = 0; k < 3; ++k) v(i, k) = sim.set_point(i).velocity_W[k];
              return out;
            }, "each agent's velocity set-point of its last tick, (n, 3) [m/s]")
       .def("targets", [](const sim::Simulation& sim) {
@@ -182,7 +182,7 @@ void bind_simulation(py::module_& m) {
              for (py::ssize_t i = 0; i < n; ++i) {
                if (std::isnan(u(i, 0)) || std::isnan(u(i, 1))) continue;  // a NaN row keeps the agent's own command
                const auto slot = static_cast<std::size_t>(i);
-               const double vz = v.shape(1) == 3 ? u(i, 2) : sim.agent(slot).set_point().velocity_W.z();
+               const double vz = v.shape(1) == 3 ? u(i, 2) : sim.set_point(slot).velocity_W.z();
                sim.override_velocity(slot, Vec3(u(i, 0), u(i, 1), vz));
              }
            }, py::arg("velocities"),

@@ -108,7 +108,6 @@ std::vector<report::ReplayRun> hemisphere_replays(const HemisphereStudy& study, 
       r.surface = report::ReplayRun::Surface::hemisphere;
       r.time_label = "Lloyd iteration";
       r.radius_m = R;
-      r.drones = static_cast<std::size_t>(n);
       r.sphere_densities = {study.density};
       report::ReplaySeries H{"H [φ·m⁴] (eq. 5.4)", {}}, cvt{"E_CVT [m] (eqs. 5.13–5.14)", {}};
       run_lloyd(study, method, n, seed, [&](int it, const std::vector<Vec3>& sites, const coverage::sphere::SphereCoverage& c) {

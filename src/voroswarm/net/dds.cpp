@@ -7,6 +7,8 @@
 #include <tuple>
 #include <utility>
 
+#include "voroswarm/net/internal/xml_text.hpp"
+
 namespace voroswarm::net {
 namespace {
 
@@ -28,12 +30,6 @@ dds_qos_t* endpoint_qos(Reliability reliability) {
   }
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
   return qos;
-}
-
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
-  return out;
 }
 
 }  // namespace
@@ -59,7 +55,7 @@ std::string NetworkConfig::cyclone_xml() const {
     // rather than Cyclone's 30 s, so that start order never costs a run its first half minute.
     xml += "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>" + std::to_string(max_participants) +
            "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers><SPDPInterval>1s</SPDPInterval>";
-  if (!tag.empty()) xml += "<Tag>" + xml_escaped(tag) + "</Tag>";
+  if (!tag.empty()) xml += "<Tag>" + internal::xml_escaped(tag) + "</Tag>";
   xml += "</Discovery>";
   if (security) xml += security->cyclone_xml();
   xml += "</Domain></CycloneDDS>";

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "voroswarm/net/internal/xml_text.hpp"
+
 namespace voroswarm::net {
 namespace {
 
@@ -118,7 +120,7 @@ SecurityFiles SecurityFiles::of(const fs::path& keystore, const std::string& enc
 }
 
 std::string SecurityFiles::cyclone_xml() const {
-  auto file = [](const fs::path& p) { return "file:" + fs::absolute(p).string(); };
+  auto file = [](const fs::path& p) { return internal::xml_escaped("file:" + fs::absolute(p).string()); };
   const std::string plugins = VOROSWARM_DDS_SECURITY_DIR;
   return "<Security><Authentication><Library path=\"" + plugins + "/libdds_security_auth.so\" initFunction=\"init_authentication\" "
          "finalizeFunction=\"finalize_authentication\"/><IdentityCA>" + file(identity_ca) + "</IdentityCA><IdentityCertificate>" +

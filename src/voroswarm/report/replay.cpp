@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "voroswarm/report/svg.hpp"
 #include "voroswarm/report/viewer_bundle.hpp"
 
 namespace voroswarm::report {
@@ -43,7 +44,7 @@ json run_json(const ReplayRun& r) {
   r.validate();
   const bool plane = r.surface == ReplayRun::Surface::plane;
   const int dim = plane ? 2 : 3;
-  json out = {{"name", r.name}, {"surface", plane ? "plane" : "hemisphere"}, {"time_label", r.time_label}, {"drones", r.drones}};
+  json out = {{"name", r.name}, {"surface", plane ? "plane" : "hemisphere"}, {"time_label", r.time_label}, {"drones", r.drones()}};
   if (plane) {
     json domain = json::array();
     for (const Vec2& p : r.domain_W) domain.push_back(p.x()), domain.push_back(p.y());
@@ -90,12 +91,6 @@ std::string script_safe(std::string text) {
   return text;
 }
 
-std::string html_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
-}
-
 }  // namespace
 
 void ReplayRun::validate() const {
@@ -106,6 +101,7 @@ void ReplayRun::validate() const {
   require(frames > 0, "t: expected at least one frame");
   for (std::size_t k = 1; k < frames; ++k) require(t[k] > t[k - 1], "t: expected increasing times");
   require(positions_W.size() == frames, "positions_W: expected one entry per frame");
+  const std::size_t drones = this->drones();
   for (const auto& frame : positions_W) require(frame.size() == drones, "positions_W: expected one position per drone per frame");
   require(cells_W.empty() || cells_W.size() == frames, "cells_W: expected none or one entry per frame");
   for (const auto& frame : cells_W) require(frame.size() == drones, "cells_W: expected one outline per drone per frame");
@@ -131,7 +127,7 @@ std::string replay_html(const std::vector<ReplayRun>& runs, const std::string& t
   if (runs.empty()) throw std::invalid_argument("replay: expected at least one run");
   json data = {{"format", "voroswarm-replay"}, {"version", 1}, {"title", title}, {"runs", json::array()}};
   for (const ReplayRun& r : runs) data["runs"].push_back(run_json(r));
-  std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escaped(title) +
+  std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escaped(title) +
                      "</title>\n<style>\n";
   page += kViewerStyle;
   page += "</style>\n</head>\n<body>\n<script id=\"voroswarm-replay\" type=\"application/json\">\n";

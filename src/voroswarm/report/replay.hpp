@@ -30,11 +30,11 @@ struct ReplayRun {
   /// Hemisphere: the radius R and the lowest elevation covered [m, rad].
   double radius_m = 1.0, min_elevation_rad = 0.0;
 
-  std::size_t drones = 0;
   std::vector<double> t;  ///< the frames' times, increasing
   /// Per frame, per drone: on the plane (x, y, ·), on the hemisphere (x, y, z) [m]; NaN: not in
-  /// the world at that frame.
+  /// the world at that frame. Every frame holds every drone.
   std::vector<std::vector<Vec3>> positions_W;
+  std::size_t drones() const { return positions_W.empty() ? 0 : positions_W.front().size(); }
   /// Per frame, per drone: its cell's outline (plane: z ignored), empty for none; may be empty
   /// altogether (no cells drawn).
   std::vector<std::vector<std::vector<Vec3>>> cells_W;

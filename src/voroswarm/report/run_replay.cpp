@@ -143,17 +143,18 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
   r.domain_W = s.coverage.domain.vertices();
   for (const agent::Obstacle& o : s.obstacles) r.obstacles_W.emplace_back(o.center_W, o.radius_m);
   r.altitude_m = s.vehicle.altitude_m;
-  for (const auto& frame : rows.positions_W) r.drones = std::max(r.drones, frame.size());
+  std::size_t drones = 0;  // the highest id in any sample, and one
+  for (const auto& frame : rows.positions_W) drones = std::max(drones, frame.size());
   const std::size_t samples = rows.t.size();
-  const std::size_t frames = std::max<std::size_t>(2, std::min(options.max_frames, options.max_positions / std::max<std::size_t>(1, r.drones)));
+  const std::size_t frames = std::max<std::size_t>(2, std::min(options.max_frames, options.max_positions / std::max<std::size_t>(1, drones)));
   const std::size_t stride = (samples + frames - 1) / frames;
   const density::TimeVaryingDensity field = s.coverage.field();
   const PerceptionRows seen = read_perception(dir / "perception.csv");
   for (std::size_t k = 0; k < samples; k += stride) {
     if (k + stride >= samples) k = samples - 1;  // the last sample always
     std::vector<Vec3>& frame = rows.positions_W[k];
-    frame.resize(r.drones, Vec3::Constant(kNaN));
-    if (r.drones <= options.max_cells) r.cells_W.push_back(frame_cells(s, frame));
+    frame.resize(drones, Vec3::Constant(kNaN));
+    if (drones <= options.max_cells) r.cells_W.push_back(frame_cells(s, frame));
     r.t.push_back(rows.t[k]);
     r.positions_W.push_back(std::move(frame));
     if (!field.is_static() || r.plane_densities.empty()) r.plane_densities.push_back(field.at(rows.t[k]));
@@ -163,7 +164,7 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
     const auto estimates = seen.estimates_W.find(rows.t[k]);
     r.target_W.push_back(target == seen.target_W.end() ? Vec2::Constant(kNaN) : target->second);
     r.estimates_W.push_back(estimates == seen.estimates_W.end() ? std::vector<Vec3>{} : estimates->second);
-    r.estimates_W.back().resize(r.drones, Vec3::Constant(kNaN));
+    r.estimates_W.back().resize(drones, Vec3::Constant(kNaN));
   }
   add_metrics(r, read_metrics_csv(dir / "metrics.csv"));
   return r;

@@ -56,11 +56,11 @@ TEST(RunReplay, FramesAreTheRunsTrackAndTheCellsTileTheField) {
   const RecordedRun run(kCircling);
   const ReplayRun r = read_run_replay(run.dir);
   ASSERT_EQ(r.t.size(), run.result.command_t_s.size());
-  ASSERT_EQ(r.drones, 5u);
+  ASSERT_EQ(r.drones(), 5u);
   for (std::size_t k = 0; k < r.t.size(); ++k) {
     EXPECT_NEAR(r.t[k], run.result.command_t_s[k], 5e-4);
     double area = 0.0;
-    for (std::size_t i = 0; i < r.drones; ++i) {
+    for (std::size_t i = 0; i < r.drones(); ++i) {
       // trajectories.csv holds a tenth of a millimetre.
       EXPECT_NEAR(r.positions_W[k][i].x(), run.result.tracks_W[i][k].x(), 5e-5);
       EXPECT_NEAR(r.positions_W[k][i].y(), run.result.tracks_W[i][k].y(), 5e-5);
@@ -110,7 +110,7 @@ TEST(RunReplay, WithPerceptionTheTargetAndTheEstimatesAreTheRuns) {
     if (run.result.target_W[j].allFinite()) {
       EXPECT_NEAR((r.target_W[k] - run.result.target_W[j]).norm(), 0.0, 1e-4);
     }
-    for (std::size_t i = 0; i < r.drones; ++i) {
+    for (std::size_t i = 0; i < r.drones(); ++i) {
       const sim::PerceptionSample& e = run.result.estimates[j][i];
       ASSERT_EQ(std::isfinite(r.estimates_W[k][i].x()), std::isfinite(e.x_m)) << k << " " << i;
       if (!std::isfinite(e.x_m)) continue;
@@ -159,7 +159,6 @@ ReplayRun two_frames() {
   ReplayRun r;
   r.name = "a </script> name";
   r.domain_W = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)};
-  r.drones = 1;
   r.t = {0.0, 1.0};
   r.positions_W = {{Vec3(0.2, 0.2, 0)}, {Vec3::Constant(std::nan(""))}};
   r.plane_densities = {density::Density::uniform()};
