@@ -48,6 +48,43 @@ int lowest_degree(double l, double s, double scale, double budget) {
   return -1;
 }
 
+// Hermite bound (isotropic or axis-aligned Σ). In whitened coordinates v = L⁻¹δ, |v| <= ρ = R/σ_min,
+// the degree-N part of w e^{−|u_c + v|²/2} is w e^{−|u_c|²/2} Σ_{i+j=N} He_i(u_x) He_j(u_y)
+// (−v_x)^i (−v_y)^j / (i! j!), and Cramér's inequality |He_n(x)| <= K √n! e^{x²/4} (K < 1.0865) with
+// Cauchy–Schwarz over i + j = N bounds it, and the sum of its terms' magnitudes, by
+//   w K² e^{−|u_c|²/4} h_N,   h_N = √((N + 1)/N!) ρ^N.
+// Unlike the majorant series this does not grow with the distance to the component: a cell small
+// against σ expands every component to the same degree, however far in its tails. The ratio
+// h_{N+1}/h_N = ρ √(N + 2)/(N + 1) falls with N, so τ_d <= h_{d+1} / (1 − ratio at d + 1).
+// Rounding: every term is a few roundings from exact, so the error is within kRoundingUlps ulps
+// of the sum of the terms' magnitudes, which is at most the smaller of the Hermite sum
+// Σ_{N<=d} h_N and the majorant's e^{ℓ+s} (both in units of w K² e^{−|u_c|²/4}), times the fan's
+// total area; it has its own share of the accuracy, kRoundingTolerance.
+constexpr double kLogHermiteFactor = 0.16580;  // > 2 log K
+constexpr double kRoundingUlps = 64.0;
+constexpr double kRoundingTolerance = 1e-11;
+
+const auto kHermiteRatio = [] {  // √(N + 2)/(N + 1)
+  std::array<double, kMaxTaylorDegree + 2> r{};
+  for (std::size_t n = 0; n < r.size(); ++n) r[n] = std::sqrt(static_cast<double>(n + 2)) / static_cast<double>(n + 1);
+  return r;
+}();
+
+// The lowest degree d <= kMaxTaylorDegree whose truncation error stays within budget_ratio and
+// whose terms' magnitudes within magnitude_limit (both in units of w K² e^{−|u_c|²/4}; majorant:
+// the majorant's bound on the magnitudes in those units), or −1.
+int lowest_hermite_degree(double rho, double budget_ratio, double magnitude_limit, double majorant) {
+  double h = 1.0, magnitudes = 0.0;  // h_d, Σ_{N<=d} h_N
+  for (int d = 0; d <= kMaxTaylorDegree; ++d) {
+    magnitudes += h;
+    if (std::min(magnitudes, majorant) > magnitude_limit) return -1;
+    h *= rho * kHermiteRatio[d];  // h_{d+1}
+    const double ratio = rho * kHermiteRatio[d + 1];
+    if (ratio < 1.0 && h <= budget_ratio * (1.0 - ratio)) return d;
+  }
+  return -1;
+}
+
 // Adds scale × (Taylor coefficients of exp(−bᵀδ − ½ δᵀPδ) up to total degree D) to sum. From
 // ∂f = (∂Q) f:  (i + 1) t_{i+1,j} = −b_x t_ij − P_xx t_{i−1,j} − P_xy t_{i,j−1},
 //               (j + 1) t_{0,j+1} = −b_y t_0j − P_yy t_{0,j−1}.
@@ -132,13 +169,40 @@ struct Expansion {
   double log_scale;  // log a_k = log w_k − |u_c|²/2
   double spread;     // ℓ + s
   double l, s;
+  double centre_sq;  // |u_c|²
+  double rho;        // R / σ_min
 };
 
 Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
   const Vec2 u_c = g.cholesky_inverse() * (c - g.mean_W());
   const double reach_u = reach_m / g.sigma_min();
   const double l = u_c.norm() * reach_u, s = 0.5 * reach_u * reach_u;
-  return {g.log_weight() - 0.5 * u_c.squaredNorm(), l + s, l, s};
+  return {g.log_weight() - 0.5 * u_c.squaredNorm(), l + s, l, s, u_c.squaredNorm(), reach_u};
+}
+
+// The expansion's origin: for a polygon the centre of its bounding box when that is nearer every
+// vertex than the cell centre is (the degree a component needs grows with the reach), else the
+// cell centre, from which the arcs' sectors fan. reach_m is the reach about the cell centre.
+std::pair<Vec2, double> expansion_origin(const geometry::Cell& cell, double reach_m) {
+  if (cell.has_arcs()) return {cell.center_W, reach_m};
+  Vec2 lo = cell.vertices_W[0], hi = lo;
+  for (const Vec2& v : cell.vertices_W) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const Vec2 mid = 0.5 * (lo + hi);
+  double reach_sq = 0.0;
+  for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - mid).squaredNorm());
+  const double reach = std::sqrt(reach_sq);
+  return reach < reach_m ? std::pair{mid, reach} : std::pair{cell.center_W, reach_m};
+}
+
+// Moments about o moved to the point o + shift: ∫(q − o − s) = ∫(q − o) − s m, and the polar
+// moment ∫|q − o − s|² = ∫|q − o|² − 2 s·∫(q − o) + |s|² m.
+void move_origin(const Vec2& shift, CellMoments& m) {
+  m.second += -2.0 * shift.dot(m.first) + shift.squaredNorm() * m.mass;
+  m.first -= shift * m.mass;
+  m.origin_W += shift;
 }
 
 }  // namespace
@@ -146,34 +210,32 @@ Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
 TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const Density& density, bool with_polar) {
   moments_.origin_W = area_.origin_W = cell.center_W;
   if (density.gaussians.empty() || cell.empty()) return;
-  // The polar bound needs the area before the degree is chosen; otherwise M_00 gives it after.
-  if (with_polar) {
-    area_ = uniform_moments(cell);
-    area_known_ = true;
-  }
-  const double polar_factor = with_polar ? std::max(1.0, 2.0 * std::numbers::pi * reach_m * reach_m / area_.mass) : 1.0;
-  if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
+  // The bounds need the area before the degree is chosen: 2πR²/A bounds both the polar moment's
+  // lower bound and the fan's total |area| (which the rounding scales with) against A.
+  area_ = uniform_moments(cell);
+  area_known_ = true;
+  const auto [origin_W, reach_o] = expansion_origin(cell, reach_m);
+  const double fan_factor = std::max(1.0, 2.0 * std::numbers::pi * reach_o * reach_o / area_.mass);
+  if (!(fan_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
   MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, zeroed up to degree_ by expand()
-  expand(cell.center_W, reach_m, density, polar_factor, coefficients);
+  expand(origin_W, reach_o, density, with_polar ? fan_factor : 1.0, fan_factor, coefficients);
   if (degree_ < 0) return;
 
   MonomialTable M;
-  monomial_moments(cell, degree_ + (with_polar ? 2 : 1), M);
-  if (!(reach_m * reach_m <= kMaxReachSqPerArea * M[0])) {  // a sliver: M_ij lose digits, go exact
+  monomial_moments(cell, origin_W, degree_ + (with_polar ? 2 : 1), M);
+  if (!(reach_o * reach_o <= kMaxReachSqPerArea * M[0])) {  // a sliver: M_ij lose digits, go exact
     covered_ = 0;
     degree_ = -1;
     return;
   }
+  moments_.origin_W = origin_W;
   with_degree(degree_, [&](auto degree) { contract<decltype(degree)::value>(with_polar, coefficients, M, moments_); });
-  if (!area_known_) {
-    area_.mass = M[0];
-    area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
-    area_known_ = true;
-  }
+  move_origin(cell.center_W - origin_W, moments_);
+  if (!with_polar) moments_.second = 0.0;
 }
 
 void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,
-                           MonomialTable& coefficients) {
+                           double fan_factor, MonomialTable& coefficients) {
   const std::size_t count = std::min(density.gaussians.size(), kMaxExpandedComponents);
   // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
   double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
@@ -199,9 +261,16 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
       covered_ |= std::uint64_t{1} << k;
       continue;
     }
-    if (e.spread > kMaxLogSpread) continue;
     const double scale = std::exp(e.log_scale);  // not negligible, so log a_k > log_budget − 2
-    const int d = lowest_degree(e.l, e.s, scale, budget);
+    int d = e.spread <= kMaxLogSpread ? lowest_degree(e.l, e.s, scale, budget) : -1;
+    if (g.precision()(0, 1) == 0.0) {  // separable: the Hermite bound applies
+      const double log_unit = e.log_scale + 0.25 * e.centre_sq + kLogHermiteFactor;  // log w K² e^{−|u_c|²/4}
+      const double budget_ratio = std::exp(log_budget - log_unit);
+      const double magnitude_limit = budget_ratio * (kRoundingTolerance / kTaylorTolerance) /
+                                     (kRoundingUlps * std::numeric_limits<double>::epsilon() * fan_factor);
+      const int h = lowest_hermite_degree(e.rho, budget_ratio, magnitude_limit, std::exp(e.log_scale + e.spread - log_unit));
+      if (h >= 0 && (d < 0 || h < d)) d = h;
+    }
     if (d < 0) continue;
     const Vec2 b = g.precision() * (c - g.mean_W());
     if (d > degree_)  // the table holds degrees <= degree_ so far: zero the ones this one adds

@@ -3,9 +3,9 @@
 // Pure geometry, exact for every degree (no Gaussian in sight), so a cell computes them once and
 // every density component that is a polynomial near c reuses them (see taylor_moments.hpp).
 // Fan from c: a straight piece a→b adds the triangle (c, a, b), an arc the sector it subtends
-// (arcs are centred on c). With a, b relative to c and h homogeneous of degree m,
-//   ∫_triangle h = (a × b) / (m + 2) · ∫_0^1 h(a + t (b − a)) dt        (Euler: div(q h) = (m + 2) h)
-// and the t-integral of a degree-m polynomial is exact with ⌊m/2⌋ + 1 Gauss–Legendre nodes;
+// (arcs are centred on c). With a, b relative to c, the triangle's moments of degree m follow
+// from those of degree m − 1 by a three-term recurrence in barycentric coordinates (see
+// add_triangle), O(1) per moment;
 //   ∫_sector x^i y^j = r^{m+2} / (m + 2) · ∫_θ0^θ1 cos^i θ sin^j θ dθ,
 // whose angular integrals follow from the classical reduction formulas in closed form.
 #include <array>
@@ -14,7 +14,7 @@
 
 namespace voroswarm::density::internal {
 
-inline constexpr int kMaxMonomialDegree = 14;
+inline constexpr int kMaxMonomialDegree = 30;
 
 /// Index of x^(m − j) y^j in a table ordered by total degree m, then by the power j of y.
 constexpr int monomial_index(int m, int j) { return m * (m + 1) / 2 + j; }
@@ -33,5 +33,7 @@ using MonomialTable = std::array<double, monomial_count(kMaxMonomialDegree)>;
 
 /// M_ij for every i + j <= degree (<= kMaxMonomialDegree); entries above degree are left unset.
 void monomial_moments(const geometry::Cell& cell, int degree, MonomialTable& moments);
+/// The same about another point o_W, for a cell without arcs: ∫ (q − o)_x^i (q − o)_y^j dq.
+void monomial_moments(const geometry::Cell& cell, const Vec2& o_W, int degree, MonomialTable& moments);
 
 }  // namespace voroswarm::density::internal

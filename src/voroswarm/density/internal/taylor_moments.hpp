@@ -40,14 +40,15 @@ class TaylorMixture {
   const CellMoments& moments() const { return moments_; }
   /// Total degree of the expansion used, or −1 when no Gaussian is expanded.
   int degree() const { return degree_; }
-  /// uniform_moments(cell), known when the polar bound needed it (with_polar) or, to rounding, as
-  /// a by-product of the expansion (degree() >= 0; polar part only with_polar).
+  /// uniform_moments(cell), which the bounds need: known unless the cell is empty or the density
+  /// has no Gaussian.
   bool area_known() const { return area_known_; }
   const CellMoments& area_moments() const { return area_; }
 
  private:
   // Chooses each component's degree and adds its scaled Taylor polynomial to coefficients.
-  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, MonomialTable& coefficients);
+  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, double fan_factor,
+              MonomialTable& coefficients);
 
   std::uint64_t covered_ = 0;
   int degree_ = -1;

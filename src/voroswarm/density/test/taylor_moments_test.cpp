@@ -206,5 +206,45 @@ TEST(TaylorMoments, ErrorBoundHoldsAsTheCellGrows) {
   EXPECT_GT(used, 10);
 }
 
+// Cells up to about one σ in reach, from a component's mean to far in its tails (where another
+// component near the cell carries the mass, as in a coverage map), for an isotropic and an
+// axis-aligned Gaussian: the expansion (Cramér's bound on the Hermite coefficients) takes both,
+// to the exact kernel's digits.
+TEST(TaylorMoments, CellsInAComponentsTailsExpandToTheExactKernelsDigits) {
+  Eigen::Matrix2d axis_aligned;
+  axis_aligned << 1.0, 0.0, 0.0, 4.0;
+  const std::vector<Gaussian> components = {Gaussian::isotropic({0, 0}, 1.0, 3.0),
+                                            Gaussian::with_covariance({0, 0}, axis_aligned, 0.5)};
+  int compared = 0;
+  for (const Gaussian& g : components)
+    for (const double distance : {0.0, 1.5, 3.0, 5.0, 8.0, 12.0})
+      for (const double reach : {0.05, 0.3, 0.6, 0.9}) {
+        const Vec2 c = distance * Vec2(std::cos(0.7), std::sin(0.7));
+        std::vector<Vec2> team = {c};  // a hexagon of about the given reach around c, a little uneven
+        for (int j = 0; j < 6; ++j) {
+          const double a = 2 * kPi * (j + 0.1 * (j % 3)) / 6;
+          team.push_back(c + 1.9 * reach * Vec2(std::cos(a), std::sin(a)));
+        }
+        const geometry::Cell cell = cell_of(square(50.0), team, geometry::kUnlimitedRange);
+        const double r = internal::cell_reach(cell);
+        const Density d{0.0, {Gaussian::isotropic(c + Vec2(0.8, -0.3), 1.5, 1.0), g}};
+        for (const bool polar : {false, true}) {
+          const internal::TaylorMixture taylor(cell, r, d, polar);
+          ASSERT_GE(taylor.degree(), 0) << distance << " " << reach;
+          ASSERT_TRUE(taylor.covers(0) && taylor.covers(1)) << distance << " " << reach;
+          const CellMoments got = cell_moments(cell, d, polar);
+          CellMoments ref = internal::gaussian_moments(cell, r, d.gaussians[0], polar);
+          ref += internal::gaussian_moments(cell, r, g, polar);
+          EXPECT_LE(std::abs(got.mass - ref.mass), 2e-11 * ref.mass) << distance << " " << reach;
+          EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), 2e-11 * r) << distance << " " << reach;
+          if (polar) {
+            EXPECT_LE(std::abs(got.second - ref.second), 5e-11 * ref.second) << distance << " " << reach;
+          }
+          ++compared;
+        }
+      }
+  EXPECT_EQ(compared, 96);
+}
+
 }  // namespace
 }  // namespace voroswarm::density
