@@ -1,8 +1,10 @@
 #include "voroswarm/density/internal/monomial_moments.hpp"
 
-#include <algorithm>
+#include <Eigen/Core>
 #include <cassert>
+#include <cstring>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "voroswarm/density/internal/unroll.hpp"
@@ -33,45 +35,48 @@ constexpr auto kTriangleScale = [] {
   return scale;
 }();
 
-// Triangle (c, a, b), a and b relative to c, before the factor 1/((m + 1)(m + 2)): in barycentric
-// coordinates ∫ x^i y^j = (a × b) i! j! / (m + 2)! · C_ij, where C_ij, the sum over every way of
-// taking k of the i x-factors and l of the j y-factors from a and the rest from b with weight
-// binom(k + l, k) binom(m − k − l, i − k), has the generating function
-// 1 / ((1 − a_x s − a_y t)(1 − b_x s − b_y t)). With D_ij = C_ij i! j! / m! that gives
-//   D_ij = (i a_x D_{i−1,j} + j a_y D_{i,j−1}) / m + b_x^i b_y^j,   D_00 = 1,
+using Pair = Eigen::Array2d;  // two triangles at once, one per lane (one SSE2 register)
+using PairTable = std::array<Pair, monomial_count(kMaxMonomialDegree)>;
+
+// Triangles (c, a, b), a and b relative to c, two at once (one per lane), before the factor
+// 1/((m + 1)(m + 2)): in barycentric coordinates ∫ x^i y^j = (a × b) i! j! / (m + 2)! · C_ij,
+// where C_ij, the sum over every way of taking k of the i x-factors and l of the j y-factors from
+// a and the rest from b with weight binom(k + l, k) binom(m − k − l, i − k), has the generating
+// function 1 / ((1 − a_x s − a_y t)(1 − b_x s − b_y t)). With D_ij = (a × b) C_ij i! j! / m!,
+//   D_ij = (i a_x D_{i−1,j} + j a_y D_{i,j−1}) / m + (a × b) b_x^i b_y^j,   D_00 = a × b,
 // one degree from the one below, three multiply-adds an entry, no cancellation beyond the sum's.
 template <int Degree>
-void add_triangle(const Vec2& a, const Vec2& b, MonomialTable& sums) {
-  const double twice_area = cross(a, b);
-  if (twice_area == 0.0) return;
-  std::array<double, Degree + 1> bx, by;
-  bx[0] = by[0] = 1.0;
+void add_triangles(const Pair& ax, const Pair& ay, const Pair& bx, const Pair& by, PairTable& sums) {
+  std::array<Pair, Degree + 1> px, py;  // (a × b) b_x^i and b_y^j
+  px[0] = ax * by - ay * bx;
+  py[0] = Pair::Ones();
   VOROSWARM_UNROLL(16)
   for (int k = 1; k <= Degree; ++k) {
-    bx[k] = bx[k - 1] * b.x();
-    by[k] = by[k - 1] * b.y();
+    px[k] = px[k - 1] * bx;
+    py[k] = py[k - 1] * by;
   }
-  MonomialTable D;
-  D[0] = 1.0;
-  sums[0] += twice_area;
+  std::array<Pair, monomial_count(Degree)> D;
+  D[0] = px[0];
+  sums[0] += D[0];
   VOROSWARM_UNROLL(16)
   for (int m = 1; m <= Degree; ++m) {
     VOROSWARM_UNROLL(16)
     for (int j = 0; j <= m; ++j) {
       const int i = m - j, at = monomial_index(m, j);
-      double v = bx[i] * by[j];
-      if (i > 0) v += kShares.x[at] * a.x() * D[monomial_index(m - 1, j)];
-      if (j > 0) v += kShares.y[at] * a.y() * D[monomial_index(m - 1, j - 1)];
+      Pair v = px[i] * py[j];
+      if (i > 0) v += kShares.x[at] * ax * D[monomial_index(m - 1, j)];
+      if (j > 0) v += kShares.y[at] * ay * D[monomial_index(m - 1, j - 1)];
       D[at] = v;
-      sums[at] += twice_area * v;
+      sums[at] += v;
     }
   }
 }
 
 template <int... Degrees>
-void add_triangle_of_degree(int degree, const Vec2& a, const Vec2& b, MonomialTable& sums,
-                            std::integer_sequence<int, Degrees...>) {
-  ((degree == Degrees ? add_triangle<Degrees>(a, b, sums) : void()), ...);
+void add_triangles_of_degree(int degree, const Vec2& a0, const Vec2& b0, const Vec2& a1, const Vec2& b1, PairTable& sums,
+                             std::integer_sequence<int, Degrees...>) {
+  const Pair ax(a0.x(), a1.x()), ay(a0.y(), a1.y()), bx(b0.x(), b1.x()), by(b0.y(), b1.y());
+  ((degree == Degrees ? add_triangles<Degrees>(ax, ay, bx, by, sums) : void()), ...);
 }
 
 // Sector of radius r from direction (c0, s0) counter-clockwise over `sweep` to (c1, s1), times
@@ -84,7 +89,7 @@ void add_triangle_of_degree(int degree, const Vec2& a, const Vec2& b, MonomialTa
 // cannot see that the reduction formulas' indices stay >= 0 (a false -Warray-bounds).
 #define VOROSWARM_SECTOR_UNROLL _Pragma("GCC unroll 16")
 template <int Degree>
-void add_sector(double r, double c0, double s0, double c1, double s1, double sweep, MonomialTable& sums) {
+void add_sector(double r, double c0, double s0, double c1, double s1, double sweep, PairTable& sums) {
   std::array<double, Degree + 2> cp0, sp0, cp1, sp1;
   cp0[0] = sp0[0] = cp1[0] = sp1[0] = 1.0;
   VOROSWARM_SECTOR_UNROLL
@@ -113,13 +118,13 @@ void add_sector(double r, double c0, double s0, double c1, double s1, double swe
         value = (E(i - 1, j + 1) + (i - 1) * J[monomial_index(m - 2, j)]) * kReciprocal[m];
       }
       J[monomial_index(m, j)] = value;
-      sums[monomial_index(m, j)] += (m + 1) * r_power * value;
+      sums[monomial_index(m, j)](0) += (m + 1) * r_power * value;
     }
   }
 }
 
 template <int... Degrees>
-void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to, double sweep, MonomialTable& sums,
+void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to, double sweep, PairTable& sums,
                           std::integer_sequence<int, Degrees...>) {
   const double c0 = from.x() / r, s0 = from.y() / r, c1 = to.x() / r, s1 = to.y() / r;
   ((degree == Degrees ? add_sector<Degrees>(r, c0, s0, c1, s1, sweep, sums) : void()), ...);
@@ -134,19 +139,25 @@ void monomial_moments(const geometry::Cell& cell, int degree, MonomialTable& mom
 void monomial_moments(const geometry::Cell& cell, const Vec2& o_W, int degree, MonomialTable& moments) {
   assert(o_W == cell.center_W || !cell.has_arcs());  // a sector fans from its arc's centre
   const auto count = static_cast<std::size_t>(monomial_count(degree));
-  std::fill_n(moments.begin(), count, 0.0);  // every piece adds (m + 1)(m + 2) M_ij into these
+  PairTable sums;  // every piece adds (m + 1)(m + 2) M_ij into one lane; zeroed as bytes
+  std::memset(static_cast<void*>(sums.data()), 0, count * sizeof(Pair));
   constexpr auto kDegrees = std::make_integer_sequence<int, kMaxMonomialDegree + 1>();
   const double r = cell.radius_m;
-  if (cell.full_disk) add_sector_of_degree(degree, r, {r, 0.0}, {r, 0.0}, 2.0 * std::numbers::pi, moments, kDegrees);
+  if (cell.full_disk) add_sector_of_degree(degree, r, {r, 0.0}, {r, 0.0}, 2.0 * std::numbers::pi, sums, kDegrees);
+  std::optional<std::pair<Vec2, Vec2>> waiting;  // a triangle for the second lane
   for (std::size_t k = 0; !cell.empty() && k < cell.piece_count(); ++k) {
     const Vec2 a = cell.piece_start(k) - o_W, b = cell.piece_end(k) - o_W;
     if (cell.is_arc(k)) {
-      add_sector_of_degree(degree, r, a, b, geometry::arc_sweep(cell, k), moments, kDegrees);
+      add_sector_of_degree(degree, r, a, b, geometry::arc_sweep(cell, k), sums, kDegrees);
+    } else if (!waiting) {
+      waiting.emplace(a, b);
     } else {
-      add_triangle_of_degree(degree, a, b, moments, kDegrees);
+      add_triangles_of_degree(degree, waiting->first, waiting->second, a, b, sums, kDegrees);
+      waiting.reset();
     }
   }
-  for (std::size_t k = 0; k < count; ++k) moments[k] *= kTriangleScale[k];
+  if (waiting) add_triangles_of_degree(degree, waiting->first, waiting->second, Vec2::Zero(), Vec2::Zero(), sums, kDegrees);
+  for (std::size_t k = 0; k < count; ++k) moments[k] = (sums[k](0) + sums[k](1)) * kTriangleScale[k];
 }
 
 }  // namespace voroswarm::density::internal

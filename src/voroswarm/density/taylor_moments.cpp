@@ -55,7 +55,9 @@ int lowest_degree(double l, double s, double scale, double budget) {
 //   w K² e^{−|u_c|²/4} h_N,   h_N = √((N + 1)/N!) ρ^N.
 // Unlike the majorant series this does not grow with the distance to the component: a cell small
 // against σ expands every component to the same degree, however far in its tails. The ratio
-// h_{N+1}/h_N = ρ √(N + 2)/(N + 1) falls with N, so τ_d <= h_{d+1} / (1 − ratio at d + 1).
+// h_{N+1}/h_N = ρ √(N + 2)/(N + 1) falls with N, so τ_d <= h_{d+1} / (1 − ratio at d + 1). Along
+// each ray of the fan from the origin |v| grows linearly to at most ρ, so ∫|v|^N <= 2ρ^N/(N + 2)
+// times the fan's area: integrated, the tail is within 2/(d + 3) of its pointwise bound.
 // Rounding: every term is a few roundings from exact, so the error is within kRoundingUlps ulps
 // of the sum of the terms' magnitudes, which is at most the smaller of the Hermite sum
 // Σ_{N<=d} h_N and the majorant's e^{ℓ+s} (both in units of w K² e^{−|u_c|²/4}), times the fan's
@@ -80,7 +82,7 @@ int lowest_hermite_degree(double rho, double budget_ratio, double magnitude_limi
     if (std::min(magnitudes, majorant) > magnitude_limit) return -1;
     h *= rho * kHermiteRatio[d];  // h_{d+1}
     const double ratio = rho * kHermiteRatio[d + 1];
-    if (ratio < 1.0 && h <= budget_ratio * (1.0 - ratio)) return d;
+    if (ratio < 1.0 && 2.0 * kReciprocal[d + 3] * h <= budget_ratio * (1.0 - ratio)) return d;
   }
   return -1;
 }
@@ -183,18 +185,31 @@ Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
 // The expansion's origin: for a polygon the centre of its bounding box when that is nearer every
 // vertex than the cell centre is (the degree a component needs grows with the reach), else the
 // cell centre, from which the arcs' sectors fan. reach_m is the reach about the cell centre.
-std::pair<Vec2, double> expansion_origin(const geometry::Cell& cell, double reach_m) {
-  if (cell.has_arcs()) return {cell.center_W, reach_m};
-  Vec2 lo = cell.vertices_W[0], hi = lo;
-  for (const Vec2& v : cell.vertices_W) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
+struct ExpansionOrigin {
+  Vec2 o_W;
+  double reach_m;
+  double fan_area_m2;  // Σ |area| of the fan's triangles and sectors from o (A when o is inside)
+};
+
+ExpansionOrigin expansion_origin(const geometry::Cell& cell, double reach_m) {
+  ExpansionOrigin e{cell.center_W, reach_m, 0.0};
+  if (!cell.has_arcs()) {
+    Vec2 lo = cell.vertices_W[0], hi = lo;
+    for (const Vec2& v : cell.vertices_W) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    const Vec2 mid = 0.5 * (lo + hi);
+    double reach_sq = 0.0;
+    for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - mid).squaredNorm());
+    if (reach_sq < reach_m * reach_m) e = {mid, std::sqrt(reach_sq), 0.0};
   }
-  const Vec2 mid = 0.5 * (lo + hi);
-  double reach_sq = 0.0;
-  for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - mid).squaredNorm());
-  const double reach = std::sqrt(reach_sq);
-  return reach < reach_m ? std::pair{mid, reach} : std::pair{cell.center_W, reach_m};
+  const double r = cell.radius_m;
+  if (cell.full_disk) e.fan_area_m2 = std::numbers::pi * r * r;
+  for (std::size_t k = 0; !cell.full_disk && k < cell.piece_count(); ++k)
+    e.fan_area_m2 += cell.is_arc(k) ? 0.5 * r * r * geometry::arc_sweep(cell, k)
+                                    : 0.5 * std::abs(cross(cell.piece_start(k) - e.o_W, cell.piece_end(k) - e.o_W));
+  return e;
 }
 
 // Moments about o moved to the point o + shift: ∫(q − o − s) = ∫(q − o) − s m, and the polar
@@ -210,15 +225,15 @@ void move_origin(const Vec2& shift, CellMoments& m) {
 TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const Density& density, bool with_polar) {
   moments_.origin_W = area_.origin_W = cell.center_W;
   if (density.gaussians.empty() || cell.empty()) return;
-  // The bounds need the area before the degree is chosen: 2πR²/A bounds both the polar moment's
-  // lower bound and the fan's total |area| (which the rounding scales with) against A.
+  // The bounds need the area before the degree is chosen: 2πR²/A bounds the polar moment's lower
+  // bound against A, and the fan's total |area| against A scales the integrated errors.
   area_ = uniform_moments(cell);
   area_known_ = true;
-  const auto [origin_W, reach_o] = expansion_origin(cell, reach_m);
-  const double fan_factor = std::max(1.0, 2.0 * std::numbers::pi * reach_o * reach_o / area_.mass);
-  if (!(fan_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
+  const auto [origin_W, reach_o, fan_area] = expansion_origin(cell, reach_m);
+  const double polar_factor = std::max(1.0, 2.0 * std::numbers::pi * reach_o * reach_o / area_.mass);
+  if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
   MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, zeroed up to degree_ by expand()
-  expand(origin_W, reach_o, density, with_polar ? fan_factor : 1.0, fan_factor, coefficients);
+  expand(origin_W, reach_o, density, with_polar ? polar_factor : 1.0, std::max(1.0, fan_area / area_.mass), coefficients);
   if (degree_ < 0) return;
 
   MonomialTable M;
@@ -235,7 +250,7 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
 }
 
 void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,
-                           double fan_factor, MonomialTable& coefficients) {
+                           double fan_ratio, MonomialTable& coefficients) {
   const std::size_t count = std::min(density.gaussians.size(), kMaxExpandedComponents);
   // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
   double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
@@ -267,8 +282,8 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
       const double log_unit = e.log_scale + 0.25 * e.centre_sq + kLogHermiteFactor;  // log w K² e^{−|u_c|²/4}
       const double budget_ratio = std::exp(log_budget - log_unit);
       const double magnitude_limit = budget_ratio * (kRoundingTolerance / kTaylorTolerance) /
-                                     (kRoundingUlps * std::numeric_limits<double>::epsilon() * fan_factor);
-      const int h = lowest_hermite_degree(e.rho, budget_ratio, magnitude_limit, std::exp(e.log_scale + e.spread - log_unit));
+                                     (kRoundingUlps * std::numeric_limits<double>::epsilon() * fan_ratio);
+      const int h = lowest_hermite_degree(e.rho, budget_ratio / fan_ratio, magnitude_limit, std::exp(e.log_scale + e.spread - log_unit));
       if (h >= 0 && (d < 0 || h < d)) d = h;
     }
     if (d < 0) continue;
