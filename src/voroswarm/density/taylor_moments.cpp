@@ -87,13 +87,26 @@ int lowest_hermite_degree(double rho, double budget_ratio, double magnitude_limi
   return -1;
 }
 
-// Adds scale × (Taylor coefficients of exp(−bᵀδ − ½ δᵀPδ) up to total degree D) to sum. From
+// The coefficient table is laid out by rows: x^i y^j at row_start(i) + j, each row i long enough
+// for j <= kMaxTaylorDegree − i, so that adding a separable component's α_i β_j is one
+// contiguous multiply-add per row, which the compiler vectorises.
+constexpr int row_start(int i) { return i * (kMaxTaylorDegree + 1) - i * (i - 1) / 2; }
+
+// Sets the entries of total degree in (from, to] to zero.
+void zero_degrees(int from, int to, MonomialTable& rows) {
+  for (int i = 0; i <= to; ++i) {
+    const int first = std::max(0, from + 1 - i);
+    std::fill(rows.begin() + row_start(i) + first, rows.begin() + row_start(i) + (to - i) + 1, 0.0);
+  }
+}
+
+// Adds scale × (Taylor coefficients of exp(−bᵀδ − ½ δᵀPδ) up to total degree D) to the rows. From
 // ∂f = (∂Q) f:  (i + 1) t_{i+1,j} = −b_x t_ij − P_xx t_{i−1,j} − P_xy t_{i,j−1},
 //               (j + 1) t_{0,j+1} = −b_y t_0j − P_yy t_{0,j−1}.
 // With P diagonal (isotropic or axis-aligned Σ) the exponential separates, t_ij = α_i β_j, each
 // factor from the one-variable recurrence. D is a template parameter so the loops unroll.
 template <int D>
-void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, MonomialTable& sum) {
+void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, MonomialTable& rows) {
   if (P(0, 1) == 0.0) {
     std::array<double, D + 1> alpha, beta;
     alpha[0] = scale;
@@ -103,10 +116,11 @@ void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, Mo
       alpha[n + 1] = (-b.x() * alpha[n] - (n >= 1 ? P(0, 0) * alpha[n - 1] : 0.0)) * kReciprocal[n + 1];
       beta[n + 1] = (-b.y() * beta[n] - (n >= 1 ? P(1, 1) * beta[n - 1] : 0.0)) * kReciprocal[n + 1];
     }
-    VOROSWARM_UNROLL(16)
-    for (int i = 0; i <= D; ++i)
-      VOROSWARM_UNROLL(16)
-      for (int j = 0; j <= D - i; ++j) sum[monomial_index(i + j, j)] += alpha[i] * beta[j];
+    for (int i = 0; i <= D; ++i) {
+      double* row = rows.data() + row_start(i);
+      const double a = alpha[i];
+      for (int j = 0; j <= D - i; ++j) row[j] += a * beta[j];
+    }
     return;
   }
   MonomialTable t;
@@ -125,7 +139,8 @@ void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, Mo
     if (m >= 1) v -= P(1, 1) * t[monomial_index(m - 1, m - 1)];
     t[monomial_index(m + 1, m + 1)] = v * kReciprocal[m + 1];
   }
-  for (int k = 0; k < monomial_count(D); ++k) sum[k] += t[k];
+  for (int m = 0; m <= D; ++m)
+    for (int j = 0; j <= m; ++j) rows[row_start(m - j) + j] += t[monomial_index(m, j)];
 }
 
 // Calls f(std::integral_constant<int, d>{}) for the runtime degree d <= kMaxTaylorDegree, so that
@@ -140,27 +155,20 @@ void with_degree(int d, F&& f) {
   with_degree(d, f, std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
 }
 
-// ∫ p(δ), ∫ δ p(δ) and (with_polar) ∫ |δ|² p(δ) for the degree-D polynomial p with coefficients t,
-// from the monomial moments M; unrolled for each D.
+// ∫ p(δ), ∫ δ p(δ) and (with_polar) ∫ |δ|² p(δ) for the degree-D polynomial p with coefficients
+// in rows, from the monomial moments M.
 template <int D>
-void contract(bool with_polar, const MonomialTable& t, const MonomialTable& M, CellMoments& out) {
+void contract(bool with_polar, const MonomialTable& rows, const MonomialTable& M, CellMoments& out) {
   double mass = 0.0, first_x = 0.0, first_y = 0.0, second = 0.0;
-  VOROSWARM_UNROLL(16)
-  for (int m = 0; m <= D; ++m) {
-    VOROSWARM_UNROLL(16)
-    for (int j = 0; j <= m; ++j) {
-      const double c = t[monomial_index(m, j)];
-      mass += c * M[monomial_index(m, j)];
-      first_x += c * M[monomial_index(m + 1, j)];
-      first_y += c * M[monomial_index(m + 1, j + 1)];
+  for (int i = 0; i <= D; ++i) {
+    const double* row = rows.data() + row_start(i);
+    for (int j = 0; j <= D - i; ++j) {
+      const int m = i + j;
+      mass += row[j] * M[monomial_index(m, j)];
+      first_x += row[j] * M[monomial_index(m + 1, j)];
+      first_y += row[j] * M[monomial_index(m + 1, j + 1)];
+      if (with_polar) second += row[j] * (M[monomial_index(m + 2, j)] + M[monomial_index(m + 2, j + 2)]);
     }
-  }
-  if (with_polar) {
-    VOROSWARM_UNROLL(16)
-    for (int m = 0; m <= D; ++m)
-      VOROSWARM_UNROLL(16)
-      for (int j = 0; j <= m; ++j)
-        second += t[monomial_index(m, j)] * (M[monomial_index(m + 2, j)] + M[monomial_index(m + 2, j + 2)]);
   }
   out.mass = mass;
   out.first = {first_x, first_y};
@@ -289,7 +297,7 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     if (d < 0) continue;
     const Vec2 b = g.precision() * (c - g.mean_W());
     if (d > degree_)  // the table holds degrees <= degree_ so far: zero the ones this one adds
-      std::fill(coefficients.begin() + monomial_count(degree_), coefficients.begin() + monomial_count(d), 0.0);
+      zero_degrees(degree_, d, coefficients);
     with_degree(d, [&](auto degree) {
       add_exp_quadratic<decltype(degree)::value>(b, g.precision(), scale, coefficients);
     });
