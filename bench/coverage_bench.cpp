@@ -5,6 +5,8 @@
 //                     path; each cell is what the agent would compute from its neighbours), with the
 //                     workspace kept across steps (/1) or built afresh (/0)
 //   BM_TeamStepThreads  the same shared out over a pool of /threads threads (wall time)
+//   BM_TeamStepMap    BM_TeamStep/n/1 on a coverage library's default map scaled to the square:
+//                     32 Gaussians of σ uniform in [40, 50]·side/1024 (mixture_bench at 1024 m)
 //   BM_CgalDelaunay   CGAL Delaunay_triangulation_2 (Epick), range insert with spatial sort
 // n random agents in a square of side 10·√n m (one per 100 m²), r = 8 m: about 8 agents within
 // 2r, 6 Voronoi neighbours. Run: build/release/bench/coverage_bench --benchmark_filter=...
@@ -34,13 +36,22 @@ struct World {
   coverage::CoverageProblem problem() const { return {&domain, &density, kRange_m, {}}; }
 };
 
-World make_world(std::size_t n) {
+World make_world(std::size_t n, bool map = false) {
   const double side = 10.0 * std::sqrt(static_cast<double>(n));
   World w{geometry::ConvexPolygon::rectangle(0, 0, side, side), {}, {}};
   w.density.uniform_weight = 0.0;
-  const double sigma = side / 8.0;
-  for (const Vec2& mean : {Vec2(0.25, 0.25), Vec2(0.75, 0.3), Vec2(0.5, 0.75), Vec2(0.2, 0.7)})
-    w.density.gaussians.push_back(density::Gaussian::isotropic(side * mean, sigma, 1.0));
+  if (map) {
+    std::mt19937_64 map_rng(2024);
+    std::uniform_real_distribution<double> in_map(0.0, side), sigma(40.0, 50.0);
+    for (int k = 0; k < 32; ++k) {
+      const Vec2 mean(in_map(map_rng), in_map(map_rng));
+      w.density.gaussians.push_back(density::Gaussian::isotropic(mean, sigma(map_rng) * side / 1024.0, 1.0));
+    }
+  } else {
+    const double sigma = side / 8.0;
+    for (const Vec2& mean : {Vec2(0.25, 0.25), Vec2(0.75, 0.3), Vec2(0.5, 0.75), Vec2(0.2, 0.7)})
+      w.density.gaussians.push_back(density::Gaussian::isotropic(side * mean, sigma, 1.0));
+  }
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(0.0, side);
   w.positions.resize(n);
@@ -95,8 +106,8 @@ void BM_CellMoments(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_TeamStep(benchmark::State& state) {
-  const World w = make_world(static_cast<std::size_t>(state.range(0)));
+void team_step(benchmark::State& state, bool map) {
+  const World w = make_world(static_cast<std::size_t>(state.range(0)), map);
   const coverage::CoverageProblem problem = w.problem();
   std::vector<Vec2> velocity(w.positions.size());
   geometry::TeamCellsWorkspace workspace;  // kept across steps, as a control loop keeps it
@@ -111,6 +122,9 @@ void BM_TeamStep(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
+
+void BM_TeamStep(benchmark::State& state) { team_step(state, false); }
+void BM_TeamStepMap(benchmark::State& state) { team_step(state, true); }
 
 // The batch call of the Python bindings (voroswarm.cell_moments): every agent's limited cell
 // summarized (area, mass, centroid), the workspace built afresh as each Python call builds it.
@@ -162,6 +176,7 @@ double fastest(const std::vector<double>& times) { return *std::min_element(time
 // afresh every step (the one-shot call).
 BENCHMARK(BM_TeamStep)->ArgsProduct({{100, 1'000, 10'000, 100'000, 1'000'000}, {1}})->Args({1'000'000, 0})
     ->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_TeamStepMap)->ArgsProduct({{10'000, 1'000'000}, {1}})->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_SummarizeTeamCells)->Arg(100'000)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_TeamStepThreads)->ArgsProduct({{1'000'000}, {1, 2}})->ArgNames({"n", "threads"})->UseRealTime()
     ->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);

@@ -42,6 +42,13 @@ double CellMoments::polar_moment_about(const Vec2& z_W) const {
   return second - 2.0 * shift.dot(first) + shift.squaredNorm() * mass;
 }
 
+void CellMoments::move_origin(const Vec2& z_W) {
+  const Vec2 shift = z_W - origin_W;  // ∫(q − z) = ∫(q − o) − s M,  ∫|q − z|² = ∫|q − o|² − 2 s·∫(q − o) + |s|² M
+  second += -2.0 * shift.dot(first) + shift.squaredNorm() * mass;
+  first -= shift * mass;
+  origin_W = z_W;
+}
+
 CellMoments cell_moments(const geometry::Cell& cell, const Density& density, bool with_polar) {
   return density_and_area_moments(cell, density, with_polar).density;
 }

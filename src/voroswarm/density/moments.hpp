@@ -22,6 +22,8 @@ struct CellMoments {
   Vec2 centroid_W() const { return origin_W + first / mass; }
   /// J_z = ∫ ‖q − z‖² φ (eq. 2.5), by the parallel-axis shift from o to z.
   double polar_moment_about(const Vec2& z_W) const;
+  /// The same moments taken about z instead of o.
+  void move_origin(const Vec2& z_W);
 };
 
 /// Where a cell's moments are taken: its centre, or for a cell without arcs whose centre is far
@@ -35,8 +37,9 @@ CellMoments uniform_moments(const geometry::Cell& cell, double weight = 1.0);
 /// Gauss–Kronrod). Without with_polar, `second` is left 0 (the control law needs only M and C).
 CellMoments gaussian_moments(const geometry::Cell& cell, const Gaussian& gaussian, bool with_polar = true);
 /// The whole density: uniform part plus every Gaussian. Gaussians that are smooth across the cell
-/// (cells small against σ) share one Taylor expansion with a proven error bound below 1e-12
-/// relative (internal/taylor_moments.hpp); the rest take the exact kernel.
+/// (cells small against σ) share one Taylor expansion with proven bounds on its error (truncation
+/// below 1e-12, rounding below 1e-11, relative; internal/taylor_moments.hpp); the rest take the
+/// exact kernel.
 CellMoments cell_moments(const geometry::Cell& cell, const Density& density, bool with_polar = true);
 
 struct DensityAndArea {

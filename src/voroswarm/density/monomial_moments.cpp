@@ -75,8 +75,10 @@ void add_triangles(const Pair& ax, const Pair& ay, const Pair& bx, const Pair& b
 template <int... Degrees>
 void add_triangles_of_degree(int degree, const Vec2& a0, const Vec2& b0, const Vec2& a1, const Vec2& b1, PairTable& sums,
                              std::integer_sequence<int, Degrees...>) {
+  using Kernel = void (*)(const Pair&, const Pair&, const Pair&, const Pair&, PairTable&);
+  static constexpr Kernel kKernels[] = {&add_triangles<Degrees>...};  // a jump, not a chain of tests
   const Pair ax(a0.x(), a1.x()), ay(a0.y(), a1.y()), bx(b0.x(), b1.x()), by(b0.y(), b1.y());
-  ((degree == Degrees ? add_triangles<Degrees>(ax, ay, bx, by, sums) : void()), ...);
+  kKernels[degree](ax, ay, bx, by, sums);
 }
 
 // Sector of radius r from direction (c0, s0) counter-clockwise over `sweep` to (c1, s1), times
@@ -127,7 +129,9 @@ template <int... Degrees>
 void add_sector_of_degree(int degree, double r, const Vec2& from, const Vec2& to, double sweep, PairTable& sums,
                           std::integer_sequence<int, Degrees...>) {
   const double c0 = from.x() / r, s0 = from.y() / r, c1 = to.x() / r, s1 = to.y() / r;
-  ((degree == Degrees ? add_sector<Degrees>(r, c0, s0, c1, s1, sweep, sums) : void()), ...);
+  using Kernel = void (*)(double, double, double, double, double, double, PairTable&);
+  static constexpr Kernel kKernels[] = {&add_sector<Degrees>...};
+  kKernels[degree](r, c0, s0, c1, s1, sweep, sums);
 }
 
 }  // namespace

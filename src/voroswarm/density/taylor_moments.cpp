@@ -65,6 +65,7 @@ int lowest_degree(double l, double s, double scale, double budget) {
 constexpr double kLogHermiteFactor = 0.16580;  // > 2 log K
 constexpr double kRoundingUlps = 64.0;
 constexpr double kRoundingTolerance = 1e-11;
+constexpr int kMajorantIsLow = 6;  // a majorant degree the Hermite bound is not tried against
 
 const auto kHermiteRatio = [] {  // √(N + 2)/(N + 1)
   std::array<double, kMaxTaylorDegree + 2> r{};
@@ -143,18 +144,6 @@ void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, Mo
     for (int j = 0; j <= m; ++j) rows[row_start(m - j) + j] += t[monomial_index(m, j)];
 }
 
-// Calls f(std::integral_constant<int, d>{}) for the runtime degree d <= kMaxTaylorDegree, so that
-// each degree runs fully unrolled.
-template <class F, int... Ds>
-void with_degree(int d, F&& f, std::integer_sequence<int, Ds...>) {
-  ((d == Ds ? f(std::integral_constant<int, Ds>{}) : void()), ...);
-}
-
-template <class F>
-void with_degree(int d, F&& f) {
-  with_degree(d, f, std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
-}
-
 // ∫ p(δ), ∫ δ p(δ) and (with_polar) ∫ |δ|² p(δ) for the degree-D polynomial p with coefficients
 // in rows, from the monomial moments M.
 template <int D>
@@ -174,6 +163,19 @@ void contract(bool with_polar, const MonomialTable& rows, const MonomialTable& M
   out.first = {first_x, first_y};
   out.second = second;
 }
+
+// Each kernel for the runtime degree d <= kMaxTaylorDegree, fully unrolled for its degree: a jump
+// through a table rather than a chain of tests.
+template <int... Ds>
+constexpr auto add_exp_quadratic_table(std::integer_sequence<int, Ds...>) {
+  return std::array{&add_exp_quadratic<Ds>...};
+}
+template <int... Ds>
+constexpr auto contract_table(std::integer_sequence<int, Ds...>) {
+  return std::array{&contract<Ds>...};
+}
+constexpr auto kAddExpQuadratic = add_exp_quadratic_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+constexpr auto kContract = contract_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
 
 struct Expansion {
   double log_scale;  // log a_k = log w_k − |u_c|²/2
@@ -196,36 +198,33 @@ Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
 struct ExpansionOrigin {
   Vec2 o_W;
   double reach_m;
-  double fan_area_m2;  // Σ |area| of the fan's triangles and sectors from o (A when o is inside)
 };
 
 ExpansionOrigin expansion_origin(const geometry::Cell& cell, double reach_m) {
-  ExpansionOrigin e{cell.center_W, reach_m, 0.0};
-  if (!cell.has_arcs()) {
-    Vec2 lo = cell.vertices_W[0], hi = lo;
-    for (const Vec2& v : cell.vertices_W) {
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
-    }
-    const Vec2 mid = 0.5 * (lo + hi);
-    double reach_sq = 0.0;
-    for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - mid).squaredNorm());
-    if (reach_sq < reach_m * reach_m) e = {mid, std::sqrt(reach_sq), 0.0};
+  if (cell.has_arcs()) return {cell.center_W, reach_m};
+  Vec2 lo = cell.vertices_W[0], hi = lo;
+  for (const Vec2& v : cell.vertices_W) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
   }
-  const double r = cell.radius_m;
-  if (cell.full_disk) e.fan_area_m2 = std::numbers::pi * r * r;
-  for (std::size_t k = 0; !cell.full_disk && k < cell.piece_count(); ++k)
-    e.fan_area_m2 += cell.is_arc(k) ? 0.5 * r * r * geometry::arc_sweep(cell, k)
-                                    : 0.5 * std::abs(cross(cell.piece_start(k) - e.o_W, cell.piece_end(k) - e.o_W));
-  return e;
+  const Vec2 mid = 0.5 * (lo + hi);
+  double reach_sq = 0.0;
+  for (const Vec2& v : cell.vertices_W) reach_sq = std::max(reach_sq, (v - mid).squaredNorm());
+  return reach_sq < reach_m * reach_m ? ExpansionOrigin{mid, std::sqrt(reach_sq)} : ExpansionOrigin{cell.center_W, reach_m};
 }
 
-// Moments about o moved to the point o + shift: ∫(q − o − s) = ∫(q − o) − s m, and the polar
-// moment ∫|q − o − s|² = ∫|q − o|² − 2 s·∫(q − o) + |s|² m.
-void move_origin(const Vec2& shift, CellMoments& m) {
-  m.second += -2.0 * shift.dot(m.first) + shift.squaredNorm() * m.mass;
-  m.first -= shift * m.mass;
-  m.origin_W += shift;
+// The area A and the fan's total |area| from o (A when o is inside), for the bounds that need them.
+std::pair<double, double> area_and_fan_area(const geometry::Cell& cell, const Vec2& o_W) {
+  const double r = cell.radius_m;
+  if (cell.full_disk) return {std::numbers::pi * r * r, std::numbers::pi * r * r};
+  double area = 0.0, fan = 0.0;
+  for (std::size_t k = 0; k < cell.piece_count(); ++k) {
+    const double piece = cell.is_arc(k) ? 0.5 * r * r * geometry::arc_sweep(cell, k)
+                                        : 0.5 * cross(cell.piece_start(k) - o_W, cell.piece_end(k) - o_W);
+    area += piece;
+    fan += std::abs(piece);
+  }
+  return {area, fan};
 }
 
 }  // namespace
@@ -233,15 +232,26 @@ void move_origin(const Vec2& shift, CellMoments& m) {
 TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const Density& density, bool with_polar) {
   moments_.origin_W = area_.origin_W = cell.center_W;
   if (density.gaussians.empty() || cell.empty()) return;
-  // The bounds need the area before the degree is chosen: 2πR²/A bounds the polar moment's lower
-  // bound against A, and the fan's total |area| against A scales the integrated errors.
-  area_ = uniform_moments(cell);
-  area_known_ = true;
-  const auto [origin_W, reach_o, fan_area] = expansion_origin(cell, reach_m);
-  const double polar_factor = std::max(1.0, 2.0 * std::numbers::pi * reach_o * reach_o / area_.mass);
-  if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
+  // 2πR²/A bounds the polar moment's lower bound against A; the fan's total |area| against A
+  // scales the integrated errors of the Hermite bound.
+  // Both are needed only by the polar bound and by the Hermite bound (cells not tiny against σ).
+  const auto [origin_W, reach_o] = expansion_origin(cell, reach_m);
+  auto fan_ratio = [&, ratio = 0.0]() mutable {
+    if (ratio == 0.0) {
+      const auto [area, fan] = area_and_fan_area(cell, origin_W);
+      ratio = std::max(1.0, fan / area);
+    }
+    return ratio;
+  };
+  double polar_factor = 1.0;
+  if (with_polar) {  // otherwise M_00, M_10, M_01 give the area moments after
+    area_ = uniform_moments(cell);
+    area_known_ = true;
+    polar_factor = std::max(1.0, 2.0 * std::numbers::pi * reach_o * reach_o / area_.mass);
+    if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
+  }
   MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, zeroed up to degree_ by expand()
-  expand(origin_W, reach_o, density, with_polar ? polar_factor : 1.0, std::max(1.0, fan_area / area_.mass), coefficients);
+  expand(origin_W, reach_o, density, polar_factor, fan_ratio, coefficients);
   if (degree_ < 0) return;
 
   MonomialTable M;
@@ -252,13 +262,22 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
     return;
   }
   moments_.origin_W = origin_W;
-  with_degree(degree_, [&](auto degree) { contract<decltype(degree)::value>(with_polar, coefficients, M, moments_); });
-  move_origin(cell.center_W - origin_W, moments_);
+  kContract[static_cast<std::size_t>(degree_)](with_polar, coefficients, M, moments_);
+  moments_.move_origin(cell.center_W);
   if (!with_polar) moments_.second = 0.0;
+  if (!area_known_) {
+    area_.origin_W = origin_W;
+    area_.mass = M[0];
+    area_.first = {M[monomial_index(1, 0)], M[monomial_index(1, 1)]};
+    area_.move_origin(cell.center_W);
+    area_.second = 0.0;
+    area_known_ = true;
+  }
 }
 
+template <class FanRatio>
 void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,
-                           double fan_ratio, MonomialTable& coefficients) {
+                           FanRatio& fan_ratio, MonomialTable& coefficients) {
   const std::size_t count = std::min(density.gaussians.size(), kMaxExpandedComponents);
   // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
   double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
@@ -286,21 +305,19 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     }
     const double scale = std::exp(e.log_scale);  // not negligible, so log a_k > log_budget − 2
     int d = e.spread <= kMaxLogSpread ? lowest_degree(e.l, e.s, scale, budget) : -1;
-    if (g.precision()(0, 1) == 0.0) {  // separable: the Hermite bound applies
+    if ((d < 0 || d > kMajorantIsLow) && g.precision()(0, 1) == 0.0) {  // separable: the Hermite bound applies
       const double log_unit = e.log_scale + 0.25 * e.centre_sq + kLogHermiteFactor;  // log w K² e^{−|u_c|²/4}
       const double budget_ratio = std::exp(log_budget - log_unit);
       const double magnitude_limit = budget_ratio * (kRoundingTolerance / kTaylorTolerance) /
-                                     (kRoundingUlps * std::numeric_limits<double>::epsilon() * fan_ratio);
-      const int h = lowest_hermite_degree(e.rho, budget_ratio / fan_ratio, magnitude_limit, std::exp(e.log_scale + e.spread - log_unit));
+                                     (kRoundingUlps * std::numeric_limits<double>::epsilon() * fan_ratio());
+      const int h = lowest_hermite_degree(e.rho, budget_ratio / fan_ratio(), magnitude_limit, std::exp(e.log_scale + e.spread - log_unit));
       if (h >= 0 && (d < 0 || h < d)) d = h;
     }
     if (d < 0) continue;
     const Vec2 b = g.precision() * (c - g.mean_W());
     if (d > degree_)  // the table holds degrees <= degree_ so far: zero the ones this one adds
       zero_degrees(degree_, d, coefficients);
-    with_degree(d, [&](auto degree) {
-      add_exp_quadratic<decltype(degree)::value>(b, g.precision(), scale, coefficients);
-    });
+    kAddExpQuadratic[static_cast<std::size_t>(d)](b, g.precision(), scale, coefficients);
     degree_ = std::max(degree_, d);
     covered_ |= std::uint64_t{1} << k;
   }

@@ -1,6 +1,7 @@
 #pragma once
-// Mixture moments over a cell that is small against the Gaussians, by Taylor expansion about the
-// cell centre c. With u_c = L⁻¹(c − μ), b = Σ⁻¹(c − μ) and δ = q − c, each component is
+// Mixture moments over a cell that is small against the Gaussians, by Taylor expansion about an
+// origin c (the cell centre, or for a polygon the centre of its bounding box when that is nearer
+// its vertices). With u_c = L⁻¹(c − μ), b = Σ⁻¹(c − μ) and δ = q − c, each component is
 //   φ_k(c + δ) = a_k exp(Q(δ)),   a_k = w_k e^{−|u_c|²/2},   Q(δ) = −bᵀδ − ½ δᵀΣ⁻¹δ,
 // and exp(Q) is replaced by its Taylor polynomial of total degree d_k in δ. The polynomials of all
 // components add into one, whose integrals are sums of the cell's monomial moments: geometry only,
@@ -13,8 +14,11 @@
 // lowest d_k with a_k τ_{d_k} <= tol / K · e^{L*} (K components, L* = the largest log lower bound),
 // so the mass is within tol of exact relative to the whole mixture; the first moment within R·tol
 // (centroid error below tol of the cell's reach) and the polar moment, whose lower bound is
-// A²/2π for area A, within tol after the factor 2πR²/A. Components that need more than
-// kMaxTaylorDegree (cells not small against σ) are left to the exact kernel.
+// A²/2π for area A, within tol after the factor 2πR²/A. For isotropic and axis-aligned components
+// a second bound (Cramér's inequality on the Hermite coefficients, taylor_moments.cpp) does not
+// grow with |u_c|; the lower of the two degrees is taken. Rounding is bounded beside it, with its
+// own share kRoundingTolerance = 1e-11. Components that need more than kMaxTaylorDegree (cells
+// larger than about one σ in reach) are left to the exact kernel.
 #include <cstddef>
 #include <cstdint>
 
@@ -24,7 +28,7 @@
 namespace voroswarm::density::internal {
 
 inline constexpr int kMaxTaylorDegree = kMaxMonomialDegree - 2;
-inline constexpr double kTaylorTolerance = 1e-12;  ///< bound on the relative error it introduces
+inline constexpr double kTaylorTolerance = 1e-12;  ///< bound on the relative truncation error
 /// Components beyond the first 64 always take the exact kernel (one bit each in covers()).
 inline constexpr std::size_t kMaxExpandedComponents = 64;
 
@@ -40,14 +44,16 @@ class TaylorMixture {
   const CellMoments& moments() const { return moments_; }
   /// Total degree of the expansion used, or −1 when no Gaussian is expanded.
   int degree() const { return degree_; }
-  /// uniform_moments(cell), which the bounds need: known unless the cell is empty or the density
-  /// has no Gaussian.
+  /// uniform_moments(cell), known when the polar bound needed it (with_polar) or, to rounding, as
+  /// a by-product of the expansion (degree() >= 0; polar part only with_polar).
   bool area_known() const { return area_known_; }
   const CellMoments& area_moments() const { return area_; }
 
  private:
   // Chooses each component's degree and adds its scaled Taylor polynomial to coefficients.
-  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, double fan_factor,
+  // fan_ratio() gives max(1, the fan's total |area| / A), computed on first call.
+  template <class FanRatio>
+  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, FanRatio& fan_ratio,
               MonomialTable& coefficients);
 
   std::uint64_t covered_ = 0;
