@@ -113,6 +113,7 @@ DensityAndArea density_and_area_moments(const geometry::Cell& cell, const Densit
   uniform *= density.uniform_weight;
   out.density = taylor.moments();
   out.density += uniform;
+  if (taylor.covers_all(density.gaussians.size())) return out;
   const NegligibleComponents negligible(cell, reach_m, density);
   for (std::size_t k = 0; k < density.gaussians.size(); ++k)
     if (!taylor.covers(k) && !negligible.skipped(density.gaussians[k]))

@@ -40,6 +40,11 @@ class TaylorMixture {
 
   /// Gaussian k is accounted for in moments() (expanded, or negligible against the rest).
   bool covers(std::size_t k) const { return k < kMaxExpandedComponents && (covered_ >> k & 1u) != 0; }
+  /// Every one of the first `count` Gaussians is covered.
+  bool covers_all(std::size_t count) const {
+    return count <= kMaxExpandedComponents &&
+           (count == kMaxExpandedComponents ? covered_ == ~std::uint64_t{0} : covered_ == (std::uint64_t{1} << count) - 1);
+  }
   /// Moments of the covered Gaussians, about the cell centre.
   const CellMoments& moments() const { return moments_; }
   /// Total degree of the expansion used, or −1 when no Gaussian is expanded.
