@@ -50,9 +50,9 @@ void report_crew(const net::CrewStats& c, bool quiet) {
               << "(those drones held still); " << c.rejoins << " rejoins\n";
   if (quiet) return;
   std::cerr << "world: " << c.requests << " requests, " << c.missed << " unanswered; beacon latency median "
-            << shown(net::quantile(c.beacon_latency_ms, 0.5)) << " ms, 99th percentile " << shown(net::quantile(c.beacon_latency_ms, 0.99))
-            << " ms; set-point round trip median " << shown(net::quantile(c.set_point_round_trip_ms, 0.5)) << " ms, 99th percentile "
-            << shown(net::quantile(c.set_point_round_trip_ms, 0.99)) << " ms\n";
+            << shown(c.beacon_latency.quantile(0.5)) << " ms, 99th percentile " << shown(c.beacon_latency.quantile(0.99))
+            << " ms; set-point round trip median " << shown(c.set_point_round_trip.quantile(0.5)) << " ms, 99th percentile "
+            << shown(c.set_point_round_trip.quantile(0.99)) << " ms\n";
 }
 
 // The drones of the simulation, in their own processes: waits until each has shown up.

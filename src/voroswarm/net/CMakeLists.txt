@@ -26,7 +26,7 @@ target_include_directories(voroswarm_net_msgs PUBLIC ${idl_out})
 target_link_libraries(voroswarm_net_msgs PUBLIC CycloneDDS::ddsc)
 
 voroswarm_module(net
-  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp security.cpp
+  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp latency_histogram.cpp security.cpp
   DEPS voroswarm::sim voroswarm_net_msgs CycloneDDS::ddsc
   TESTS test/net_test.cpp)
 # Debian keeps the security plugins beside libddsc in a folder of their own.

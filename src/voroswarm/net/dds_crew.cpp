@@ -21,13 +21,6 @@ Clock::time_point after(double seconds) {
 
 }  // namespace
 
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(std::clamp(std::ceil(q * static_cast<double>(values.size())) - 1.0, 0.0, static_cast<double>(values.size() - 1)));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
-}
-
 struct DdsCrew::Drone {
   agent::AgentId id;
   Writer input;
@@ -135,13 +128,13 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
       const auto& b = *static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(sample);
       if (want != Want::beacon || b.step != at) return void(d.late = true);
       d.beacon_answer = from_message(b, 0.0);
-      stats_.beacon_latency_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - written_ns));
+      stats_.beacon_latency.add(1e-6 * static_cast<double>(wall_clock_ns() - written_ns));
     });
     d.set_point.take([&](const void* sample, std::int64_t) {
       const auto& sp = *static_cast<const voroswarm_msgs_msg_dds__SetPoint_*>(sample);
       if (want != Want::set_point || sp.step != at) return void(d.late = true);
       d.set_point_answer = from_message(sp);
-      stats_.set_point_round_trip_ms.push_back(1e-6 * static_cast<double>(wall_clock_ns() - d.asked_ns));
+      stats_.set_point_round_trip.add(1e-6 * static_cast<double>(wall_clock_ns() - d.asked_ns));
     });
     return want == Want::beacon ? d.beacon_answer.has_value() : d.set_point_answer.has_value();
   };

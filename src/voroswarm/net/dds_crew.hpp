@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "voroswarm/net/dds.hpp"
+#include "voroswarm/net/latency_histogram.hpp"
 #include "voroswarm/sim/remote_crew.hpp"
 
 namespace voroswarm::net {
@@ -36,11 +37,8 @@ struct CrewStats {
   std::uint64_t rejoins = 0;    ///< drones that answered again after missing
   /// Each beacon's way from its drone's writer to the world's reader, and each set-point's from
   /// the world's request to the answer read (the drone's tick included) [ms, wall].
-  std::vector<double> beacon_latency_ms, set_point_round_trip_ms;
+  LatencyHistogram beacon_latency, set_point_round_trip;
 };
-
-/// The q-quantile (0 ≤ q ≤ 1, nearest rank) of the values; 0 for none.
-double quantile(std::vector<double> values, double q);
 
 class DdsCrew final : public sim::RemoteCrew {
  public:

@@ -5,12 +5,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <random>
 #include <thread>
 
 #include "voroswarm/net/agent_node.hpp"
 #include "voroswarm/net/dds_crew.hpp"
+#include "voroswarm/net/latency_histogram.hpp"
 #include "voroswarm/net/messages.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
@@ -27,6 +30,33 @@ NetworkConfig loopback(const std::string& name) {
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Against the exact nearest-rank quantiles of the sorted values: log-normal latencies around
+// 2 ms with a long tail, and values beyond both ends of the bins.
+TEST(LatencyHistogram, QuantilesWithinHalfAPerCentOfTheSortedValues) {
+  LatencyHistogram h;
+  EXPECT_EQ(h.quantile(0.5), 0.0);
+  std::mt19937_64 rng(5);
+  std::lognormal_distribution<double> latency(std::log(2.0), 0.8);
+  std::vector<double> values;
+  for (int k = 0; k < 100'000; ++k) values.push_back(latency(rng));
+  values.push_back(1e-5);  // below the lowest bin
+  values.push_back(3e5);   // above the highest
+  for (const double v : values) h.add(v);
+  std::sort(values.begin(), values.end());
+  EXPECT_EQ(h.count(), values.size());
+  for (const double q : {0.0, 0.01, 0.5, 0.9, 0.99, 0.999, 1.0}) {
+    const auto rank = static_cast<std::size_t>(std::max(1.0, std::ceil(q * static_cast<double>(values.size()))));
+    const double exact = values[rank - 1];
+    EXPECT_NEAR(h.quantile(q), exact, 0.005 * exact) << q;
+  }
+  EXPECT_EQ(h.min_ms(), 1e-5);
+  EXPECT_EQ(h.max_ms(), 3e5);
+  LatencyHistogram one;
+  one.add(7.25);
+  EXPECT_EQ(one.quantile(0.5), 7.25);
+  EXPECT_EQ(one.mean_ms(), 7.25);
+}
 
 TEST(Messages, CarryEveryValueBitForBit) {
   agent::Beacon b;
