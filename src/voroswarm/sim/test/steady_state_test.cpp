@@ -81,9 +81,13 @@ TEST(SteadyState, ThePoolsPathAllocatesNothing) {
   coverage::CoverageObserver observer(square, density, 12.0);
   geometry::TeamCellsWorkspace workspace;
   std::vector<geometry::Cell> cells;
-  for (int k = 0; k < 30; ++k) {
+  // Which worker takes which chunk is left to chance, and each worker's scratch grows to the
+  // largest cell it has met: warm up until ten rounds in a row allocate nothing.
+  for (int k = 0, quiet = 0; k < 1000 && quiet < 10; ++k) {
+    before = voroswarm::testing::g_allocations.load();
     observer.evaluate(team, &pool);
     geometry::build_team_cells(square, team, 12.0, workspace, cells, &pool);
+    quiet = voroswarm::testing::g_allocations.load() == before ? quiet + 1 : 0;
   }
   before = voroswarm::testing::g_allocations.load();
   for (int k = 0; k < 20; ++k) {
