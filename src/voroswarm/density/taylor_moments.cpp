@@ -235,8 +235,10 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
   // 2πR²/A bounds the polar moment's lower bound against A; the fan's total |area| against A
   // scales the integrated errors of the Hermite bound.
   // Both are needed only by the polar bound and by the Hermite bound (cells not tiny against σ).
-  const auto [origin_W, reach_o] = expansion_origin(cell, reach_m);
-  auto fan_ratio = [&, ratio = 0.0]() mutable {
+  const ExpansionOrigin origin = expansion_origin(cell, reach_m);
+  const Vec2 origin_W = origin.o_W;
+  const double reach_o = origin.reach_m;
+  auto fan_ratio = [&cell, origin_W, ratio = 0.0]() mutable {
     if (ratio == 0.0) {
       const auto [area, fan] = area_and_fan_area(cell, origin_W);
       ratio = std::max(1.0, fan / area);
