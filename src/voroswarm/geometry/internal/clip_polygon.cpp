@@ -65,6 +65,21 @@ void ClipPolygon::reset(const ConvexPolygon& domain, const Vec2& centre_W, doubl
   measure_farthest();
 }
 
+void ClipPolygon::reset_square(double half_width, double length_tolerance) {
+  reserve(6);
+  centre_W_ = Vec2::Zero();
+  tolerance_m_ = length_tolerance;
+  const double h = half_width;
+  vertices_[0] = {-h, -h};
+  vertices_[1] = {h, -h};
+  vertices_[2] = {h, h};
+  vertices_[3] = {-h, h};
+  vertices_[4] = vertices_[0];
+  std::fill_n(labels_.begin(), 4, kDomainEdge);
+  size_ = 4;
+  measure_farthest();
+}
+
 namespace {
 
 // A pseudo-random direction that depends only on the id (splitmix64 of it).

@@ -7,6 +7,7 @@
 // that edge loops need no wrap-around.
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "voroswarm/geometry/cell.hpp"
@@ -18,6 +19,9 @@ class ClipPolygon {
  public:
   /// Starts from Q for an agent at centre_W (distances below are measured from it).
   void reset(const ConvexPolygon& domain, const Vec2& centre_W, double length_tolerance_m);
+
+  /// Starts from the square [−h, h]² about the origin (pieces labelled kDomainEdge).
+  void reset_square(double half_width, double length_tolerance);
 
   /// Starts from the polygon of a cell built with an unlimited range (its vertices and labels).
   void load(const Cell& unlimited, double length_tolerance_m);
@@ -43,6 +47,8 @@ class ClipPolygon {
   void write_cell(const Vec2& c, double r, Cell& cell) const;
 
   bool empty() const { return size_ < 3; }
+  /// The polygon's vertices, counter-clockwise.
+  std::span<const Vec2> vertices() const { return {vertices_.data(), size_}; }
 
  private:
   // Every buffer holds at least `capacity` entries afterwards.

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <utility>
 
+#include "voroswarm/geometry/internal/clip_polygon.hpp"
+
 namespace voroswarm::geometry::sphere {
 namespace {
 
@@ -51,6 +53,9 @@ struct CubeGrid {
         }
   }
 };
+
+constexpr double kPlaneTolerance = 1e-14;  // as clip()'s on the sphere, in the tangent plane's units
+constexpr double kMaxTangentReachSq = 1.0;  // r² of a vertex 45° from the site
 
 // Largest chord from the site to a point of its cell. With every vertex within 90° of the site,
 // p · x is a positive, hence concave, piece of a cosine along each edge, so the farthest point is a
@@ -114,6 +119,37 @@ bool clip_nearest_first(std::span<const Vec3> sites, std::size_t i, const std::v
   return cell.polygon.empty() || twice_reach <= radius;
 }
 
+// The cell of sites[i] in the gnomonic projection about it, the usual case: x = (p + u e1 + v e2)
+// / ‖·‖ maps great circles to straight lines, so each bisector {x : (p − q) · x >= 0} becomes the
+// half-plane (p − q)·p + u (p − q)·e1 + v (p − q)·e2 >= 0 and the cell is the planar cell's image,
+// clipped by the planar kernel (no normalisation per vertex, no trigonometry). The chord from p to
+// the point at (u, v) grows with r² = u² + v²: √(2 − 2/√(1 + r²)). Returns false when the cell
+// reaches 45° from its site, where the projection stretches: the caller clips on the sphere then.
+bool clip_in_tangent_plane(std::span<const Vec3> sites, std::size_t i, const std::vector<std::pair<double, std::uint32_t>>& near,
+                           double radius, internal::ClipPolygon& plane, SphericalCell& cell, bool& final) {
+  const Vec3& p = sites[i];
+  const Vec3 e1 = p.cross(std::abs(p.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).normalized(), e2 = p.cross(e1);
+  auto chord_of = [](double r_sq) {  // 2 − 2/√(1 + r²) without cancelling for small r
+    const double s = std::sqrt(1.0 + r_sq);
+    return std::sqrt(2.0 * r_sq / (s * (1.0 + s)));
+  };
+  // The start: the square whose sides pass 0.55 radius (chord) from p, as on the sphere.
+  plane.reset_square(std::tan(2.0 * std::asin(0.275 * radius)), kPlaneTolerance);
+  for (const auto& [chord, s] : near) {
+    if (chord < kCoincidentChord) continue;  // at the site: no bisector
+    if (chord > 2.0 * chord_of(plane.max_distance_sq())) break;
+    const Vec3 n = p - sites[s];
+    plane.clip_half_plane({-n.dot(e1), -n.dot(e2)}, n.dot(p), geometry::kDomainEdge);
+  }
+  if (plane.max_distance_sq() > kMaxTangentReachSq) return false;
+  final = 2.0 * chord_of(plane.max_distance_sq()) <= radius;
+  cell.site = p;
+  cell.whole_sphere = false;
+  cell.polygon.vertices.clear();
+  for (const Vec2& w : plane.vertices()) cell.polygon.vertices.push_back((p + w.x() * e1 + w.y() * e2).normalized());
+  return true;
+}
+
 }  // namespace
 
 void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* domain, std::vector<SphericalCell>& cells) {
@@ -123,6 +159,7 @@ void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* dom
   grid.build(sites);
   std::vector<std::pair<double, std::uint32_t>> near;
   std::vector<Vec3> scratch;
+  internal::ClipPolygon plane;
   // About three sites' spacing to start with: the area per site is 4π / n.
   const double first_radius = std::min(2.0, 3.0 * std::sqrt(4.0 * std::numbers::pi / static_cast<double>(std::max<std::size_t>(1, n))));
   for (const std::uint32_t i : grid.order) {  // bucket by bucket: neighbours stay in cache
@@ -134,6 +171,11 @@ void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* dom
         if (s != i && d2 <= radius_sq) near.emplace_back(std::sqrt(d2), s);
       });
       std::sort(near.begin(), near.end());
+      bool final = false;
+      if (!domain && radius < 1.0 && clip_in_tangent_plane(sites, i, near, radius, plane, cells[i], final)) {
+        if (final) break;
+        continue;
+      }
       if (clip_nearest_first(sites, i, near, radius, domain, cells[i], scratch) || radius >= 2.0) break;
     }
   }

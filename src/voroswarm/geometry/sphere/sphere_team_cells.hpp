@@ -3,8 +3,10 @@
 // bucketed in a uniform grid over the cube [−1, 1]³; each cell started from a small spherical
 // square around its site and clipped by the sites within a chord radius ρ, nearest first, ρ
 // doubling until the cell is provably final (no site farther than twice the cell's reach from
-// the site can cut it). Linear in n for spread-out sites; the same cells as voronoi_cell against
-// all the others.
+// the site can cut it). The clipping runs in the gnomonic projection about the site, where the
+// bisecting great circles are straight lines (the planar kernel), unless the cell reaches 45° from
+// its site or a domain is given. Linear in n for spread-out sites; the same cells as voronoi_cell
+// against all the others.
 #include <span>
 #include <vector>
 
