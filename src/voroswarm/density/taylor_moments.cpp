@@ -13,7 +13,7 @@ namespace voroswarm::density::internal {
 namespace {
 
 constexpr double kMaxReachSqPerArea = 1e3;  // R² / A above this: slivers lose digits in M_ij
-constexpr double kMaxLogSpread = 2.0;       // ℓ + s above this: no degree <= 8 reaches tol
+constexpr double kMaxLogSpread = 2.0;       // ℓ + s above this: the majorant's degrees run high, its terms cancel
 constexpr double kMinLogMass = -600.0;      // below: deep tails, left to the exact kernel
 
 // log(kTaylorTolerance / K), tabled for K <= kMaxExpandedComponents so that a cell evaluates no
@@ -233,8 +233,7 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
   moments_.origin_W = area_.origin_W = cell.center_W;
   if (density.gaussians.empty() || cell.empty()) return;
   // 2πR²/A bounds the polar moment's lower bound against A; the fan's total |area| against A
-  // scales the integrated errors of the Hermite bound.
-  // Both are needed only by the polar bound and by the Hermite bound (cells not tiny against σ).
+  // scales the Hermite bound's integrated errors. Each is computed only when its bound is used.
   const ExpansionOrigin origin = expansion_origin(cell, reach_m);
   const Vec2 origin_W = origin.o_W;
   const double reach_o = origin.reach_m;

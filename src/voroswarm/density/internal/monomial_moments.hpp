@@ -28,7 +28,8 @@ inline constexpr auto kReciprocal = [] {
   return r;
 }();
 
-/// Coefficients or moments of bivariate monomials up to kMaxMonomialDegree, in monomial_index order.
+/// Moments (in monomial_index order) or coefficients (the Taylor path keeps them by rows) of
+/// bivariate monomials up to kMaxMonomialDegree.
 using MonomialTable = std::array<double, monomial_count(kMaxMonomialDegree)>;
 
 /// M_ij for every i + j <= degree (<= kMaxMonomialDegree); entries above degree are left unset.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -165,7 +166,9 @@ void build_sphere_cells(std::span<const Vec3> sites, const SphericalPolygon* dom
   for (const std::uint32_t i : grid.order) {  // bucket by bucket: neighbours stay in cache
     for (double radius = first_radius;; radius = std::min(2.0, 2.0 * radius)) {
       near.clear();
-      const double radius_sq = radius * radius;  // the box's corners hold three times the ball's sites: keep the ball
+      // The box's corners hold three times the ball's sites: keep the ball, and at a chord of 2
+      // every site (an antipode may round to just beyond it).
+      const double radius_sq = radius >= 2.0 ? std::numeric_limits<double>::infinity() : radius * radius;
       grid.for_each_near(sites[i], radius, [&](std::uint32_t s, const Vec3& q) {
         const double d2 = (q - sites[i]).squaredNorm();
         if (s != i && d2 <= radius_sq) near.emplace_back(std::sqrt(d2), s);

@@ -27,6 +27,12 @@ double SphericalPolygon::area_around(const Vec3& inside) const {
   return area;
 }
 
+Vec3 SphericalPolygon::fan_centre(const Vec3& inside) const {
+  for (const Vec3& v : vertices)
+    if (v.dot(inside) < -0.5) return first_moment().normalized();
+  return inside;
+}
+
 Vec3 SphericalPolygon::first_moment() const {
   Vec3 sum = Vec3::Zero();
   for (std::size_t k = 0; k < vertices.size(); ++k) {
@@ -55,14 +61,20 @@ void clip(SphericalPolygon& polygon, const Vec3& normal, std::vector<Vec3>& scra
   // the clipping circle counter-clockwise about `unit`. Two great circles meet in antipodal
   // points, so it may span up to π: a point at its middle keeps every edge the shorter arc.
   auto bridge = [&](const Vec3& from, const Vec3& to) {
+    // A convex polygon within a hemisphere meets a great circle in at most a half circle, so the
+    // angle lies in [0, π]: a negative one is a rounding of 0 (the plane through a vertex) or of π.
     double angle = std::atan2(unit.dot(from.cross(to)), from.dot(to));
-    if (angle < 0.0) angle += 2.0 * std::numbers::pi;
+    if (angle < 0.0) angle = angle < -0.5 * std::numbers::pi ? angle + 2.0 * std::numbers::pi : 0.0;
     if (angle >= 0.5 * std::numbers::pi)
       scratch.push_back((std::cos(0.5 * angle) * from + std::sin(0.5 * angle) * unit.cross(from)).normalized());
   };
   bool left = false;  // the boundary went outside after the last point kept
+  // Points closer than 100 tolerances are one: a vertex just inside the plane and the crossing
+  // next to it, or the many roundings of one point that bisectors through it give (co-circular
+  // sites), would otherwise leave spikes of edges without a direction.
+  const double merge_sq = 1e4 * tolerance * tolerance;
   auto keep = [&](const Vec3& v) {
-    if (!scratch.empty() && (v - scratch.back()).squaredNorm() <= tolerance * tolerance) return;
+    if (!scratch.empty() && (v - scratch.back()).squaredNorm() <= merge_sq) return;
     if (left && !scratch.empty()) bridge(scratch.back(), v);
     left = false;
     scratch.push_back(v);
@@ -75,7 +87,7 @@ void clip(SphericalPolygon& polygon, const Vec3& normal, std::vector<Vec3>& scra
     if ((da > tolerance && db < -tolerance) || (da < -tolerance && db > tolerance)) keep((std::abs(da) * b + std::abs(db) * a).normalized());
     if (db < -tolerance && da >= -tolerance) left = true;
   }
-  while (scratch.size() > 1 && (scratch.front() - scratch.back()).squaredNorm() <= tolerance * tolerance) scratch.pop_back();
+  while (scratch.size() > 1 && (scratch.front() - scratch.back()).squaredNorm() <= merge_sq) scratch.pop_back();
   if (left && scratch.size() > 1) bridge(scratch.back(), scratch.front());
   in.swap(scratch);
   if (in.size() < 3) in.clear();

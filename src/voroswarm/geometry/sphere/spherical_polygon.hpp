@@ -30,8 +30,14 @@ struct SphericalPolygon {
   static SphericalPolygon hemisphere(const Vec3& pole);
 
   /// Area [sr] as the fan of triangles from a point inside (or on) the polygon: the site of a
-  /// cell is one. Exact to rounding for any size, the hemisphere included.
+  /// cell is one. Exact to rounding for any size, the hemisphere included, as long as no vertex
+  /// is nearly antipodal to that point (see fan_centre).
   double area_around(const Vec3& inside) const;
+
+  /// A point to fan the polygon from: `inside` itself unless a vertex lies more than 120° from it
+  /// (a cell reaching to its site's antipode, where the fan's triangles degenerate), else the
+  /// direction of the area centroid, which a convex polygon within a hemisphere contains.
+  Vec3 fan_centre(const Vec3& inside) const;
 
   /// ∫ x dA over the polygon: ½ Σ θ_k n̂_k over its edges, θ_k the edge's arc and n̂_k the unit
   /// normal of its great circle (the divergence theorem on the sphere). Its direction is the
@@ -43,8 +49,8 @@ struct SphericalPolygon {
 };
 
 /// Keeps the part {x : normal · x >= 0} of the polygon (Sutherland–Hodgman on great circles).
-/// Vertices within `tolerance` of the plane count as on it; consecutive vertices closer than
-/// that are merged, so co-circular sites give no slivers. `scratch` is reused between calls.
+/// Vertices within `tolerance` of the plane count as on it; consecutive vertices closer than 100
+/// times that are merged, so co-circular sites give no slivers. `scratch` is reused between calls.
 void clip(SphericalPolygon& polygon, const Vec3& normal, std::vector<Vec3>& scratch, double tolerance = 1e-14);
 
 /// Drops the vertices that lie on the great circle of their two neighbours where those are less
