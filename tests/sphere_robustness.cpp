@@ -4,7 +4,8 @@
 // 1e-12 … 1e-6 apart, tight clusters, and one to four sites; each set turned by a random rotation.
 // Every set is checked against facts the construction does not use: the cells tile the sphere
 // (areas sum to 4π), every vertex is a unit vector no nearer another site than its own and on the
-// boundary with at least one other, and random points lie in the cell of their nearest site.
+// boundary with at least one other, and random points lie in the cell of their nearest site; each
+// to within what the rounding of a bisector allows (64 ε over the distance of its two sites).
 //   build/release/tests/sphere_robustness [--inputs N] [--seed S] [--max-sites M]
 // prints a line per kind and exits 1 on any failure (naming the seed and the input).
 #include <algorithm>
@@ -144,16 +145,26 @@ std::string check(const std::vector<Vec3>& sites, std::mt19937_64& rng) {
     }
   }
   if (std::abs(area - 4.0 * std::numbers::pi) > 1e-9 * (1.0 + static_cast<double>(sites.size()))) return "areas sum to " + std::to_string(area);
-  for (int k = 0; k < 20; ++k) {  // a random point is in its nearest site's cell
+  auto in_cell = [&](const Vec3& q, std::size_t i) {
+    const SphericalCell& c = cells[i];
+    const std::vector<Vec3>& v = c.polygon.vertices;
+    for (std::size_t e = 0; e < v.size(); ++e)
+      if (q.dot(v[e].cross(v[e + 1 == v.size() ? 0 : e + 1])) < -1e-9) return false;
+    return c.whole_sphere || !v.empty();
+  };
+  for (int k = 0; k < 20; ++k) {  // a random point is in its nearest site's cell, or one as near within the rounding
     const Vec3 q = random_direction(rng);
     std::size_t best = 0;
     for (std::size_t j = 1; j < sites.size(); ++j)
-      if ((q - sites[j]).squaredNorm() < (q - sites[best]).squaredNorm()) best = j;
-    const SphericalCell& c = cells[best];
-    if (c.whole_sphere) continue;
-    const std::vector<Vec3>& v = c.polygon.vertices;
-    for (std::size_t e = 0; e < v.size(); ++e)
-      if (q.dot(v[e].cross(v[e + 1 == v.size() ? 0 : e + 1])) < -1e-9) return "a point outside its nearest site's cell";
+      if ((q - sites[j]).norm() < (q - sites[best]).norm()) best = j;
+    if (in_cell(q, best)) continue;
+    bool found = false;
+    for (std::size_t j = 0; j < sites.size() && !found; ++j) {
+      const double apart = (sites[j] - sites[best]).norm();
+      const double slack = 1e-9 + 64.0 * std::numeric_limits<double>::epsilon() / std::max(apart, kCoincidentChord);
+      found = j != best && (q - sites[j]).norm() <= (q - sites[best]).norm() + slack && in_cell(q, j);
+    }
+    if (!found) return "a point outside its nearest site's cell";
   }
   return {};
 }

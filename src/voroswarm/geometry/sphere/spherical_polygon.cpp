@@ -62,9 +62,10 @@ void clip(SphericalPolygon& polygon, const Vec3& normal, std::vector<Vec3>& scra
   // points, so it may span up to π: a point at its middle keeps every edge the shorter arc.
   auto bridge = [&](const Vec3& from, const Vec3& to) {
     // A convex polygon within a hemisphere meets a great circle in at most a half circle, so the
-    // angle lies in [0, π]: a negative one is a rounding of 0 (the plane through a vertex) or of π.
+    // angle lies in [0, π]: a negative one is a rounding of π or else, with `from` and `to` a
+    // rounding out of order (many planes through one point), of 0.
     double angle = std::atan2(unit.dot(from.cross(to)), from.dot(to));
-    if (angle < 0.0) angle = angle < -0.5 * std::numbers::pi ? angle + 2.0 * std::numbers::pi : 0.0;
+    if (angle < 0.0) angle = angle < 1e-6 - std::numbers::pi ? angle + 2.0 * std::numbers::pi : 0.0;
     if (angle >= 0.5 * std::numbers::pi)
       scratch.push_back((std::cos(0.5 * angle) * from + std::sin(0.5 * angle) * unit.cross(from)).normalized());
   };
