@@ -24,14 +24,14 @@ left_over() {
 # 1. The same answer as the simulator.
 set12=(--set team.count=12 --set duration=20 --set radio.loss=0.3)
 "$bin" run --out "$tmp/inside" "${set12[@]}" -q
-"$bin" launch --out "$tmp/outside" "${set12[@]}" --tag "$tag-a" --reply-timeout 60 -q  # equal while every drone answers
+"$bin" launch --out "$tmp/outside" "${set12[@]}" --domain 2 --tag "$tag-a" --reply-timeout 60 -q  # equal while every drone answers
 for f in metrics.csv trajectories.csv final_positions.csv; do
   cmp -s "$tmp/inside/$f" "$tmp/outside/$f" || fail "$f of 12 agent processes differs from the simulator's"
 done
 left_over "$tag-a" && fail "launch left processes behind"
 
 # 2. An agent killed and restarted.
-net=(--loopback --tag "$tag" --max-participants 20)
+net=(--loopback --domain 2 --tag "$tag" --max-participants 20)  # a domain of its own: ports apart from the other DDS tests
 for id in $(seq 0 11); do "$bin" agent --id "$id" "${set12[@]}" "${net[@]}" -q & done
 "$bin" world --out "$tmp/fault" "${set12[@]}" "${net[@]}" --pace 5 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
 world=$!
@@ -62,7 +62,7 @@ left_over "$tag " && fail "agents outlived their world"
 
 # 3. The world restarting: the agents wait for it, and serve the new world afresh (its run starts
 #    over, as the simulated world keeps no checkpoint), which then equals the simulator's.
-net4=(--loopback --tag "$tag-r" --max-participants 12)
+net4=(--loopback --domain 2 --tag "$tag-r" --max-participants 12)
 set4=(--set team.count=4 --set duration=12)
 "$bin" run --out "$tmp/inside4" "${set4[@]}" -q
 for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net4[@]}" -q & done
@@ -83,7 +83,7 @@ done
 left_over "$tag-r" && fail "agents outlived the restarted world"
 
 # 4. SIGINT to launch.
-"$bin" launch --out "$tmp/stopped" --set duration=600 --pace 1 --tag "$tag-c" -q &
+"$bin" launch --out "$tmp/stopped" --set duration=600 --pace 1 --domain 2 --tag "$tag-c" -q &
 launch=$!
 sleep 3
 kill -INT $launch

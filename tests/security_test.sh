@@ -32,7 +32,7 @@ grep -q "rt/uav0/" "$keys/enclaves/voroswarm/uav3/permissions.xml" && fail "uav3
 
 # A secure run, with the two intruders running beside it.
 set4=(--set team.count=4 --set duration=8)
-net=(--loopback --tag "$tag" --max-participants 12)
+net=(--loopback --domain 1 --tag "$tag" --max-participants 12)  # a domain of its own: ports apart from the other DDS tests
 "$bin" run --out "$tmp/inside" "${set4[@]}" -q
 "$bin" agent --id 0 "${set4[@]}" --set controller.gain=3 "${net[@]}" -q --idle-timeout 5 > /dev/null 2>&1 &
 "$bin" agent --id 0 "${set4[@]}" --set controller.gain=3 "${net[@]}" --keystore "$keys" --enclave uav1 -q --idle-timeout 5 \
