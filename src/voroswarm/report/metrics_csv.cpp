@@ -1,11 +1,12 @@
 #include "voroswarm/report/metrics_csv.hpp"
 
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/report/internal/csv_fields.hpp"
 #include "voroswarm/scenario/scenario.hpp"
 
 namespace voroswarm::report {
@@ -29,11 +30,9 @@ std::vector<sim::MetricsSample> read_metrics_csv(const std::filesystem::path& pa
     throw scenario::ScenarioError(path.string() + ":1: expected the header t,H,A,E,cvt_error,alive,lag");
   const std::size_t fields = with_lag ? 7 : 6;
   std::vector<sim::MetricsSample> out;
+  std::vector<std::string> f;
   for (std::size_t number = 2; std::getline(in, line); ++number) {
-    std::vector<std::string> f;
-    std::istringstream cells(line);
-    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
-    if (with_lag && f.size() == 6 && !line.empty() && line.back() == ',') f.emplace_back();  // an empty lag
+    internal::split_csv_line(line, f);
     try {
       if (f.size() != fields) throw std::invalid_argument("fields");
       sim::MetricsSample m;

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "voroswarm/geometry/team_cells.hpp"
+#include "voroswarm/report/internal/csv_fields.hpp"
 #include "voroswarm/report/metrics_csv.hpp"
 #include "voroswarm/report/run_output.hpp"
 #include "voroswarm/scenario/scenario.hpp"
@@ -80,10 +81,7 @@ PerceptionRows read_perception(const fs::path& path) {
     throw scenario::ScenarioError(path.string() + ":1: expected the header t,id,status,views,inliers,x,y,z,spread,residual,target_x,target_y,error");
   std::vector<std::string> f;
   for (std::size_t number = 2; std::getline(in, line); ++number) {
-    f.clear();
-    std::size_t from = 0;
-    for (std::size_t at; (at = line.find(',', from)) != std::string::npos; from = at + 1) f.push_back(line.substr(from, at - from));
-    f.push_back(line.substr(from));
+    internal::split_csv_line(line, f);
     auto number_at = [&](std::size_t k) { return f[k].empty() ? kNaN : std::stod(f[k]); };
     try {
       if (f.size() != 13) throw std::invalid_argument("fields");

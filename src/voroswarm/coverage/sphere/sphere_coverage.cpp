@@ -29,10 +29,8 @@ void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem,
   geometry::sphere::build_sphere_cells(sites, problem.domain, out.cells);
   for (std::size_t i = 0; i < n; ++i) {
     const geometry::sphere::SphericalCell& cell = out.cells[i];
-    const Vec3 fan_from = cell.polygon.fan_centre(sites[i]);
-    const density::sphere::SphericalMoments m =
-        cell.whole_sphere ? whole_sphere_moments(sites[i], problem)
-                          : density::sphere::cell_moments(cell.polygon, fan_from, *problem.density, problem.subdivisions);
+    const density::sphere::SphericalMoments m = cell.whole_sphere ? whole_sphere_moments(sites[i], problem)
+                                                                  : density::sphere::cell_moments(cell.polygon, sites[i], *problem.density, problem.subdivisions);
     out.moments[i] = m;
     Vec3 c = sites[i];
     if (problem.method == CentroidMethod::vertex_mean && !cell.polygon.empty()) c = cell.polygon.vertex_mean();

@@ -42,13 +42,14 @@ SphericalMoments cell_moments(const geometry::sphere::SphericalPolygon& cell, co
                               int subdivisions) {
   SphericalMoments out;
   if (cell.empty()) return out;
+  const Vec3 centre = cell.fan_centre(inside);  // the fan's apex: `inside`, unless a vertex is near its antipode
   if (phi.uniform_weight != 0.0) {
-    out.mass = phi.uniform_weight * cell.area_around(inside);
+    out.mass = phi.uniform_weight * cell.area_around(centre);
     out.first = phi.uniform_weight * cell.first_moment();
   }
   if (phi.gaussians.empty()) return out;
   const std::vector<Vec3>& v = cell.vertices;
-  for (std::size_t k = 0; k < v.size(); ++k) add_gaussians(phi, inside, v[k], v[k + 1 == v.size() ? 0 : k + 1], subdivisions, out);
+  for (std::size_t k = 0; k < v.size(); ++k) add_gaussians(phi, centre, v[k], v[k + 1 == v.size() ? 0 : k + 1], subdivisions, out);
   return out;
 }
 

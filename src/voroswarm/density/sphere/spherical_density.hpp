@@ -33,7 +33,7 @@ struct SphericalMoments {
 };
 
 /// The moments of `cell` (whose site `inside` lies in it) under φ; a Gaussian's part with
-/// 4^subdivisions small triangles per fan triangle.
+/// 4^subdivisions small triangles per triangle of the fan from cell.fan_centre(inside).
 SphericalMoments cell_moments(const geometry::sphere::SphericalPolygon& cell, const Vec3& inside, const SphericalDensity& phi,
                               int subdivisions = 4);
 

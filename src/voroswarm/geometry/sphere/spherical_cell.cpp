@@ -4,9 +4,7 @@
 
 namespace voroswarm::geometry::sphere {
 
-double SphericalCell::area() const {
-  return whole_sphere ? 4.0 * std::numbers::pi : polygon.area_around(polygon.fan_centre(site));
-}
+double SphericalCell::area() const { return whole_sphere ? 4.0 * std::numbers::pi : polygon.area_around(site); }
 
 void voronoi_cell(const Vec3& site, std::span<const Vec3> neighbours, const SphericalPolygon* domain, SphericalCell& cell,
                   std::vector<Vec3>& scratch) {

@@ -21,9 +21,10 @@ SphericalPolygon SphericalPolygon::hemisphere(const Vec3& pole) {
 }
 
 double SphericalPolygon::area_around(const Vec3& inside) const {
+  const Vec3 centre = fan_centre(inside);
   double area = 0.0;
   for (std::size_t k = 0; k < vertices.size(); ++k)
-    area += triangle_area(inside, vertices[k], vertices[k + 1 == vertices.size() ? 0 : k + 1]);
+    area += triangle_area(centre, vertices[k], vertices[k + 1 == vertices.size() ? 0 : k + 1]);
   return area;
 }
 

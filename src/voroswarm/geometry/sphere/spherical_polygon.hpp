@@ -29,9 +29,9 @@ struct SphericalPolygon {
   /// The closed hemisphere {x : x · pole >= 0}, as four points 90° apart on its rim.
   static SphericalPolygon hemisphere(const Vec3& pole);
 
-  /// Area [sr] as the fan of triangles from a point inside (or on) the polygon: the site of a
-  /// cell is one. Exact to rounding for any size, the hemisphere included, as long as no vertex
-  /// is nearly antipodal to that point (see fan_centre).
+  /// Area [sr] as the fan of triangles from a point inside (or on) the polygon, the site of a
+  /// cell for one, or from fan_centre(inside) where that point would not do. Exact to rounding
+  /// for any size, the hemisphere included.
   double area_around(const Vec3& inside) const;
 
   /// A point to fan the polygon from: `inside` itself unless a vertex lies more than 120° from it
