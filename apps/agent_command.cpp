@@ -41,7 +41,7 @@ void register_agent(CLI::App& app) {
   c->add_option("scenario", o->scenario_path, "Scenario YAML (default: the built-in thesis 3.2.2 field test)");
   c->add_option("--id", o->node.id, "The drone's id in the team")->required()->check(CLI::NonNegativeNumber);
   c->add_option("--set", o->overrides, "Override a scenario key, as for run (repeatable)");
-  c->add_option("--idle-timeout", o->node.idle_timeout_s, "Stop after this long without input [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  c->add_option("--idle-timeout", o->node.idle_timeout_s, "Stop after this long without input; longer than the world's --reply-timeout [s]")->capture_default_str()->check(CLI::PositiveNumber);
   c->add_option("--startup-timeout", o->node.startup_timeout_s, "Stop when the first input has not come after this long [s]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

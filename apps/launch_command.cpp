@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "apps/network_options.hpp"
 #include "apps/progress.hpp"
 #include "voroswarm/net/agent_node.hpp"
+#include "voroswarm/net/dds_crew.hpp"
 #include "voroswarm/net/security.hpp"
 
 namespace voroswarm::apps {
@@ -28,8 +30,15 @@ struct LaunchOptions {
   std::vector<std::string> overrides;
   NetworkOptions network;
   bool html = false, mcap = false, overwrite = false, quiet = false;
-  std::string pace, reply_timeout;
+  std::string pace, reply_timeout;  // passed on to the world as given
 };
+
+// While the world waits for one drone the others hear nothing: their idle timeout must outlast
+// the world's reply timeout, or one slow answer would end every other agent.
+double agent_idle_timeout_s(const LaunchOptions& o) {
+  const double reply_s = o.reply_timeout.empty() ? net::CrewOptions{}.reply_timeout_s : std::stod(o.reply_timeout);
+  return std::max(net::AgentNodeOptions{}.idle_timeout_s, std::ceil(reply_s) + 30.0);
+}
 
 pid_t spawn(const std::vector<std::string>& args) {
   std::vector<char*> argv;
@@ -82,7 +91,7 @@ void launch(LaunchOptions& o) {
   const InterruptGuard interrupt;
   std::vector<pid_t> agents;
   for (int id = 0; id < drones; ++id) {
-    std::vector<std::string> args = {"voroswarm", "agent", "--id", std::to_string(id), "-q"};
+    std::vector<std::string> args = {"voroswarm", "agent", "--id", std::to_string(id), "-q", "--idle-timeout", std::to_string(agent_idle_timeout_s(o))};
     args.insert(args.end(), common.begin(), common.end());
     agents.push_back(spawn(args));
   }
@@ -141,7 +150,7 @@ void register_launch(CLI::App& app) {
   c->add_flag("--overwrite", o->overwrite, "Replace an earlier run of another scenario in the output directory");
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");
   c->add_option("--pace", o->pace, "Simulated seconds per wall-clock second at most, as for world");
-  c->add_option("--reply-timeout", o->reply_timeout, "How long a drone may take to answer, as for world [s]");
+  c->add_option("--reply-timeout", o->reply_timeout, "How long a drone may take to answer, as for world [s]")->check(CLI::NonNegativeNumber);
   c->add_option("--domain", o->network.network.domain_id, "DDS domain")->capture_default_str()->check(CLI::Range(0, 230));
   c->add_option("--tag", o->network.network.tag, "Discovery tag (default: one of this launch's own)");
   c->add_option("--keystore", o->network.keystore, "DDS Security with this swarm keystore (created for the team when missing)");

@@ -17,18 +17,23 @@ dds_entity_t checked(dds_entity_t e, const std::string& what) {
   return e;
 }
 
-// rclcpp's default QoS (reliable, keep last 10, volatile) or its sensor-data profile (best
-// effort, keep last 5).
+// Reliable, keep last 10 and transient local (rclcpp's default but for the durability), or the
+// sensor-data profile (best effort, keep last 5, volatile). Transient local because discovery is
+// not symmetric: a writer may know a reader, and write, before that reader knows the writer; a
+// volatile reader then starts at the writer's next sample and the first ones (a drone's first
+// measurement and request) are lost, while a transient-local one fetches what the writer kept.
+// Volatile ROS 2 subscribers still match these writers.
 dds_qos_t* endpoint_qos(Reliability reliability) {
   dds_qos_t* qos = dds_create_qos();
   if (reliability == Reliability::reliable) {
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
+    dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
   } else {
     dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 5);
+    dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
   }
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
   return qos;
 }
 

@@ -74,8 +74,9 @@ class Participant {
 
 enum class Reliability { reliable, best_effort };
 
-/// A writer of one IDL type on one topic ("rt/uav3/beacon"): reliable, keep last 10, volatile,
-/// as rclcpp's default publisher; best effort for sensor data.
+/// A writer of one IDL type on one topic ("rt/uav3/beacon"): reliable, keep last 10, transient
+/// local (so that a reader that discovers it late still gets what it wrote); best effort and
+/// volatile for sensor data.
 class Writer {
  public:
   Writer(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& topic,
