@@ -29,6 +29,8 @@ dds_qos_t* endpoint_qos(Reliability reliability) {
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
     dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+    // How many a writer keeps for late readers (Cyclone's default: 1).
+    dds_qset_durability_service(qos, 0, DDS_HISTORY_KEEP_LAST, 10, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   } else {
     dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 5);

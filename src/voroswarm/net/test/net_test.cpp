@@ -137,6 +137,27 @@ TEST(Dds, ABeaconWrittenIsTheBeaconRead) {
   EXPECT_EQ(got[0].p_W, Vec2(4, 5));
 }
 
+// What the runtime relies on when discovery is one-sided: a reader that matches its writer only
+// after the writer wrote still gets the sample (transient local), in order.
+TEST(Dds, AReaderThatMatchesLateStillGetsWhatWasWritten) {
+  const Participant p(loopback("late"));
+  const Writer w(p, voroswarm_msgs_msg_dds__Beacon__desc, "rt/uav2/beacon");
+  voroswarm_msgs_msg_dds__Beacon_ m{};
+  for (std::uint64_t step = 1; step <= 3; ++step) {
+    agent::Beacon b;
+    b.sender_id = 2, b.p_W = Vec2(static_cast<double>(step), 0.0);
+    to_message(b, step, m);
+    w.write(&m);
+  }
+  const Reader r(p, voroswarm_msgs_msg_dds__Beacon__desc, "rt/uav2/beacon");
+  std::vector<std::uint64_t> steps;
+  for (int k = 0; k < 500 && steps.size() < 3; ++k) {
+    r.take([&](const void* s, std::int64_t) { steps.push_back(static_cast<const voroswarm_msgs_msg_dds__Beacon_*>(s)->step); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(steps, (std::vector<std::uint64_t>{1, 2, 3}));
+}
+
 constexpr const char* kTeam = R"(
 duration: 6
 domain: {square: 60}
