@@ -6,7 +6,8 @@
 // (areas sum to 4π), every vertex is a unit vector no nearer another site than its own and on the
 // boundary with at least one other, and random points lie in the cell of their nearest site; each
 // to within what the rounding of a bisector allows (64 ε over the distance of its two sites).
-//   build/release/tests/sphere_robustness [--inputs N] [--seed S] [--max-sites M]
+//   build/release/tests/sphere_robustness [--inputs N] [--seed S] [--max-sites M] [--construction sweep|clip]
+//                                         [--input K (only input K, its sites printed)]
 // prints a line per kind and exits 1 on any failure (naming the seed and the input).
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "voroswarm/geometry/sphere/sphere_sweep.hpp"
 #include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
 
 namespace voroswarm::geometry::sphere {
@@ -118,9 +120,10 @@ std::vector<Vec3> make_sites(Kind kind, std::size_t max_sites, std::mt19937_64& 
 }
 
 // Coincident sites (closer than kCoincidentChord) share a region: the check keeps the first.
-std::string check(const std::vector<Vec3>& sites, std::mt19937_64& rng) {
+std::string check(const std::vector<Vec3>& sites, bool sweep, std::mt19937_64& rng) {
   std::vector<SphericalCell> cells;
-  build_sphere_cells(sites, nullptr, cells);
+  if (sweep) sweep_sphere_cells(sites, cells);
+  else build_sphere_cells(sites, nullptr, cells);
   if (cells.size() != sites.size()) return "one cell per site";
   double area = 0.0;
   for (std::size_t i = 0; i < sites.size(); ++i) {
@@ -174,22 +177,32 @@ std::string check(const std::vector<Vec3>& sites, std::mt19937_64& rng) {
 
 int main(int argc, char** argv) {
   using namespace voroswarm::geometry::sphere;
-  long inputs = 100'000, seed = 1;
+  long inputs = 100'000, seed = 1, only = -1;
   std::size_t max_sites = 300;
+  bool sweep = false;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string_view key = argv[a];
+    if (key == "--construction") {
+      if (std::string_view(argv[a + 1]) != "sweep" && std::string_view(argv[a + 1]) != "clip")
+        return std::fprintf(stderr, "sphere_robustness: --construction: expected sweep or clip, got %s\n", argv[a + 1]), 2;
+      sweep = std::string_view(argv[a + 1]) == "sweep";
+      continue;
+    }
     const long value = std::strtol(argv[a + 1], nullptr, 10);
     if (key == "--inputs") inputs = value;
     else if (key == "--seed") seed = value;
+    else if (key == "--input") only = value;
     else if (key == "--max-sites") max_sites = static_cast<std::size_t>(std::max(4L, value));
     else return std::fprintf(stderr, "sphere_robustness: unknown option %s\n", argv[a]), 2;
   }
   long done[kKinds] = {}, failed[kKinds] = {};
-  for (long k = 0; k < inputs; ++k) {
+  for (long k = only < 0 ? 0 : only; k < (only < 0 ? inputs : only + 1); ++k) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 1'000'003u + static_cast<std::uint64_t>(k));
     const auto kind = static_cast<Kind>(k % kKinds);
     const std::vector<voroswarm::Vec3> sites = make_sites(kind, max_sites, rng);
-    const std::string problem = check(sites, rng);
+    if (only >= 0)
+      for (const voroswarm::Vec3& v : sites) std::printf("site %.17g %.17g %.17g\n", v.x(), v.y(), v.z());
+    const std::string problem = check(sites, sweep, rng);
     ++done[kind];
     if (!problem.empty()) {
       ++failed[kind];

@@ -1,0 +1,306 @@
+#include "voroswarm/geometry/sphere/sphere_sweep.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numbers>
+#include <queue>
+
+namespace voroswarm::geometry::sphere {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// An event computed a rounding before the sweep (a site on a breakpoint, co-circular sites) is
+// still taken: it is the present.
+constexpr double kEventSlack = 1e-13;
+
+double wrapped(double a) {  // to [0, 2π)
+  while (a < 0.0) a += kTwoPi;
+  while (a >= kTwoPi) a -= kTwoPi;
+  return a;
+}
+
+// A site in the sweep's frame: its polar angle from the north pole and its longitude [rad]; and
+// as given, for the circumcentres (the difference of two close sites is exact there, and turning
+// them would round it).
+struct SweepSite {
+  Vec3 p;
+  double theta, lon, cos_t, sin_t, cos_l, sin_l;
+  std::int32_t index;  // into the caller's sites
+};
+
+// A fixed rotation by generic Euler angles: symmetric inputs (a site at a pole, rings of latitude,
+// a grid of longitudes) meet neither the poles nor exact ties of latitude in the sweep's frame.
+Eigen::Matrix3d sweep_frame() {
+  return (Eigen::AngleAxisd(0.9831, Vec3::UnitZ()) * Eigen::AngleAxisd(0.6172, Vec3::UnitX()) * Eigen::AngleAxisd(2.4473, Vec3::UnitZ()))
+      .toRotationMatrix();
+}
+
+SweepSite sweep_site(const Vec3& given, const Vec3& p, std::int32_t index) {
+  SweepSite s{given, 0.0, 0.0, p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y()), 1.0, 0.0, index};
+  s.theta = std::atan2(s.sin_t, s.cos_t);
+  if (s.sin_t > 0.0) s.cos_l = p.x() / s.sin_t, s.sin_l = p.y() / s.sin_t, s.lon = wrapped(std::atan2(p.y(), p.x()));
+  return s;
+}
+
+// The longitude of the breakpoint where a's arc (to the west) meets b's (to the east) with the
+// sweep at polar angle θ_s. Along a meridian the beach point of site p lies at the polar angle θ
+// with cot θ = (sin θ_s − sin θ_p cos(λ − λ_p)) / (cos θ_p − cos θ_s), the arc in front being the
+// one farthest from the pole; equal for both sites where A cos λ + B sin λ = C, and a gives way to
+// b where that difference rises through zero: λ = atan2(B, A) − acos(C / √(A² + B²)).
+double breakpoint(const SweepSite& a, const SweepSite& b, double cos_s, double sin_s) {
+  const double da = a.cos_t - cos_s, db = b.cos_t - cos_s;
+  const double A = da * b.sin_t * b.cos_l - db * a.sin_t * a.cos_l;
+  const double B = da * b.sin_t * b.sin_l - db * a.sin_t * a.sin_l;
+  const double r = std::sqrt(A * A + B * B);
+  if (!(r > 0.0)) return a.lon;  // both on the sweep circle at once
+  return wrapped(std::atan2(B, A) - std::acos(std::clamp((da - db) * sin_s / r, -1.0, 1.0)));
+}
+
+// (b − a) × (c − a), the same for each rotation of (a, b, c), taken at the corner opposite the
+// longest side: its two differences are then the short sides, which keep their digits, where
+// two long, nearly parallel ones (a site and a close pair) would cancel.
+Vec3 circumcentre_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+  if (ab >= bc && ab >= ca) return (a - c).cross(b - c);
+  if (bc >= ca) return (b - a).cross(c - a);
+  return (c - b).cross(a - b);
+}
+
+struct Arc {
+  std::int32_t site, prev, next;
+  std::uint32_t stamp = 0;  // events of an older stamp are stale
+  bool alive = true;
+};
+
+struct Event {
+  double time;
+  std::int32_t arc;
+  std::uint32_t stamp;
+  bool operator>(const Event& o) const { return time > o.time || (time == o.time && arc > o.arc); }
+};
+
+class Sweep {
+ public:
+  Sweep(std::vector<SweepSite> sites, std::vector<std::array<std::int32_t, 3>>& triangles) : sites_(std::move(sites)), out_(triangles) {
+    arcs_.reserve(2 * sites_.size());
+  }
+
+  void run() {
+    std::size_t next_site = 0;
+    while (next_site < sites_.size() || !events_.empty()) {
+      if (next_site < sites_.size() && (events_.empty() || sites_[next_site].theta <= events_.top().time)) {
+        site_event(static_cast<std::int32_t>(next_site++));
+      } else {
+        const Event e = events_.top();
+        events_.pop();
+        if (arcs_[e.arc].alive && arcs_[e.arc].stamp == e.stamp) circle_event(e);
+      }
+    }
+  }
+
+ private:
+  std::int32_t new_arc(std::int32_t site, std::int32_t prev, std::int32_t next) {
+    arcs_.push_back(Arc{site, prev, next});
+    ++alive_;
+    return static_cast<std::int32_t>(arcs_.size() - 1);
+  }
+
+  std::size_t sector(double lon) const {
+    return std::min(hints_.size() - 1, static_cast<std::size_t>(lon * (static_cast<double>(hints_.size()) / kTwoPi)));
+  }
+
+  double left_breakpoint(std::int32_t arc) const { return breakpoint(sites_[arcs_[arcs_[arc].prev].site], sites_[arcs_[arc].site], cos_s_, sin_s_); }
+
+  // The arc in front at longitude lon: from the sector's hint (or the arc that took a dead one's
+  // place), along the beach line the shorter way.
+  std::int32_t arc_at(double lon) {
+    std::int32_t a = hints_[sector(lon)];
+    while (!arcs_[a].alive) a = arcs_[a].next;
+    if (arcs_[a].next == a) return a;
+    double west = left_breakpoint(a), east = left_breakpoint(arcs_[a].next);
+    const bool eastward = wrapped(lon - east) <= wrapped(west - lon);
+    while (wrapped(lon - west) > wrapped(east - west)) {
+      if (eastward) a = arcs_[a].next, west = east, east = left_breakpoint(arcs_[a].next);
+      else a = arcs_[a].prev, east = west, west = left_breakpoint(a);
+    }
+    return a;
+  }
+
+  // One hint per sector, the arc in front at its start; as many sectors as about twice the arcs.
+  void rehint(std::int32_t any) {
+    hints_.assign(std::max<std::size_t>(64, std::bit_ceil(2 * alive_)), any);
+    std::int32_t a = any;
+    do {
+      const double west = left_breakpoint(a), east = left_breakpoint(arcs_[a].next);
+      for (std::size_t k = sector(west), last = sector(east);; k = (k + 1) % hints_.size()) {
+        hints_[k] = a;
+        if (k == last) break;
+      }
+      a = arcs_[a].next;
+    } while (a != any);
+  }
+
+  void site_event(std::int32_t s) {
+    const SweepSite& site = sites_[s];
+    now_ = std::max(now_, site.theta), cos_s_ = site.cos_t, sin_s_ = site.sin_t;
+    if (arcs_.empty()) {
+      hints_.assign(64, new_arc(s, 0, 0));
+      return;
+    }
+    const std::int32_t h = arc_at(site.lon);
+    std::int32_t added;
+    if (arcs_[h].next == h) {  // the first arc, a closed curve: it and the new one share it
+      added = new_arc(s, h, h);
+      arcs_[h].prev = arcs_[h].next = added;
+      check(h);
+    } else {  // h split in two around the new arc
+      const std::int32_t east = arcs_[h].next;
+      added = new_arc(s, h, -1);
+      const std::int32_t rest = new_arc(arcs_[h].site, added, east);
+      arcs_[added].next = rest;
+      arcs_[h].next = added, arcs_[east].prev = rest;
+      check(h), check(rest);
+    }
+    if (alive_ > hints_.size()) rehint(added);
+    else hints_[sector(site.lon)] = added;
+  }
+
+  void circle_event(const Event& e) {
+    now_ = std::max(now_, e.time);
+    Arc& gone = arcs_[e.arc];
+    const std::int32_t west = gone.prev, east = gone.next;
+    // The beach line runs west to east, so its three sites stand clockwise around the vertex.
+    out_.push_back({sites_[arcs_[west].site].index, sites_[arcs_[east].site].index, sites_[gone.site].index});
+    gone.alive = false;  // its `next` stays: a hint to it leads on to the arc that took its place
+    --alive_;
+    arcs_[west].next = east, arcs_[east].prev = west;
+    check(west), check(east);
+  }
+
+  // The circle event of the arc b between its neighbours, if their breakpoints meet ahead of the
+  // sweep: at the circumcentre v around which the three sites stand clockwise seen from outside,
+  // when the sweep is as far past v as they are from it (θ_v + r, beyond π on the second pass).
+  void check(std::int32_t b) {
+    Arc& arc = arcs_[b];
+    ++arc.stamp;
+    const std::int32_t sa = arcs_[arc.prev].site, sb = arc.site, sc = arcs_[arc.next].site;
+    if (sa == sb || sb == sc || sa == sc) return;
+    const Vec3 &pa = sites_[sa].p, &pb = sites_[sb].p, &pc = sites_[sc].p;
+    Vec3 v = circumcentre_normal(pa, pc, pb);
+    const double norm = v.norm();
+    if (!(norm > 0.0)) return;
+    v /= norm;
+    const Vec3 turned = turn_ * v;
+    const double time = std::atan2(std::sqrt(turned.x() * turned.x() + turned.y() * turned.y()), turned.z()) + geodesic_distance(v, pb);
+    if (time < now_ - kEventSlack) return;
+    events_.push(Event{time, b, arc.stamp});
+  }
+
+  std::vector<SweepSite> sites_;
+  const Eigen::Matrix3d turn_ = sweep_frame();
+  std::vector<std::array<std::int32_t, 3>>& out_;
+  std::vector<Arc> arcs_;
+  std::vector<std::int32_t> hints_;
+  std::priority_queue<Event, std::vector<Event>, std::greater<Event>> events_;
+  std::size_t alive_ = 0;
+  double now_ = 0.0, cos_s_ = 1.0, sin_s_ = 0.0;
+};
+
+// The sites in the sweep's frame, by polar angle, without those coinciding with an earlier one.
+std::vector<SweepSite> sorted_sites(std::span<const Vec3> sites) {
+  const Eigen::Matrix3d turn = sweep_frame();
+  std::vector<SweepSite> s;
+  s.reserve(sites.size());
+  for (std::size_t i = 0; i < sites.size(); ++i) s.push_back(sweep_site(sites[i], turn * sites[i], static_cast<std::int32_t>(i)));
+  std::sort(s.begin(), s.end(), [](const SweepSite& a, const SweepSite& b) {
+    return a.theta < b.theta || (a.theta == b.theta && (a.lon < b.lon || (a.lon == b.lon && a.index < b.index)));
+  });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    bool twin = false;  // a coincident site is at most a chord away in polar angle
+    for (std::size_t j = kept; j-- > 0 && s[i].theta - s[j].theta <= 2.0 * kCoincidentChord && !twin;)
+      twin = (s[i].p - s[j].p).norm() < kCoincidentChord;
+    if (!twin) s[kept++] = s[i];
+  }
+  s.resize(kept);
+  return s;
+}
+
+// The cell of site i from its triangles' circumcentres, in order around it. Between two of them
+// the edge runs along the bisector of i and the neighbour across it, counter-clockwise about
+// n = p_i − p_k; one longer than 90° gets points along it, so that each piece is the shorter arc.
+struct Corner {
+  std::int32_t from, to;  // the triangle (i, from, to), counter-clockwise
+  Vec3 centre;
+};
+
+void cell_from_corners(const Vec3& site, std::span<const Vec3> sites, std::span<const Corner> corners, SphericalPolygon& polygon) {
+  polygon.vertices.clear();
+  const Corner* at = &corners[0];
+  for (std::size_t step = 0; step < corners.size(); ++step) {
+    const Corner* next = nullptr;
+    for (const Corner& c : corners)
+      if (c.from == at->to) next = &c;
+    if (!next) break;  // not a closed fan: left as far as it goes
+    const Vec3 &u = at->centre, &w = next->centre;
+    const Vec3 n = (site - sites[static_cast<std::size_t>(at->to)]).normalized();
+    double turn = std::atan2(n.dot(u.cross(w)), u.dot(w));
+    if (turn < 0.0) turn = turn < -0.5 ? turn + kTwoPi : 0.0;  // only a rounding of 0 goes backwards
+    if ((u - w).norm() > 1e-12 || turn > 1.0) {
+      polygon.vertices.push_back(u);
+      const int pieces = static_cast<int>(std::ceil(turn / (0.5 * std::numbers::pi)));
+      for (int k = 1; k < pieces; ++k) {
+        const double a = turn * k / pieces;
+        polygon.vertices.push_back((std::cos(a) * u + std::sin(a) * n.cross(u)).normalized());
+      }
+    }
+    at = next;
+    if (at == &corners[0]) break;
+  }
+}
+
+}  // namespace
+
+void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>& cells) {
+  cells.assign(sites.size(), SphericalCell{});
+  for (std::size_t i = 0; i < sites.size(); ++i) cells[i].site = sites[i];
+  const std::vector<SweepSite> distinct = sorted_sites(sites);
+  if (distinct.size() == 1) cells[static_cast<std::size_t>(distinct[0].index)].whole_sphere = true;
+  if (distinct.size() == 2) {
+    const auto a = static_cast<std::size_t>(distinct[0].index), b = static_cast<std::size_t>(distinct[1].index);
+    cells[a].polygon = SphericalPolygon::hemisphere(sites[a] - sites[b]);
+    cells[b].polygon = SphericalPolygon::hemisphere(sites[b] - sites[a]);
+  }
+  if (distinct.size() < 3) return;
+  std::vector<std::array<std::int32_t, 3>> triangles;
+  sweep_delaunay(sites, triangles);
+  // The corners of each site's cell, grouped by site.
+  std::vector<std::uint32_t> start(sites.size() + 1, 0);
+  for (const auto& t : triangles)
+    for (const std::int32_t v : t) ++start[static_cast<std::size_t>(v) + 1];
+  for (std::size_t i = 0; i < sites.size(); ++i) start[i + 1] += start[i];
+  std::vector<Corner> corners(start.back());
+  std::vector<std::uint32_t> filled(start.begin(), start.end() - 1);
+  for (const auto& t : triangles) {
+    const Vec3 &a = sites[static_cast<std::size_t>(t[0])], &b = sites[static_cast<std::size_t>(t[1])], &c = sites[static_cast<std::size_t>(t[2])];
+    const Vec3 centre = circumcentre_normal(a, b, c).normalized();
+    for (int k = 0; k < 3; ++k)
+      corners[filled[static_cast<std::size_t>(t[k])]++] = Corner{t[(k + 1) % 3], t[(k + 2) % 3], centre};
+  }
+  for (const SweepSite& s : distinct) {
+    const auto i = static_cast<std::size_t>(s.index);
+    const std::span<const Corner> around(corners.data() + start[i], start[i + 1] - start[i]);
+    if (!around.empty()) cell_from_corners(sites[i], sites, around, cells[i].polygon);
+  }
+}
+
+void sweep_delaunay(std::span<const Vec3> sites, std::vector<std::array<std::int32_t, 3>>& triangles) {
+  triangles.clear();
+  std::vector<SweepSite> s = sorted_sites(sites);
+  if (s.size() < 3) return;
+  triangles.reserve(2 * s.size());
+  Sweep(std::move(s), triangles).run();
+}
+
+}  // namespace voroswarm::geometry::sphere
