@@ -235,28 +235,41 @@ struct Corner {
   Vec3 centre;
 };
 
-void cell_from_corners(const Vec3& site, std::span<const Vec3> sites, std::span<const Corner> corners, SphericalPolygon& polygon) {
+// The corners in order around the site, following the triangles' shared sides; false where the
+// fan is no simple cycle (co-circular sites, a diagonal shared by four triangles of one centre).
+bool fan_order(std::span<const Corner> corners, std::vector<std::uint32_t>& order) {
+  order.clear();
+  std::uint32_t at = 0;
+  while (order.size() < corners.size()) {
+    order.push_back(at);
+    std::uint32_t next = 0, matches = 0;
+    for (std::uint32_t k = 0; k < corners.size(); ++k)
+      if (corners[k].from == corners[at].to) next = k, ++matches;
+    if (matches != 1) return false;
+    if (next == 0) return order.size() == corners.size();
+    at = next;
+  }
+  return false;
+}
+
+// The polygon through the centres in order; the side from one to the next runs counter-clockwise
+// about n = p_i − p_k (k the neighbour across it), and one longer than 90° gets points along it,
+// so that each piece is the shorter arc. Centres a rounding apart are one.
+void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<const Corner> corners, std::span<const std::uint32_t> order,
+                     std::span<const std::int32_t> across, SphericalPolygon& polygon) {
   polygon.vertices.clear();
-  const Corner* at = &corners[0];
-  for (std::size_t step = 0; step < corners.size(); ++step) {
-    const Corner* next = nullptr;
-    for (const Corner& c : corners)
-      if (c.from == at->to) next = &c;
-    if (!next) break;  // not a closed fan: left as far as it goes
-    const Vec3 &u = at->centre, &w = next->centre;
-    const Vec3 n = (site - sites[static_cast<std::size_t>(at->to)]).normalized();
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    const Vec3 &u = corners[order[j]].centre, &w = corners[order[(j + 1) % order.size()]].centre;
+    const Vec3 n = (site - sites[static_cast<std::size_t>(across[j])]).normalized();
     double turn = std::atan2(n.dot(u.cross(w)), u.dot(w));
     if (turn < 0.0) turn = turn < -0.5 ? turn + kTwoPi : 0.0;  // only a rounding of 0 goes backwards
-    if ((u - w).norm() > 1e-12 || turn > 1.0) {
-      polygon.vertices.push_back(u);
-      const int pieces = static_cast<int>(std::ceil(turn / (0.5 * std::numbers::pi)));
-      for (int k = 1; k < pieces; ++k) {
-        const double a = turn * k / pieces;
-        polygon.vertices.push_back((std::cos(a) * u + std::sin(a) * n.cross(u)).normalized());
-      }
+    if ((u - w).norm() <= 1e-12 && turn <= 1.0) continue;
+    polygon.vertices.push_back(u);
+    const int pieces = static_cast<int>(std::ceil(turn / (0.5 * std::numbers::pi)));
+    for (int k = 1; k < pieces; ++k) {
+      const double a = turn * k / pieces;
+      polygon.vertices.push_back((std::cos(a) * u + std::sin(a) * n.cross(u)).normalized());
     }
-    at = next;
-    if (at == &corners[0]) break;
   }
 }
 
@@ -288,10 +301,22 @@ void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>&
     for (int k = 0; k < 3; ++k)
       corners[filled[static_cast<std::size_t>(t[k])]++] = Corner{t[(k + 1) % 3], t[(k + 2) % 3], centre};
   }
+  std::vector<std::uint32_t> order;
+  std::vector<std::int32_t> across;
+  std::vector<Vec3> neighbours, scratch;
   for (const SweepSite& s : distinct) {
     const auto i = static_cast<std::size_t>(s.index);
     const std::span<const Corner> around(corners.data() + start[i], start[i + 1] - start[i]);
-    if (!around.empty()) cell_from_corners(sites[i], sites, around, cells[i].polygon);
+    if (around.empty()) continue;
+    if (fan_order(around, order)) {
+      across.clear();
+      for (const std::uint32_t k : order) across.push_back(around[k].to);
+      polygon_through(sites[i], sites, around, order, across, cells[i].polygon);
+    } else {  // the cell bounded by the bisectors of its Delaunay neighbours, clipped
+      neighbours.clear();
+      for (const Corner& c : around) neighbours.push_back(sites[static_cast<std::size_t>(c.from)]);
+      voronoi_cell(sites[i], neighbours, nullptr, cells[i], scratch);
+    }
   }
 }
 
