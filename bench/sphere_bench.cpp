@@ -1,4 +1,5 @@
-// Spherical Voronoi cells of n uniform random sites on the whole sphere: every site's cell by
+// Spherical Voronoi cells of n uniform random sites on the whole sphere: by the sweep (the
+// Delaunay triangles alone, with their dual vertices, and the cells); every site's cell by
 // bisector clipping, from its nearby sites (build_sphere_cells) and, for small n, against all the
 // others (O(n²)); against CGAL's Delaunay triangulation on the sphere plus one pass over its faces
 // for the dual (Voronoi) vertices. Run: taskset -c 1 build/release/bench/sphere_bench
@@ -11,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "voroswarm/geometry/sphere/sphere_sweep.hpp"
 #include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
 #include "voroswarm/geometry/sphere/spherical_cell.hpp"
 
@@ -53,6 +55,26 @@ void BM_GridCells(benchmark::State& state) {
   }
 }
 
+void BM_SweepCells(benchmark::State& state) {
+  const std::vector<Vec3> sites = random_sites(static_cast<std::size_t>(state.range(0)));
+  std::vector<geometry::sphere::SphericalCell> cells;
+  for (auto _ : state) {
+    geometry::sphere::sweep_sphere_cells(sites, cells);
+    benchmark::DoNotOptimize(cells.data());
+  }
+}
+
+void BM_SweepDelaunay(benchmark::State& state) {
+  const std::vector<Vec3> sites = random_sites(static_cast<std::size_t>(state.range(0)));
+  std::vector<std::array<std::int32_t, 3>> triangles;
+  for (auto _ : state) {
+    geometry::sphere::sweep_delaunay(sites, triangles);
+    double sum = 0.0;  // the dual vertices, as for CGAL below
+    for (const auto& t : triangles) sum += (sites[t[1]] - sites[t[0]]).cross(sites[t[2]] - sites[t[0]]).normalized().x();
+    benchmark::DoNotOptimize(sum);
+  }
+}
+
 void BM_CgalDelaunayOnSphere(benchmark::State& state) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Traits = CGAL::Delaunay_triangulation_on_sphere_traits_2<Kernel>;
@@ -69,6 +91,8 @@ void BM_CgalDelaunayOnSphere(benchmark::State& state) {
 
 BENCHMARK(BM_ClippedCells)->Arg(1000)->Arg(3000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GridCells)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepCells)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepDelaunay)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalDelaunayOnSphere)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

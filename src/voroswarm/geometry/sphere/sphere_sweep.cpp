@@ -44,17 +44,19 @@ SweepSite sweep_site(const Vec3& given, const Vec3& p, std::int32_t index) {
 }
 
 // The longitude of the breakpoint where a's arc (to the west) meets b's (to the east) with the
-// sweep at polar angle θ_s. Along a meridian the beach point of site p lies at the polar angle θ
-// with cot θ = (sin θ_s − sin θ_p cos(λ − λ_p)) / (cos θ_p − cos θ_s), the arc in front being the
-// one farthest from the pole; equal for both sites where A cos λ + B sin λ = C, and a gives way to
-// b where that difference rises through zero: λ = atan2(B, A) − acos(C / √(A² + B²)).
-double breakpoint(const SweepSite& a, const SweepSite& b, double cos_s, double sin_s) {
-  const double da = a.cos_t - cos_s, db = b.cos_t - cos_s;
-  const double A = da * b.sin_t * b.cos_l - db * a.sin_t * a.cos_l;
-  const double B = da * b.sin_t * b.sin_l - db * a.sin_t * a.sin_l;
-  const double r = std::sqrt(A * A + B * B);
-  if (!(r > 0.0)) return a.lon;  // both on the sweep circle at once
-  return wrapped(std::atan2(B, A) - std::acos(std::clamp((da - db) * sin_s / r, -1.0, 1.0)));
+// sweep at the polar angle of site s. Along a meridian the beach point of site p lies at the polar
+// angle θ with cot θ = (sin θ_s − sin θ_p cos(λ − λ_p)) / (cos θ_p − cos θ_s), the arc in front
+// being the one farthest from the pole. With d_p = cos θ_p − cos θ_s the two arcs meet where
+// A cos λ + B sin λ = C, (A, B) = d_a b_xy − d_b a_xy, C = (d_a − d_b) sin θ_s, and a gives way to
+// b where their difference rises through zero: λ = atan2(B, A) − atan2(√(A² + B² − C²), C). The
+// discriminant is d_a d_b |a − b|² exactly, and every difference is taken on the sites as given
+// (then turned), so two close sites keep their digits where acos(C / √(A² + B²)) would lose half.
+double breakpoint(const SweepSite& a, const SweepSite& b, const SweepSite& s, const Eigen::Matrix3d& turn) {
+  const Vec3 ab = b.p - a.p, ab_turned = turn * ab;
+  const double da = std::max(0.0, turn.row(2).dot(a.p - s.p)), db = std::max(0.0, da + ab_turned.z());
+  const double A = da * ab_turned.x() - ab_turned.z() * a.sin_t * a.cos_l, B = da * ab_turned.y() - ab_turned.z() * a.sin_t * a.sin_l;
+  if (A == 0.0 && B == 0.0) return a.lon;  // both on the sweep circle at once
+  return wrapped(std::atan2(B, A) - std::atan2(std::sqrt(da * db) * ab.norm(), -ab_turned.z() * s.sin_t));
 }
 
 // (b − a) × (c − a), the same for each rotation of (a, b, c), taken at the corner opposite the
@@ -110,7 +112,7 @@ class Sweep {
     return std::min(hints_.size() - 1, static_cast<std::size_t>(lon * (static_cast<double>(hints_.size()) / kTwoPi)));
   }
 
-  double left_breakpoint(std::int32_t arc) const { return breakpoint(sites_[arcs_[arcs_[arc].prev].site], sites_[arcs_[arc].site], cos_s_, sin_s_); }
+  double left_breakpoint(std::int32_t arc) const { return breakpoint(sites_[arcs_[arcs_[arc].prev].site], sites_[arcs_[arc].site], *sweep_, turn_); }
 
   // The arc in front at longitude lon: from the sector's hint (or the arc that took a dead one's
   // place), along the beach line the shorter way.
@@ -143,7 +145,7 @@ class Sweep {
 
   void site_event(std::int32_t s) {
     const SweepSite& site = sites_[s];
-    now_ = std::max(now_, site.theta), cos_s_ = site.cos_t, sin_s_ = site.sin_t;
+    now_ = std::max(now_, site.theta), sweep_ = &site;
     if (arcs_.empty()) {
       hints_.assign(64, new_arc(s, 0, 0));
       return;
@@ -204,7 +206,8 @@ class Sweep {
   std::vector<std::int32_t> hints_;
   std::priority_queue<Event, std::vector<Event>, std::greater<Event>> events_;
   std::size_t alive_ = 0;
-  double now_ = 0.0, cos_s_ = 1.0, sin_s_ = 0.0;
+  double now_ = 0.0;
+  const SweepSite* sweep_ = nullptr;  // the site the sweep stands at
 };
 
 // The sites in the sweep's frame, by polar angle, without those coinciding with an earlier one.

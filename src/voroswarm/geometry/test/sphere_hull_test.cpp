@@ -14,6 +14,7 @@
 #include <numbers>
 #include <random>
 
+#include "voroswarm/geometry/sphere/sphere_sweep.hpp"
 #include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
 #include "voroswarm/geometry/sphere/spherical_cell.hpp"
 
@@ -189,6 +190,103 @@ TEST(SphereTeamCells, TheGridsCellsAreTheBruteForcesCells) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace voroswarm::geometry::sphere
+
+namespace voroswarm::geometry::sphere {
+namespace {
+
+std::vector<Vec3> platonic_vertices(bool icosahedron) {
+  std::vector<Vec3> out;
+  const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
+  for (int a : {-1, 1})
+    for (int b : {-1, 1}) {
+      if (icosahedron) {
+        out.push_back(Vec3(0, a, b * phi).normalized());
+        out.push_back(Vec3(a, b * phi, 0).normalized());
+        out.push_back(Vec3(b * phi, 0, a).normalized());
+      } else {
+        out.push_back(Vec3(a, b, 1).normalized());
+        out.push_back(Vec3(a, b, -1).normalized());
+      }
+    }
+  return out;
+}
+
+// In general position the sweep's Delaunay triangles are the hull's facets, one for one, each
+// counter-clockwise about its circumcentre, whose circle holds no other site.
+TEST(SphereSweep, TrianglesAreTheConvexHullsFacets) {
+  for (const std::size_t n : {3u, 4u, 7u, 50u, 2000u}) {
+    const std::vector<Vec3> sites = random_sites(n, 100 + n);
+    std::vector<std::array<std::int32_t, 3>> triangles;
+    sweep_delaunay(sites, triangles);
+    ASSERT_EQ(triangles.size(), 2 * n - 4) << n;
+    std::vector<Vec3> sweep_centres, hull_centres;
+    for (const auto& t : triangles) {
+      const Vec3 &a = sites[static_cast<std::size_t>(t[0])], &b = sites[static_cast<std::size_t>(t[1])], &c = sites[static_cast<std::size_t>(t[2])];
+      const Vec3 centre = (b - a).cross(c - a).normalized();
+      for (const Vec3& q : sites) EXPECT_LE(centre.dot(q), centre.dot(a) + 1e-14) << n << ": a site inside a triangle's circle";
+      sweep_centres.push_back(centre);
+    }
+    if (n < 4) continue;  // three sites span no solid hull
+    for (const std::vector<Vec3>& around : hull_voronoi_vertices(sites)) hull_centres.insert(hull_centres.end(), around.begin(), around.end());
+    for (const Vec3& c : sweep_centres) {  // every sweep circumcentre is a hull facet's
+      double nearest = 10.0;
+      for (const Vec3& h : hull_centres) nearest = std::min(nearest, (h - c).norm());
+      EXPECT_LT(nearest, 1e-12) << n;
+    }
+  }
+}
+
+// The sweep's cells are the clipped cells: the same area, first moment and vertices, for random
+// sites, one hemisphere, the co-circular cube and icosahedron, sites on one great circle, a
+// near-duplicate pair, and one to four sites.
+TEST(SphereSweep, CellsAreTheClippedCells) {
+  std::vector<Vec3> near_pair = random_sites(40, 11);
+  near_pair.push_back((near_pair[0] + Vec3(1e-7, 0, 0)).normalized());
+  std::vector<Vec3> great_circle;
+  for (int k = 0; k < 9; ++k) great_circle.emplace_back(std::cos(0.7 * k * k), std::sin(0.7 * k * k), 0.0);
+  const std::vector<std::vector<Vec3>> cases = {random_sites(3000, 12),      random_sites(400, 13, true), platonic_vertices(false),
+                                                platonic_vertices(true),     great_circle,                near_pair,
+                                                random_sites(1, 14),         random_sites(2, 15),         random_sites(3, 16),
+                                                random_sites(4, 17)};
+  for (const std::vector<Vec3>& sites : cases) {
+    std::vector<SphericalCell> swept, clipped;
+    sweep_sphere_cells(sites, swept);
+    build_sphere_cells(sites, nullptr, clipped);
+    double area = 0.0;
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      ASSERT_EQ(swept[i].whole_sphere, clipped[i].whole_sphere) << sites.size() << " site " << i;
+      area += swept[i].area();
+      EXPECT_NEAR(swept[i].area(), clipped[i].area(), 1e-12) << sites.size() << " site " << i;
+      EXPECT_LT((swept[i].polygon.first_moment() - clipped[i].polygon.first_moment()).norm(), 1e-12) << sites.size() << " site " << i;
+      for (const Vec3& v : clipped[i].polygon.vertices) {  // a lune's edge middles excepted: they may sit elsewhere on the edge
+        const double own = (v - sites[i]).norm();
+        int equidistant = 0;
+        for (const Vec3& q : sites) equidistant += std::abs((v - q).norm() - own) < 1e-9;
+        if (equidistant < 3) continue;
+        double nearest = 10.0;
+        for (const Vec3& w : swept[i].polygon.vertices) nearest = std::min(nearest, (v - w).norm());
+        EXPECT_LT(nearest, 1e-8) << sites.size() << " site " << i;
+      }
+    }
+    EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-10) << sites.size();
+  }
+}
+
+// Exact duplicates: the later copy has no region of its own.
+TEST(SphereSweep, ADuplicateSiteGetsAnEmptyCell) {
+  std::vector<Vec3> sites = random_sites(20, 18);
+  sites.push_back(sites[5]);
+  std::vector<SphericalCell> cells;
+  sweep_sphere_cells(sites, cells);
+  EXPECT_TRUE(cells.back().polygon.empty());
+  EXPECT_FALSE(cells.back().whole_sphere);
+  double area = 0.0;
+  for (const SphericalCell& c : cells) area += c.polygon.empty() && !c.whole_sphere ? 0.0 : c.area();
+  EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-11);
 }
 
 }  // namespace
