@@ -1,4 +1,4 @@
-// A seeded robustness run of the spherical team cells (geometry::sphere::build_sphere_cells) over
+// A seeded robustness run of the spherical cells (geometry::sphere::build_sphere_cells, or the sweep) over
 // random and degenerate site sets: uniform, all in one hemisphere, the vertices of the Platonic
 // solids (co-circular), latitude rings and a great circle (many co-circular), near-duplicates
 // 1e-12 … 1e-6 apart, tight clusters, and one to four sites; each set turned by a random rotation.
