@@ -20,13 +20,12 @@ double wrapped(double a) {  // to [0, 2π)
   return a;
 }
 
-// A site in the sweep's frame: its polar angle from the north pole and its longitude [rad]; and
-// as given, for the circumcentres (the difference of two close sites is exact there, and turning
-// them would round it).
+// A site as given (the difference of two close sites is exact there, and turning them would round
+// it) and in the sweep's frame, with its polar angle from the north pole and its longitude [rad].
 struct SweepSite {
-  Vec3 p;
-  double theta, lon, cos_t, sin_t, cos_l, sin_l;
-  std::int32_t index;  // into the caller's sites
+  Vec3 p, turned;
+  double theta, lon, sin_t;  // sin_t = |turned_xy|
+  std::int32_t index;        // into the caller's sites
 };
 
 // A fixed rotation by generic Euler angles: symmetric inputs (a site at a pole, rings of latitude,
@@ -36,11 +35,10 @@ Eigen::Matrix3d sweep_frame() {
       .toRotationMatrix();
 }
 
-SweepSite sweep_site(const Vec3& given, const Vec3& p, std::int32_t index) {
-  SweepSite s{given, 0.0, 0.0, p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y()), 1.0, 0.0, index};
-  s.theta = std::atan2(s.sin_t, s.cos_t);
-  if (s.sin_t > 0.0) s.cos_l = p.x() / s.sin_t, s.sin_l = p.y() / s.sin_t, s.lon = wrapped(std::atan2(p.y(), p.x()));
-  return s;
+SweepSite sweep_site(const Vec3& given, const Eigen::Matrix3d& turn, std::int32_t index) {
+  const Vec3 p = turn * given;
+  const double sin_t = std::sqrt(p.x() * p.x() + p.y() * p.y());
+  return {given, p, std::atan2(sin_t, p.z()), sin_t > 0.0 ? wrapped(std::atan2(p.y(), p.x())) : 0.0, sin_t, index};
 }
 
 // The longitude of the breakpoint where a's arc (to the west) meets b's (to the east) with the
@@ -54,7 +52,7 @@ SweepSite sweep_site(const Vec3& given, const Vec3& p, std::int32_t index) {
 double breakpoint(const SweepSite& a, const SweepSite& b, const SweepSite& s, const Eigen::Matrix3d& turn) {
   const Vec3 ab = b.p - a.p, ab_turned = turn * ab;
   const double da = std::max(0.0, turn.row(2).dot(a.p - s.p)), db = std::max(0.0, da + ab_turned.z());
-  const double A = da * ab_turned.x() - ab_turned.z() * a.sin_t * a.cos_l, B = da * ab_turned.y() - ab_turned.z() * a.sin_t * a.sin_l;
+  const double A = da * ab_turned.x() - ab_turned.z() * a.turned.x(), B = da * ab_turned.y() - ab_turned.z() * a.turned.y();
   if (A == 0.0 && B == 0.0) return a.lon;  // both on the sweep circle at once
   return wrapped(std::atan2(B, A) - std::atan2(std::sqrt(da * db) * ab.norm(), -ab_turned.z() * s.sin_t));
 }
@@ -84,7 +82,8 @@ struct Event {
 
 class Sweep {
  public:
-  Sweep(std::vector<SweepSite> sites, std::vector<std::array<std::int32_t, 3>>& triangles) : sites_(std::move(sites)), out_(triangles) {
+  Sweep(const std::vector<SweepSite>& sites, const Eigen::Matrix3d& turn, std::vector<std::array<std::int32_t, 3>>& triangles)
+      : sites_(sites), turn_(turn), out_(triangles) {
     arcs_.reserve(2 * sites_.size());
   }
 
@@ -199,8 +198,8 @@ class Sweep {
     events_.push(Event{time, b, arc.stamp});
   }
 
-  std::vector<SweepSite> sites_;
-  const Eigen::Matrix3d turn_ = sweep_frame();
+  const std::vector<SweepSite>& sites_;
+  const Eigen::Matrix3d& turn_;
   std::vector<std::array<std::int32_t, 3>>& out_;
   std::vector<Arc> arcs_;
   std::vector<std::int32_t> hints_;
@@ -211,11 +210,10 @@ class Sweep {
 };
 
 // The sites in the sweep's frame, by polar angle, without those coinciding with an earlier one.
-std::vector<SweepSite> sorted_sites(std::span<const Vec3> sites) {
-  const Eigen::Matrix3d turn = sweep_frame();
+std::vector<SweepSite> sorted_sites(std::span<const Vec3> sites, const Eigen::Matrix3d& turn) {
   std::vector<SweepSite> s;
   s.reserve(sites.size());
-  for (std::size_t i = 0; i < sites.size(); ++i) s.push_back(sweep_site(sites[i], turn * sites[i], static_cast<std::int32_t>(i)));
+  for (std::size_t i = 0; i < sites.size(); ++i) s.push_back(sweep_site(sites[i], turn, static_cast<std::int32_t>(i)));
   std::sort(s.begin(), s.end(), [](const SweepSite& a, const SweepSite& b) {
     return a.theta < b.theta || (a.theta == b.theta && (a.lon < b.lon || (a.lon == b.lon && a.index < b.index)));
   });
@@ -230,9 +228,7 @@ std::vector<SweepSite> sorted_sites(std::span<const Vec3> sites) {
   return s;
 }
 
-// The cell of site i from its triangles' circumcentres, in order around it. Between two of them
-// the edge runs along the bisector of i and the neighbour across it, counter-clockwise about
-// n = p_i − p_k; one longer than 90° gets points along it, so that each piece is the shorter arc.
+// Its triangles make a site's corners: each a circumcentre, a vertex of the site's cell.
 struct Corner {
   std::int32_t from, to;  // the triangle (i, from, to), counter-clockwise
   Vec3 centre;
@@ -255,15 +251,16 @@ bool fan_order(std::span<const Corner> corners, std::vector<std::uint32_t>& orde
   return false;
 }
 
-// The polygon through the centres in order; the side from one to the next runs counter-clockwise
-// about n = p_i − p_k (k the neighbour across it), and one longer than 90° gets points along it,
-// so that each piece is the shorter arc. Centres a rounding apart are one.
+// The polygon through the centres in fan order; the side from one to the next runs along the
+// bisector of the site and the corner's `to` neighbour, counter-clockwise about n = p_i − p_to, and
+// one longer than 90° gets points along it, so that each piece is the shorter arc. Centres a
+// rounding apart are one.
 void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<const Corner> corners, std::span<const std::uint32_t> order,
-                     std::span<const std::int32_t> across, SphericalPolygon& polygon) {
+                     SphericalPolygon& polygon) {
   polygon.vertices.clear();
   for (std::size_t j = 0; j < order.size(); ++j) {
     const Vec3 &u = corners[order[j]].centre, &w = corners[order[(j + 1) % order.size()]].centre;
-    const Vec3 n = (site - sites[static_cast<std::size_t>(across[j])]).normalized();
+    const Vec3 n = (site - sites[static_cast<std::size_t>(corners[order[j]].to)]).normalized();
     double turn = std::atan2(n.dot(u.cross(w)), u.dot(w));
     if (turn < 0.0) turn = turn < -0.5 ? turn + kTwoPi : 0.0;  // only a rounding of 0 goes backwards
     if ((u - w).norm() <= 1e-12 && turn <= 1.0) continue;
@@ -281,7 +278,8 @@ void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<co
 void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>& cells) {
   cells.assign(sites.size(), SphericalCell{});
   for (std::size_t i = 0; i < sites.size(); ++i) cells[i].site = sites[i];
-  const std::vector<SweepSite> distinct = sorted_sites(sites);
+  const Eigen::Matrix3d turn = sweep_frame();
+  const std::vector<SweepSite> distinct = sorted_sites(sites, turn);
   if (distinct.size() == 1) cells[static_cast<std::size_t>(distinct[0].index)].whole_sphere = true;
   if (distinct.size() == 2) {
     const auto a = static_cast<std::size_t>(distinct[0].index), b = static_cast<std::size_t>(distinct[1].index);
@@ -290,7 +288,8 @@ void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>&
   }
   if (distinct.size() < 3) return;
   std::vector<std::array<std::int32_t, 3>> triangles;
-  sweep_delaunay(sites, triangles);
+  triangles.reserve(2 * distinct.size());
+  Sweep(distinct, turn, triangles).run();
   // The corners of each site's cell, grouped by site.
   std::vector<std::uint32_t> start(sites.size() + 1, 0);
   for (const auto& t : triangles)
@@ -305,16 +304,13 @@ void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>&
       corners[filled[static_cast<std::size_t>(t[k])]++] = Corner{t[(k + 1) % 3], t[(k + 2) % 3], centre};
   }
   std::vector<std::uint32_t> order;
-  std::vector<std::int32_t> across;
   std::vector<Vec3> neighbours, scratch;
   for (const SweepSite& s : distinct) {
     const auto i = static_cast<std::size_t>(s.index);
     const std::span<const Corner> around(corners.data() + start[i], start[i + 1] - start[i]);
     if (around.empty()) continue;
     if (fan_order(around, order)) {
-      across.clear();
-      for (const std::uint32_t k : order) across.push_back(around[k].to);
-      polygon_through(sites[i], sites, around, order, across, cells[i].polygon);
+      polygon_through(sites[i], sites, around, order, cells[i].polygon);
     } else {  // the cell bounded by the bisectors of its Delaunay neighbours, clipped
       neighbours.clear();
       for (const Corner& c : around) neighbours.push_back(sites[static_cast<std::size_t>(c.from)]);
@@ -325,10 +321,11 @@ void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>&
 
 void sweep_delaunay(std::span<const Vec3> sites, std::vector<std::array<std::int32_t, 3>>& triangles) {
   triangles.clear();
-  std::vector<SweepSite> s = sorted_sites(sites);
+  const Eigen::Matrix3d turn = sweep_frame();
+  const std::vector<SweepSite> s = sorted_sites(sites, turn);
   if (s.size() < 3) return;
   triangles.reserve(2 * s.size());
-  Sweep(std::move(s), triangles).run();
+  Sweep(s, turn, triangles).run();
 }
 
 }  // namespace voroswarm::geometry::sphere

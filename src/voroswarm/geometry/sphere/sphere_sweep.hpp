@@ -6,8 +6,9 @@
 // circle events (an arc shrinks to a point: a Voronoi vertex, the circumcentre of three sites, and
 // a Delaunay triangle). The sites are sorted once; the events wait in a binary heap; an arc is
 // found by walking the beach line from a hint kept per sector of longitude. O(n log n) for spread
-// sites (the sort and the heap), every predicate in doubles on the sites turned by a fixed
-// rotation, so that symmetric inputs (grids, rings through the poles) meet no exact ties.
+// sites (the sort and the heap). Predicates in doubles, every difference taken on the sites as
+// given; only the sweep's angles are in a frame turned by a fixed rotation, so that symmetric
+// inputs (grids, rings through the poles) meet no pole and no exact tie of latitude.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -25,8 +26,9 @@ void sweep_delaunay(std::span<const Vec3> sites, std::vector<std::array<std::int
 
 /// cells[i]: the Voronoi cell of sites[i] on the whole sphere, from the sweep's triangles: the
 /// circumcentres around the site in counter-clockwise order, with points added along edges longer
-/// than 90° (so that each edge is the shorter arc). A site that coincides with an earlier one gets
-/// an empty polygon; a lone site the whole sphere.
+/// than 90° (so that each edge is the shorter arc); where co-circular sites make that fan no simple
+/// cycle, the cell clipped by the bisectors of its Delaunay neighbours. A site that coincides with
+/// an earlier one gets an empty polygon; a lone site the whole sphere, two sites hemispheres.
 void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>& cells);
 
 }  // namespace voroswarm::geometry::sphere
