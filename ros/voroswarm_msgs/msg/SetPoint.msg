@@ -3,6 +3,7 @@
 uint8 PHASE_TAKEOFF=0
 uint8 PHASE_COVERAGE=1
 uint8 PHASE_LANDING=2
+uint8 PHASE_HEMISPHERE=3             # covering the hemisphere around an object
 std_msgs/Header header
 uint64 step                          # the step of the input it answers
 uint8 phase

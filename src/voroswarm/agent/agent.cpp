@@ -24,6 +24,7 @@ void AgentConfig::validate() const {
     throw std::invalid_argument("position_sigma: expected a finite number >= 0, got " + format_number(position_sigma_m));
   prefixed("law.", [&] { law.validate(); });
   prefixed("mission.", [&] { mission.validate(); });
+  prefixed("hemisphere.", [&] { hemisphere.validate(); });
   prefixed("heading.", [&] { heading.validate(); });
   prefixed("safety.", [&] { safety.validate(); });
   prefixed("formation.", [&] { formation.validate(); });
@@ -33,7 +34,8 @@ void AgentConfig::validate() const {
 }
 
 double relevance_range_m(const AgentConfig& c) {
-  if (c.formation.enabled() || c.perception.enabled) return std::numeric_limits<double>::infinity();
+  if (c.formation.enabled() || c.perception.enabled || std::isfinite(c.mission.hemisphere_start_s))
+    return std::numeric_limits<double>::infinity();
   const double speed_m_s = std::min(c.max_speed_m_s, c.law.max_speed);
   return 2.0 * c.sensing_range_m + 1.1 * speed_m_s * c.neighbour_timeout_s + 8.0 * std::sqrt(2.0) * c.position_sigma_m;
 }
@@ -84,6 +86,10 @@ const SetPoint& Agent::tick(double now_s) {
   set_point_.phase = phase;
   set_point_.velocity_W = Vec3(0.0, 0.0, vertical_velocity(phase));
   set_point_.yaw_W_rad.reset();
+  if (phase == MissionPhase::hemisphere) {
+    cover_hemisphere(now_s);
+    return set_point_;
+  }
   if (phase != MissionPhase::coverage) {
     command_ = coverage::CoverageCommand{};
     command_.target_W = view_.p_W;
@@ -102,6 +108,28 @@ void Agent::cover(double now_s) {
   set_point_.velocity_W.head<2>() = filter(command_.velocity_W, now_s);
   set_point_.yaw_W_rad =
       config_.perception.enabled ? perception_heading() : heading_to_face(config_.heading, view_.p_W, command_.target_W);
+}
+
+void Agent::cover_hemisphere(double now_s) {
+  const HemisphereConfig& h = config_.hemisphere;
+  neighbours_3d_W_.clear();
+  for (const NeighbourReport& b : inbox_.neighbours()) neighbours_3d_W_.emplace_back(b.p_W.x(), b.p_W.y(), b.altitude_m);
+  const coverage::sphere::HemisphereProblem problem{h.centre_W,    h.radius_at(now_s),     &h.density,
+                                                    h.subdivisions, h.centroid, config_.law.gain,
+                                                    std::min(config_.max_speed_m_s, config_.law.max_speed)};
+  const Vec3 p_W(view_.p_W.x(), view_.p_W.y(), measurement_.altitude_m);
+  hemisphere_command_ = coverage::sphere::hemisphere_step(problem, p_W, neighbours_3d_W_, hemisphere_workspace_);
+  cell_.clear();
+  command_ = coverage::CoverageCommand{};
+  command_.velocity_W = hemisphere_command_.velocity_W.head<2>();
+  command_.target_W = hemisphere_command_.target_W.head<2>();
+  command_.mass = hemisphere_command_.mass;
+  command_.target = hemisphere_command_.has_cell ? coverage::TargetKind::density_centroid : coverage::TargetKind::none;
+  set_point_.velocity_W = hemisphere_command_.velocity_W;
+  // The camera on the object (fig. 5.9): the yaw of the horizontal line to the centre; straight
+  // above it, any yaw sees it as well, and the heading is held.
+  const Vec2 to_centre = h.centre_W.head<2>() - view_.p_W;
+  if (to_centre.norm() > 1e-3) set_point_.yaw_W_rad = std::atan2(to_centre.y(), to_centre.x());
 }
 
 std::optional<double> Agent::perception_heading() const {
@@ -182,6 +210,7 @@ Beacon Agent::beacon(double now_s) const {
   const bool news = cluster_.psi_W.has_value();
   Beacon b{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s, cluster_.psi_W.value_or(Vec2::Zero()),
            news ? cluster_.psi_stamp_s : kNoPsiNews};
+  b.altitude_m = measurement_.altitude_m;
   const std::optional<perception::Observation>& seen = tracker_.sighting();
   if (seen && now_s - seen->t_s <= config_.perception.triangulation.max_age_s) {
     b.seen_from_W = seen->sensor_W;

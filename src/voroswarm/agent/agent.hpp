@@ -8,7 +8,9 @@
 // their stamps and velocities) and the density it believes. The safety filter (when enabled)
 // changes the coverage command as little as keeps every known neighbour at a safe distance.
 // In a cluster (config.formation) the coverage law moves the cluster's virtual agent instead, and
-// the drone holds its place in the formation around it (agent/cluster.hpp).
+// the drone holds its place in the formation around it (agent/cluster.hpp). In the mission's
+// hemisphere phase the drone covers the hemisphere instead, in 3-D, facing the object at its
+// centre (agent/hemisphere.hpp); the planar safety filter is not applied there.
 #include <memory>
 #include <limits>
 #include <optional>
@@ -16,6 +18,7 @@
 #include "voroswarm/agent/beacon.hpp"
 #include "voroswarm/agent/cluster.hpp"
 #include "voroswarm/agent/heading.hpp"
+#include "voroswarm/agent/hemisphere.hpp"
 #include "voroswarm/agent/inbox.hpp"
 #include "voroswarm/agent/mission.hpp"
 #include "voroswarm/agent/safety_filter.hpp"
@@ -37,6 +40,7 @@ struct AgentConfig {
   double max_speed_m_s = std::numeric_limits<double>::infinity();
   double position_sigma_m = 0.0;
   MissionPlan mission;                       ///< phases and altitude (thesis 3.2.1)
+  HemisphereConfig hemisphere;               ///< the hemisphere phase's object and density (thesis 5.3)
   HeadingConfig heading;                     ///< camera pointing (thesis 4.1.4)
   SafetyConfig safety;                       ///< the safety filter (thesis 4.2.4.1)
   FormationConfig formation;                 ///< clusters and their virtual agents (thesis 4.2.4–4.2.5)
@@ -88,7 +92,8 @@ struct SetPoint {
 /// itself can fly in a neighbour timeout (its cap, +10 % for a flight stack's overshoot), plus
 /// 8√2 σ for the difference of two position fixes. Infinite for an unlimited range, an uncapped
 /// speed, a drone in a cluster (its news of virtual agents comes from anywhere) or one with
-/// perception (a sighting is worth as much from afar): then every beacon is kept.
+/// perception (a sighting is worth as much from afar) or a mission with a hemisphere phase (its
+/// cells are spherical): then every beacon is kept.
 double relevance_range_m(const AgentConfig& config);
 
 class Agent {
@@ -132,6 +137,9 @@ class Agent {
   /// The coverage law's output at the last tick (before the safety filter).
   const coverage::CoverageCommand& coverage_command() const { return command_; }
   const SetPoint& set_point() const { return set_point_; }
+  /// In the hemisphere phase: the command of the last tick, and the drone's spherical cell.
+  const coverage::sphere::HemisphereCommand& hemisphere_command() const { return hemisphere_command_; }
+  const geometry::sphere::SphericalCell& spherical_cell() const { return hemisphere_workspace_.cell; }
   /// What the safety filter did at the last tick.
   const SafetyOutcome& safety() const { return safety_outcome_; }
   /// In a cluster: what the drone knew of it at the last tick (its virtual agent, its mates).
@@ -147,6 +155,8 @@ class Agent {
   /// In a cluster: ψ_k advanced if the drone leads, the formation's command, the camera on ψ_k.
   void cover_in_cluster(double now_s);
   void advance_virtual_agent(double now_s);
+  /// In the hemisphere phase: the cell among the neighbours' directions, the command in 3-D.
+  void cover_hemisphere(double now_s);
   /// The safety filter (thesis 4.2.4.1): the identity unless config.safety.enabled or a formation.
   Vec2 filter(const Vec2& velocity_W, double now_s, const FormationTerms& formation = {});
   double vertical_velocity(MissionPhase phase) const;
@@ -173,6 +183,9 @@ class Agent {
   TargetTracker tracker_;
   bool covers_estimate_ = false;  // covered_density() is the tracker's, not the belief
   coverage::CoverageCommand command_;
+  std::vector<Vec3> neighbours_3d_W_;  // the hemisphere phase's neighbours, with their altitudes
+  coverage::sphere::HemisphereWorkspace hemisphere_workspace_;
+  coverage::sphere::HemisphereCommand hemisphere_command_;
   SetPoint set_point_;
 };
 

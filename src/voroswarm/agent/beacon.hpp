@@ -1,6 +1,6 @@
 #pragma once
-// What one drone tells its neighbours (thesis 3.2.2): its id, where it believes it is, how fast it
-// means to fly, and when it said so; in a cluster, also the freshest news of its cluster's
+// What one drone tells its neighbours (thesis 3.2.2): its id, where it believes it is (altitude
+// included), how fast it means to fly, and when it said so; in a cluster, also the freshest news of its cluster's
 // virtual agent (thesis 4.2.5); with perception, its latest sighting of the target (thesis 4.1.4:
 // "each vehicle broadcasts its observation, sensor pose and LoS angles, to its neighbors"). The
 // only message between agents; every transport carries it.
@@ -33,6 +33,9 @@ struct Beacon {
   Vec3 seen_from_W = Vec3::Zero();
   double seen_azimuth_rad = 0.0, seen_elevation_rad = 0.0;
   double seen_s = kNoSighting;
+  /// The sender's altitude estimate, ENU z [m]: with p_W its position in 3-D, what a drone on the
+  /// hemisphere needs of its neighbours (thesis 5.3).
+  double altitude_m = 0.0;
 };
 
 }  // namespace voroswarm::agent

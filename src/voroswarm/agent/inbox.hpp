@@ -14,9 +14,12 @@
 
 namespace voroswarm::agent {
 
-/// What a drone keeps of a neighbour's beacon: who, where, how fast it means to fly, and when.
+/// What a drone keeps of a neighbour's beacon: who, where (and how high), how fast it means to
+/// fly, and when.
 struct NeighbourReport {
   AgentId sender_id = 0;
+  /// [m]; a float, in the padding after the id (2 µm at 30 m), so that a record stays 48 bytes.
+  float altitude_m = 0.0f;
   Vec2 p_W = Vec2::Zero();  ///< [m]
   Vec2 v_W = Vec2::Zero();  ///< [m/s]
   double sent_s = 0.0;      ///< [s]
@@ -40,7 +43,7 @@ struct SharedSighting {
 class Inbox {
  public:
   void receive(const Beacon& b) {
-    reports_.receive(NeighbourReport{b.sender_id, b.p_W, b.v_W, b.sent_s});
+    reports_.receive(NeighbourReport{b.sender_id, static_cast<float>(b.altitude_m), b.p_W, b.v_W, b.sent_s});
     if (std::isfinite(b.psi_stamp_s)) news_.receive(VirtualAgentNews{b.sender_id, b.sent_s, b.psi_W, b.psi_stamp_s});
     if (std::isfinite(b.seen_s))
       sightings_.receive(SharedSighting{b.sender_id, b.sent_s,

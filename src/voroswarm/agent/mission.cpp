@@ -20,7 +20,8 @@ MissionPlan MissionPlan::for_duration(double duration_s, double altitude_m, doub
 
 MissionPhase MissionPlan::phase_at(double t_s) const {
   if (t_s < coverage_start_s) return MissionPhase::takeoff;
-  return t_s < landing_start_s ? MissionPhase::coverage : MissionPhase::landing;
+  if (t_s >= landing_start_s) return MissionPhase::landing;
+  return t_s >= hemisphere_start_s && t_s < hemisphere_end_s ? MissionPhase::hemisphere : MissionPhase::coverage;
 }
 
 void MissionPlan::validate() const {
@@ -31,6 +32,13 @@ void MissionPlan::validate() const {
   if (!(coverage_start_s >= 0.0 && landing_start_s > coverage_start_s))
     throw std::invalid_argument("coverage starts at " + format_number(coverage_start_s) + " s and landing at " +
                                 format_number(landing_start_s) + " s: no time is left for coverage");
+  if (std::isinf(hemisphere_start_s) && hemisphere_start_s > 0.0) return;
+  if (!(hemisphere_start_s >= coverage_start_s && hemisphere_start_s < landing_start_s))
+    throw std::invalid_argument("hemisphere_start: expected a time in coverage, from " + format_number(coverage_start_s) + " s to " +
+                                format_number(landing_start_s) + " s, got " + format_number(hemisphere_start_s));
+  if (!(hemisphere_end_s > hemisphere_start_s))
+    throw std::invalid_argument("hemisphere_end: expected a time after hemisphere_start = " + format_number(hemisphere_start_s) +
+                                " s, got " + format_number(hemisphere_end_s));
 }
 
 }  // namespace voroswarm::agent

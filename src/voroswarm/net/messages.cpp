@@ -24,7 +24,7 @@ void to_message(const agent::Beacon& b, std::uint64_t step, voroswarm_msgs_msg_d
   stamp(out.header, b.sent_s);
   out.step = step;
   out.sender_id = b.sender_id;
-  to_point(Vec3(b.p_W.x(), b.p_W.y(), 0.0), out.position);
+  to_point(Vec3(b.p_W.x(), b.p_W.y(), b.altitude_m), out.position);
   out.velocity.x = b.v_W.x(), out.velocity.y = b.v_W.y(), out.velocity.z = 0.0;
   to_point(Vec3(b.psi_W.x(), b.psi_W.y(), 0.0), out.virtual_agent);
   out.virtual_agent_stamp = b.psi_stamp_s;
@@ -36,6 +36,7 @@ agent::Beacon from_message(const voroswarm_msgs_msg_dds__Beacon_& in, double sen
   agent::Beacon b;
   b.sender_id = in.sender_id;
   b.p_W = Vec2(in.position.x, in.position.y);
+  b.altitude_m = in.position.z;
   b.v_W = Vec2(in.velocity.x, in.velocity.y);
   b.sent_s = sent_s;
   b.psi_W = Vec2(in.virtual_agent.x, in.virtual_agent.y);

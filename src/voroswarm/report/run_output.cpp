@@ -26,8 +26,10 @@ std::string positions_csv(const std::vector<Vec2>& p) {
 }
 
 nlohmann::json sample_json(const sim::MetricsSample& m) {
-  return {{"t", m.t_s}, {"H", m.H}, {"A", m.A}, {"E", m.E ? nlohmann::json(*m.E) : nlohmann::json(nullptr)},
-          {"cvt_error", m.cvt_error_m}, {"alive", m.alive}, {"lag", m.lag_m ? nlohmann::json(*m.lag_m) : nlohmann::json(nullptr)}};
+  nlohmann::json out = {{"t", m.t_s}, {"H", m.H}, {"A", m.A}, {"E", m.E ? nlohmann::json(*m.E) : nlohmann::json(nullptr)},
+                        {"cvt_error", m.cvt_error_m}, {"alive", m.alive}, {"lag", m.lag_m ? nlohmann::json(*m.lag_m) : nlohmann::json(nullptr)}};
+  if (m.sphere_H) out["sphere_H"] = *m.sphere_H, out["sphere_cvt_error"] = *m.sphere_cvt_error_m;
+  return out;
 }
 
 // How the team tracked: the commands' oscillation for any run; with targets, the mean lag, the
@@ -75,6 +77,10 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
   out["agents"] = r.initial_W.size();
   out["simulated_time"] = r.simulated_s;
   out["final"] = r.metrics.empty() ? nlohmann::json(nullptr) : sample_json(r.metrics.back());
+  if (s.hemisphere.enabled()) {  // the last sample on the hemisphere, before the drones left it
+    const auto last = std::find_if(r.metrics.rbegin(), r.metrics.rend(), [](const sim::MetricsSample& m) { return m.sphere_H.has_value(); });
+    out["hemisphere"] = last == r.metrics.rend() ? nlohmann::json(nullptr) : sample_json(*last);
+  }
   out["crashed"] = nlohmann::json::array();
   for (const sim::Crash& c : r.crashes) out["crashed"].push_back({{"id", c.id}, {"t", c.t_s}, {"reason", c.reason}});
   out["beacons_sent"] = r.beacons_sent;
@@ -107,7 +113,7 @@ std::string summary_json(const scenario::Scenario& s, const sim::RunResult& r) {
 void write_run_outputs(const std::filesystem::path& dir, const scenario::Scenario& s, const sim::RunResult& r, bool cells_figure) {
   write_text_file(dir / "scenario.yaml", scenario::to_yaml(s));
   std::ostringstream metrics;
-  write_metrics_csv(metrics, r.metrics);
+  write_metrics_csv(metrics, r.metrics, s.hemisphere.enabled());
   write_text_file(dir / "metrics.csv", metrics.str());
   write_text_file(dir / "initial_positions.csv", positions_csv(r.initial_W));
   write_text_file(dir / "final_positions.csv", positions_csv(r.final_W));

@@ -1,5 +1,5 @@
 voroswarm_module(scenario
-  SOURCES key_table.cpp domain_key.cpp mission_keys.cpp rules.cpp scenario_reader.cpp scenario.cpp reference.cpp positions_csv.cpp yaml_reader.cpp
+  SOURCES key_table.cpp domain_key.cpp mission_keys.cpp hemisphere_keys.cpp rules.cpp scenario_reader.cpp scenario.cpp reference.cpp positions_csv.cpp yaml_reader.cpp
   DEPS voroswarm::geo voroswarm::agent voroswarm::coverage voroswarm::vehicle yaml-cpp
   TESTS test/scenario_test.cpp)
 if(TARGET scenario_test)

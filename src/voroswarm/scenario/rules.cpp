@@ -119,6 +119,20 @@ std::vector<Rule> make_rules() {
              return format_number(s.duration_s) + " s leaves no time for coverage between take-off and landing (" +
                     format_number(m.coverage_start_s) + " s each at vehicle.climb_rate)";
            }},
+      Rule{"hemisphere.start", "", "the hemisphere phase starts in coverage, after take-off and before landing or the end",
+           [](const Scenario& s) -> std::optional<std::string> {
+             const agent::MissionPlan m = agent_config(s).mission;
+             const double until_s = std::min(m.landing_start_s, s.duration_s);
+             if (!s.hemisphere.enabled() || (s.hemisphere.start_s >= m.coverage_start_s && s.hemisphere.start_s < until_s))
+               return std::nullopt;
+             return format_number(s.hemisphere.start_s) + " s is outside coverage, from " + format_number(m.coverage_start_s) +
+                    " s to " + format_number(until_s) + " s";
+           }},
+      Rule{"hemisphere.end", "hemisphere.start", "the hemisphere phase ends after it starts",
+           [](const Scenario& s) -> std::optional<std::string> {
+             if (!s.hemisphere.enabled() || s.hemisphere.end_s > s.hemisphere.start_s) return std::nullopt;
+             return format_number(s.hemisphere.end_s) + " s is not after hemisphere.start = " + format_number(s.hemisphere.start_s) + " s";
+           }},
       Rule{"team.count", "", "team.count equals the number of team.positions when both are given",
            [](const Scenario& s) -> std::optional<std::string> {
              if (s.team.positions_W.empty() || static_cast<std::size_t>(s.team.count) == s.team.positions_W.size())

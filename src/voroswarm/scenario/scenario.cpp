@@ -112,6 +112,23 @@ agent::AgentConfig agent_config(const Scenario& s) {
   a.position_sigma_m = s.noise.position_m;
   a.mission = agent::MissionPlan::for_duration(s.duration_s, s.vehicle.altitude_m, s.vehicle.climb_rate_m_s, s.vehicle.takeoff);
   a.heading = s.vehicle.heading;
+  if (s.hemisphere.enabled()) {
+    const HemisphereSetup& h = s.hemisphere;
+    a.mission.hemisphere_start_s = h.start_s;
+    a.mission.hemisphere_end_s = h.end_s;
+    const Vec2 c = s.coverage.domain.centroid();
+    a.hemisphere.centre_W = h.centre_W.value_or(Vec3(c.x(), c.y(), 0.0));
+    a.hemisphere.radius_m = h.radius_m;
+    a.hemisphere.radius_changes = h.radius_changes;
+    a.hemisphere.density.uniform_weight = h.uniform_weight;
+    for (const HemisphereGaussian& g : h.gaussians) {
+      const Vec3 mean(std::cos(g.elevation_rad) * std::cos(g.azimuth_rad), std::cos(g.elevation_rad) * std::sin(g.azimuth_rad),
+                      std::sin(g.elevation_rad));
+      a.hemisphere.density.gaussians.push_back({mean, g.sigma_rad, g.weight});
+    }
+    a.hemisphere.centroid = h.centroid;
+    a.hemisphere.subdivisions = h.subdivisions;
+  }
   a.safety = s.safety;
   a.formation = s.clusters;
   a.perception.enabled = s.perception.enabled;

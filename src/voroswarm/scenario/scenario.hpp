@@ -8,7 +8,8 @@
 //   team: {count, positions, spawn: {center, radius, min_separation}},
 //   controller: {law, gain, smoothness, max_speed, rate}, radio: {range, rate, latency, loss, timeout},
 //   noise: {position}, vehicle: {model, altitude, takeoff, ..., quadrotor parameters}, wind,
-//   safety, obstacles, clusters: {size, radius, link_range, kappa, slack_weight, paths}, events
+//   safety, obstacles, clusters: {size, radius, link_range, kappa, slack_weight, paths}, events,
+//   hemisphere: {start, end, center, radius, radius_changes, density, centroid, subdivisions}
 // Errors name the file, line, key and what was expected (ScenarioError); a value set with
 // `--set key=value` is blamed on that override instead.
 #include <cstdint>
@@ -187,6 +188,31 @@ struct WindConfig {
   void validate() const;
 };
 
+/// A geodesic Gaussian on the hemisphere (eq. 5.8) about the direction of an elevation and an
+/// azimuth (from east, counter-clockwise) seen from the centre.
+struct HemisphereGaussian {
+  double elevation_rad = 0.7854;  ///< [rad]
+  double azimuth_rad = 0.0;       ///< [rad]
+  double sigma_rad = 0.5;         ///< σ, as an angle [rad]
+  double weight = 1.0;
+};
+
+/// Coverage of a hemisphere around an object in the middle of the mission (thesis 5.3.2): planar
+/// dispersion until `start`, the hemisphere until `end`, planar coverage again until landing.
+struct HemisphereSetup {
+  double start_s = std::numeric_limits<double>::infinity();  ///< [s]; .inf: no hemisphere phase
+  double end_s = std::numeric_limits<double>::infinity();    ///< [s]; .inf: until landing
+  std::optional<Vec3> centre_W;   ///< the object's centre [m]; default: the domain's centroid, z = 0
+  double radius_m = 15.0;         ///< R [m]
+  std::vector<agent::RadiusChange> radius_changes;  ///< in time order (fig. 5.16)
+  double uniform_weight = 1.0;    ///< the constant part of φ on the sphere
+  std::vector<HemisphereGaussian> gaussians;
+  coverage::sphere::CentroidMethod centroid = coverage::sphere::CentroidMethod::exact;
+  std::int32_t subdivisions = 4;  ///< Gaussian integration: 4^s triangles per fan triangle (eqs. 5.9–5.11)
+
+  bool enabled() const { return start_s < std::numeric_limits<double>::infinity(); }
+};
+
 /// A domain given on the globe (a field polygon in WGS84): its vertices, and the reference point
 /// of the local east-north-up frame the coverage works in (geo/local_frame.hpp). The outputs are
 /// mapped back through it (geo.geojson).
@@ -216,6 +242,7 @@ struct Scenario {
   agent::SafetyConfig safety;  ///< the safety filter every drone runs (thesis 4.2.4.1)
   agent::FormationConfig clusters;  ///< clustered formations and their virtual agents (thesis 4.2.4–4.2.5)
   PerceptionSetup perception;       ///< cameras, detection, triangulation (thesis 4.1.3)
+  HemisphereSetup hemisphere;       ///< the hemisphere phase (thesis 5.3.2)
   std::optional<GeoDomain> geo;     ///< set when the domain was given in WGS84
   std::vector<agent::Obstacle> obstacles;  ///< discs in the world, seen by drones within sensing range
   std::vector<TeamEvent> events;  ///< in time order; joined drones get ids team.count, team.count + 1, ...
@@ -264,7 +291,7 @@ std::string scenario_reference_markdown();
 std::vector<std::string> scenario_warnings(const Scenario& scenario);
 
 /// What every drone of the scenario is given before take-off: the domain, the range, the law,
-/// the neighbour timeout, the mission phases and the heading logic.
+/// the neighbour timeout, the mission phases, the hemisphere and the heading logic.
 agent::AgentConfig agent_config(const Scenario& scenario);
 
 /// The speed a vehicle may fly: the lower of its own cap and the controller's [m/s].

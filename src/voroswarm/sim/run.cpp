@@ -11,6 +11,7 @@
 #include "voroswarm/coverage/metrics.hpp"
 #include "voroswarm/geometry/proximity_graph.hpp"
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/sim/hemisphere_observer.hpp"
 #include "voroswarm/sim/simulation.hpp"
 
 namespace voroswarm::sim {
@@ -255,6 +256,7 @@ class MetricsRecorder {
         if (clearance < clearance_m_) clearance_m_ = clearance, clearance_t_s_ = m.t_s;
       }
     if (moving) m.lag_m = lag(sim.field().target_centroid_W(m.t_s), c);
+    if (const std::optional<HemisphereMetrics> h = hemisphere_.sample(sim)) m.sphere_H = h->H, m.sphere_cvt_error_m = h->cvt_error_m;
     return m;
   }
 
@@ -269,6 +271,7 @@ class MetricsRecorder {
   }
 
   coverage::CoverageObserver observer_;
+  HemisphereObserver hemisphere_;
   std::vector<Vec2> live_;
   density::Density truth_;
   geometry::SpatialGrid grid_;

@@ -25,6 +25,9 @@ struct MetricsSample {
   /// With targets: the distance from the team's density-weighted mean (Σ M_i p_i / Σ M_i) to
   /// the weighted mean of the targets present [m]; empty with none present or no mass.
   std::optional<double> lag_m;
+  /// In the hemisphere phase: H on the hemisphere (eq. 5.4) [φ·m⁴] and E_CVT there (eq. 5.14) [m]
+  /// (sim/hemisphere_observer.hpp); empty outside it.
+  std::optional<double> sphere_H, sphere_cvt_error_m;
 };
 
 /// How the commands moved over a run, in the coverage phase: the total variation of each drone's

@@ -93,7 +93,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   scenario::validate(s);
   check_memory(s);
   if (!transport_) transport_ = std::make_unique<Radio>(s.radio, s.seed);
-  config_ = agent_config(s);
+  config_ = scenario::agent_config(s);
   mission_ = config_.mission;
   field_ = s.coverage.field();
   operator_field_ = s.perception.enabled ? field_.without_detectable() : field_;
@@ -112,6 +112,11 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   // A vehicle this far from the domain has run away: a domain's diagonal, and at least 100 m.
   runaway_margin_m_ = std::max(100.0, (s.coverage.domain.box_hi() - s.coverage.domain.box_lo()).norm());
   ceiling_m_ = s.vehicle.altitude_m + runaway_margin_m_;
+  if (s.hemisphere.enabled()) {  // the top of the largest hemisphere, the rim in the domain's box
+    double radius_m = config_.hemisphere.radius_m;
+    for (const agent::RadiusChange& c : config_.hemisphere.radius_changes) radius_m = std::max(radius_m, c.radius_m);
+    ceiling_m_ = std::max(ceiling_m_, config_.hemisphere.centre_W.z() + radius_m + runaway_margin_m_);
+  }
   const std::size_t n = p_true_W_.size();
   const auto joins = static_cast<std::size_t>(
       std::count_if(s.events.begin(), s.events.end(), [](const scenario::TeamEvent& e) { return e.kind == scenario::TeamEvent::Kind::join; }));

@@ -126,6 +126,8 @@ class Simulation {
   const agent::Agent& agent(std::size_t i) const { return agents_[i]; }
   const SimulatedTransport& transport() const { return *transport_; }
   const agent::MissionPlan& mission() const { return mission_; }
+  /// What every drone was briefed with before take-off (joined ones too).
+  const agent::AgentConfig& agent_config() const { return config_; }
   /// The vehicles that crashed so far, in the order found.
   std::span<const Crash> crashes() const { return crashes_; }
 

@@ -62,14 +62,15 @@ TEST(Messages, CarryEveryValueBitForBit) {
   agent::Beacon b;
   b.sender_id = 7, b.p_W = Vec2(1.0 / 3.0, -2e-300), b.v_W = Vec2(0.1, std::nextafter(1.0, 2.0));
   b.psi_W = Vec2(5.5, -6.25), b.psi_stamp_s = agent::kNoPsiNews, b.seen_from_W = Vec3(1, 2, 3);
-  b.seen_azimuth_rad = -3.0, b.seen_elevation_rad = 0.7, b.seen_s = 12.3;
+  b.seen_azimuth_rad = -3.0, b.seen_elevation_rad = 0.7, b.seen_s = 12.3, b.altitude_m = 17.0 / 3.0;
   voroswarm_msgs_msg_dds__Beacon_ m{};
   to_message(b, 1234, m);
   EXPECT_EQ(m.step, 1234u);
   const agent::Beacon back = from_message(m, 12.34);
   EXPECT_EQ(back.sender_id, 7);
   for (const auto& [x, y] : {std::pair{b.p_W.x(), back.p_W.x()}, {b.p_W.y(), back.p_W.y()}, {b.v_W.y(), back.v_W.y()},
-                             {b.psi_stamp_s, back.psi_stamp_s}, {b.seen_s, back.seen_s}, {b.seen_azimuth_rad, back.seen_azimuth_rad}})
+                             {b.psi_stamp_s, back.psi_stamp_s}, {b.seen_s, back.seen_s}, {b.seen_azimuth_rad, back.seen_azimuth_rad},
+                             {b.altitude_m, back.altitude_m}})
     EXPECT_TRUE(same_bits(x, y)) << x << " " << y;
   EXPECT_EQ(back.sent_s, 12.34);
 
@@ -91,6 +92,9 @@ TEST(Messages, CarryEveryValueBitForBit) {
   to_message(sp, 9, 0.9, s);
   EXPECT_EQ(*from_message(s).yaw_W_rad, -1.25);
   EXPECT_EQ(from_message(s).phase, agent::MissionPhase::coverage);
+  sp.phase = agent::MissionPhase::hemisphere;
+  to_message(sp, 10, 1.0, s);
+  EXPECT_EQ(from_message(s).phase, agent::MissionPhase::hemisphere);
 }
 
 TEST(Messages, HeaderStampsCarryIntoTheNextSecond) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "voroswarm/geometry/number_text.hpp"
 #include "voroswarm/scenario/internal/key_table.hpp"
@@ -40,5 +41,7 @@ Key cluster_paths_key();
 Key events_key();
 Key obstacles_key();
 Key uplink_position_key();
+/// The hemisphere phase's keys (hemisphere_keys.cpp).
+std::vector<Key> hemisphere_keys();
 
 }  // namespace voroswarm::scenario::internal

@@ -359,20 +359,21 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
   text << file.rdbuf();
   EXPECT_EQ(text.str(), scenario_reference_markdown()) << "regenerate it: build/release/apps/voroswarm keys > docs/scenario.md";
   // A spawned quadrotor team facing a point, with a spawn centre, a name, a detectable target
-  // and perception, an event and a ground station, obstacles and clusters, writes every key there
-  // is but team.positions, which
+  // and perception, an event and a ground station, obstacles, clusters and a hemisphere with a
+  // radius change and a Gaussian, writes every key there is but team.positions, which
   // excludes team.spawn.
   const Scenario s = parse_scenario(std::string(kFullScenario) + "description: d\n", "s.yaml", std::vector<std::string>{
       "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}", "team={count: 2, spawn: {center: [25, 25]}}",
       "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2, detectable: true}]", "perception.enabled=true", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]", "obstacles=[{center: [9, 9], radius: 1}]",
-      "clusters={size: 3, radius: 4, paths: [{circle: {center: [5, 5], radius: 2}, speed: 1, clockwise: true}]}"});
+      "clusters={size: 3, radius: 4, paths: [{circle: {center: [5, 5], radius: 2}, speed: 1, clockwise: true}]}",
+      "hemisphere={start: 40, end: 80, center: [20, 20, 1], radius_changes: [[60, 10]], density: {gaussians: [{elevation: 0.5, azimuth: 1, sigma: 0.3}]}}"});
   std::vector<std::string> paths;
   leaf_paths(YAML::Load(to_yaml(s)), "", paths);
   std::size_t rows = 0;  // the reference's table rows, one per key
   for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
   EXPECT_EQ(paths.size() + 1, rows);
   EXPECT_EQ(std::count(paths.begin(), paths.end(), "team.positions"), 0);
-  EXPECT_EQ(rows, 106u);  // 10 at the top level, 96 in the sections (counted by hand in docs/scenario.md)
+  EXPECT_EQ(rows, 115u);  // 10 at the top level, 105 in the sections (counted by hand in docs/scenario.md)
   for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
     const std::string key = path == "domain.polygon" ? "domain" : path;
     EXPECT_NE(text.str().find("| `" + key + "` |"), std::string::npos) << key << " is not in docs/scenario.md";
@@ -463,6 +464,54 @@ uplink: {rate: 2, latency: 0.1, loss: 0.2, range: 300, position: [0, 0]}
   EXPECT_EQ(scenario_error(std::string(kTracking) + "events:\n  - {t: 70, fail: 1}\n"), "");  // after the end: it does not happen
   EXPECT_EQ(scenario_error(std::string(kTracking) + "uplink: {rate: 2}\n"),
             "s.yaml:5: uplink.rate: applies to a scenario with density.targets only");
+}
+
+}  // namespace
+}  // namespace voroswarm::scenario
+
+namespace voroswarm::scenario {
+namespace {
+
+std::string mission_error_of(const std::string& hemisphere) {
+  try {
+    parse_scenario(std::string(kFullScenario) + hemisphere, "s.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The hemisphere phase as the drones are briefed with it: the stretch in the mission, the
+// centre (by default the domain's centroid on the ground), the radius changes and the Gaussian
+// about its elevation and azimuth; and each bad value blamed on its line and key.
+TEST(Scenario, ReadsTheHemispherePhaseAndNamesItsBadValues) {
+  const Scenario s = parse_scenario(std::string(kFullScenario) + R"(hemisphere:
+  start: 30
+  end: 90
+  radius_changes: [[60, 10]]
+  density: {gaussians: [{elevation: 0.5, azimuth: 1.5707963267948966, sigma: 0.3, weight: 2}]}
+)", "s.yaml");
+  const agent::AgentConfig a = agent_config(s);
+  EXPECT_EQ(a.mission.phase_at(29.9), agent::MissionPhase::coverage);
+  EXPECT_EQ(a.mission.phase_at(30.0), agent::MissionPhase::hemisphere);
+  EXPECT_EQ(a.mission.phase_at(90.0), agent::MissionPhase::coverage);
+  EXPECT_EQ(a.hemisphere.centre_W, Vec3(25, 25, 0));
+  EXPECT_EQ(a.hemisphere.radius_at(59.0), 15.0);
+  EXPECT_EQ(a.hemisphere.radius_at(60.0), 10.0);
+  EXPECT_EQ(a.hemisphere.density.uniform_weight, 0.0);
+  ASSERT_EQ(a.hemisphere.density.gaussians.size(), 1u);
+  EXPECT_LT((a.hemisphere.density.gaussians[0].mean - Vec3(0, std::cos(0.5), std::sin(0.5))).norm(), 1e-15);
+  EXPECT_EQ(a.hemisphere.density.gaussians[0].weight, 2.0);
+  EXPECT_EQ(to_yaml(parse_scenario(to_yaml(s), "again.yaml")), to_yaml(s));
+
+  EXPECT_EQ(mission_error_of("hemisphere: {start: 130}\n"), "s.yaml:12: hemisphere.start: 130 s is outside coverage, from 0 s to 120 s");
+  EXPECT_EQ(mission_error_of("hemisphere: {start: 30, end: 20}\n"), "s.yaml:12: hemisphere.end: 20 s is not after hemisphere.start = 30 s");
+  EXPECT_EQ(mission_error_of("hemisphere: {start: 30, radius_changes: [[60, 10], [50, 12]]}\n"),
+            "s.yaml:12: hemisphere.radius_changes[1]: 50 s is not after the change before it");
+  EXPECT_EQ(mission_error_of("hemisphere: {radius: 10}\n"), "s.yaml:12: hemisphere.radius: applies with hemisphere.start only");
+  EXPECT_NE(mission_error_of("hemisphere: {start: 30, density: {gaussians: [{elevation: 2, azimuth: 0, sigma: 1}]}}\n")
+                .find("hemisphere.density.gaussians[0].elevation: expected an angle in [-1.5708, 1.5708]"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#include "voroswarm/agent/hemisphere.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "voroswarm/geometry/number_text.hpp"
+
+namespace voroswarm::agent {
+
+double HemisphereConfig::radius_at(double t_s) const {
+  double r = radius_m;
+  for (const RadiusChange& c : radius_changes)
+    if (c.t_s <= t_s) r = c.radius_m;
+  return r;
+}
+
+void HemisphereConfig::validate() const {
+  auto positive = [](double v, const std::string& field) {
+    if (!(std::isfinite(v) && v > 0.0)) throw std::invalid_argument(field + ": expected a finite number > 0, got " + format_number(v));
+  };
+  if (!centre_W.allFinite()) throw std::invalid_argument("centre: expected finite coordinates");
+  positive(radius_m, "radius");
+  for (std::size_t k = 0; k < radius_changes.size(); ++k) {
+    const std::string at = "radius_changes[" + std::to_string(k) + "]";
+    positive(radius_changes[k].radius_m, at + ".radius");
+    if (!std::isfinite(radius_changes[k].t_s) || (k > 0 && !(radius_changes[k].t_s > radius_changes[k - 1].t_s)))
+      throw std::invalid_argument(at + ".t: expected a finite time after the change before, got " + format_number(radius_changes[k].t_s));
+  }
+  if (!(density.uniform_weight >= 0.0 && std::isfinite(density.uniform_weight)))
+    throw std::invalid_argument("density.uniform: expected a finite number >= 0, got " + format_number(density.uniform_weight));
+  for (std::size_t k = 0; k < density.gaussians.size(); ++k) {
+    const density::sphere::GeodesicGaussian& g = density.gaussians[k];
+    const std::string at = "density.gaussians[" + std::to_string(k) + "]";
+    if (!(std::abs(g.mean.norm() - 1.0) < 1e-9)) throw std::invalid_argument(at + ".mean: expected a unit direction");
+    positive(g.sigma_rad, at + ".sigma");
+    if (!(g.weight >= 0.0 && std::isfinite(g.weight)))
+      throw std::invalid_argument(at + ".weight: expected a finite number >= 0, got " + format_number(g.weight));
+  }
+  if (!(subdivisions >= 0 && subdivisions <= 8))
+    throw std::invalid_argument("subdivisions: expected an integer from 0 to 8, got " + std::to_string(subdivisions));
+}
+
+}  // namespace voroswarm::agent

@@ -1,0 +1,34 @@
+#pragma once
+// The hemisphere a drone covers in the mission's hemisphere phase (thesis 5.2.3, 5.3.2): around
+// an object's centre, of a radius that may change mid-mission (fig. 5.16), under a density over
+// the directions from the centre, with the centroid method and integration resolution of
+// coverage::sphere. The drone's heading points at the centre.
+#include <vector>
+
+#include "voroswarm/coverage/sphere/hemisphere_step.hpp"
+
+namespace voroswarm::agent {
+
+/// From t_s on, the hemisphere's radius is radius_m.
+struct RadiusChange {
+  double t_s = 0.0;        ///< [s]
+  double radius_m = 15.0;  ///< [m]
+};
+
+struct HemisphereConfig {
+  Vec3 centre_W = Vec3::Zero();  ///< the object's centre o, world frame (ENU) [m]
+  double radius_m = 15.0;        ///< R at the start [m]
+  std::vector<RadiusChange> radius_changes;  ///< in time order
+  /// φ over directions from o (z up, x east); the unit uniform density by default.
+  density::sphere::SphericalDensity density;
+  coverage::sphere::CentroidMethod centroid = coverage::sphere::CentroidMethod::exact;
+  int subdivisions = 4;  ///< Gaussian integration: 4^s triangles per fan triangle (eqs. 5.9–5.11)
+
+  /// R at t_s [m].
+  double radius_at(double t_s) const;
+
+  /// Throws std::invalid_argument naming the field of the first value out of range.
+  void validate() const;
+};
+
+}  // namespace voroswarm::agent
