@@ -28,6 +28,17 @@ void bind_scenario(py::module_& m) {
              if (!s.geo) return py::none();
              return py::make_tuple(s.geo->reference.latitude_deg, s.geo->reference.longitude_deg);
            }, "(latitude, longitude) [deg] of the local frame when the domain was given on the globe, else None")
+      .def_property_readonly("hemisphere", [](const scenario::Scenario& s) -> py::object {
+             if (!s.hemisphere.enabled()) return py::none();
+             const agent::HemisphereConfig h = scenario::agent_config(s).hemisphere;
+             py::list changes;
+             for (const agent::RadiusChange& c : h.radius_changes) changes.append(py::make_tuple(c.t_s, c.radius_m));
+             py::dict out;
+             out["start"] = s.hemisphere.start_s, out["end"] = s.hemisphere.end_s, out["radius"] = h.radius_m;
+             out["center"] = py::make_tuple(h.centre_W.x(), h.centre_W.y(), h.centre_W.z());
+             out["radius_changes"] = changes;
+             return out;
+           }, "the hemisphere phase: {'start', 'end' [s], 'center' (x, y, z) [m], 'radius' [m], 'radius_changes' [(t, R)]}, else None")
       .def("to_yaml", &scenario::to_yaml, "The resolved scenario as YAML; parse_scenario() reads it back equal.")
       .def(
           "with_overrides",

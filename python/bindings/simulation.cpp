@@ -36,6 +36,8 @@ py::dict metrics_columns(const std::vector<sim::MetricsSample>& m) {
   out["cvt_error"] = column(m, [](const sim::MetricsSample& s) { return s.cvt_error_m; });
   out["alive"] = column(m, [](const sim::MetricsSample& s) { return static_cast<double>(s.alive); });
   out["lag"] = column(m, [](const sim::MetricsSample& s) { return s.lag_m.value_or(kNaN); });
+  out["sphere_H"] = column(m, [](const sim::MetricsSample& s) { return s.sphere_H.value_or(kNaN); });
+  out["sphere_cvt_error"] = column(m, [](const sim::MetricsSample& s) { return s.sphere_cvt_error_m.value_or(kNaN); });
   return out;
 }
 
@@ -106,7 +108,7 @@ void bind_simulation(py::module_& m) {
       },
       py::arg("scenario"), py::arg("threads") = 1,
       "Runs the scenario to its end, as `voroswarm run` does without files. Returns a dict: 'metrics' (columns t [s], H, A, E, "
-      "cvt_error [m], alive, lag [m], NaN where undefined), 'initial_positions' and 'final_positions' (n, 2) [m], 'tracks' "
+      "cvt_error [m], alive, lag [m], sphere_H, sphere_cvt_error [m] in a hemisphere phase, NaN where undefined), 'initial_positions' and 'final_positions' (n, 2) [m], 'tracks' "
       "(per drone, (k, 2) at the log rate, for teams up to 256), 'log_t' [s], 'crashes' [(id, t, reason)], 'simulated_time', "
       "'wall_time' [s], 'beacons_sent', 'beacons_delivered', 'interrupted'; with perception 'perception': t [s], target (k, 2) [m], "
       "estimates (k, n, 3) rows [x, y, spread] [m] (NaN without one), estimated_fraction, median_error, p95_error [m].");

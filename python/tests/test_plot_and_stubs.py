@@ -35,6 +35,12 @@ def test_trajectories_metrics_and_hemisphere():
     assert len(plot.metric_curves(r["metrics"], names=("H", "cvt_error"))) == 2
     ax = plot.hemisphere(np.array([[0, 0, 1.0], [1.0, 0, 0]]))
     assert ax.name == "3d"
+    track = np.array([[5.0, 0, 1], [5.0, 0, 4], [3.0, 0, 6]])
+    ax = plot.hemisphere_tracks([track, track + [0, 1, 0]], center=(1, 0, 1), radius=5.0)
+    assert len(ax.lines) == 2
+    np.testing.assert_allclose(ax.lines[0].get_data_3d()[2], [0, 3, 5])  # about the centre
+    lo, hi = ax.get_xlim()
+    assert lo < -4.9 and hi > 4.9  # the whole sphere in view
 
 
 def test_stubs_cover_the_extension():

@@ -136,3 +136,21 @@ def hemisphere(points, radius=1.0, ax=None, resolution=24):
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
     return ax
+
+
+def hemisphere_tracks(tracks, center=(0.0, 0.0, 0.0), radius=1.0, ax=None, title=None):
+    """Each drone's 3-D track (rows (x, y, z) [m], one array per drone) over the wire frame of
+    the hemisphere of `radius` about `center`, its last point marked (thesis fig. 5.14)."""
+    c = np.asarray(center, dtype=float)
+    ends = np.array([np.asarray(t, dtype=float)[-1] - c for t in tracks if len(t)])
+    ax = hemisphere(ends if len(ends) else np.zeros((0, 3)), radius=radius, ax=ax)
+    reach = radius
+    for i, track in enumerate(tracks):
+        p = np.asarray(track, dtype=float) - c
+        if len(p):
+            ax.plot(p[:, 0], p[:, 1], p[:, 2], color=f"C{i % 10}", linewidth=0.8)
+            reach = max(reach, np.abs(p).max())
+    ax.set_xlim(-reach, reach), ax.set_ylim(-reach, reach), ax.set_zlim(0, reach)  # one scale on all three axes
+    if title:
+        ax.set_title(title, fontsize=9)
+    return ax

@@ -74,12 +74,12 @@ void read_plot(const scenario::YamlReader& in, const YAML::Node& root, SweepPlan
   }
   if (plot["metrics"]) {
     const YAML::Node m = plot["metrics"];
-    if (!m.IsSequence()) in.fail(m, "plot.metrics", "expected a list of H, A, E, cvt_error");
+    if (!m.IsSequence()) in.fail(m, "plot.metrics", "expected a list of H, A, E, cvt_error, sphere_H, sphere_cvt_error");
     plan.plot_metrics.clear();
     for (std::size_t k = 0; k < m.size(); ++k) {
       const std::string name = in.text(m[k], "plot.metrics");
-      if (name != "H" && name != "A" && name != "E" && name != "cvt_error")
-        in.fail(m[k], "plot.metrics", "expected H, A, E or cvt_error, got '" + name + "'");
+      const bool known = name == "H" || name == "A" || name == "E" || name == "cvt_error" || name == "sphere_H" || name == "sphere_cvt_error";
+      if (!known) in.fail(m[k], "plot.metrics", "expected H, A, E, cvt_error, sphere_H or sphere_cvt_error, got '" + name + "'");
       plan.plot_metrics.push_back(name);
     }
   }

@@ -36,7 +36,8 @@ struct SweepPlan {
   std::vector<std::uint64_t> seeds;          ///< run with every grid point
   std::string line_key;                      ///< plot: one line per value of this axis
   std::vector<std::string> panel_keys;       ///< plot: panels per value of these (rows, columns)
-  std::vector<std::string> plot_metrics = {"H", "A", "E"};  ///< one figure each
+  /// One figure each: H, A, E, cvt_error, and for a hemisphere phase sphere_H, sphere_cvt_error.
+  std::vector<std::string> plot_metrics = {"H", "A", "E"};
   double convergence_tolerance = 0.05;       ///< share of H's rise that counts as settled (run_stats)
 
   std::size_t point_count() const;

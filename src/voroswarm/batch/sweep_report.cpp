@@ -51,6 +51,8 @@ double metric_value(const sim::MetricsSample& m, const std::string& name) {
   if (name == "H") return m.H;
   if (name == "A") return m.A;
   if (name == "E") return m.E.value_or(std::nan(""));
+  if (name == "sphere_H") return m.sphere_H.value_or(std::nan(""));  // outside the hemisphere phase: a gap
+  if (name == "sphere_cvt_error") return m.sphere_cvt_error_m.value_or(std::nan(""));
   return m.cvt_error_m;
 }
 
@@ -163,6 +165,8 @@ report::Series mean_curve(const std::vector<const Collected*>& group, const std:
 std::string metric_label(const std::string& metric) {
   if (metric == "H") return "H [φ·m⁴]";
   if (metric == "cvt_error") return "CVT error [m]";
+  if (metric == "sphere_H") return "hemisphere H [φ·m⁴]";
+  if (metric == "sphere_cvt_error") return "hemisphere E_CVT [m]";
   return metric;
 }
 
