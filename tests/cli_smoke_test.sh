@@ -57,7 +57,10 @@ for example in "$root"/examples/*/*.yaml "$root"/examples/*.yaml; do
   grep -q '^grid:' "$example" && continue
   grep -q '^team:' "$example" || continue
   duration=30
-  case $example in *large_team*) duration=1 ;; esac  # 10 000 drones: a second shows it runs
+  case $example in
+    *large_team*) duration=1 ;;  # 10 000 drones: a second shows it runs
+    *hemisphere*) duration=60 ;;  # into the hemisphere phase, from 30 s
+  esac
   "$bin" run "$example" --out "$tmp/example" --set duration=$duration --no-trajectories --overwrite -q || fail "example $example failed"
 done
 
