@@ -10,9 +10,6 @@ namespace voroswarm::geometry::sphere {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// An event computed a rounding before the sweep (a site on a breakpoint, co-circular sites) is
-// still taken: it is the present.
-constexpr double kEventSlack = 1e-13;
 
 double wrapped(double a) {  // to [0, 2π)
   while (a < 0.0) a += kTwoPi;
@@ -114,16 +111,21 @@ class Sweep {
   double left_breakpoint(std::int32_t arc) const { return breakpoint(sites_[arcs_[arcs_[arc].prev].site], sites_[arcs_[arc].site], *sweep_, turn_); }
 
   // The arc in front at longitude lon: from the sector's hint (or the arc that took a dead one's
-  // place), along the beach line the shorter way.
+  // place), along the beach line the shorter way. Each breakpoint passed is compared with lon as
+  // a distance from where the walk started, never an arc's own span: an arc about to vanish may
+  // have its two breakpoints a rounding out of order, and its span would then wrap to all but 2π.
   std::int32_t arc_at(double lon) {
     std::int32_t a = hints_[sector(lon)];
     while (!arcs_[a].alive) a = arcs_[a].next;
     if (arcs_[a].next == a) return a;
-    double west = left_breakpoint(a), east = left_breakpoint(arcs_[a].next);
-    const bool eastward = wrapped(lon - east) <= wrapped(west - lon);
-    while (wrapped(lon - west) > wrapped(east - west)) {
-      if (eastward) a = arcs_[a].next, west = east, east = left_breakpoint(arcs_[a].next);
-      else a = arcs_[a].prev, east = west, west = left_breakpoint(a);
+    const std::int32_t start = a;
+    const double west = left_breakpoint(a), east = left_breakpoint(arcs_[a].next);
+    if (wrapped(lon - east) <= wrapped(west - lon)) {  // eastward, to the first east end past lon
+      const double ahead = wrapped(lon - west);        // (the arc before the start ends at 2π)
+      for (double end = east; wrapped(end - west) < ahead && arcs_[a].next != start;) a = arcs_[a].next, end = left_breakpoint(arcs_[a].next);
+    } else {  // westward, to the first west end past lon
+      const double behind = wrapped(east - lon);
+      for (double end = west; wrapped(east - end) < behind && arcs_[a].prev != start;) a = arcs_[a].prev, end = left_breakpoint(a);
     }
     return a;
   }
@@ -179,9 +181,9 @@ class Sweep {
     check(west), check(east);
   }
 
-  // The circle event of the arc b between its neighbours, if their breakpoints meet ahead of the
-  // sweep: at the circumcentre v around which the three sites stand clockwise seen from outside,
-  // when the sweep is as far past v as they are from it (θ_v + r, beyond π on the second pass).
+  // The circle event of the arc b between its neighbours, where their breakpoints meet: at the
+  // circumcentre v around which the three sites stand clockwise seen from outside, when the sweep
+  // is as far past v as they are from it (θ_v + r, beyond π on the second pass).
   void check(std::int32_t b) {
     Arc& arc = arcs_[b];
     ++arc.stamp;
@@ -193,9 +195,15 @@ class Sweep {
     if (!(norm > 0.0)) return;
     v /= norm;
     const Vec3 turned = turn_ * v;
-    const double time = std::atan2(std::sqrt(turned.x() * turned.x() + turned.y() * turned.y()), turned.z()) + geodesic_distance(v, pb);
-    if (time < now_ - kEventSlack) return;
-    events_.push(Event{time, b, arc.stamp});
+    // The radius to the farthest of the three: the sites' rounding off the sphere makes the three
+    // differ by ε over the circle's size, and this one keeps the event no earlier than any of the
+    // three sites' own site events (the triangle inequality), so none is judged past.
+    const double ra = (v - pa).squaredNorm(), rb = (v - pb).squaredNorm(), rc = (v - pc).squaredNorm();
+    const double r = geodesic_distance(v, ra >= rb && ra >= rc ? pa : rb >= rc ? pb : pc);
+    const double time = std::atan2(std::sqrt(turned.x() * turned.x() + turned.y() * turned.y()), turned.z()) + r;
+    // Every consecutive triple's event lies ahead of the sweep; one computed before it (a site on a
+    // breakpoint, co-circular sites, a cluster's rounding) is the present.
+    events_.push(Event{std::max(time, now_), b, arc.stamp});
   }
 
   const std::vector<SweepSite>& sites_;
@@ -273,6 +281,18 @@ void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<co
   }
 }
 
+// Each vertex to the left of the side before it, or on it within rounding. A side a few ulps
+// long between the centres of a tight cluster's triangles may point anywhere (each centre carries
+// the sites' rounding off the sphere, ε over the triangles' size) and fail this.
+bool convex(const SphericalPolygon& polygon) {
+  const std::vector<Vec3>& v = polygon.vertices;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Vec3 side = v[k].cross(v[(k + 1) % v.size()]);
+    if (v[(k + 2) % v.size()].dot(side) < -1e-12 * side.norm()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>& cells) {
@@ -304,18 +324,24 @@ void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>&
       corners[filled[static_cast<std::size_t>(t[k])]++] = Corner{t[(k + 1) % 3], t[(k + 2) % 3], centre};
   }
   std::vector<std::uint32_t> order;
-  std::vector<Vec3> neighbours, scratch;
+  std::vector<Vec3> neighbours, scratch, fan_polygon;
   for (const SweepSite& s : distinct) {
     const auto i = static_cast<std::size_t>(s.index);
     const std::span<const Corner> around(corners.data() + start[i], start[i + 1] - start[i]);
     if (around.empty()) continue;
-    if (fan_order(around, order)) {
-      polygon_through(sites[i], sites, around, order, cells[i].polygon);
-    } else {  // the cell bounded by the bisectors of its Delaunay neighbours, clipped
-      neighbours.clear();
-      for (const Corner& c : around) neighbours.push_back(sites[static_cast<std::size_t>(c.from)]);
-      voronoi_cell(sites[i], neighbours, nullptr, cells[i], scratch);
-    }
+    const bool fan = fan_order(around, order);
+    if (fan) polygon_through(sites[i], sites, around, order, cells[i].polygon);
+    if (fan && convex(cells[i].polygon)) continue;
+    // The cell bounded by the bisectors of its Delaunay neighbours, clipped: where the fan is no
+    // simple cycle, and where it is not convex if the clipped cell has the fan's area (around a
+    // site a rounding from another, the fan is right and the clip is not).
+    const double fan_area = fan ? cells[i].polygon.area_around(sites[i]) : 0.0;
+    fan_polygon.swap(cells[i].polygon.vertices);
+    neighbours.clear();
+    for (const Corner& c : around) neighbours.push_back(sites[static_cast<std::size_t>(c.from)]);
+    voronoi_cell(sites[i], neighbours, nullptr, cells[i], scratch);
+    if (fan && !(std::abs(cells[i].area() - fan_area) <= 1e-12 * (1.0 + fan_area)))
+      cells[i].polygon.vertices.swap(fan_polygon), cells[i].whole_sphere = false;
   }
 }
 

@@ -10,6 +10,7 @@
 #include <CGAL/convex_hull_3.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <random>
@@ -287,6 +288,49 @@ TEST(SphereSweep, ADuplicateSiteGetsAnEmptyCell) {
   double area = 0.0;
   for (const SphericalCell& c : cells) area += c.polygon.empty() && !c.whole_sphere ? 0.0 : c.area();
   EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-11);
+}
+
+}  // namespace
+}  // namespace voroswarm::geometry::sphere
+
+namespace voroswarm::geometry::sphere {
+namespace {
+
+// Clusters of 150 sites 10⁻⁶ … 10⁻³ across, about three points: the sweep's triangles are still
+// 2n − 4 with circles that hold no other site (beyond the rounding of the circles' centres),
+// and its cells tile the sphere as the clipped cells do. The sites' rounding off the sphere makes
+// breakpoints and event times disagree by ε over a cluster's size here.
+TEST(SphereSweep, TightClustersKeepTheirTriangles) {
+  std::mt19937_64 rng(77);
+  std::normal_distribution<double> g;
+  for (const double spread : {1e-6, 1e-5, 1e-4, 1e-3}) {
+    std::vector<Vec3> sites;
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 centre = Vec3(g(rng), g(rng), g(rng)).normalized();
+      for (int k = 0; k < 150; ++k) sites.push_back((centre + spread * Vec3(g(rng), g(rng), g(rng))).normalized());
+    }
+    std::vector<std::array<std::int32_t, 3>> triangles;
+    sweep_delaunay(sites, triangles);
+    ASSERT_EQ(triangles.size(), 2 * sites.size() - 4) << spread;
+    std::size_t inside = 0;
+    for (const auto& t : triangles) {
+      const Vec3 &a = sites[static_cast<std::size_t>(t[0])], &b = sites[static_cast<std::size_t>(t[1])], &c = sites[static_cast<std::size_t>(t[2])];
+      const Vec3 centre = (b - a).cross(c - a).normalized();
+      // The centre's own rounding: ε over the triangle's shortest side, in direction.
+      const double tilt = 64.0 * std::numeric_limits<double>::epsilon() / std::min({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+      for (const Vec3& q : sites) inside += centre.dot(q - a) > tilt * (q - a).norm();
+    }
+    EXPECT_EQ(inside, 0u) << spread;
+    std::vector<SphericalCell> swept, clipped;
+    sweep_sphere_cells(sites, swept);
+    build_sphere_cells(sites, nullptr, clipped);
+    double area = 0.0;
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      area += swept[i].area();
+      EXPECT_NEAR(swept[i].area(), clipped[i].area(), 1e-12) << spread << " site " << i;
+    }
+    EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-10) << spread;
+  }
 }
 
 }  // namespace
