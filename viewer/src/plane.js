@@ -34,6 +34,15 @@ export class PlaneSurface {
       disc.position.set(cx, cy, 0.03);
       group.add(disc);
     }
+    // A mission with a hemisphere phase: its wire frame about the object while the phase lasts.
+    if (run.hemisphere) {
+      const c = run.hemisphere.center;
+      this.dome = new THREE.LineSegments(new THREE.WireframeGeometry(new THREE.SphereGeometry(1, 24, 8, 0, 2 * Math.PI, 0, Math.PI / 2)),
+        new THREE.LineBasicMaterial({ color: 0x777777, transparent: true, opacity: 0.5 }));
+      this.dome.rotation.x = Math.PI / 2;  // three.js puts the pole on +y; the world is z-up
+      this.dome.position.set(c[0], c[1], c[2]);
+      group.add(this.dome);
+    }
     this.shownDensity = -1;
     // With perception: the true target, and each drone's estimate as a disc of radius 2 s.
     // Both drawn no smaller than a fraction of the field, to be seen.
@@ -54,13 +63,19 @@ export class PlaneSurface {
     }
   }
 
-  // Where drones fly and cells lie: drones at the mission altitude, cells on the ground.
-  dronePoint(x, y) { return new THREE.Vector3(x, y, this.run.altitude); }
+  // Where drones fly and cells lie: drones at the mission altitude (or, flown, their own), cells
+  // on the ground.
+  dronePoint(x, y, z) { return new THREE.Vector3(x, y, this.run.position_dim === 3 ? z : this.run.altitude); }
   cellLift() { return 0.05; }
 
   show(k) {
     const index = this.run.density_of_frame[k];
     if (index !== this.shownDensity) this.paintDensity(this.run.densities[index]), (this.shownDensity = index);
+    if (this.dome) {
+      const R = this.run.hemisphere.radius[k];
+      this.dome.visible = R !== null && R !== undefined;
+      if (this.dome.visible) this.dome.scale.setScalar(R);
+    }
     if (!this.target) return;
     const t = this.run.target[k];
     this.target.visible = !!t;

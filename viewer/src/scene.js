@@ -44,6 +44,7 @@ export class ReplayScene {
     this.scene.add(group);
     this.surface = run.surface === 'hemisphere' ? new HemisphereSurface(group, run) : new PlaneSurface(group, run);
     this.dim = run.surface === 'hemisphere' ? 3 : 2;
+    this.positionDim = run.position_dim ?? this.dim;  // a flown plane run: each drone at its own altitude
 
     const n = run.drones;
     this.drones = new THREE.InstancedMesh(new THREE.SphereGeometry(this.surface.droneRadius(n), 20, 12),
@@ -63,9 +64,9 @@ export class ReplayScene {
 
   // Drone i's position at frame k as shown, or null when it is not in the world.
   position(k, i) {
-    const p = this.run.positions[k], o = i * this.dim;
+    const p = this.run.positions[k], o = i * this.positionDim;
     if (p[o] === null || p[o] === undefined) return null;
-    return this.surface.dronePoint(p[o], p[o + 1], this.dim === 3 ? p[o + 2] : 0);
+    return this.surface.dronePoint(p[o], p[o + 1], this.positionDim === 3 ? p[o + 2] : 0);
   }
 
   // A line through every frame from the drone's first in the world; frames it missed since then

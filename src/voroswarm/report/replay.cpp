@@ -52,13 +52,19 @@ json run_json(const ReplayRun& r) {
     out["obstacles"] = json::array();
     for (const auto& [c, radius] : r.obstacles_W) out["obstacles"].push_back({c.x(), c.y(), radius});
     out["altitude"] = r.altitude_m;
+    if (r.own_altitude) out["position_dim"] = 3;
+    if (r.hemisphere_centre_W) {
+      json radius = json::array();
+      for (const double R : r.hemisphere_radius_m) radius.push_back(std::isfinite(R) ? json(R) : json(nullptr));
+      out["hemisphere"] = {{"center", {r.hemisphere_centre_W->x(), r.hemisphere_centre_W->y(), r.hemisphere_centre_W->z()}}, {"radius", std::move(radius)}};
+    }
   } else {
     out["radius"] = r.radius_m;
     out["min_elevation"] = r.min_elevation_rad;
   }
   out["t"] = r.t;
   json& positions = out["positions"] = json::array();
-  for (const std::vector<Vec3>& frame : r.positions_W) positions.push_back(flat(frame, dim));
+  for (const std::vector<Vec3>& frame : r.positions_W) positions.push_back(flat(frame, r.own_altitude ? 3 : dim));
   if (!r.cells_W.empty()) {
     json& cells = out["cells"] = json::array();
     for (const auto& frame : r.cells_W) {
@@ -112,6 +118,7 @@ void ReplayRun::validate() const {
   require(estimates_W.size() == target_W.size(), "estimates_W: expected one entry per frame with target_W");
   for (const auto& frame : estimates_W) require(frame.size() == drones, "estimates_W: expected one estimate per drone per frame");
   for (const ReplaySeries& s : metrics) require(s.values.size() == metrics_t.size(), "metrics: '" + s.label + "' has not one value per sample");
+  require(!hemisphere_centre_W || hemisphere_radius_m.size() == frames, "hemisphere_radius_m: expected one radius per frame with a centre");
   if (surface == Surface::plane) require(domain_W.size() >= 3, "domain_W: expected a polygon");
   else require(radius_m > 0.0 && std::isfinite(radius_m), "radius_m: expected a finite radius > 0");
 }

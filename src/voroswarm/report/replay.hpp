@@ -2,6 +2,7 @@
 // Runs as the replay viewer shows them (docs/viewer.md): frames of drone positions and cells over
 // the density, on the plane or on the hemisphere, with the metric curves; written as one
 // self-contained HTML page that embeds the viewer (viewer/, three.js and uPlot) and the data.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,12 @@ struct ReplayRun {
   std::vector<Vec2> domain_W;
   std::vector<std::pair<Vec2, double>> obstacles_W;
   double altitude_m = 0.0;
+  /// Plane: each drone drawn at its own altitude (positions' z) instead of altitude_m, and, for a
+  /// mission with a hemisphere phase, the hemisphere's centre and per frame its radius (NaN
+  /// outside the phase) [m].
+  bool own_altitude = false;
+  std::optional<Vec3> hemisphere_centre_W;
+  std::vector<double> hemisphere_radius_m;
   /// Hemisphere: the radius R and the lowest elevation covered [m, rad].
   double radius_m = 1.0, min_elevation_rad = 0.0;
 

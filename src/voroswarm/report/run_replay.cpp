@@ -100,19 +100,23 @@ PerceptionRows read_perception(const fs::path& path) {
 
 void add_metrics(ReplayRun& r, const std::vector<sim::MetricsSample>& metrics) {
   ReplaySeries H{"H [φ·m⁴] (eq. 3.1)", {}}, A{"A (eq. 3.2)", {}}, E{"E (eq. 3.3)", {}}, cvt{"E_CVT [m] (eq. 5.14)", {}},
-      alive{"drones in the mission", {}}, lag{"lag behind the targets [m]", {}};
-  bool with_E = false, with_lag = false;
+      alive{"drones in the mission", {}}, lag{"lag behind the targets [m]", {}}, sphere_H{"H on the hemisphere [φ·m⁴] (eq. 5.4)", {}},
+      sphere_cvt{"E_CVT on the hemisphere [m] (eq. 5.14)", {}};
+  bool with_E = false, with_lag = false, with_sphere = false;
   for (const sim::MetricsSample& m : metrics) {
     r.metrics_t.push_back(m.t_s);
     H.values.push_back(m.H), A.values.push_back(m.A), cvt.values.push_back(m.cvt_error_m);
     alive.values.push_back(m.alive);
     E.values.push_back(m.E ? *m.E : kNaN), with_E |= m.E.has_value();
     lag.values.push_back(m.lag_m ? *m.lag_m : kNaN), with_lag |= m.lag_m.has_value();
+    sphere_H.values.push_back(m.sphere_H.value_or(kNaN)), sphere_cvt.values.push_back(m.sphere_cvt_error_m.value_or(kNaN));
+    with_sphere |= m.sphere_H.has_value();
   }
   r.metrics = {std::move(H), std::move(A)};
   if (with_E) r.metrics.push_back(std::move(E));
   r.metrics.push_back(std::move(cvt));
   if (with_lag) r.metrics.push_back(std::move(lag));
+  if (with_sphere) r.metrics.push_back(std::move(sphere_H)), r.metrics.push_back(std::move(sphere_cvt));
   r.metrics.push_back(std::move(alive));
 }
 
@@ -141,6 +145,10 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
   r.domain_W = s.coverage.domain.vertices();
   for (const agent::Obstacle& o : s.obstacles) r.obstacles_W.emplace_back(o.center_W, o.radius_m);
   r.altitude_m = s.vehicle.altitude_m;
+  // A mission that leaves its altitude (take-off, landing, the hemisphere) is drawn as flown.
+  r.own_altitude = s.vehicle.takeoff || s.hemisphere.enabled();
+  const agent::AgentConfig briefing = scenario::agent_config(s);
+  if (s.hemisphere.enabled()) r.hemisphere_centre_W = briefing.hemisphere.centre_W;
   std::size_t drones = 0;  // the highest id in any sample, and one
   for (const auto& frame : rows.positions_W) drones = std::max(drones, frame.size());
   const std::size_t samples = rows.t.size();
@@ -152,7 +160,10 @@ ReplayRun read_run_replay(const fs::path& dir, const RunReplayOptions& options) 
     if (k + stride >= samples) k = samples - 1;  // the last sample always
     std::vector<Vec3>& frame = rows.positions_W[k];
     frame.resize(drones, Vec3::Constant(kNaN));
-    if (drones <= options.max_cells) r.cells_W.push_back(frame_cells(s, frame));
+    const bool on_hemisphere = briefing.mission.phase_at(rows.t[k]) == agent::MissionPhase::hemisphere;
+    if (r.hemisphere_centre_W) r.hemisphere_radius_m.push_back(on_hemisphere ? briefing.hemisphere.radius_at(rows.t[k]) : kNaN);
+    if (drones <= options.max_cells)  // no planar cells on the hemisphere
+      r.cells_W.push_back(on_hemisphere ? std::vector<std::vector<Vec3>>(drones) : frame_cells(s, frame));
     r.t.push_back(rows.t[k]);
     r.positions_W.push_back(std::move(frame));
     if (!field.is_static() || r.plane_densities.empty()) r.plane_densities.push_back(field.at(rows.t[k]));

@@ -77,6 +77,33 @@ TEST(RunReplay, FramesAreTheRunsTrackAndTheCellsTileTheField) {
   EXPECT_EQ(r.metrics[0].values.back(), run.result.metrics.back().H);
 }
 
+// A mission with a hemisphere phase is drawn as flown: each drone at its own altitude, the
+// hemisphere's radius on the frames of its phase (and no planar cells there), and the observer's
+// H and E_CVT on the hemisphere among the curves.
+TEST(RunReplay, AHemisphereMissionIsDrawnAsFlown) {
+  const RecordedRun run("duration: 20\ndomain: {square: 60}\nteam: {count: 4, spawn: {center: [30, 30], radius: 8}}\n"
+                        "hemisphere: {start: 5, end: 15, center: [30, 30, 0], radius: 12, radius_changes: [[10, 9]]}\n");
+  const ReplayRun r = read_run_replay(run.dir);
+  ASSERT_TRUE(r.own_altitude);
+  ASSERT_TRUE(r.hemisphere_centre_W.has_value());
+  EXPECT_EQ(*r.hemisphere_centre_W, Vec3(30, 30, 0));
+  double highest = 0.0;
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    const double R = r.hemisphere_radius_m[k];
+    if (r.t[k] < 5.0 || r.t[k] >= 15.0) {
+      EXPECT_TRUE(std::isnan(R)) << r.t[k];
+      continue;
+    }
+    EXPECT_EQ(R, r.t[k] < 10.0 ? 12.0 : 9.0) << r.t[k];
+    for (std::size_t i = 0; i < r.drones(); ++i) {
+      EXPECT_TRUE(r.cells_W[k][i].empty());
+      highest = std::max(highest, r.positions_W[k][i].z());
+    }
+  }
+  EXPECT_GT(highest, 10.5);  // off the 10 m plane, towards the sphere
+  EXPECT_EQ(r.metrics[r.metrics.size() - 3].label, "H on the hemisphere [φ·m⁴] (eq. 5.4)");
+}
+
 TEST(RunReplay, TheDensityMovesAsTheTargetsPath) {
   const RecordedRun run(kCircling);
   const ReplayRun r = read_run_replay(run.dir);
