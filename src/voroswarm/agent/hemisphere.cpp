@@ -1,6 +1,7 @@
 #include "voroswarm/agent/hemisphere.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,8 @@ void HemisphereConfig::validate() const {
     if (!std::isfinite(radius_changes[k].t_s) || (k > 0 && !(radius_changes[k].t_s > radius_changes[k - 1].t_s)))
       throw std::invalid_argument(at + ".t: expected a finite time after the change before, got " + format_number(radius_changes[k].t_s));
   }
+  if (!(min_elevation_rad >= 0.0 && min_elevation_rad < 0.5 * std::numbers::pi))
+    throw std::invalid_argument("min_elevation: expected an angle in [0, 1.5708), got " + format_number(min_elevation_rad));
   if (!(density.uniform_weight >= 0.0 && std::isfinite(density.uniform_weight)))
     throw std::invalid_argument("density.uniform: expected a finite number >= 0, got " + format_number(density.uniform_weight));
   for (std::size_t k = 0; k < density.gaussians.size(); ++k) {

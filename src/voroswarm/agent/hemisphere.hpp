@@ -1,6 +1,6 @@
 #pragma once
 // The hemisphere a drone covers in the mission's hemisphere phase (thesis 5.2.3, 5.3.2): around
-// an object's centre, of a radius that may change mid-mission (fig. 5.16), under a density over
+// an object's centre, above a minimum elevation, of a radius that may change mid-mission (fig. 5.16), under a density over
 // the directions from the centre, with the centroid method and integration resolution of
 // coverage::sphere. The drone's heading points at the centre.
 #include <vector>
@@ -19,6 +19,7 @@ struct HemisphereConfig {
   Vec3 centre_W = Vec3::Zero();  ///< the object's centre o, world frame (ENU) [m]
   double radius_m = 15.0;        ///< R at the start [m]
   std::vector<RadiusChange> radius_changes;  ///< in time order
+  double min_elevation_rad = 0.0;  ///< the lowest elevation covered, in [0, π/2): 0 the whole upper hemisphere [rad]
   /// φ over directions from o (z up, x east); the unit uniform density by default.
   density::sphere::SphericalDensity density;
   coverage::sphere::CentroidMethod centroid = coverage::sphere::CentroidMethod::exact;

@@ -112,6 +112,9 @@ std::vector<Key> hemisphere_keys() {
   add(number("hemisphere.radius", kFinitePositive, "m", "15", "R, the radius the drones keep from the centre",
              [](Scenario& s) -> auto& { return s.hemisphere.radius_m; }));
   add(radius_changes_key());
+  add(number("hemisphere.min_elevation", kAcuteAngle, "rad", "0",
+             "the lowest elevation covered: the cells are clipped to the cap above it (0: the whole upper hemisphere)",
+             [](Scenario& s) -> auto& { return s.hemisphere.min_elevation_rad; }));
   add(derived(number("hemisphere.density.uniform", kNonNegative, "", "1 (with gaussians: 0)", "the constant part of φ on the sphere",
                      [](Scenario& s) -> auto& { return s.hemisphere.uniform_weight; }),
               [](Scenario& s) { s.hemisphere.uniform_weight = s.hemisphere.gaussians.empty() ? 1.0 : 0.0; }));

@@ -120,6 +120,7 @@ agent::AgentConfig agent_config(const Scenario& s) {
     a.hemisphere.centre_W = h.centre_W.value_or(Vec3(c.x(), c.y(), 0.0));
     a.hemisphere.radius_m = h.radius_m;
     a.hemisphere.radius_changes = h.radius_changes;
+    a.hemisphere.min_elevation_rad = h.min_elevation_rad;
     a.hemisphere.density.uniform_weight = h.uniform_weight;
     for (const HemisphereGaussian& g : h.gaussians) {
       const Vec3 mean(std::cos(g.elevation_rad) * std::cos(g.azimuth_rad), std::cos(g.elevation_rad) * std::sin(g.azimuth_rad),

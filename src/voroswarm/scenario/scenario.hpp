@@ -9,7 +9,7 @@
 //   controller: {law, gain, smoothness, max_speed, rate}, radio: {range, rate, latency, loss, timeout},
 //   noise: {position}, vehicle: {model, altitude, takeoff, ..., quadrotor parameters}, wind,
 //   safety, obstacles, clusters: {size, radius, link_range, kappa, slack_weight, paths}, events,
-//   hemisphere: {start, end, center, radius, radius_changes, density, centroid, subdivisions}
+//   hemisphere: {start, end, center, radius, radius_changes, min_elevation, density, centroid, subdivisions}
 // Errors name the file, line, key and what was expected (ScenarioError); a value set with
 // `--set key=value` is blamed on that override instead.
 #include <cstdint>
@@ -205,6 +205,7 @@ struct HemisphereSetup {
   std::optional<Vec3> centre_W;   ///< the object's centre [m]; default: the domain's centroid, z = 0
   double radius_m = 15.0;         ///< R [m]
   std::vector<agent::RadiusChange> radius_changes;  ///< in time order (fig. 5.16)
+  double min_elevation_rad = 0.0;  ///< the lowest elevation covered [rad]
   double uniform_weight = 1.0;    ///< the constant part of φ on the sphere
   std::vector<HemisphereGaussian> gaussians;
   coverage::sphere::CentroidMethod centroid = coverage::sphere::CentroidMethod::exact;

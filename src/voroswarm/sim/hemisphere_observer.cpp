@@ -11,7 +11,9 @@ std::optional<HemisphereMetrics> HemisphereObserver::sample(const Simulation& si
   for (std::size_t i = 0; i < sim.size(); ++i)
     if (sim.in_mission()[i]) sites_.push_back(coverage::sphere::direction_from_centre(sim.vehicle_state(i).p_W, h.centre_W));
   if (sites_.empty()) return std::nullopt;
-  coverage::sphere::evaluate(sites_, coverage::sphere::SphereCoverageProblem{&upper_, &h.density, h.subdivisions}, coverage_);
+  coverage::sphere::SphereCoverageProblem problem{&upper_, &h.density, h.subdivisions};
+  problem.min_elevation_rad = h.min_elevation_rad;
+  coverage::sphere::evaluate(sites_, problem, coverage_);
   const double r = h.radius_at(sim.time_s());
   return HemisphereMetrics{coverage_.H * r * r * r * r, coverage_.cvt_error * r};
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The observer's metrics on the hemisphere (thesis 5.3.2.3), in the mission's hemisphere phase:
 // the drones' true positions seen as directions from the object's centre, their spherical Voronoi
-// cells within the upper hemisphere, H (eq. 5.4, chord distance, at the radius of the moment) and
+// cells within the upper hemisphere (above the minimum elevation), H (eq. 5.4, chord distance, at the radius of the moment) and
 // E_CVT (eqs. 5.13–5.14, Σ R ‖û_i − Ĉ_i‖ with exact centroids under φ). What the drones believe
 // plays no part.
 #include <optional>

@@ -12,23 +12,41 @@ const SphericalPolygon& upper_hemisphere() {
   return up;
 }
 
-// Ĉ of a cell: under φ (eq. 5.6) while the cell holds mass, else its area centroid, so that
-// drones where φ vanishes still spread out; the vertex mean (eq. 5.7) when asked for.
-Vec3 cell_centroid(const HemisphereProblem& problem, const SphericalPolygon& cell, const Vec3& site, double& mass) {
-  static const density::sphere::SphericalDensity uniform;
-  const density::sphere::SphericalDensity& phi = problem.density ? *problem.density : uniform;
-  const density::sphere::SphericalMoments m = density::sphere::cell_moments(cell, site, phi, problem.subdivisions);
-  mass = m.mass;
-  if (problem.method == CentroidMethod::vertex_mean) return cell.vertex_mean();
+// Ĉ of the drone's part of the hemisphere, from its moments: under φ (eq. 5.6) while it holds
+// mass, else its area centroid, so that drones where φ vanishes still spread out; the vertex mean
+// (eq. 5.7) when asked for.
+Vec3 centroid(const HemisphereProblem& problem, const density::sphere::SphericalMoments& m, const Vec3& area_first, const Vec3& vertex_mean,
+              const Vec3& site) {
+  if (problem.method == CentroidMethod::vertex_mean) return vertex_mean;
   if (std::isnormal(m.mass) && m.first.norm() > 0.0) return m.first.normalized();
-  const Vec3 area_first = cell.first_moment();
   return area_first.norm() > 0.0 ? area_first.normalized() : site;
 }
 
-// The point of the rim nearest a direction below it (straight down: any, east).
-Vec3 nearest_on_rim(const Vec3& u) {
+// The part of the drone's cell that counts, its centroid and mass; false when it is empty.
+bool part_centroid(const HemisphereProblem& problem, const Vec3& u, HemisphereWorkspace& ws, Vec3& c, double& mass) {
+  static const density::sphere::SphericalDensity uniform;
+  const density::sphere::SphericalDensity& phi = problem.density ? *problem.density : uniform;
+  if (!(problem.min_elevation_rad > 0.0)) {
+    if (ws.cell.polygon.empty()) return false;
+    const density::sphere::SphericalMoments m = density::sphere::cell_moments(ws.cell.polygon, u, phi, problem.subdivisions);
+    mass = m.mass;
+    c = centroid(problem, m, ws.cell.polygon.first_moment(), ws.cell.polygon.vertex_mean(), u);
+    return true;
+  }
+  geometry::sphere::clip_to_cap(ws.cell.polygon, geometry::sphere::SphericalCap{Vec3::UnitZ(), std::sin(problem.min_elevation_rad)}, ws.part);
+  if (ws.part.empty()) return false;
+  const density::sphere::SphericalMoments m = density::sphere::capped_moments(ws.part, phi, problem.subdivisions);
+  mass = m.mass;
+  const Vec3 mean = ws.part.whole_cap ? Vec3::UnitZ() : geometry::sphere::SphericalPolygon{ws.part.corners}.vertex_mean();
+  c = centroid(problem, m, ws.part.first_moment(), mean, u);
+  return true;
+}
+
+// The point of the lowest parallel (elevation e) nearest a direction below it (straight down: any, east).
+Vec3 nearest_on_rim(const Vec3& u, double e) {
   const Vec3 flat(u.x(), u.y(), 0.0);
-  return flat.norm() > 0.0 ? flat.normalized() : Vec3::UnitX();
+  const Vec3 out = flat.norm() > 0.0 ? Vec3(flat.normalized()) : Vec3::UnitX();
+  return (std::cos(e) * out + std::sin(e) * Vec3::UnitZ()).normalized();
 }
 
 }  // namespace
@@ -47,8 +65,9 @@ HemisphereCommand hemisphere_step(const HemisphereProblem& problem, const Vec3& 
   geometry::sphere::voronoi_cell(u, ws.directions, &upper_hemisphere(), ws.cell, ws.scratch);
 
   HemisphereCommand out;
-  out.has_cell = !ws.cell.polygon.empty();
-  const Vec3 c = out.has_cell ? cell_centroid(problem, ws.cell.polygon, u, out.mass) : nearest_on_rim(u);
+  Vec3 c;
+  out.has_cell = part_centroid(problem, u, ws, c, out.mass);
+  if (!out.has_cell) c = nearest_on_rim(u, problem.min_elevation_rad);
   out.target_W = problem.centre_W + problem.radius_m * c;
 
   // Along the great circle from û to Ĉ by the geodesic R θ, and along û onto the sphere.

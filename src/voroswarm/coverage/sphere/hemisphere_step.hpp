@@ -23,6 +23,8 @@ struct HemisphereProblem {
   const density::sphere::SphericalDensity* density = nullptr;
   int subdivisions = 4;                          ///< Gaussian integration: 4^s triangles per fan triangle
   CentroidMethod method = CentroidMethod::exact;
+  /// > 0: the hemisphere above this elevation only, a cap about z (geometry/sphere/spherical_cap) [rad]
+  double min_elevation_rad = 0.0;
   double gain_per_s = 1.0;                       ///< k [1/s]
   double max_speed_m_s = 8.0;                    ///< the cap on ‖v‖ [m/s]
 };
@@ -31,8 +33,8 @@ struct HemisphereCommand {
   Vec3 velocity_W = Vec3::Zero();  ///< v [m/s]
   Vec3 target_W = Vec3::Zero();    ///< o + R Ĉ [m]
   double mass = 0.0;               ///< ∫ φ dS over the cell on the unit sphere [φ·sr]
-  /// false: no point of the hemisphere is nearer the drone than a neighbour (below the rim, under
-  /// them), and it steers to the rim.
+  /// false: no point of the hemisphere (above the minimum elevation) is nearer the drone than a
+  /// neighbour (below the rim, under them), and it steers to the rim.
   bool has_cell = false;
 };
 
@@ -40,14 +42,15 @@ struct HemisphereCommand {
 struct HemisphereWorkspace {
   std::vector<Vec3> directions, scratch;
   geometry::sphere::SphericalCell cell;
+  geometry::sphere::CappedPolygon part;  ///< the cell above the minimum elevation
 };
 
 /// û for a point: its direction from o, straight up for o itself.
 Vec3 direction_from_centre(const Vec3& p_W, const Vec3& centre_W);
 
-/// The step of a drone at p_W among neighbours at neighbours_W. A drone below the rim steers to
-/// the part of the hemisphere nearer it than its neighbours, or, where there is none, to the
-/// nearest point of the rim.
+/// The step of a drone at p_W among neighbours at neighbours_W. A drone below the rim (the lowest
+/// parallel) steers to the part of the hemisphere nearer it than its neighbours, or, where there
+/// is none, to the nearest point of the rim.
 HemisphereCommand hemisphere_step(const HemisphereProblem& problem, const Vec3& p_W, std::span<const Vec3> neighbours_W,
                                   HemisphereWorkspace& workspace);
 

@@ -19,6 +19,29 @@ density::sphere::SphericalMoments whole_sphere_moments(const Vec3& site, const S
   return m;
 }
 
+// The cap about z lies in the upper half: a lone site's whole sphere, clipped to it, is the cap.
+const geometry::sphere::SphericalPolygon& upper_half() {
+  static const geometry::sphere::SphericalPolygon up = geometry::sphere::SphericalPolygon::hemisphere(Vec3::UnitZ());
+  return up;
+}
+
+// The moments of the part of a site's cell that counts (above the minimum elevation, if any), and
+// the normalised mean of that part's vertices (eq. 5.7; the site where it has none).
+density::sphere::SphericalMoments cell_part_moments(const Vec3& site, const geometry::sphere::SphericalCell& cell,
+                                                    const SphereCoverageProblem& problem, geometry::sphere::CappedPolygon& part,
+                                                    Vec3& mean_vertex) {
+  if (!(problem.min_elevation_rad > 0.0)) {
+    if (!cell.polygon.empty()) mean_vertex = cell.polygon.vertex_mean();
+    return cell.whole_sphere ? whole_sphere_moments(site, problem)
+                             : density::sphere::cell_moments(cell.polygon, site, *problem.density, problem.subdivisions);
+  }
+  geometry::sphere::clip_to_cap(cell.whole_sphere ? upper_half() : cell.polygon,
+                                geometry::sphere::SphericalCap{Vec3::UnitZ(), std::sin(problem.min_elevation_rad)}, part);
+  if (part.whole_cap) mean_vertex = Vec3::UnitZ();
+  else if (!part.empty()) mean_vertex = geometry::sphere::SphericalPolygon{part.corners}.vertex_mean();
+  return density::sphere::capped_moments(part, *problem.density, problem.subdivisions);
+}
+
 }  // namespace
 
 void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem, SphereCoverage& out) {
@@ -27,13 +50,13 @@ void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem,
   out.centroids.resize(n);
   out.H = 0.0, out.cvt_error = 0.0;
   geometry::sphere::build_sphere_cells(sites, problem.domain, out.cells);
+  geometry::sphere::CappedPolygon part;
   for (std::size_t i = 0; i < n; ++i) {
-    const geometry::sphere::SphericalCell& cell = out.cells[i];
-    const density::sphere::SphericalMoments m = cell.whole_sphere ? whole_sphere_moments(sites[i], problem)
-                                                                  : density::sphere::cell_moments(cell.polygon, sites[i], *problem.density, problem.subdivisions);
+    Vec3 mean_vertex = sites[i];
+    const density::sphere::SphericalMoments m = cell_part_moments(sites[i], out.cells[i], problem, part, mean_vertex);
     out.moments[i] = m;
     Vec3 c = sites[i];
-    if (problem.method == CentroidMethod::vertex_mean && !cell.polygon.empty()) c = cell.polygon.vertex_mean();
+    if (problem.method == CentroidMethod::vertex_mean) c = mean_vertex;
     if (problem.method == CentroidMethod::exact && m.first.norm() > 0.0) c = m.first.normalized();
     out.centroids[i] = c;
     out.H -= 2.0 * m.mass - 2.0 * sites[i].dot(m.first);

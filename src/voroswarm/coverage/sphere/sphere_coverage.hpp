@@ -23,12 +23,15 @@ struct SphereCoverageProblem {
   const density::sphere::SphericalDensity* density = nullptr;
   int subdivisions = 4;  ///< 4^s small triangles per fan triangle for a Gaussian
   CentroidMethod method = CentroidMethod::exact;
+  /// > 0: only the part of each cell at or above this elevation over the xy plane counts (the
+  /// cap about z of h = sin e; geometry/sphere/spherical_cap) [rad].
+  double min_elevation_rad = 0.0;
 };
 
 /// The team's cells, moments and projected centroids, and the observer's H (5.4) and E_CVT
 /// (5.13–5.14) on the unit sphere.
 struct SphereCoverage {
-  std::vector<geometry::sphere::SphericalCell> cells;
+  std::vector<geometry::sphere::SphericalCell> cells;  ///< within the domain (not yet the cap)
   std::vector<density::sphere::SphericalMoments> moments;
   std::vector<Vec3> centroids;  ///< unit directions; the site itself for a cell without mass
   double H = 0.0;               ///< −Σ ∫ φ ‖q − p_i‖² dS [φ·R⁴ at R = 1]

@@ -35,6 +35,49 @@ TEST(HemisphereStep, DronesOnTheCentroidalParallelHoldStill) {
   }
 }
 
+// Above a minimum elevation e₀ each lune's part has the first moment
+// (2 sin(π/k) ((π/2 − e₀)/2 − sin 2e₀ / 4), 0, (π/k) cos² e₀) in its own frame (the closed form of
+// spherical_cap_test): drones at that direction's elevation hold still, and the whole team's
+// evaluation agrees, with H = −k (2M − 2|F|), M = (2π/k)(1 − sin e₀).
+TEST(HemisphereStep, AboveAMinimumElevationTheCentroidalParallelRises) {
+  for (const int k : {4, 6, 9})
+    for (const double e0 : {0.2, 0.5}) {
+      const double w = kPi / k;
+      const double fx = 2 * std::sin(w) * ((kPi / 2 - e0) / 2 - std::sin(2 * e0) / 4), fz = w * std::cos(e0) * std::cos(e0);
+      const double e = std::atan2(fz, fx);
+      std::vector<Vec3> team;
+      for (int i = 0; i < k; ++i) team.push_back(at(Vec3::Zero(), 1.0, e, 2.0 * w * i));
+      HemisphereProblem problem{Vec3::Zero(), 1.0};
+      problem.min_elevation_rad = e0;
+      HemisphereWorkspace ws;
+      std::vector<Vec3> others(team.begin() + 1, team.end());
+      const HemisphereCommand c = hemisphere_step(problem, team[0], others, ws);
+      EXPECT_LT(c.velocity_W.norm(), 1e-12) << k << " " << e0;
+      EXPECT_NEAR(c.mass, 2 * w * (1 - std::sin(e0)), 1e-13);
+      const geometry::sphere::SphericalPolygon up = geometry::sphere::SphericalPolygon::hemisphere(Vec3::UnitZ());
+      const density::sphere::SphericalDensity uniform;
+      SphereCoverageProblem team_problem{&up, &uniform};
+      team_problem.min_elevation_rad = e0;
+      SphereCoverage all;
+      evaluate(team, team_problem, all);
+      EXPECT_LT(all.cvt_error, 1e-12);
+      EXPECT_NEAR(all.H, -k * (2 * 2 * w * (1 - std::sin(e0)) - 2 * std::hypot(fx, fz)), 1e-12);
+    }
+}
+
+// Below the minimum elevation, a drone with no part above it steers up to the lowest parallel.
+TEST(HemisphereStep, ADroneWithNothingAboveTheMinimumElevationSteersUpToIt) {
+  HemisphereProblem problem{Vec3::Zero(), 10.0};
+  problem.min_elevation_rad = 0.3;
+  std::vector<Vec3> around{Vec3(0, 0, 10)};
+  for (int i = 0; i < 36; ++i) around.push_back(at(Vec3::Zero(), 10.0, 0.35, 2.0 * kPi * i / 36 + 0.01));
+  HemisphereWorkspace ws;
+  const HemisphereCommand c = hemisphere_step(problem, at(Vec3::Zero(), 10.0, 0.05, 0.7), around, ws);
+  EXPECT_FALSE(c.has_cell);
+  EXPECT_LT((c.target_W - at(Vec3::Zero(), 10.0, 0.3, 0.7)).norm(), 1e-12);
+  EXPECT_GT(c.velocity_W.z(), 0.0);
+}
+
 // Alone, a drone's cell is the whole hemisphere, whose area centroid is its pole: the command is
 // k (R θ t̂ + (R − ρ) û) with θ = 90° − e and t̂ the upward tangent, capped.
 TEST(HemisphereStep, ALoneDroneSteersToThePoleAlongTheSurfaceAndOntoTheSphere) {
@@ -78,13 +121,13 @@ TEST(HemisphereStep, ADroneBelowTheRimSteersUpToItsPartOrToTheRim) {
   EXPECT_NEAR(centre.velocity_W.z(), 8.0, 1e-12);  // capped at the default 8 m/s
 }
 
-// The projected centroid of φ over the upper hemisphere by the midpoint rule on a grid of
-// elevation and azimuth (dS = cos e de dλ): a second, independent integration.
-Vec3 brute_force_centroid(const density::sphere::SphericalDensity& phi) {
+// The projected centroid of φ over the upper hemisphere (above an elevation) by the midpoint rule
+// on a grid of elevation and azimuth (dS = cos e de dλ): a second, independent integration.
+Vec3 brute_force_centroid(const density::sphere::SphericalDensity& phi, double from_elevation = 0.0) {
   const int ne = 600, na = 2400;
   Vec3 first = Vec3::Zero();
   for (int i = 0; i < ne; ++i) {
-    const double e = (i + 0.5) * (kPi / 2) / ne;
+    const double e = from_elevation + (i + 0.5) * (kPi / 2 - from_elevation) / ne;
     for (int j = 0; j < na; ++j) {
       const Vec3 q = at(Vec3::Zero(), 1.0, e, (j + 0.5) * 2.0 * kPi / na);
       first += phi.at(q) * std::cos(e) * q;
@@ -110,6 +153,9 @@ TEST(HemisphereStep, AGaussianPullsTheTargetToItsCentroidOverTheHemisphere) {
   const Vec3 expected = brute_force_centroid(phi);
   EXPECT_LT(geometry::sphere::geodesic_distance(low.target_W, expected), 2e-4);
   EXPECT_GT(std::asin(expected.z()), e + 0.05);
+  problem.min_elevation_rad = 0.3;  // the mean below the lowest parallel: the cap's boundary sampled
+  const HemisphereCommand capped = hemisphere_step(problem, Vec3(0.0, 0.7, 0.7), {}, ws);
+  EXPECT_LT(geometry::sphere::geodesic_distance(capped.target_W, brute_force_centroid(phi, 0.3)), 2e-4);
 }
 
 }  // namespace

@@ -53,4 +53,21 @@ SphericalMoments cell_moments(const geometry::sphere::SphericalPolygon& cell, co
   return out;
 }
 
+SphericalMoments capped_moments(const geometry::sphere::CappedPolygon& part, const SphericalDensity& phi, int subdivisions,
+                                double max_step_rad) {
+  SphericalMoments out;
+  if (part.empty()) return out;
+  if (phi.uniform_weight != 0.0) {
+    out.mass = phi.uniform_weight * part.area();
+    out.first = phi.uniform_weight * part.first_moment();
+  }
+  if (phi.gaussians.empty()) return out;
+  geometry::sphere::SphericalPolygon boundary;
+  part.sampled(max_step_rad, boundary);
+  const Vec3 centre = boundary.fan_centre(boundary.first_moment().normalized());
+  const std::vector<Vec3>& v = boundary.vertices;
+  for (std::size_t k = 0; k < v.size(); ++k) add_gaussians(phi, centre, v[k], v[k + 1 == v.size() ? 0 : k + 1], subdivisions, out);
+  return out;
+}
+
 }  // namespace voroswarm::density::sphere

@@ -5,8 +5,10 @@
 // cell's area and ∫ q dS in closed form); a Gaussian is integrated by the thesis' scheme
 // (eqs. 5.9–5.11): the cell fanned into triangles from its site, each split `subdivisions` times
 // into four, every small triangle weighted by φ at its centre times its exact spherical area.
+#include <numbers>
 #include <vector>
 
+#include "voroswarm/geometry/sphere/spherical_cap.hpp"
 #include "voroswarm/geometry/sphere/spherical_polygon.hpp"
 
 namespace voroswarm::density::sphere {
@@ -36,5 +38,12 @@ struct SphericalMoments {
 /// 4^subdivisions small triangles per triangle of the fan from cell.fan_centre(inside).
 SphericalMoments cell_moments(const geometry::sphere::SphericalPolygon& cell, const Vec3& inside, const SphericalDensity& phi,
                               int subdivisions = 4);
+
+/// The same over the part of a cell within a cap (geometry::sphere::CappedPolygon): the uniform
+/// part exact, a Gaussian's by the same fan over the boundary with each arc of the cap's circle
+/// sampled every max_step_rad (0.5° by default; the segments between samples and arc, left out,
+/// are O(step³) each).
+SphericalMoments capped_moments(const geometry::sphere::CappedPolygon& part, const SphericalDensity& phi, int subdivisions = 4,
+                                double max_step_rad = std::numbers::pi / 360.0);
 
 }  // namespace voroswarm::density::sphere

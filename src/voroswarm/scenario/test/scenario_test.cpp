@@ -366,14 +366,14 @@ TEST(ScenarioReference, DocsScenarioMdIsCurrentAndListsEveryKeyAResolvedScenario
       "vehicle={model: quadrotor, heading: {mode: face_point, point: [1, 2]}}", "team={count: 2, spawn: {center: [25, 25]}}",
       "team.positions=[]", "density.targets=[{at: [5, 5], sigma: 2, detectable: true}]", "perception.enabled=true", "events=[{t: 30, fail: 1}]", "uplink.position=[3, 4]", "obstacles=[{center: [9, 9], radius: 1}]",
       "clusters={size: 3, radius: 4, paths: [{circle: {center: [5, 5], radius: 2}, speed: 1, clockwise: true}]}",
-      "hemisphere={start: 40, end: 80, center: [20, 20, 1], radius_changes: [[60, 10]], density: {gaussians: [{elevation: 0.5, azimuth: 1, sigma: 0.3}]}}"});
+      "hemisphere={start: 40, end: 80, center: [20, 20, 1], radius_changes: [[60, 10]], min_elevation: 0.2, density: {gaussians: [{elevation: 0.5, azimuth: 1, sigma: 0.3}]}}"});
   std::vector<std::string> paths;
   leaf_paths(YAML::Load(to_yaml(s)), "", paths);
   std::size_t rows = 0;  // the reference's table rows, one per key
   for (std::size_t at = text.str().find("\n| `"); at != std::string::npos; at = text.str().find("\n| `", at + 1)) ++rows;
   EXPECT_EQ(paths.size() + 1, rows);
   EXPECT_EQ(std::count(paths.begin(), paths.end(), "team.positions"), 0);
-  EXPECT_EQ(rows, 115u);  // 10 at the top level, 105 in the sections (counted by hand in docs/scenario.md)
+  EXPECT_EQ(rows, 116u);  // 10 at the top level, 106 in the sections (counted by hand in docs/scenario.md)
   for (const std::string& path : paths) {  // "domain.polygon" is the written form of the key "domain"
     const std::string key = path == "domain.polygon" ? "domain" : path;
     EXPECT_NE(text.str().find("| `" + key + "` |"), std::string::npos) << key << " is not in docs/scenario.md";

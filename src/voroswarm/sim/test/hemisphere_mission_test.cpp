@@ -88,5 +88,22 @@ TEST(HemisphereMission, TheObserverMeasuresTheHemisphereOnlyInItsPhase) {
   EXPECT_NEAR(*last_H / discrete_lloyd_H(), 1.0, 1e-4);
 }
 
+// Above a minimum elevation of 0.4 rad the team settles on the cap: every drone at or above it
+// (within the flight's transient) and the observer's E_CVT, on the cap's cells, about zero.
+TEST(HemisphereMission, AMinimumElevationKeepsTheTeamAboveIt) {
+  const RunResult r = run_scenario(example({"vehicle.takeoff=false", "duration=150", "hemisphere.min_elevation=0.4"}));
+  const MetricsSample* last = nullptr;
+  for (const MetricsSample& m : r.metrics)
+    if (m.sphere_cvt_error_m) last = &m;
+  ASSERT_NE(last, nullptr);
+  EXPECT_LT(*last->sphere_cvt_error_m, 0.05);
+  Simulation sim(example({"vehicle.takeoff=false", "hemisphere.min_elevation=0.4"}));
+  while (sim.time_s() < 149.95) sim.step();
+  for (std::size_t i = 0; i < sim.size(); ++i) {
+    const Vec3 d = sim.vehicle_state(i).p_W - Vec3(30, 30, 0);
+    EXPECT_GE(std::asin(d.z() / d.norm()), 0.4 + 0.05) << i;  // the parts' centroids lie above their lower edge
+  }
+}
+
 }  // namespace
 }  // namespace voroswarm::sim

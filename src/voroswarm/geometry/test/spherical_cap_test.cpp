@@ -1,0 +1,96 @@
+#include "voroswarm/geometry/sphere/spherical_cap.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "voroswarm/geometry/sphere/spherical_cell.hpp"
+
+namespace voroswarm::geometry::sphere {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The upper hemisphere above the elevation e is the cap of h = sin e: area 2π (1 − sin e),
+// first moment π cos² e ẑ.
+TEST(SphericalCap, TheHemisphereAboveAnElevationIsTheWholeCap) {
+  for (const double e : {0.0, 0.1, 0.5, 1.2}) {
+    CappedPolygon part;
+    clip_to_cap(SphericalPolygon::hemisphere(Vec3::UnitZ()), SphericalCap{Vec3::UnitZ(), std::sin(e)}, part);
+    if (e == 0.0) {  // the hemisphere's rim is the cap's circle: its corners, every side a great circle
+      EXPECT_FALSE(part.whole_cap);
+      EXPECT_NEAR(part.area(), 2 * kPi, 1e-13);
+      continue;
+    }
+    EXPECT_TRUE(part.whole_cap) << e;
+    EXPECT_NEAR(part.area(), 2 * kPi * (1 - std::sin(e)), 1e-13) << e;
+    EXPECT_LT((part.first_moment() - kPi * std::pow(std::cos(e), 2) * Vec3::UnitZ()).norm(), 1e-13) << e;
+  }
+}
+
+// A lune of the hemisphere of width 2π/k about the x axis, above the elevation e: area
+// (2π/k)(1 − sin e), first moment (2 sin(π/k) ((π/2 − e)/2 − sin 2e / 4), 0, (π/k) cos² e) by
+// integrating cos²(el) cos(az) and sin(el) cos(el) over the strip.
+TEST(SphericalCap, ALuneAboveAnElevationHasTheClosedFormMoments) {
+  for (const int k : {3, 6, 12})
+    for (const double e : {0.05, 0.4, 1.0}) {
+      const double w = kPi / k;
+      SphericalPolygon lune;
+      lune.vertices = {Vec3(std::cos(-w), std::sin(-w), 0), Vec3(std::cos(w), std::sin(w), 0), Vec3::UnitZ()};
+      CappedPolygon part;
+      clip_to_cap(lune, SphericalCap{Vec3::UnitZ(), std::sin(e)}, part);
+      EXPECT_NEAR(part.area(), 2 * w * (1 - std::sin(e)), 1e-13) << k << " " << e;
+      const Vec3 expected(2 * std::sin(w) * ((kPi / 2 - e) / 2 - std::sin(2 * e) / 4), 0, w * std::pow(std::cos(e), 2));
+      EXPECT_LT((part.first_moment() - expected).norm(), 1e-13) << k << " " << e;
+    }
+}
+
+// Random cells (a site among random neighbours) against caps about random poles: the area and
+// first moment against the same of the boundary sampled every 2·10⁻⁴ rad along the circle, a
+// polygon of great-circle sides measured by SphericalPolygon's own formulas (a second method,
+// short of the exact by the sampled segments, O(step²)).
+TEST(SphericalCap, RandomCellsAgreeWithTheFinelySampledBoundary) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> g;
+  auto direction = [&] { return Vec3(g(rng), g(rng), g(rng)).normalized(); };
+  int checked = 0, whole = 0, empty = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec3 site = direction();
+    std::vector<Vec3> neighbours;
+    for (int k = 0; k < 8; ++k) neighbours.push_back((site + 0.8 * direction()).normalized());
+    SphericalCell cell;
+    std::vector<Vec3> scratch;
+    voronoi_cell(site, neighbours, nullptr, cell, scratch);
+    if (cell.polygon.empty()) continue;
+    const SphericalCap cap{(site + 0.5 * direction()).normalized(), std::uniform_real_distribution<double>(0.0, 0.95)(rng)};
+    CappedPolygon part;
+    clip_to_cap(cell.polygon, cap, part);
+    whole += part.whole_cap, empty += part.empty();
+    SphericalPolygon fine;
+    part.sampled(2e-4, fine);
+    const double a = part.area();
+    if (part.empty()) {
+      EXPECT_EQ(a, 0.0);
+      continue;
+    }
+    Vec3 inside = Vec3::Zero();
+    for (const Vec3& v : fine.vertices) inside += v;
+    EXPECT_NEAR(a, fine.area_around(inside.normalized()), 1e-7) << trial;
+    EXPECT_LT((part.first_moment() - fine.first_moment()).norm(), 1e-7) << trial;
+    EXPECT_LE(a, cell.polygon.area_around(site) + 1e-12);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(whole + empty, 0);
+}
+
+TEST(SphericalCap, AHeightOutsideZeroToOneIsRefused) {
+  CappedPolygon part;
+  EXPECT_THROW(clip_to_cap(SphericalPolygon::hemisphere(Vec3::UnitZ()), SphericalCap{Vec3::UnitZ(), 1.0}, part), std::invalid_argument);
+  EXPECT_THROW(clip_to_cap(SphericalPolygon::hemisphere(Vec3::UnitZ()), SphericalCap{Vec3::UnitZ(), -0.1}, part), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace voroswarm::geometry::sphere
