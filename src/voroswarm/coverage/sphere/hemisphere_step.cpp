@@ -37,7 +37,12 @@ bool part_centroid(const HemisphereProblem& problem, const Vec3& u, HemisphereWo
   if (ws.part.empty()) return false;
   const density::sphere::SphericalMoments m = density::sphere::capped_moments(ws.part, phi, problem.subdivisions);
   mass = m.mass;
-  const Vec3 mean = ws.part.whole_cap ? Vec3::UnitZ() : geometry::sphere::SphericalPolygon{ws.part.corners}.vertex_mean();
+  Vec3 mean = Vec3::UnitZ();  // the cap's centre for the whole cap, else its corners' normalised mean
+  if (!ws.part.whole_cap) {
+    mean.setZero();
+    for (const Vec3& corner : ws.part.corners) mean += corner;
+    mean.normalize();
+  }
   c = centroid(problem, m, ws.part.first_moment(), mean, u);
   return true;
 }

@@ -62,7 +62,7 @@ SphericalMoments capped_moments(const geometry::sphere::CappedPolygon& part, con
     out.first = phi.uniform_weight * part.first_moment();
   }
   if (phi.gaussians.empty()) return out;
-  geometry::sphere::SphericalPolygon boundary;
+  thread_local geometry::sphere::SphericalPolygon boundary;  // reused: a drone's tick allocates only while it grows
   part.sampled(max_step_rad, boundary);
   const Vec3 centre = boundary.fan_centre(boundary.first_moment().normalized());
   const std::vector<Vec3>& v = boundary.vertices;

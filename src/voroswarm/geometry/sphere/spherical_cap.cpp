@@ -63,6 +63,7 @@ void clip_to_cap(const SphericalPolygon& polygon, const SphericalCap& cap, Cappe
     // In, out: one crossing, where the boundary leaves along the circle; out, in: one, where it
     // comes back; out, out: none or a dip through the cap (leaving at the second).
     if (a_in && !b_in && n >= 1) out.corners.push_back(x[n - 1]), out.along_cap.push_back(1), crossed = true;
+    if (a_in && !b_in && n == 0) out.along_cap.back() = 1, crossed = true;  // a on the circle: it leaves there
     if (!a_in && b_in && n >= 1) out.corners.push_back(x[0]), out.along_cap.push_back(0), crossed = true;
     if (!a_in && !b_in && n == 2) {
       out.corners.push_back(x[0]), out.along_cap.push_back(0);

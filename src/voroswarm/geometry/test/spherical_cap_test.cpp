@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -84,6 +85,32 @@ TEST(SphericalCap, RandomCellsAgreeWithTheFinelySampledBoundary) {
   }
   EXPECT_GT(checked, 100);
   EXPECT_GT(whole + empty, 0);
+}
+
+Vec3 direction(double elevation, double azimuth) {
+  return Vec3(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+}
+
+// Corners exactly on the cap's circle: a triangle with one corner on it and the rest below has
+// no part above; a diamond with its side corners on it keeps its upper half, bounded below by the
+// circle between them (against the finely sampled boundary).
+TEST(SphericalCap, CornersOnTheCircleLeaveAndReturnAlongIt) {
+  const double e = 0.5;
+  const SphericalCap cap{Vec3::UnitZ(), std::sin(e)};
+  SphericalPolygon triangle{{direction(0.0, -0.1), direction(0.0, 0.1), direction(e, 0.0)}};
+  ASSERT_GT(triangle.area_around(triangle.vertex_mean()), 0.0);  // counter-clockwise seen from outside
+  CappedPolygon part;
+  clip_to_cap(triangle, cap, part);
+  EXPECT_NEAR(part.area(), 0.0, 1e-15);
+  SphericalPolygon diamond{{direction(e - 0.2, 0.0), direction(e, 0.3), direction(e + 0.3, 0.0), direction(e, -0.3)}};
+  ASSERT_GT(diamond.area_around(diamond.vertex_mean()), 0.0);
+  clip_to_cap(diamond, cap, part);
+  SphericalPolygon fine;
+  part.sampled(1e-4, fine);
+  EXPECT_GT(part.area(), 0.0);
+  EXPECT_LT(part.area(), diamond.area_around(diamond.vertex_mean()));
+  EXPECT_NEAR(part.area(), fine.area_around(fine.first_moment().normalized()), 1e-9);
+  EXPECT_LT((part.first_moment() - fine.first_moment()).norm(), 1e-9);
 }
 
 TEST(SphericalCap, AHeightOutsideZeroToOneIsRefused) {

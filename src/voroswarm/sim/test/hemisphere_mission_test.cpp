@@ -33,9 +33,10 @@ TEST(HemisphereMission, TheTeamSettlesOnTheHemisphereFollowsItsRadiusAndReturns)
     EXPECT_NEAR(distance_to_centre(sim, i), 15.0, 0.01) << i;
     const Vec3& p = sim.vehicle_state(i).p_W;
     directions.push_back((p - Vec3(30, 30, 0)).normalized());
-    // Facing the centre as of its last tick (settled: within 1e-6 rad of now), unless above it.
+    // Facing the centre as of its last tick (settled: within 1e-6 rad of now), unless within the
+    // heading's 2 m of straight above it.
     const std::optional<double> yaw = sim.set_point(i).yaw_W_rad;
-    if (std::hypot(30 - p.x(), 30 - p.y()) < 1e-3) {
+    if (std::hypot(30 - p.x(), 30 - p.y()) < 2.0) {
       EXPECT_FALSE(yaw.has_value()) << i;
       continue;
     }
