@@ -2,6 +2,7 @@
 // directions: the cells' moments, projected centroids, H (5.4) and E_CVT, and Lloyd's step.
 #include <pybind11/stl.h>
 
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +42,7 @@ struct SphereProblem {
 };
 
 SphereProblem problem_of(const density::sphere::SphericalDensity& density, const std::optional<std::vector<double>>& pole,
-                         const std::string& method, int subdivisions) {
+                         double min_elevation, const std::string& method, int subdivisions) {
   SphereProblem p;
   p.density = density;
   if (pole) {
@@ -50,8 +51,12 @@ SphereProblem problem_of(const density::sphere::SphericalDensity& density, const
   }
   if (method != "exact" && method != "vertex_mean") throw py::value_error("method: expected 'exact' or 'vertex_mean', got '" + method + "'");
   if (subdivisions < 0 || subdivisions > 8) throw py::value_error("subdivisions: expected 0 to 8");
+  if (!(min_elevation >= 0.0 && min_elevation < 0.5 * std::numbers::pi)) throw py::value_error("min_elevation: expected an angle in [0, π/2)");
+  if (min_elevation > 0.0 && !pole) throw py::value_error("min_elevation: applies within a hemisphere; give its pole");
   p.problem = cs::SphereCoverageProblem{p.domain ? &*p.domain : nullptr, &p.density, subdivisions,
                                         method == "exact" ? cs::CentroidMethod::exact : cs::CentroidMethod::vertex_mean};
+  if (min_elevation > 0.0)
+    p.problem.cap = geometry::sphere::SphericalCap{Vec3((*pole)[0], (*pole)[1], (*pole)[2]).normalized(), std::sin(min_elevation)};
   return p;
 }
 
@@ -71,10 +76,10 @@ void bind_sphere(py::module_& m) {
   m.def(
       "sphere_coverage",
       [](const py::array_t<double, py::array::c_style | py::array::forcecast>& sites, const density::sphere::SphericalDensity& density,
-         std::optional<std::vector<double>> hemisphere, const std::string& method, int subdivisions) {
+         std::optional<std::vector<double>> hemisphere, const std::string& method, int subdivisions, double min_elevation) {
         std::vector<Vec3> store;
         const std::span<const Vec3> s = as_directions(sites, store);
-        const SphereProblem p = problem_of(density, hemisphere, method, subdivisions);
+        const SphereProblem p = problem_of(density, hemisphere, min_elevation, method, subdivisions);
         cs::SphereCoverage c;
         {
           py::gil_scoped_release release;
@@ -87,17 +92,17 @@ void bind_sphere(py::module_& m) {
         return out;
       },
       py::arg("sites"), py::arg("density") = density::sphere::SphericalDensity{}, py::arg("hemisphere") = std::nullopt,
-      py::arg("method") = "exact", py::arg("subdivisions") = 4,
+      py::arg("method") = "exact", py::arg("subdivisions") = 4, py::arg("min_elevation") = 0.0,
       "On the unit sphere (R = 1: H scales by R⁴, distances by R): the sites' spherical Voronoi cells, within the hemisphere "
-      "about `hemisphere` (a pole) if given; a dict of H (eq. 5.4, chord distance), cvt_error (5.14), centroids (n, 3) and "
+      "about `hemisphere` (a pole) if given, above `min_elevation` [rad] over its rim; a dict of H (eq. 5.4, chord distance), cvt_error (5.14), centroids (n, 3) and "
       "mass (n,). method: 'exact' (eqs. 5.5–5.6, Gaussians by 4^subdivisions triangles per fan triangle) or 'vertex_mean' (5.7).");
   m.def(
       "sphere_lloyd_step",
       [](const py::array_t<double, py::array::c_style | py::array::forcecast>& sites, const density::sphere::SphericalDensity& density,
-         std::optional<std::vector<double>> hemisphere, double step, const std::string& method, int subdivisions) {
+         std::optional<std::vector<double>> hemisphere, double step, const std::string& method, int subdivisions, double min_elevation) {
         std::vector<Vec3> store;
         const std::span<const Vec3> s = as_directions(sites, store);
-        const SphereProblem p = problem_of(density, hemisphere, method, subdivisions);
+        const SphereProblem p = problem_of(density, hemisphere, min_elevation, method, subdivisions);
         cs::SphereCoverage c;
         std::vector<Vec3> moved;
         {
@@ -107,8 +112,8 @@ void bind_sphere(py::module_& m) {
         }
         return directions_array(moved);
       },
-      py::arg("sites"), py::arg("density") = density::sphere::SphericalDensity{}, py::arg("hemisphere") = std::nullopt, py::arg("step") = 1.0,
-      py::arg("method") = "exact", py::arg("subdivisions") = 4,
+      py::arg("sites"), py::arg("density") = density::sphere::SphericalDensity{}, py::arg("hemisphere") = std::nullopt,
+      py::arg("step") = 1.0, py::arg("method") = "exact", py::arg("subdivisions") = 4, py::arg("min_elevation") = 0.0,
       "Algorithm 2: each site moved along its great circle the fraction `step` of the way to its projected centroid.");
 }
 

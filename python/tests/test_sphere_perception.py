@@ -39,6 +39,17 @@ def test_lloyd_on_the_hemisphere_never_raises_the_cost():
     assert all(b >= a - 1e-12 * abs(a) for a, b in zip(H, H[1:]))
 
 
+def test_above_a_minimum_elevation_the_whole_cap_and_its_closed_form():
+    # One site on a hemisphere tilted about x, above 0.4 rad: its part is the cap, of area
+    # 2π (1 − sin e) (its mass under a uniform density); the site at the cap's centre is centroidal.
+    pole = np.array([0.0, -math.sin(0.3), math.cos(0.3)])
+    c = vs.sphere_coverage(pole[None, :], hemisphere=tuple(pole), min_elevation=0.4)
+    assert c["mass"][0] == pytest.approx(2 * math.pi * (1 - math.sin(0.4)), rel=1e-13)
+    assert c["cvt_error"] <= 1e-13
+    with pytest.raises(ValueError, match="give its pole"):
+        vs.sphere_coverage(pole[None, :], min_elevation=0.4)
+
+
 def test_triangulation_of_exact_bearings_is_the_target():
     target = np.array([12.0, -7.0, 0.5])
     sensors = np.array([[40.0, 10.0, 15.0], [-20.0, 30.0, 14.0], [0.0, -40.0, 16.0], [50.0, -30.0, 15.0]])

@@ -19,25 +19,22 @@ density::sphere::SphericalMoments whole_sphere_moments(const Vec3& site, const S
   return m;
 }
 
-// The cap about z lies in the upper half: a lone site's whole sphere, clipped to it, is the cap.
-const geometry::sphere::SphericalPolygon& upper_half() {
-  static const geometry::sphere::SphericalPolygon up = geometry::sphere::SphericalPolygon::hemisphere(Vec3::UnitZ());
-  return up;
-}
-
-// The moments of the part of a site's cell that counts (above the minimum elevation, if any), and
+// The moments of the part of a site's cell that counts (within the cap, if any), and
 // the normalised mean of that part's vertices (eq. 5.7; the site where it has none).
 density::sphere::SphericalMoments cell_part_moments(const Vec3& site, const geometry::sphere::SphericalCell& cell,
                                                     const SphereCoverageProblem& problem, geometry::sphere::CappedPolygon& part,
                                                     Vec3& mean_vertex) {
-  if (!(problem.min_elevation_rad > 0.0)) {
+  if (!problem.cap) {
     if (!cell.polygon.empty()) mean_vertex = cell.polygon.vertex_mean();
     return cell.whole_sphere ? whole_sphere_moments(site, problem)
                              : density::sphere::cell_moments(cell.polygon, site, *problem.density, problem.subdivisions);
   }
-  geometry::sphere::clip_to_cap(cell.whole_sphere ? upper_half() : cell.polygon,
-                                geometry::sphere::SphericalCap{Vec3::UnitZ(), std::sin(problem.min_elevation_rad)}, part);
-  if (part.whole_cap) mean_vertex = Vec3::UnitZ();
+  if (cell.whole_sphere) {  // a lone site: the part of the sphere within the cap is the cap
+    part = geometry::sphere::CappedPolygon{*problem.cap, {}, {}, true};
+  } else {
+    geometry::sphere::clip_to_cap(cell.polygon, *problem.cap, part);
+  }
+  if (part.whole_cap) mean_vertex = problem.cap->pole;
   else if (!part.empty()) mean_vertex = geometry::sphere::SphericalPolygon{part.corners}.vertex_mean();
   return density::sphere::capped_moments(part, *problem.density, problem.subdivisions);
 }

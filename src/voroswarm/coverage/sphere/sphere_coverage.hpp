@@ -5,10 +5,12 @@
 //   ∫ φ ‖q − p‖² dS = 2 M − 2 p · F     (M = ∫ φ dS, F = ∫ φ q dS, ‖q‖ = ‖p‖ = 1),
 // and the p on the sphere that minimises it is F / ‖F‖: Lloyd's step to the projected centroid
 // (eqs. 5.5–5.6) never increases the cost. A radius R scales H by R⁴ and distances by R.
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "voroswarm/density/sphere/spherical_density.hpp"
+#include "voroswarm/geometry/sphere/spherical_cap.hpp"
 #include "voroswarm/geometry/sphere/spherical_cell.hpp"
 
 namespace voroswarm::coverage::sphere {
@@ -23,9 +25,9 @@ struct SphereCoverageProblem {
   const density::sphere::SphericalDensity* density = nullptr;
   int subdivisions = 4;  ///< 4^s small triangles per fan triangle for a Gaussian
   CentroidMethod method = CentroidMethod::exact;
-  /// > 0: only the part of each cell at or above this elevation over the xy plane counts (the
-  /// cap about z of h = sin e; geometry/sphere/spherical_cap) [rad].
-  double min_elevation_rad = 0.0;
+  /// When set, only the part of each cell within this cap counts (geometry/sphere/spherical_cap):
+  /// the hemisphere above the elevation e is the cap about its pole of height sin e.
+  std::optional<geometry::sphere::SphericalCap> cap = std::nullopt;
 };
 
 /// The team's cells, moments and projected centroids, and the observer's H (5.4) and E_CVT

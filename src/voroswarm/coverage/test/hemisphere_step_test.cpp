@@ -57,7 +57,7 @@ TEST(HemisphereStep, AboveAMinimumElevationTheCentroidalParallelRises) {
       const geometry::sphere::SphericalPolygon up = geometry::sphere::SphericalPolygon::hemisphere(Vec3::UnitZ());
       const density::sphere::SphericalDensity uniform;
       SphereCoverageProblem team_problem{&up, &uniform};
-      team_problem.min_elevation_rad = e0;
+      team_problem.cap = geometry::sphere::SphericalCap{Vec3::UnitZ(), std::sin(e0)};
       SphereCoverage all;
       evaluate(team, team_problem, all);
       EXPECT_LT(all.cvt_error, 1e-12);
