@@ -1,6 +1,7 @@
 #include "voroswarm/agent/mission.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +33,7 @@ void MissionPlan::validate() const {
   if (!(coverage_start_s >= 0.0 && landing_start_s > coverage_start_s))
     throw std::invalid_argument("coverage starts at " + format_number(coverage_start_s) + " s and landing at " +
                                 format_number(landing_start_s) + " s: no time is left for coverage");
-  if (std::isinf(hemisphere_start_s) && hemisphere_start_s > 0.0) return;
+  if (hemisphere_start_s == std::numeric_limits<double>::infinity()) return;  // no hemisphere phase
   if (!(hemisphere_start_s >= coverage_start_s && hemisphere_start_s < landing_start_s))
     throw std::invalid_argument("hemisphere_start: expected a time in coverage, from " + format_number(coverage_start_s) + " s to " +
                                 format_number(landing_start_s) + " s, got " + format_number(hemisphere_start_s));

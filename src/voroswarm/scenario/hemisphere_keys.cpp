@@ -1,6 +1,6 @@
 // The keys of the hemisphere phase (thesis 5.3.2): when the drones leave planar coverage for the
-// hemisphere around an object and when they return, the hemisphere, its density and the
-// centroid method (coverage/sphere).
+// hemisphere around an object and when they return, the hemisphere (its radius and changes,
+// the lowest elevation covered), its density and the centroid method (coverage/sphere).
 #include <yaml-cpp/yaml.h>
 
 #include <limits>

@@ -112,7 +112,7 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   // A vehicle this far from the domain has run away: a domain's diagonal, and at least 100 m.
   runaway_margin_m_ = std::max(100.0, (s.coverage.domain.box_hi() - s.coverage.domain.box_lo()).norm());
   ceiling_m_ = s.vehicle.altitude_m + runaway_margin_m_;
-  if (s.hemisphere.enabled()) {  // the top of the largest hemisphere, the rim in the domain's box
+  if (s.hemisphere.enabled()) {  // room above the top of the largest hemisphere
     double radius_m = config_.hemisphere.radius_m;
     for (const agent::RadiusChange& c : config_.hemisphere.radius_changes) radius_m = std::max(radius_m, c.radius_m);
     ceiling_m_ = std::max(ceiling_m_, config_.hemisphere.centre_W.z() + radius_m + runaway_margin_m_);
