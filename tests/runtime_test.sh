@@ -2,7 +2,8 @@
 # The distributed runtime end to end, each drone its own process over DDS on the loopback
 # interface (a tag of this test's own, so parallel runs do not meet):
 #  - 12 agent processes under `launch`, with 30 % of the beacons lost, write the simulator's
-#    metrics.csv and trajectories.csv byte for byte, and leave no process behind;
+#    metrics.csv and trajectories.csv byte for byte, and leave no process behind; so do 6 on a
+#    mission with a hemisphere phase (the neighbours' altitudes travel in the beacons);
 #  - an agent killed mid-run: its drone holds still, the others carry on, it rejoins when
 #    restarted, and the run completes;
 #  - the world killed and started again: the agents wait, and the new run is the simulator's;
@@ -29,6 +30,13 @@ for f in metrics.csv trajectories.csv final_positions.csv; do
   cmp -s "$tmp/inside/$f" "$tmp/outside/$f" || fail "$f of 12 agent processes differs from the simulator's"
 done
 left_over "$tag-a" && fail "launch left processes behind"
+hemisphere=("$(dirname "$0")/../examples/hemisphere/uniform.yaml" --set vehicle.model=single_integrator --set duration=45)
+"$bin" run "${hemisphere[@]}" --out "$tmp/inside_h" -q
+"$bin" launch "${hemisphere[@]}" --out "$tmp/outside_h" --domain 2 --tag "$tag-h" --reply-timeout 60 -q
+for f in metrics.csv trajectories.csv; do
+  cmp -s "$tmp/inside_h/$f" "$tmp/outside_h/$f" || fail "$f of the hemisphere mission's agent processes differs from the simulator's"
+done
+left_over "$tag-h" && fail "launch left processes behind"
 
 # 2. An agent killed and restarted.
 net=(--loopback --domain 2 --tag "$tag" --max-participants 20)  # a domain of its own: ports apart from the other DDS tests
