@@ -126,10 +126,12 @@ void Agent::cover_hemisphere(double now_s) {
   command_.mass = hemisphere_command_.mass;
   command_.target = hemisphere_command_.has_cell ? coverage::TargetKind::density_centroid : coverage::TargetKind::none;
   set_point_.velocity_W = hemisphere_command_.velocity_W;
-  // The camera on the object (fig. 5.9): the yaw of the horizontal line to the centre; nearly
-  // above it (within heading.min_distance) that bearing is position noise, and the heading is held.
-  const Vec2 to_centre = h.centre_W.head<2>() - view_.p_W;
-  if (to_centre.norm() > config_.heading.min_distance_m) set_point_.yaw_W_rad = std::atan2(to_centre.y(), to_centre.x());
+  // The camera on the object (fig. 5.9), whatever the team's heading mode; within
+  // heading.min_distance of straight above it the bearing is position noise, and the heading held.
+  HeadingConfig camera = config_.heading;
+  camera.mode = HeadingMode::face_point;
+  camera.point_W = h.centre_W.head<2>();
+  set_point_.yaw_W_rad = heading_to_face(camera, view_.p_W, view_.p_W);
 }
 
 std::optional<double> Agent::perception_heading() const {

@@ -23,11 +23,7 @@ Key with_hemisphere_only(Key k) {
 Key centre_key() {
   Key k = described("hemisphere.center", "[x, y, z]", "m", "centroid of Q, z = 0", "o, the centre of the object the drones look at");
   k.read = [](const YamlReader& in, const YAML::Node& n, Scenario& s) { s.hemisphere.centre_W = in.vec3(n, "hemisphere.center"); };
-  k.write = [](YAML::Emitter& out, const Scenario& s) {
-    out << YAML::Flow << YAML::BeginSeq;
-    for (int i = 0; i < 3; ++i) emit_number(out, (*s.hemisphere.centre_W)[i]);
-    out << YAML::EndSeq;
-  };
+  k.write = [](YAML::Emitter& out, const Scenario& s) { emit_vec3(out, *s.hemisphere.centre_W); };
   k.omitted = [](const Scenario& s) { return !s.hemisphere.centre_W.has_value(); };
   return k;
 }

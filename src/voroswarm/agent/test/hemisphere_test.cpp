@@ -57,7 +57,8 @@ TEST(Mission, AHemisphereStretchOutsideCoverageIsRefusedByName) {
 
 // Six drones on the centroidal parallel tan e* = 2 / (6 sin 30°) of the hemisphere: a drone
 // that hears the other five (their altitudes included) holds still and faces the centre; after
-// the radius change it heads inward at the gain times the 5 m it is off the new sphere.
+// the radius change, alone (its beacons timed out), it steers to the pole of the new sphere of 10 m:
+// k (R (π/2 − e) t̂ + (R − 15) û) with k = 0.5, t̂ the upward tangent, û its direction.
 TEST(Agent, OnTheCentroidalParallelItHoldsStillFacingTheObject) {
   const Vec3 o(50, 50, 0);
   const double e = std::atan(2.0 / 3.0);
@@ -84,8 +85,9 @@ TEST(Agent, OnTheCentroidalParallelItHoldsStillFacingTheObject) {
   agent.measure(Measurement{60.0, team[0].head<2>(), team[0].z()});
   const Vec3 inward = agent.tick(60.0).velocity_W;  // the beacons are 30 s old: alone now
   EXPECT_TRUE(agent.view().neighbours.empty());
-  EXPECT_GT(inward.norm(), 0.0);
-  EXPECT_LE(inward.norm(), 8.0 + 1e-12);
+  const Vec3 u = (team[0] - o) / 15.0, up_tangent(-std::sin(e) * std::cos(0.2), -std::sin(e) * std::sin(0.2), std::cos(e));
+  const Vec3 expected = 0.5 * (10.0 * (kPi / 2 - e) * up_tangent + (10.0 - 15.0) * u);
+  EXPECT_LT((inward - expected).norm(), 1e-12 * expected.norm());
 }
 
 TEST(Agent, AfterTheHemisphereItCoversThePlaneAgainAndHoldsItsAltitude) {

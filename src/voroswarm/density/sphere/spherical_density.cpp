@@ -25,6 +25,13 @@ void add_gaussians(const SphericalDensity& phi, const Vec3& a, const Vec3& b, co
   out.first += w * centre;
 }
 
+// The Gaussians' part over the fan of `polygon`'s triangles from `centre` (eq. 5.9).
+void add_fan_gaussians(const SphericalDensity& phi, const geometry::sphere::SphericalPolygon& polygon, const Vec3& centre, int subdivisions,
+                       SphericalMoments& out) {
+  const std::vector<Vec3>& v = polygon.vertices;
+  for (std::size_t k = 0; k < v.size(); ++k) add_gaussians(phi, centre, v[k], v[k + 1 == v.size() ? 0 : k + 1], subdivisions, out);
+}
+
 }  // namespace
 
 double GeodesicGaussian::at(const Vec3& q) const {
@@ -47,9 +54,7 @@ SphericalMoments cell_moments(const geometry::sphere::SphericalPolygon& cell, co
     out.mass = phi.uniform_weight * cell.area_around(centre);
     out.first = phi.uniform_weight * cell.first_moment();
   }
-  if (phi.gaussians.empty()) return out;
-  const std::vector<Vec3>& v = cell.vertices;
-  for (std::size_t k = 0; k < v.size(); ++k) add_gaussians(phi, centre, v[k], v[k + 1 == v.size() ? 0 : k + 1], subdivisions, out);
+  if (!phi.gaussians.empty()) add_fan_gaussians(phi, cell, centre, subdivisions, out);
   return out;
 }
 
@@ -64,9 +69,7 @@ SphericalMoments capped_moments(const geometry::sphere::CappedPolygon& part, con
   if (phi.gaussians.empty()) return out;
   thread_local geometry::sphere::SphericalPolygon boundary;  // reused: a drone's tick allocates only while it grows
   part.sampled(max_step_rad, boundary);
-  const Vec3 centre = boundary.fan_centre(boundary.first_moment().normalized());
-  const std::vector<Vec3>& v = boundary.vertices;
-  for (std::size_t k = 0; k < v.size(); ++k) add_gaussians(phi, centre, v[k], v[k + 1 == v.size() ? 0 : k + 1], subdivisions, out);
+  add_fan_gaussians(phi, boundary, boundary.fan_centre(boundary.first_moment().normalized()), subdivisions, out);
   return out;
 }
 

@@ -32,10 +32,13 @@ Eigen::Matrix3d sweep_frame() {
       .toRotationMatrix();
 }
 
+// The polar angle from the sweep frame's north pole of a unit vector in that frame.
+double polar_angle(const Vec3& turned) { return std::atan2(std::sqrt(turned.x() * turned.x() + turned.y() * turned.y()), turned.z()); }
+
 SweepSite sweep_site(const Vec3& given, const Eigen::Matrix3d& turn, std::int32_t index) {
   const Vec3 p = turn * given;
   const double sin_t = std::sqrt(p.x() * p.x() + p.y() * p.y());
-  return {given, p, std::atan2(sin_t, p.z()), sin_t > 0.0 ? wrapped(std::atan2(p.y(), p.x())) : 0.0, sin_t, index};
+  return {given, p, polar_angle(p), sin_t > 0.0 ? wrapped(std::atan2(p.y(), p.x())) : 0.0, sin_t, index};
 }
 
 // The longitude of the breakpoint where a's arc (to the west) meets b's (to the east) with the
@@ -194,14 +197,14 @@ class Sweep {
     const double norm = v.norm();
     if (!(norm > 0.0)) return;
     v /= norm;
-    const Vec3 turned = turn_ * v;
     // The radius to the farthest of the three: the sites' rounding off the sphere makes the three
     // differ by ε over the circle's size, and this one keeps the event no earlier than any of the
     // three sites' own site events (the triangle inequality), so none is judged past.
     const double ra = (v - pa).squaredNorm(), rb = (v - pb).squaredNorm(), rc = (v - pc).squaredNorm();
     const double r = geodesic_distance(v, ra >= rb && ra >= rc ? pa : rb >= rc ? pb : pc);
-    const double time = std::atan2(std::sqrt(turned.x() * turned.x() + turned.y() * turned.y()), turned.z()) + r;
-    // Every consecutive triple's event lies ahead of the sweep; one computed before it (a site on a
+    const double time = polar_angle(turn_ * v) + r;
+    // A consecutive triple's event lies ahead of the sweep (on every input the robustness run
+    // passes, none is computed more than 2·10⁻⁹ before it); one computed before it (a site on a
     // breakpoint, co-circular sites, a cluster's rounding) is the present.
     events_.push(Event{std::max(time, now_), b, arc.stamp});
   }

@@ -22,7 +22,7 @@ int crossings(const Vec3& a, const Vec3& b, const SphericalCap& cap, Vec3 (&out)
   const Vec3 towards = b - a.dot(b) * a;
   if (!(towards.norm() > 0.0)) return 0;
   const Vec3 t = towards.normalized();
-  const double span = std::atan2(a.cross(b).norm(), a.dot(b));
+  const double span = geodesic_distance(a, b);
   const double p = cap.pole.dot(a), q = cap.pole.dot(t), r = std::hypot(p, q);
   if (!(r > cap.height)) return 0;
   const double centre = std::atan2(q, p), half = std::acos(cap.height / r);
@@ -102,7 +102,7 @@ Vec3 CappedPolygon::first_moment() const {
     const Vec3 &u = corners[k], &w = corners[(k + 1) % corners.size()];
     if (!along_cap[k]) {
       const Vec3 n = u.cross(w);
-      if (n.norm() > 0.0) m += 0.5 * std::atan2(n.norm(), u.dot(w)) * n.normalized();
+      if (n.norm() > 0.0) m += 0.5 * geodesic_distance(u, w) * n.normalized();
       continue;
     }
     const Vec3 e1 = (u - h * c).normalized(), e2 = c.cross(e1);

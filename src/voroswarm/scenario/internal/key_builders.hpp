@@ -13,13 +13,19 @@
 
 namespace voroswarm::scenario::internal {
 
-// Shortest text that reads back to the same double (YAML spells infinity .inf), and [x, y].
+// Shortest text that reads back to the same double (YAML spells infinity .inf), [x, y] and [x, y, z].
 inline void emit_number(YAML::Emitter& out, double v) { out << (std::isinf(v) ? (v > 0 ? ".inf" : "-.inf") : format_number(v)); }
 
 inline void emit_point(YAML::Emitter& out, const Vec2& p) {
   out << YAML::Flow << YAML::BeginSeq;
   emit_number(out, p.x());
   emit_number(out, p.y());
+  out << YAML::EndSeq;
+}
+
+inline void emit_vec3(YAML::Emitter& out, const Vec3& v) {  // [x, y, z]
+  out << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < 3; ++i) emit_number(out, v[i]);
   out << YAML::EndSeq;
 }
 

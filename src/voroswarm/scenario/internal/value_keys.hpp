@@ -129,11 +129,7 @@ inline Key point(std::string path, std::string def, std::string doc, Member<Vec2
 inline Key vec3(std::string path, std::string unit, std::string def, std::string doc, Member<Vec3> member) {
   Key k = described(path, "[x, y, z]", std::move(unit), std::move(def), std::move(doc));
   k.read = [path, member](const YamlReader& in, const YAML::Node& n, Scenario& s) { member(s) = in.vec3(n, path); };
-  k.write = [member](YAML::Emitter& out, const Scenario& s) {
-    out << YAML::Flow << YAML::BeginSeq;
-    for (int i = 0; i < 3; ++i) emit_number(out, at(member, s)[i]);
-    out << YAML::EndSeq;
-  };
+  k.write = [member](YAML::Emitter& out, const Scenario& s) { emit_vec3(out, at(member, s)); };
   k.check = [member](const Scenario& s) -> std::optional<std::string> {
     if (at(member, s).allFinite()) return std::nullopt;
     return "expected finite coordinates";
