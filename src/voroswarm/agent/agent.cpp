@@ -59,13 +59,14 @@ void Agent::update_view(double now_s) {
   inbox_.refresh(now_s - config_.neighbour_timeout_s);
   view_.p_W = measurement_.p_W;
   view_.t_s = measurement_.t_s;
-  view_.neighbours.clear();
-  view_.neighbour_velocities_W.clear();
-  view_.neighbour_stamps_s.clear();
-  for (const NeighbourReport& b : inbox_.neighbours()) {
-    view_.neighbours.push_back(geometry::NeighbourPosition{b.sender_id, b.p_W});
-    view_.neighbour_velocities_W.push_back(b.v_W);
-    view_.neighbour_stamps_s.push_back(b.sent_s);
+  const std::span<const NeighbourReport> heard = inbox_.neighbours();
+  view_.neighbours.resize(heard.size());
+  view_.neighbour_velocities_W.resize(heard.size());
+  view_.neighbour_stamps_s.resize(heard.size());
+  for (std::size_t k = 0; k < heard.size(); ++k) {
+    view_.neighbours[k] = geometry::NeighbourPosition{heard[k].sender_id, heard[k].p_W};
+    view_.neighbour_velocities_W[k] = heard[k].v_W;
+    view_.neighbour_stamps_s[k] = heard[k].sent_s;
   }
 }
 

@@ -46,7 +46,24 @@ class Candidates {
     }
   }
 
-  void sort() { internal::sort_small(std::span(keys_).first(size_)); }
+  /// Puts the nearest first: at least the first sorted_count() in order.
+  void sort() {
+    sorted_ = std::min(size_, kFirstSorted);
+    if (size_ > kFirstSorted) std::nth_element(keys_.begin(), keys_.begin() + kFirstSorted, keys_.begin() + static_cast<std::ptrdiff_t>(size_));
+    internal::sort_small(std::span(keys_).first(sorted_));
+  }
+  std::size_t sorted_count() const { return sorted_; }
+  /// Sorts the rest after the first sorted_count(), keeping only those that may lie within the
+  /// cut radius: all later ones are farther than those.
+  void sort_rest_within(double cut_sq) {
+    std::size_t kept = sorted_;
+    for (std::size_t k = sorted_; k < size_; ++k) {
+      keys_[kept] = keys_[k];
+      kept += static_cast<std::size_t>(distance_sq_lower(kept) < cut_sq);
+    }
+    std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(sorted_), keys_.begin() + static_cast<std::ptrdiff_t>(kept));
+    size_ = sorted_ = kept;
+  }
 
   std::size_t size() const { return size_; }
   /// At most the distance² of candidate k (within a relative 2⁻²⁰).
@@ -56,11 +73,14 @@ class Candidates {
 
  private:
   static constexpr std::uint64_t kUpperHalf = ~std::uint64_t{0} << 32;
+  // The nearest few are sorted by a network; the rest only when a cell needs more than these (an
+  // unlimited cell's 3 × 3 block holds about 50 candidates, its cut radius about 10 of them).
+  static constexpr std::size_t kFirstSorted = 16;
   std::size_t slot(std::size_t k) const { return static_cast<std::uint32_t>(keys_[k]); }
 
   std::span<const std::uint32_t> ids_;
   std::span<const Vec2> points_W_;
-  std::size_t size_ = 0;
+  std::size_t size_ = 0, sorted_ = 0;
   std::vector<std::uint64_t>& keys_;
 };
 
@@ -98,7 +118,9 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
         grid.for_each_bucket_in_ring(column, row, ring, collect);
       }
       candidates.sort();
-      for (std::size_t k = 0; k < candidates.size() && candidates.distance_sq_lower(k) < cut_sq; ++k) {
+      for (std::size_t k = 0; k < candidates.size(); ++k) {
+        if (k == candidates.sorted_count()) candidates.sort_rest_within(cut_sq);
+        if (k == candidates.size() || candidates.distance_sq_lower(k) >= cut_sq) break;
         if (!polygon.clip_bisector(self, p, candidates.id(k), candidates.point_W(k))) break;
         cut_sq = polygon.cut_radius_sq(reach_sq);
       }

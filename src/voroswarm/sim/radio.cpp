@@ -63,7 +63,7 @@ void Radio::send(const agent::Beacon& beacon) {
 }
 
 template <class Hear>
-void Radio::for_each_in_range(const Round& round, std::uint32_t at, Hear&& hear) const {
+void Radio::for_each_in_range(const Round& round, std::uint32_t at, std::vector<std::uint32_t>& scratch, Hear&& hear) const {
   if (!std::isfinite(config_.range_m)) {
     for (std::uint32_t k = 0; k < round.ids.size(); ++k)
       if (round.alive[k] && k != at) hear(k);
@@ -72,11 +72,18 @@ void Radio::for_each_in_range(const Round& round, std::uint32_t at, Hear&& hear)
   const double range_sq = config_.range_m * config_.range_m;
   const Vec2& p = round.p_true_W[at];
   const std::int64_t column = round.grid.column_of(p), row = round.grid.row_of(p);
-  // Grid order is fine: loss draws are keyed by the link, and the receiver's inbox sorts arrivals.
-  for (std::int64_t ring = 0; ring <= round.rings; ++ring)
-    round.grid.for_each_in_ring(column, row, ring, [&](std::uint32_t k, const Vec2& q) {
-      if (k != at && round.alive[k] && (q - p).squaredNorm() < range_sq) hear(k);
-    });
+  // Gathered first without a branch (about a third of the block is in range: a coin toss for a
+  // branch predictor), every point written, the count advanced for those in range. Grid order is
+  // fine: loss draws are keyed by the link, and an inbox's contents do not depend on the order.
+  std::size_t count = 0;
+  round.grid.for_each_row_of_block(column, row, round.rings, [&](std::span<const std::uint32_t> ids, std::span<const Vec2> points_W) {
+    if (scratch.size() < count + ids.size()) scratch.resize(2 * (count + ids.size()));
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      scratch[count] = ids[k];
+      count += static_cast<std::size_t>(((points_W[k] - p).squaredNorm() < range_sq) & (round.alive[ids[k]] != 0) & (ids[k] != at));
+    }
+  });
+  for (std::size_t k = 0; k < count; ++k) hear(scratch[k]);
 }
 
 void Radio::deliver(double now_s, const Receiver& receive) {
@@ -98,15 +105,23 @@ void Radio::deliver(double now_s, const Receiver& receive) {
       first = static_cast<std::int32_t>(k);
     }
     // Receivers are independent (each writes its own inbox): shared out in chunks, with the
-    // deliveries counted per chunk.
+    // deliveries counted per chunk. Taken in the grid's bucket order where there is one, so that
+    // consecutive receivers hear mostly the same senders and their beacons stay in cache.
+    const std::span<const std::uint32_t> bucket_order =
+        std::isfinite(config_.range_m) ? round.grid.indices_in_bucket_order() : std::span<const std::uint32_t>();
+    auto receiver_at = [&](std::size_t position) {
+      return bucket_order.empty() ? static_cast<std::uint32_t>(position) : bucket_order[position];
+    };
     std::atomic<std::uint64_t> delivered{0};
     constexpr std::size_t kReceiversPerChunk = 256;
-    parallel::for_each_chunk(pool_, round.ids.size(), kReceiversPerChunk, [&](std::size_t from, std::size_t to, std::size_t) {
+    if (scratch_.size() < parallel::workers_of(pool_)) scratch_.resize(parallel::workers_of(pool_));
+    parallel::for_each_chunk(pool_, round.ids.size(), kReceiversPerChunk, [&](std::size_t from, std::size_t to, std::size_t worker) {
       std::uint64_t handed = 0;
-      for (auto r = static_cast<std::uint32_t>(from); r < to; ++r) {
+      for (std::size_t position = from; position < to; ++position) {
+        const std::uint32_t r = receiver_at(position);
         if (!round.alive[r]) continue;
         const agent::AgentId receiver = round.ids[r];
-        for_each_in_range(round, r, [&](std::uint32_t sender) {
+        for_each_in_range(round, r, scratch_[worker], [&](std::uint32_t sender) {
           for (std::int32_t k = first_from_[sender]; k >= 0; k = next_from_[static_cast<std::size_t>(k)]) {
             const agent::Beacon& beacon = in_flight_[static_cast<std::size_t>(k)].beacon;
             // Each (sender, receiver, round) link is lost independently, by a draw that depends on nothing else.

@@ -65,10 +65,10 @@ class Radio final : public SimulatedTransport {
     agent::Beacon beacon;
   };
   // Calls hear(slot) for each other live antenna of the round in range of antenna `at`, in a fixed
-  // order. The range is symmetric: these are the receivers of a sender and the senders a receiver
-  // can hear. The loss draws are made by the caller.
+  // order; scratch: the calling worker's. The range is symmetric: these are the receivers of a
+  // sender and the senders a receiver can hear. The loss draws are made by the caller.
   template <class Hear>
-  void for_each_in_range(const Round& round, std::uint32_t at, Hear&& hear) const;
+  void for_each_in_range(const Round& round, std::uint32_t at, std::vector<std::uint32_t>& scratch, Hear&& hear) const;
   Round& fresh_round();
 
   scenario::RadioConfig config_;
@@ -79,6 +79,7 @@ class Radio final : public SimulatedTransport {
   std::vector<std::int32_t> slot_of_id_;   // of the newest round; −1: no antenna with that id
   internal::Fifo<InFlight> in_flight_;     // due times grow with push order: latency is constant
   std::vector<std::int32_t> first_from_, next_from_;  // deliver(): the due beacons of each sender slot
+  std::vector<std::vector<std::uint32_t>> scratch_;    // deliver(): per worker, the senders in range
   parallel::ThreadPool* pool_ = nullptr;
 };
 

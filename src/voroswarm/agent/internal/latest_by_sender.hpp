@@ -1,7 +1,10 @@
 #pragma once
 // The newest message of each sender, sorted by sender id, for any message with a sender_id and a
-// sent_s. Messages may arrive in any order and at any time; they are folded in at refresh().
+// sent_s. Messages may arrive in any order and at any time. A message from a sender already held
+// is folded in as it arrives; senders heard for the first time, and senders gone quiet, are dealt
+// with at refresh().
 #include <algorithm>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -10,57 +13,78 @@ namespace voroswarm::agent::internal {
 template <class Message>
 class LatestBySender {
  public:
-  void receive(const Message& message) { arrived_.push_back(message); }
+  /// Replaces the sender's held message when at least as new; a sender not held waits for the
+  /// next refresh(). Allocates only while the buffers grow to their working size.
+  void receive(const Message& message) {
+    Message* held = held_slot(message.sender_id);
+    if (held == nullptr)
+      fresh_.push_back(message);
+    else if (message.sent_s >= held->sent_s)
+      *held = message;
+  }
 
-  /// Folds in what arrived since the last call and forgets senders last heard before
-  /// oldest_sent_s. Allocates only while the buffers grow to their working size.
+  /// Takes in the senders heard for the first time since the last call and forgets senders last
+  /// heard before oldest_sent_s.
   void refresh(double oldest_sent_s) {
-    if (!arrived_.empty()) fold_in_arrived();
+    if (!fresh_.empty()) merge_fresh();
     std::erase_if(latest_, [&](const Message& m) { return m.sent_s < oldest_sent_s; });
+    arrivals_ = 0;
   }
 
   /// The newest message of each sender as of the last refresh().
   std::span<const Message> latest() const { return latest_; }
 
  private:
-  // In place, so that a link costs the two buffers' entries and no third. A message from a sender
-  // already held replaces it when at least as new (found by binary search: most rounds bring the
-  // same senders again, and need no sort); senders heard for the first time are gathered at the
-  // front of arrived_, sorted, cut to each one's newest and merged into latest_ from the back.
-  void fold_in_arrived() {
-    const auto held_end = latest_.end();
-    std::size_t fresh = 0;
-    for (const Message& m : arrived_) {
-      const auto at = std::lower_bound(latest_.begin(), held_end, m.sender_id,
-                                       [](const Message& held, auto id) { return held.sender_id < id; });
-      if (at != held_end && at->sender_id == m.sender_id) {
-        if (m.sent_s >= at->sent_s) *at = m;
-      } else {
-        arrived_[fresh++] = m;
-      }
-    }
-    if (fresh > 0) merge_fresh(fresh);
-    arrived_.clear();
+  using Id = decltype(Message::sender_id);
+
+  // Where sender `id` is held, or null. Most rounds bring the same senders in the same order as
+  // the round before, so the k-th arrival since a refresh first tries the slot the k-th one took
+  // last time: one load, independent of the other arrivals', where a binary search is a chain of
+  // dependent loads that miss the cache together.
+  Message* held_slot(Id id) {
+    const std::size_t k = arrivals_++;
+    if (k == 0) prefetch_held();
+    if (k == hints_.size()) hints_.push_back(0);
+    std::uint32_t& hint = hints_[k];
+    if (hint < latest_.size() && latest_[hint].sender_id == id) return &latest_[hint];
+    const auto at = std::lower_bound(latest_.begin(), latest_.end(), id, [](const Message& m, Id sender) { return m.sender_id < sender; });
+    if (at == latest_.end() || at->sender_id != id) return nullptr;
+    hint = static_cast<std::uint32_t>(at - latest_.begin());
+    return &*at;
   }
 
-  void merge_fresh(std::size_t fresh) {  // the first `fresh` of arrived_: senders not yet held
-    std::sort(arrived_.begin(), arrived_.begin() + static_cast<std::ptrdiff_t>(fresh), [](const Message& a, const Message& b) {
+  // A round's arrivals touch every held message in an order of their own: asked for all at once,
+  // the cache lines come in together instead of one miss after another.
+  void prefetch_held() const {
+    const char* const held = reinterpret_cast<const char*>(latest_.data());
+    for (std::size_t byte = 0; byte < latest_.size() * sizeof(Message); byte += 64) __builtin_prefetch(held + byte, 1);
+    const char* const hints = reinterpret_cast<const char*>(hints_.data());
+    for (std::size_t byte = 0; byte < hints_.size() * sizeof(std::uint32_t); byte += 64) __builtin_prefetch(hints + byte, 1);
+  }
+
+  // In place, so that a link costs the two buffers' entries and no third: fresh_ sorted, cut to
+  // each sender's newest and merged into latest_ from the back.
+  void merge_fresh() {
+    std::sort(fresh_.begin(), fresh_.end(), [](const Message& a, const Message& b) {
       return a.sender_id != b.sender_id ? a.sender_id < b.sender_id : a.sent_s < b.sent_s;
     });
-    std::size_t kept = 0;  // each sender's newest
-    for (std::size_t k = 0; k < fresh; ++k)
-      if (k + 1 == fresh || arrived_[k + 1].sender_id != arrived_[k].sender_id) arrived_[kept++] = arrived_[k];
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < fresh_.size(); ++k)
+      if (k + 1 == fresh_.size() || fresh_[k + 1].sender_id != fresh_[k].sender_id) fresh_[kept++] = fresh_[k];
     std::size_t out = latest_.size() + kept, from_latest = latest_.size();
     latest_.resize(out);
     while (kept > 0) {
-      if (from_latest > 0 && latest_[from_latest - 1].sender_id > arrived_[kept - 1].sender_id)
+      if (from_latest > 0 && latest_[from_latest - 1].sender_id > fresh_[kept - 1].sender_id)
         latest_[--out] = latest_[--from_latest];
       else
-        latest_[--out] = arrived_[--kept];
+        latest_[--out] = fresh_[--kept];
     }
+    fresh_.clear();
   }
 
-  std::vector<Message> latest_, arrived_;
+  std::vector<Message> latest_, fresh_;
+  std::vector<std::uint32_t> hints_;  // per arrival since the last refresh: the slot it took the last time
+  std::size_t arrivals_ = 0;
 };
 
 }  // namespace voroswarm::agent::internal
