@@ -53,6 +53,38 @@ class SpatialGrid {
     }
   }
 
+  /// A block of buckets: columns [column_lo, column_hi] × rows [row_lo, row_hi].
+  struct Block {
+    std::int64_t column_lo, column_hi, row_lo, row_hi;
+  };
+  /// The buckets that hold the points of the box [lo, hi], clamped to the grid.
+  Block block_of(const Vec2& lo_W, const Vec2& hi_W) const { return {column_of(lo_W), column_of(hi_W), row_of(lo_W), row_of(hi_W)}; }
+  /// Whether ring `ring` around bucket (column, row), and every ring beyond it, misses a block
+  /// that holds that bucket: the ring's square then encloses the block.
+  static bool ring_encloses(std::int64_t column, std::int64_t row, std::int64_t ring, const Block& b) {
+    return column - ring < b.column_lo && column + ring > b.column_hi && row - ring < b.row_lo && row + ring > b.row_hi;
+  }
+  /// for_each_bucket_in_ring restricted to the buckets of `block`, in the same order.
+  template <class Visit>
+  void for_each_bucket_in_ring_within(std::int64_t column, std::int64_t row, std::int64_t ring, const Block& block,
+                                      Visit&& visit) const {
+    auto bucket = [&](std::int64_t c, std::int64_t r) {
+      const auto b = static_cast<std::size_t>(r * columns_ + c);
+      const std::size_t begin = start_[b], size = start_[b + 1] - begin;
+      visit(std::span<const std::uint32_t>(index_.data() + begin, size), std::span<const Vec2>(points_W_.data() + begin, size));
+    };
+    const std::int64_t last_row = std::min(row + ring, block.row_hi);
+    for (std::int64_t r = std::max(row - ring, block.row_lo); r <= last_row; ++r) {
+      if (r == row - ring || r == row + ring) {
+        const std::int64_t last_column = std::min(column + ring, block.column_hi);
+        for (std::int64_t c = std::max(column - ring, block.column_lo); c <= last_column; ++c) bucket(c, r);
+      } else {
+        if (column - ring >= block.column_lo) bucket(column - ring, r);
+        if (column + ring <= block.column_hi) bucket(column + ring, r);
+      }
+    }
+  }
+
   /// Calls visit(indices, points) once per row of the block of buckets within Chebyshev distance
   /// `half_width` of bucket (column, row): rings 0 … half_width in as few spans as the CSR order
   /// allows (a row of the block is contiguous), so short per-bucket loops are not paid for.

@@ -84,6 +84,21 @@ class Candidates {
   std::vector<std::uint64_t>& keys_;
 };
 
+// The buckets that may hold a neighbour whose bisector with p cuts the polygon. Such a neighbour
+// is closer than p to some vertex v, so it lies in one of the disks D(v, |v − p|); this is the
+// bounding box of their union, widened by the clipping's tolerance. For a cell that reaches far
+// out on one side (an agent at the edge of its team) it is far smaller than the disk of the cut
+// radius, which is centred on the agent and takes in the team behind it.
+SpatialGrid::Block flower_block(const SpatialGrid& grid, std::span<const Vec2> vertices_W, const Vec2& p_W, double tolerance_m) {
+  Vec2 lo = p_W, hi = p_W;
+  for (const Vec2& v : vertices_W) {
+    const double reach_m = (v - p_W).norm() * (1.0 + 1e-9) + tolerance_m;
+    lo = lo.cwiseMin(v - Vec2::Constant(reach_m));
+    hi = hi.cwiseMax(v + Vec2::Constant(reach_m));
+  }
+  return grid.block_of(lo, hi);
+}
+
 // Agents at bucket-order positions [from, to): each one's cell into cell_for(i, buffers), then
 // done(i, buffers); upcoming(j) comes kBatch to 2·kBatch − 1 visits before cell_for(j) (the
 // first kBatch agents of the range before any visit), for the caller to prefetch what it writes.
@@ -103,8 +118,10 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
   grid.for_each_in_bucket_order(from, to, [&](std::uint32_t i, const Vec2& p, std::int64_t column, std::int64_t row) {
     if ((position - from) % internal::kAnnounceBatch == 0) announce(position + internal::kAnnounceBatch);
     const auto self = static_cast<std::int32_t>(i);
-    polygon.reset(domain, p, geometric_tolerance(domain, p));
+    const double tolerance = geometric_tolerance(domain, p);
+    polygon.reset(domain, p, tolerance);
     double cut_sq = polygon.cut_radius_sq(reach_sq);
+    SpatialGrid::Block may_cut{};  // the buckets that may hold a point that cuts the polygon
     // Rings 0 and 1 together (one span per row of their 3×3 block), then one ring at a time until
     // the next ring is out of reach.
     for (std::int64_t ring = 0; !polygon.empty(); ++ring) {
@@ -115,7 +132,7 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
       if (ring == 0) {
         grid.for_each_row_of_block(column, row, ++ring, collect);
       } else {
-        grid.for_each_bucket_in_ring(column, row, ring, collect);
+        grid.for_each_bucket_in_ring_within(column, row, ring, may_cut, collect);
       }
       candidates.sort();
       for (std::size_t k = 0; k < candidates.size(); ++k) {
@@ -126,6 +143,8 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
       }
       const double next_ring_distance = static_cast<double>(ring) * h;
       if (next_ring_distance * next_ring_distance >= cut_sq || grid.ring_outside(column, row, ring + 1)) break;
+      may_cut = flower_block(grid, polygon.vertices(), p, tolerance);
+      if (SpatialGrid::ring_encloses(column, row, ring + 1, may_cut)) break;
     }
     polygon.write_cell(p, range_m, cell_for(i, buffers));
     done(i, buffers);
