@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <numbers>
 
 #include "voroswarm/geometry/internal/cell_buffers.hpp"
 #include "voroswarm/geometry/internal/clip_polygon.hpp"
@@ -46,11 +47,33 @@ class Candidates {
     }
   }
 
-  /// Puts the nearest first: at least the first sorted_count() in order.
-  void sort() {
-    sorted_ = std::min(size_, kFirstSorted);
-    if (size_ > kFirstSorted) std::nth_element(keys_.begin(), keys_.begin() + kFirstSorted, keys_.begin() + static_cast<std::ptrdiff_t>(size_));
-    internal::sort_small(std::span(keys_).first(sorted_));
+  /// Puts the nearest first: at least the first sorted_count() in order. Past a few candidates,
+  /// only those nearer than first_sq are sorted now (gathered at the front without a branch); the
+  /// rest wait for sort_rest_within(), which a cell seldom needs when first_sq is chosen well.
+  void sort(double first_sq) {
+    std::size_t first = size_;
+    if (size_ > kNetworkSize) {
+      // Each key written both ways, the counts advanced by the test: no chain through memory.
+      if (keys_.size() < 2 * size_) keys_.resize(2 * size_);
+      std::uint64_t* const nearer = keys_.data() + size_;
+      std::size_t farther = 0;
+      first = 0;
+      for (std::size_t k = 0; k < size_; ++k) {
+        const std::uint64_t key = keys_[k];
+        const bool is_nearer = std::bit_cast<double>(key & kUpperHalf) < first_sq;
+        nearer[first] = key;
+        keys_[farther] = key;
+        first += static_cast<std::size_t>(is_nearer);
+        farther += static_cast<std::size_t>(!is_nearer);
+      }
+      std::copy_backward(keys_.begin(), keys_.begin() + static_cast<std::ptrdiff_t>(farther), keys_.begin() + static_cast<std::ptrdiff_t>(size_));
+      std::copy(nearer, nearer + first, keys_.begin());
+    }
+    if (first > kNetworkSize)
+      std::sort(keys_.begin(), keys_.begin() + static_cast<std::ptrdiff_t>(first));
+    else
+      internal::sort_small(std::span(keys_).first(first));
+    sorted_ = first;
   }
   std::size_t sorted_count() const { return sorted_; }
   /// Sorts the rest after the first sorted_count(), keeping only those that may lie within the
@@ -73,9 +96,7 @@ class Candidates {
 
  private:
   static constexpr std::uint64_t kUpperHalf = ~std::uint64_t{0} << 32;
-  // The nearest few are sorted by a network; the rest only when a cell needs more than these (an
-  // unlimited cell's 3 × 3 block holds about 50 candidates, its cut radius about 10 of them).
-  static constexpr std::size_t kFirstSorted = 16;
+  static constexpr std::size_t kNetworkSize = 16;  // internal::sort_small's networks
   std::size_t slot(std::size_t k) const { return static_cast<std::uint32_t>(keys_[k]); }
 
   std::span<const std::uint32_t> ids_;
@@ -107,6 +128,8 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
                     std::size_t to, CellWorkspace::Buffers& buffers, CellFor&& cell_for, Done&& done, Upcoming&& upcoming) {
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
   const double h = grid.bucket_size();
+  constexpr double kFirstShare = 12.0;
+  const double first_share_sq = kFirstShare * h * h / std::numbers::pi;
   internal::ClipPolygon& polygon = buffers.polygon;
   Candidates candidates(grid, buffers.candidate_keys);
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
@@ -134,7 +157,10 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
       } else {
         grid.for_each_bucket_in_ring_within(column, row, ring, may_cut, collect);
       }
-      candidates.sort();
+      // A first share of about kFirstShare candidates, were they spread evenly over the block
+      // of rings 0 and 1: an unlimited cell's block holds about 50, its cut radius about 10.
+      candidates.sort(ring == 1 ? first_share_sq * 9.0 / static_cast<double>(std::max<std::size_t>(candidates.size(), 1))
+                                : std::numeric_limits<double>::infinity());
       for (std::size_t k = 0; k < candidates.size(); ++k) {
         if (k == candidates.sorted_count()) candidates.sort_rest_within(cut_sq);
         if (k == candidates.size() || candidates.distance_sq_lower(k) >= cut_sq) break;
