@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "voroswarm/geometry/internal/cell_buffers.hpp"
+#include "voroswarm/geometry/internal/small_sort.hpp"
 
 namespace voroswarm::geometry {
 
@@ -29,23 +30,47 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
 
   auto& order = workspace.buffers().by_distance;
   order.clear();
+  double farthest_sq = 0.0;
   for (std::uint32_t k = 0; k < neighbours.size(); ++k) {
     if (neighbours[k].id == self_id) continue;
     const double d_sq = (neighbours[k].p_W - p_W).squaredNorm();
-    if (d_sq < reach_sq) order.emplace_back(d_sq, k);
+    if (d_sq < reach_sq) {
+      order.emplace_back(d_sq, k);
+      farthest_sq = std::max(farthest_sq, d_sq);
+    }
   }
-  // Nearest first from a min-heap: O(n) to build, and only the few neighbours inside the
-  // security radius are ever popped, so a view of every agent in a large team stays cheap.
-  // (Same order as a full sort: the pairs (distance², index) are distinct.)
-  const std::greater<> farther;
-  std::make_heap(order.begin(), order.end(), farther);
+  const std::size_t count = order.size();
+  // Nearest first in (distance², index) order. Only the few inside the security radius are ever
+  // used, so past a few neighbours those nearer than the distance that holds about twelve of them,
+  // were they spread evenly over the disk of the farthest, are sorted first; the rest only when
+  // the cut radius reaches past them, which keeps a view of every agent in a large team cheap.
+  const auto nearer_first = [](const std::pair<double, std::uint32_t>& a, const std::pair<double, std::uint32_t>& b) {
+    return a.first < b.first || (a.first == b.first && a.second < b.second);
+  };
+  constexpr double kFirstShare = 12.0;
+  const double first_sq = kFirstShare * farthest_sq / static_cast<double>(std::max<std::size_t>(count, 1));
+  std::size_t sorted = count;
+  if (count > internal::kSmallSortNetworkMax)
+    sorted = internal::stable_partition_without_branches(order, count, [first_sq](const auto& n) { return n.first < first_sq; });
+  internal::sort_small(std::span(order).first(sorted), nearer_first);
 
   auto& polygon = workspace.buffers().polygon;
   polygon.reset(domain, p_W, geometric_tolerance(domain, p_W));
   double cut_sq = polygon.cut_radius_sq(reach_sq);
-  for (auto end = order.end(); end != order.begin(); --end) {
-    std::pop_heap(order.begin(), end, farther);
-    const auto [d_sq, k] = *(end - 1);
+  std::size_t size = count;
+  for (std::size_t i = 0; i < size; ++i) {
+    if (i == sorted) {  // the rest that may lie within the cut radius
+      std::size_t kept = sorted;
+      for (std::size_t j = sorted; j < size; ++j) {
+        const auto n = order[j];
+        order[kept] = n;
+        kept += static_cast<std::size_t>(n.first < cut_sq);
+      }
+      std::sort(order.begin() + static_cast<std::ptrdiff_t>(sorted), order.begin() + static_cast<std::ptrdiff_t>(kept), nearer_first);
+      size = sorted = kept;
+      if (i == size) break;
+    }
+    const auto [d_sq, k] = order[i];
     if (d_sq >= cut_sq) break;  // security radius: no farther bisector reaches the polygon
     if (!polygon.clip_bisector(self_id, p_W, neighbours[k].id, neighbours[k].p_W)) break;
     cut_sq = polygon.cut_radius_sq(reach_sq);

@@ -52,27 +52,10 @@ class Candidates {
   /// rest wait for sort_rest_within(), which a cell seldom needs when first_sq is chosen well.
   void sort(double first_sq) {
     std::size_t first = size_;
-    if (size_ > kNetworkSize) {
-      // Each key written both ways, the counts advanced by the test: no chain through memory.
-      if (keys_.size() < 2 * size_) keys_.resize(2 * size_);
-      std::uint64_t* const nearer = keys_.data() + size_;
-      std::size_t farther = 0;
-      first = 0;
-      for (std::size_t k = 0; k < size_; ++k) {
-        const std::uint64_t key = keys_[k];
-        const bool is_nearer = std::bit_cast<double>(key & kUpperHalf) < first_sq;
-        nearer[first] = key;
-        keys_[farther] = key;
-        first += static_cast<std::size_t>(is_nearer);
-        farther += static_cast<std::size_t>(!is_nearer);
-      }
-      std::copy_backward(keys_.begin(), keys_.begin() + static_cast<std::ptrdiff_t>(farther), keys_.begin() + static_cast<std::ptrdiff_t>(size_));
-      std::copy(nearer, nearer + first, keys_.begin());
-    }
-    if (first > kNetworkSize)
-      std::sort(keys_.begin(), keys_.begin() + static_cast<std::ptrdiff_t>(first));
-    else
-      internal::sort_small(std::span(keys_).first(first));
+    if (size_ > internal::kSmallSortNetworkMax)
+      first = internal::stable_partition_without_branches(
+          keys_, size_, [first_sq](std::uint64_t key) { return std::bit_cast<double>(key & kUpperHalf) < first_sq; });
+    internal::sort_small(std::span(keys_).first(first));
     sorted_ = first;
   }
   std::size_t sorted_count() const { return sorted_; }
@@ -81,8 +64,9 @@ class Candidates {
   void sort_rest_within(double cut_sq) {
     std::size_t kept = sorted_;
     for (std::size_t k = sorted_; k < size_; ++k) {
-      keys_[kept] = keys_[k];
-      kept += static_cast<std::size_t>(distance_sq_lower(kept) < cut_sq);
+      const std::uint64_t key = keys_[k];
+      keys_[kept] = key;
+      kept += static_cast<std::size_t>(std::bit_cast<double>(key & kUpperHalf) < cut_sq);
     }
     std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(sorted_), keys_.begin() + static_cast<std::ptrdiff_t>(kept));
     size_ = sorted_ = kept;
@@ -96,7 +80,6 @@ class Candidates {
 
  private:
   static constexpr std::uint64_t kUpperHalf = ~std::uint64_t{0} << 32;
-  static constexpr std::size_t kNetworkSize = 16;  // internal::sort_small's networks
   std::size_t slot(std::size_t k) const { return static_cast<std::uint32_t>(keys_[k]); }
 
   std::span<const std::uint32_t> ids_;

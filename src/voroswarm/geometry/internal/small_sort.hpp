@@ -1,14 +1,16 @@
 #pragma once
 // Sorting the few candidate neighbours of one cell (typically 4–16) with Batcher's odd–even merge
-// network, pruned to their exact count: a fixed sequence of branch-free compare-exchanges, where
+// network, pruned to their exact count: a fixed sequence of compare-exchanges without branches, where
 // insertion sort mispredicts a branch per element on these random keys. Longer lists fall back
 // to std::sort.
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <utility>
+#include <vector>
 
 namespace voroswarm::geometry::internal {
 
@@ -41,32 +43,64 @@ constexpr auto pruned_network() {
   return std::pair{pairs, count};
 }
 
-template <int N>
-void sort_network(std::span<std::uint64_t> keys) {
+template <int N, class T, class Less>
+void sort_network(std::span<T> keys, Less less) {
   static constexpr auto kNetwork = pruned_network<N>();
-  std::uint64_t* key = keys.data();
+  T* key = keys.data();
 #pragma GCC unroll 64
   for (int c = 0; c < kNetwork.second; ++c) {
-    std::uint64_t& a = key[kNetwork.first[c].first];
-    std::uint64_t& b = key[kNetwork.first[c].second];
-    const std::uint64_t low = a < b ? a : b, high = a < b ? b : a;
+    T& a = key[kNetwork.first[c].first];
+    T& b = key[kNetwork.first[c].second];
+    const bool swap = less(b, a);
+    const T low = swap ? b : a, high = swap ? a : b;
     a = low;
     b = high;
   }
 }
 
-template <int... Ns>
-void sort_network_of_size(std::span<std::uint64_t> keys, std::integer_sequence<int, Ns...>) {
-  ((keys.size() == static_cast<std::size_t>(Ns) ? sort_network<Ns>(keys) : void()), ...);
+template <class T, class Less, int... Ns>
+void sort_network_of_size(std::span<T> keys, Less less, std::integer_sequence<int, Ns...>) {
+  ((keys.size() == static_cast<std::size_t>(Ns) ? sort_network<Ns>(keys, less) : void()), ...);
 }
 
 }  // namespace detail
 
-/// Sorts keys ascending.
-inline void sort_small(std::span<std::uint64_t> keys) {
+/// The longest list sort_small() sorts by a network.
+inline constexpr std::size_t kSmallSortNetworkMax = 16;
+
+/// Sorts keys ascending by less (a strict weak order; elements it finds equivalent may come in any
+/// order).
+template <class T, class Less>
+void sort_small(std::span<T> keys, Less less) {
   if (keys.size() <= 1) return;
-  if (keys.size() > 16) return std::sort(keys.begin(), keys.end());
-  detail::sort_network_of_size(keys, std::integer_sequence<int, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16>());
+  if (keys.size() > kSmallSortNetworkMax) return std::sort(keys.begin(), keys.end(), less);
+  detail::sort_network_of_size(keys, less, std::integer_sequence<int, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16>());
 }
+
+/// Moves the first `size` items for which is_nearer holds to the front, in their order, the
+/// others after them, in theirs; returns how many hold. Every item is written both ways and the
+/// two counts advanced by the test, so nothing waits on a branch or on a store just made; the
+/// vector's tail beyond `size` is the scratch (grown to 2·size if shorter).
+template <class T, class Pred>
+std::size_t stable_partition_without_branches(std::vector<T>& items, std::size_t size, Pred is_nearer) {
+  if (items.size() < 2 * size) items.resize(2 * size);
+  T* const nearer = items.data() + size;
+  std::size_t near_count = 0, far_count = 0;
+  for (std::size_t k = 0; k < size; ++k) {
+    const T item = items[k];
+    const bool near = is_nearer(item);
+    nearer[near_count] = item;
+    items[far_count] = item;
+    near_count += static_cast<std::size_t>(near);
+    far_count += static_cast<std::size_t>(!near);
+  }
+  std::copy_backward(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(far_count),
+                     items.begin() + static_cast<std::ptrdiff_t>(size));
+  std::copy(nearer, nearer + near_count, items.begin());
+  return near_count;
+}
+
+/// Sorts keys ascending.
+inline void sort_small(std::span<std::uint64_t> keys) { sort_small(keys, std::less<>()); }
 
 }  // namespace voroswarm::geometry::internal
