@@ -45,6 +45,7 @@ Agent::Agent(AgentId id, AgentConfig config, DensityBelief belief) : config_(std
   config_.validate();
   if (!belief_.snapshot) throw std::invalid_argument("belief: expected a density, got none");
   view_.self_id = id;
+  inbox_.keep_sightings(config_.perception.enabled);
   set_point_.altitude_m = config_.mission.altitude_m;
   relevance_m_ = agent::relevance_range_m(config_);
 }
@@ -211,9 +212,13 @@ Vec2 Agent::filter(const Vec2& velocity_W, double now_s, const FormationTerms& f
 
 Beacon Agent::beacon(double now_s) const {
   const bool news = cluster_.psi_W.has_value();
-  Beacon b{id(), measurement_.p_W, set_point_.velocity_W.head<2>(), now_s, cluster_.psi_W.value_or(Vec2::Zero()),
-           news ? cluster_.psi_stamp_s : kNoPsiNews};
-  b.altitude_m = measurement_.altitude_m;
+  Beacon b{.sender_id = id(),
+           .sent_s = now_s,
+           .p_W = measurement_.p_W,
+           .v_W = set_point_.velocity_W.head<2>(),
+           .altitude_m = measurement_.altitude_m,
+           .psi_stamp_s = news ? cluster_.psi_stamp_s : kNoPsiNews,
+           .psi_W = cluster_.psi_W.value_or(Vec2::Zero())};
   const std::optional<perception::Observation>& seen = tracker_.sighting();
   if (seen && now_s - seen->t_s <= config_.perception.triangulation.max_age_s) {
     b.seen_from_W = seen->sensor_W;

@@ -20,22 +20,24 @@ inline constexpr double kNoPsiNews = -std::numeric_limits<double>::infinity();
 inline constexpr double kNoSighting = -std::numeric_limits<double>::infinity();
 
 struct Beacon {
+  // What every receiver reads comes first, within 64 bytes: one cache line where the beacon starts
+  // one.
   AgentId sender_id = 0;    ///< who sent it
+  double sent_s = 0.0;      ///< send time [s]
   Vec2 p_W = Vec2::Zero();  ///< the sender's own position estimate, world frame [m]
   Vec2 v_W = Vec2::Zero();  ///< the horizontal velocity the sender last commanded itself [m/s]
-  double sent_s = 0.0;      ///< send time [s]
+  /// The sender's altitude estimate, ENU z [m]: with p_W its position in 3-D, what a drone on the
+  /// hemisphere needs of its neighbours (thesis 5.3).
+  double altitude_m = 0.0;
   /// In a cluster: its virtual agent ψ_k as the sender last heard it, and when the cluster's
   /// leader set it (−∞: no news) [m, s]. The cluster is the sender's id's (FormationConfig).
-  Vec2 psi_W = Vec2::Zero();
   double psi_stamp_s = kNoPsiNews;
+  Vec2 psi_W = Vec2::Zero();
   /// With perception: where the sender's camera was and the azimuth and elevation of the target
   /// it saw, and when (kNoSighting: none) [m, rad, s] (eq. 4.5).
   Vec3 seen_from_W = Vec3::Zero();
   double seen_azimuth_rad = 0.0, seen_elevation_rad = 0.0;
   double seen_s = kNoSighting;
-  /// The sender's altitude estimate, ENU z [m]: with p_W its position in 3-D, what a drone on the
-  /// hemisphere needs of its neighbours (thesis 5.3).
-  double altitude_m = 0.0;
 };
 
 }  // namespace voroswarm::agent

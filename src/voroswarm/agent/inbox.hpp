@@ -46,13 +46,17 @@ class Inbox {
   void receive(const Beacon& b) {
     reports_.receive(NeighbourReport{b.sender_id, static_cast<float>(b.altitude_m), b.sent_s, b.p_W, b.v_W});
     if (std::isfinite(b.psi_stamp_s)) news_.receive(VirtualAgentNews{b.sender_id, b.sent_s, b.psi_W, b.psi_stamp_s});
-    if (std::isfinite(b.seen_s))
+    if (keeps_sightings_ && std::isfinite(b.seen_s))
       sightings_.receive(SharedSighting{b.sender_id, b.sent_s,
                                         perception::Observation{b.seen_from_W, {b.seen_azimuth_rad, b.seen_elevation_rad}, b.seen_s}});
   }
 
-  /// Folds in what arrived since the last call and forgets senders last heard before
-  /// oldest_sent_s. Allocates only while the buffers grow to their working size.
+  /// Whether sightings are kept (by default they are): a drone without perception has no use for
+  /// them, and reading a beacon's sighting fields costs a cache line per beacon.
+  void keep_sightings(bool keep) { keeps_sightings_ = keep; }
+
+  /// Takes in the senders heard for the first time since the last call and forgets senders last
+  /// heard before oldest_sent_s. Allocates only while the buffers grow to their working size.
   void refresh(double oldest_sent_s) {
     reports_.refresh(oldest_sent_s);
     news_.refresh(oldest_sent_s);
@@ -71,6 +75,7 @@ class Inbox {
   internal::LatestBySender<NeighbourReport> reports_;
   internal::LatestBySender<VirtualAgentNews> news_;
   internal::LatestBySender<SharedSighting> sightings_;
+  bool keeps_sightings_ = true;
 };
 
 }  // namespace voroswarm::agent

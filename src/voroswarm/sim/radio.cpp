@@ -59,7 +59,7 @@ void Radio::send(const agent::Beacon& beacon) {
   if (rounds_.empty() || beacon.sender_id < 0 || sender_id >= slot_of_id_.size() || slot_of_id_[sender_id] < 0) return;
   const auto sender = static_cast<std::uint32_t>(slot_of_id_[sender_id]);
   if (!rounds_.back().alive[sender]) return;
-  in_flight_.push_back(InFlight{beacon.sent_s + config_.latency_s, sender, rounds_.back().number, beacon});
+  in_flight_.push_back(InFlight{beacon, beacon.sent_s + config_.latency_s, sender, rounds_.back().number});
 }
 
 template <class Hear>

@@ -58,11 +58,13 @@ class Radio final : public SimulatedTransport {
   };
   // One beacon on its way to everyone who will hear it: memory grows with the beacons sent, not
   // with the links.
-  struct InFlight {
+  // The beacon first, on a cache line of its own start: the part every receiver reads is then
+  // one line.
+  struct alignas(64) InFlight {
+    agent::Beacon beacon;
     double due_s;
     std::uint32_t sender_slot;  // in its round
     std::uint64_t round;        // rounds_[round − rounds_.front().number]
-    agent::Beacon beacon;
   };
   // Calls hear(slot) for each other live antenna of the round in range of antenna `at`, in a fixed
   // order; scratch: the calling worker's. The range is symmetric: these are the receivers of a

@@ -36,7 +36,7 @@ TEST(Agent, AloneItSteersToTheCentreOfTheDomain) {
 TEST(Agent, ANeighbourItHeardHalvesItsCellUntilTheTimeoutForgetsIt) {
   Agent agent = make_agent();
   agent.measure(Measurement{0.0, Vec2(2, 5), 10.0});
-  agent.receive(Beacon{3, Vec2(8, 5), Vec2::Zero(), 0.0, Vec2::Zero(), kNoPsiNews});
+  agent.receive(Beacon{.sender_id = 3, .sent_s = 0.0, .p_W = Vec2(8, 5)});
   // The bisector x = 5 leaves [0, 5] × [0, 10], centroid (2.5, 5).
   const Vec3 u = agent.tick(0.1).velocity_W;
   EXPECT_NEAR(u.x(), 0.5 * 0.5, 1e-12);
@@ -60,10 +60,10 @@ TEST(Agent, KeepsOnlyTheBeaconsThatCanShapeItsCell) {
   c.position_sigma_m = 0.5;
   Agent agent = make_agent(c);
   EXPECT_NEAR(agent.relevance_range_m(), 6.0 + 2.2 + 8.0 * std::sqrt(2.0) * 0.5, 1e-12);
-  agent.receive(Beacon{1, Vec2(90, 90), Vec2::Zero(), 0.0, Vec2::Zero(), kNoPsiNews});  // before any fix of its own: kept
+  agent.receive(Beacon{.sender_id = 1, .sent_s = 0.0, .p_W = Vec2(90, 90)});  // before any fix of its own: kept
   agent.measure(Measurement{0.0, Vec2(50, 50), 10.0});
-  agent.receive(Beacon{2, Vec2(50 + 13.8, 50), Vec2::Zero(), 0.0, Vec2::Zero(), kNoPsiNews});
-  agent.receive(Beacon{3, Vec2(50, 50 - 13.9), Vec2::Zero(), 0.0, Vec2::Zero(), kNoPsiNews});
+  agent.receive(Beacon{.sender_id = 2, .sent_s = 0.0, .p_W = Vec2(50 + 13.8, 50)});
+  agent.receive(Beacon{.sender_id = 3, .sent_s = 0.0, .p_W = Vec2(50, 50 - 13.9)});
   agent.tick(0.1);
   ASSERT_EQ(agent.view().neighbours.size(), 2u);
   EXPECT_EQ(agent.view().neighbours[0].id, 1);
@@ -71,7 +71,7 @@ TEST(Agent, KeepsOnlyTheBeaconsThatCanShapeItsCell) {
   // Unlimited range: every beacon counts.
   Agent everyone = make_agent();
   everyone.measure(Measurement{0.0, Vec2(2, 5), 10.0});
-  everyone.receive(Beacon{3, Vec2(1e6, 5), Vec2::Zero(), 0.0, Vec2::Zero(), kNoPsiNews});
+  everyone.receive(Beacon{.sender_id = 3, .sent_s = 0.0, .p_W = Vec2(1e6, 5)});
   everyone.tick(0.1);
   EXPECT_EQ(everyone.view().neighbours.size(), 1u);
   EXPECT_TRUE(std::isinf(everyone.relevance_range_m()));

@@ -25,7 +25,7 @@ AgentConfig cluster_mission() {
 Agent drone(AgentId id) { return Agent(id, cluster_mission(), DensityBelief{density::Density::uniform(), 0.0}); }
 
 Beacon beacon_of(AgentId id, const Vec2& p_W, double sent_s, const Vec2& psi_W = Vec2::Zero(), double psi_stamp_s = kNoPsiNews) {
-  return Beacon{id, p_W, Vec2::Zero(), sent_s, psi_W, psi_stamp_s};
+  return Beacon{.sender_id = id, .sent_s = sent_s, .p_W = p_W, .psi_stamp_s = psi_stamp_s, .psi_W = psi_W};
 }
 
 // The chord of the regular n-gon of radius ρ (eq. 4.17): for n = 3, R_s sin 60° with R_s = 2ρ.

@@ -71,9 +71,8 @@ TEST(Agent, OnTheCentroidalParallelItHoldsStillFacingTheObject) {
   EXPECT_EQ(agent.relevance_range_m(), std::numeric_limits<double>::infinity());
   agent.measure(Measurement{30.0, team[0].head<2>(), team[0].z()});
   for (int i = 1; i < 6; ++i) {
-    Beacon b{i, team[static_cast<std::size_t>(i)].head<2>(), Vec2::Zero(), 29.95, Vec2::Zero(), kNoPsiNews};
-    b.altitude_m = team[static_cast<std::size_t>(i)].z();
-    agent.receive(b);
+    const Vec3& p_W = team[static_cast<std::size_t>(i)];
+    agent.receive(Beacon{.sender_id = i, .sent_s = 29.95, .p_W = p_W.head<2>(), .altitude_m = p_W.z()});
   }
   const SetPoint& sp = agent.tick(30.0);
   EXPECT_EQ(sp.phase, MissionPhase::hemisphere);

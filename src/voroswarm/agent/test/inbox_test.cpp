@@ -10,14 +10,14 @@ namespace {
 
 TEST(Inbox, KeepsTheNewestBeaconPerSenderAndForgetsStaleOnes) {
   Inbox inbox;
-  inbox.receive(Beacon{4, Vec2(1, 1), Vec2::Zero(), 0.0, Vec2::Zero(), kNoPsiNews});
-  inbox.receive(Beacon{2, Vec2(2, 2), Vec2::Zero(), 0.5, Vec2::Zero(), kNoPsiNews});
-  inbox.receive(Beacon{4, Vec2(3, 3), Vec2::Zero(), 0.7, Vec2::Zero(), kNoPsiNews});
+  inbox.receive(Beacon{.sender_id = 4, .sent_s = 0.0, .p_W = Vec2(1, 1)});
+  inbox.receive(Beacon{.sender_id = 2, .sent_s = 0.5, .p_W = Vec2(2, 2)});
+  inbox.receive(Beacon{.sender_id = 4, .sent_s = 0.7, .p_W = Vec2(3, 3)});
   inbox.refresh(0.0);
   ASSERT_EQ(inbox.neighbours().size(), 2u);
   EXPECT_EQ(inbox.neighbours()[0].sender_id, 2);
   EXPECT_EQ(inbox.neighbours()[1].p_W, Vec2(3, 3));
-  inbox.receive(Beacon{4, Vec2(9, 9), Vec2::Zero(), 0.6, Vec2::Zero(), kNoPsiNews});  // late arrival of an older beacon: ignored
+  inbox.receive(Beacon{.sender_id = 4, .sent_s = 0.6, .p_W = Vec2(9, 9)});  // late arrival of an older beacon: ignored
   inbox.refresh(0.6);                          // sender 2 was last heard at 0.5: forgotten
   ASSERT_EQ(inbox.neighbours().size(), 1u);
   EXPECT_EQ(inbox.neighbours()[0].p_W, Vec2(3, 3));
@@ -36,7 +36,7 @@ TEST(Inbox, HoldsWhatAMapOfEachSendersNewestBeaconHolds) {
   for (int round = 0; round < 300; ++round) {
     const double now = 0.1 * round;
     for (int k = count(rng); k > 0; --k) {
-      const Beacon b{sender(rng), Vec2(now, k), Vec2(round, 0), now - age(rng)};
+      const Beacon b{.sender_id = sender(rng), .sent_s = now - age(rng), .p_W = Vec2(now, k), .v_W = Vec2(round, 0)};
       inbox.receive(b);
       auto [at, inserted] = newest.try_emplace(b.sender_id, b);
       if (!inserted && b.sent_s >= at->second.sent_s) at->second = b;
@@ -66,7 +66,7 @@ TEST(Inbox, HoldsEachSendersNewestNewsOfAVirtualAgent) {
     for (int k = count(rng); k > 0; --k) {
       const double sent = now - age(rng);
       const bool news = coin(rng) == 1;
-      const Beacon b{sender(rng), Vec2(now, k), Vec2::Zero(), sent, Vec2(k, round), news ? sent - 0.05 : kNoPsiNews};
+      const Beacon b{.sender_id = sender(rng), .sent_s = sent, .p_W = Vec2(now, k), .psi_stamp_s = news ? sent - 0.05 : kNoPsiNews, .psi_W = Vec2(k, round)};
       inbox.receive(b);
       if (!news) continue;
       auto [at, inserted] = newest.try_emplace(b.sender_id, b);

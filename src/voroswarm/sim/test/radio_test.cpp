@@ -24,7 +24,7 @@ struct Net {
   void send_all(Radio& radio, double t) {
     radio.place_antennas(ids, p, alive);
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (alive[i]) radio.send(agent::Beacon{ids[i], p[i], Vec2::Zero(), t, Vec2::Zero(), agent::kNoPsiNews});
+      if (alive[i]) radio.send(agent::Beacon{.sender_id = ids[i], .sent_s = t, .p_W = p[i]});
     deliver(radio, t);
   }
   void deliver(Radio& radio, double t) {
