@@ -1,8 +1,8 @@
 #pragma once
 // What one agent has heard: the newest report of each neighbour, sorted by sender id, and, from
 // cluster mates and other clusters, the newest news of a virtual agent each sender carried.
-// Beacons may arrive in any order and at any time; what the agent holds is as of its last control
-// tick's refresh. The news and the neighbours' sightings of the target are kept apart, only from senders
+// Beacons may arrive in any order and at any time: a known sender's newer beacon replaces its
+// record as it arrives, a new sender is taken in at the next refresh (each control tick). The news and the neighbours' sightings of the target are kept apart, only from senders
 // that carry any, so that a drone outside any cluster and without perception holds 48 bytes a
 // neighbour, not the whole beacon.
 #include <cmath>
@@ -63,7 +63,7 @@ class Inbox {
     sightings_.refresh(oldest_sent_s);
   }
 
-  /// The neighbours as of the last refresh().
+  /// The neighbours held: those of the last refresh(), each with its newest beacon since.
   std::span<const NeighbourReport> neighbours() const { return reports_.latest(); }
   /// The news of virtual agents in the newest beacon of each sender that carried any (a sender's
   /// news only grows fresher, so this is the news in its newest beacon).

@@ -31,7 +31,7 @@ class LatestBySender {
     arrivals_ = 0;
   }
 
-  /// The newest message of each sender as of the last refresh().
+  /// The newest message of each sender held since the last refresh().
   std::span<const Message> latest() const { return latest_; }
 
  private:
