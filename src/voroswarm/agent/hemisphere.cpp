@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/agent/internal/prefixed.hpp"
 #include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::agent {
@@ -30,16 +31,7 @@ void HemisphereConfig::validate() const {
   }
   if (!(min_elevation_rad >= 0.0 && min_elevation_rad < 0.5 * std::numbers::pi))
     throw std::invalid_argument("min_elevation: expected an angle in [0, 1.5708), got " + format_number(min_elevation_rad));
-  if (!(density.uniform_weight >= 0.0 && std::isfinite(density.uniform_weight)))
-    throw std::invalid_argument("density.uniform: expected a finite number >= 0, got " + format_number(density.uniform_weight));
-  for (std::size_t k = 0; k < density.gaussians.size(); ++k) {
-    const density::sphere::GeodesicGaussian& g = density.gaussians[k];
-    const std::string at = "density.gaussians[" + std::to_string(k) + "]";
-    if (!(std::abs(g.mean.norm() - 1.0) < 1e-9)) throw std::invalid_argument(at + ".mean: expected a unit direction");
-    positive(g.sigma_rad, at + ".sigma");
-    if (!(g.weight >= 0.0 && std::isfinite(g.weight)))
-      throw std::invalid_argument(at + ".weight: expected a finite number >= 0, got " + format_number(g.weight));
-  }
+  internal::prefixed("density.", [&] { density.validate(); });
   if (!(subdivisions >= 0 && subdivisions <= 8))
     throw std::invalid_argument("subdivisions: expected an integer from 0 to 8, got " + std::to_string(subdivisions));
 }

@@ -1,7 +1,6 @@
 #include "voroswarm/geometry/limited_cell.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -41,14 +40,14 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
   }
   const std::size_t count = order.size();
   // Nearest first in (distance², index) order. Only the few inside the security radius are ever
-  // used, so past a few neighbours those nearer than the distance that holds about twelve of them,
-  // were they spread evenly over the disk of the farthest, are sorted first; the rest only when
-  // the cut radius reaches past them, which keeps a view of every agent in a large team cheap.
+  // used, so past a few neighbours those nearer than the distance that holds about
+  // kNearestSortedFirst of them, were they spread evenly over the disk of the farthest, are sorted
+  // first; the rest only when the cut radius reaches past them, which keeps a view of every agent
+  // in a large team cheap.
   const auto nearer_first = [](const std::pair<double, std::uint32_t>& a, const std::pair<double, std::uint32_t>& b) {
     return a.first < b.first || (a.first == b.first && a.second < b.second);
   };
-  constexpr double kFirstShare = 12.0;
-  const double first_sq = kFirstShare * farthest_sq / static_cast<double>(std::max<std::size_t>(count, 1));
+  const double first_sq = internal::kNearestSortedFirst * farthest_sq / static_cast<double>(std::max<std::size_t>(count, 1));
   std::size_t sorted = count;
   if (count > internal::kSmallSortNetworkMax)
     sorted = internal::stable_partition_without_branches(order, count, [first_sq](const auto& n) { return n.first < first_sq; });
@@ -60,12 +59,7 @@ void build_cell(const ConvexPolygon& domain, std::int32_t self_id, const Vec2& p
   std::size_t size = count;
   for (std::size_t i = 0; i < size; ++i) {
     if (i == sorted) {  // the rest that may lie within the cut radius
-      std::size_t kept = sorted;
-      for (std::size_t j = sorted; j < size; ++j) {
-        const auto n = order[j];
-        order[kept] = n;
-        kept += static_cast<std::size_t>(n.first < cut_sq);
-      }
+      const std::size_t kept = internal::keep_without_branches(order, sorted, size, [cut_sq](const auto& n) { return n.first < cut_sq; });
       std::sort(order.begin() + static_cast<std::ptrdiff_t>(sorted), order.begin() + static_cast<std::ptrdiff_t>(kept), nearer_first);
       size = sorted = kept;
       if (i == size) break;

@@ -39,18 +39,7 @@ class SpatialGrid {
   /// least (k − 1)·bucket_size() away from any point of the centre bucket.
   template <class Visit>
   void for_each_bucket_in_ring(std::int64_t column, std::int64_t row, std::int64_t ring, Visit&& visit) const {
-    for (std::int64_t r = row - ring; r <= row + ring; ++r) {
-      if (r < 0 || r >= rows_) continue;
-      const bool edge_row = r == row - ring || r == row + ring;
-      const std::int64_t step = edge_row || ring == 0 ? 1 : 2 * ring;
-      for (std::int64_t c = column - ring; c <= column + ring; c += step) {
-        if (c < 0 || c >= columns_) continue;
-        const auto bucket = static_cast<std::size_t>(r * columns_ + c);
-        const std::size_t begin = start_[bucket], size = start_[bucket + 1] - begin;
-        visit(std::span<const std::uint32_t>(index_.data() + begin, size),
-              std::span<const Vec2>(points_W_.data() + begin, size));
-      }
-    }
+    for_each_bucket_in_ring_within(column, row, ring, Block{0, columns_ - 1, 0, rows_ - 1}, visit);
   }
 
   /// A block of buckets: columns [column_lo, column_hi] × rows [row_lo, row_hi].
@@ -79,8 +68,9 @@ class SpatialGrid {
         const std::int64_t last_column = std::min(column + ring, block.column_hi);
         for (std::int64_t c = std::max(column - ring, block.column_lo); c <= last_column; ++c) bucket(c, r);
       } else {
-        if (column - ring >= block.column_lo) bucket(column - ring, r);
-        if (column + ring <= block.column_hi) bucket(column + ring, r);
+        const auto in_block = [&](std::int64_t c) { return c >= block.column_lo && c <= block.column_hi; };
+        if (in_block(column - ring)) bucket(column - ring, r);
+        if (in_block(column + ring)) bucket(column + ring, r);
       }
     }
   }

@@ -62,12 +62,8 @@ class Candidates {
   /// Sorts the rest after the first sorted_count(), keeping only those that may lie within the
   /// cut radius: all later ones are farther than those.
   void sort_rest_within(double cut_sq) {
-    std::size_t kept = sorted_;
-    for (std::size_t k = sorted_; k < size_; ++k) {
-      const std::uint64_t key = keys_[k];
-      keys_[kept] = key;
-      kept += static_cast<std::size_t>(std::bit_cast<double>(key & kUpperHalf) < cut_sq);
-    }
+    const std::size_t kept = internal::keep_without_branches(
+        keys_, sorted_, size_, [cut_sq](std::uint64_t key) { return std::bit_cast<double>(key & kUpperHalf) < cut_sq; });
     std::sort(keys_.begin() + static_cast<std::ptrdiff_t>(sorted_), keys_.begin() + static_cast<std::ptrdiff_t>(kept));
     size_ = sorted_ = kept;
   }
@@ -111,8 +107,7 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
                     std::size_t to, CellWorkspace::Buffers& buffers, CellFor&& cell_for, Done&& done, Upcoming&& upcoming) {
   const double reach_sq = std::isfinite(range_m) ? 4.0 * range_m * range_m : std::numeric_limits<double>::infinity();
   const double h = grid.bucket_size();
-  constexpr double kFirstShare = 12.0;
-  const double first_share_sq = kFirstShare * h * h / std::numbers::pi;
+  const double first_share_sq = internal::kNearestSortedFirst * h * h / std::numbers::pi;
   internal::ClipPolygon& polygon = buffers.polygon;
   Candidates candidates(grid, buffers.candidate_keys);
   const std::span<const std::uint32_t> order = grid.indices_in_bucket_order();
@@ -140,8 +135,8 @@ void cells_in_range(const ConvexPolygon& domain, const SpatialGrid& grid, double
       } else {
         grid.for_each_bucket_in_ring_within(column, row, ring, may_cut, collect);
       }
-      // A first share of about kFirstShare candidates, were they spread evenly over the block
-      // of rings 0 and 1: an unlimited cell's block holds about 50, its cut radius about 10.
+      // A first share of about kNearestSortedFirst candidates, were they spread evenly over the
+      // block of rings 0 and 1 (an unlimited cell's block holds 40–50).
       candidates.sort(ring == 1 ? first_share_sq * 9.0 / static_cast<double>(std::max<std::size_t>(candidates.size(), 1))
                                 : std::numeric_limits<double>::infinity());
       for (std::size_t k = 0; k < candidates.size(); ++k) {

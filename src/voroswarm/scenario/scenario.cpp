@@ -8,6 +8,7 @@
 
 #include "voroswarm/scenario/internal/key_table.hpp"
 #include "voroswarm/geometry/number_text.hpp"
+#include "voroswarm/perception/camera.hpp"
 
 namespace voroswarm::scenario {
 namespace {
@@ -122,11 +123,8 @@ agent::AgentConfig agent_config(const Scenario& s) {
     a.hemisphere.radius_changes = h.radius_changes;
     a.hemisphere.min_elevation_rad = h.min_elevation_rad;
     a.hemisphere.density.uniform_weight = h.uniform_weight;
-    for (const HemisphereGaussian& g : h.gaussians) {
-      const Vec3 mean(std::cos(g.elevation_rad) * std::cos(g.azimuth_rad), std::cos(g.elevation_rad) * std::sin(g.azimuth_rad),
-                      std::sin(g.elevation_rad));
-      a.hemisphere.density.gaussians.push_back({mean, g.sigma_rad, g.weight});
-    }
+    for (const HemisphereGaussian& g : h.gaussians)
+      a.hemisphere.density.gaussians.push_back({perception::direction_of({g.azimuth_rad, g.elevation_rad}), g.sigma_rad, g.weight});
     a.hemisphere.centroid = h.centroid;
     a.hemisphere.subdivisions = h.subdivisions;
   }

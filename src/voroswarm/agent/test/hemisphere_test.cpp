@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace voroswarm::agent {
 namespace {
@@ -53,6 +55,28 @@ TEST(Mission, AHemisphereStretchOutsideCoverageIsRefusedByName) {
   EXPECT_THROW(Agent(1, c, DensityBelief{density::Density::uniform(), 0.0}), std::invalid_argument);
   EXPECT_DOUBLE_EQ(hemisphere_mission().hemisphere.radius_at(59.0), 15.0);
   EXPECT_DOUBLE_EQ(hemisphere_mission().hemisphere.radius_at(60.0), 10.0);
+}
+
+// Each bad value of the hemisphere's density is refused with its field's full name.
+TEST(Mission, ABadHemisphereDensityIsRefusedByName) {
+  const std::pair<void (*)(density::sphere::SphericalDensity&), const char*> cases[] = {
+      {[](density::sphere::SphericalDensity& d) { d.uniform_weight = -1.0; }, "hemisphere.density.uniform: expected a finite number >= 0"},
+      {[](density::sphere::SphericalDensity& d) { d.gaussians = {{Vec3(0, 0, 2), 0.3, 1.0}}; }, "hemisphere.density.gaussians[0].mean"},
+      {[](density::sphere::SphericalDensity& d) { d.gaussians = {{Vec3::UnitZ(), 0.3, 1.0}, {Vec3::UnitX(), 0.0, 1.0}}; },
+       "hemisphere.density.gaussians[1].sigma: expected a finite number > 0"},
+      {[](density::sphere::SphericalDensity& d) { d.gaussians = {{Vec3::UnitZ(), 0.3, std::nan("")}}; },
+       "hemisphere.density.gaussians[0].weight"},
+  };
+  for (const auto& [spoil, message] : cases) {
+    AgentConfig c = hemisphere_mission();
+    spoil(c.hemisphere.density);
+    try {
+      Agent(1, c, DensityBelief{density::Density::uniform(), 0.0});
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 // Six drones on the centroidal parallel tan e* = 2 / (6 sin 30°) of the hemisphere: a drone

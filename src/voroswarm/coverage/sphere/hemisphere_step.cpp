@@ -37,13 +37,7 @@ bool part_centroid(const HemisphereProblem& problem, const Vec3& u, HemisphereWo
   if (ws.part.empty()) return false;
   const density::sphere::SphericalMoments m = density::sphere::capped_moments(ws.part, phi, problem.subdivisions);
   mass = m.mass;
-  Vec3 mean = Vec3::UnitZ();  // the cap's centre for the whole cap, else its corners' normalised mean
-  if (!ws.part.whole_cap) {
-    mean.setZero();
-    for (const Vec3& corner : ws.part.corners) mean += corner;
-    mean.normalize();
-  }
-  c = centroid(problem, m, ws.part.first_moment(), mean, u);
+  c = centroid(problem, m, ws.part.first_moment(), ws.part.vertex_mean(), u);
   return true;
 }
 

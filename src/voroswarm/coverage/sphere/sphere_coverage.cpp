@@ -34,8 +34,7 @@ density::sphere::SphericalMoments cell_part_moments(const Vec3& site, const geom
   } else {
     geometry::sphere::clip_to_cap(cell.polygon, *problem.cap, part);
   }
-  if (part.whole_cap) mean_vertex = problem.cap->pole;
-  else if (!part.empty()) mean_vertex = geometry::sphere::SphericalPolygon{part.corners}.vertex_mean();
+  if (!part.empty()) mean_vertex = part.vertex_mean();
   return density::sphere::capped_moments(part, *problem.density, problem.subdivisions);
 }
 

@@ -1,6 +1,10 @@
 #include "voroswarm/density/sphere/spherical_density.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "voroswarm/geometry/number_text.hpp"
 
 namespace voroswarm::density::sphere {
 namespace {
@@ -43,6 +47,21 @@ double SphericalDensity::at(const Vec3& q) const {
   double value = uniform_weight;
   for (const GeodesicGaussian& g : gaussians) value += g.at(q);
   return value;
+}
+
+void SphericalDensity::validate() const {
+  auto non_negative = [](double v, const std::string& field) {
+    if (!(v >= 0.0 && std::isfinite(v))) throw std::invalid_argument(field + ": expected a finite number >= 0, got " + format_number(v));
+  };
+  non_negative(uniform_weight, "uniform");
+  for (std::size_t k = 0; k < gaussians.size(); ++k) {
+    const GeodesicGaussian& g = gaussians[k];
+    const std::string at = "gaussians[" + std::to_string(k) + "]";
+    if (!(std::abs(g.mean.norm() - 1.0) < 1e-9)) throw std::invalid_argument(at + ".mean: expected a unit direction");
+    if (!(std::isfinite(g.sigma_rad) && g.sigma_rad > 0.0))
+      throw std::invalid_argument(at + ".sigma: expected a finite number > 0, got " + format_number(g.sigma_rad));
+    non_negative(g.weight, at + ".weight");
+  }
 }
 
 SphericalMoments cell_moments(const geometry::sphere::SphericalPolygon& cell, const Vec3& inside, const SphericalDensity& phi,

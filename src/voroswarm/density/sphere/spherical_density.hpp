@@ -26,6 +26,10 @@ struct SphericalDensity {
   std::vector<GeodesicGaussian> gaussians;
 
   double at(const Vec3& q) const;
+
+  /// Throws std::invalid_argument naming the first field out of range: weights finite and >= 0,
+  /// means unit directions, spreads finite and > 0.
+  void validate() const;
 };
 
 /// ∫ φ dS and ∫ φ q dS over a cell on the unit sphere.

@@ -100,6 +100,23 @@ std::size_t stable_partition_without_branches(std::vector<T>& items, std::size_t
   return near_count;
 }
 
+/// Keeps, in order, the items of [from, to) for which keep holds, at from onwards; returns where
+/// they end. Without a branch: each item is written, the count advanced by the test.
+template <class T, class Pred>
+std::size_t keep_without_branches(std::vector<T>& items, std::size_t from, std::size_t to, Pred keep) {
+  std::size_t kept = from;
+  for (std::size_t k = from; k < to; ++k) {
+    const T item = items[k];
+    items[kept] = item;
+    kept += static_cast<std::size_t>(keep(item));
+  }
+  return kept;
+}
+
+/// How many of a cell's nearest candidates the builders sort first, when there are more than a
+/// network sorts: the cut radius of a cell seldom reaches further than about a dozen neighbours.
+inline constexpr double kNearestSortedFirst = 12.0;
+
 /// Sorts keys ascending.
 inline void sort_small(std::span<std::uint64_t> keys) { sort_small(keys, std::less<>()); }
 

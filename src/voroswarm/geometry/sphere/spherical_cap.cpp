@@ -82,7 +82,7 @@ double CappedPolygon::area() const {
   if (empty()) return 0.0;
   // The fan from the chord polygon's area centroid, which a convex polygon contains (its corners'
   // mean may vanish: four points on a great circle).
-  const Vec3 inside = SphericalPolygon{corners}.first_moment().normalized();
+  const Vec3 inside = polygon_first_moment(corners).normalized();
   double a = 0.0;
   for (std::size_t k = 0; k < corners.size(); ++k) {
     const Vec3 &u = corners[k], &w = corners[(k + 1) % corners.size()];
@@ -111,6 +111,8 @@ Vec3 CappedPolygon::first_moment() const {
   }
   return m;
 }
+
+Vec3 CappedPolygon::vertex_mean() const { return whole_cap ? cap.pole : polygon_vertex_mean(corners); }
 
 void CappedPolygon::sampled(double max_step_rad, SphericalPolygon& out) const {
   out.vertices.clear();

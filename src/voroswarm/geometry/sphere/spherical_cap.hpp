@@ -33,6 +33,8 @@ struct CappedPolygon {
   /// circle, from x(0) to x(φ) with x(φ) = h c + sin ρ (cos φ e₁ + sin φ e₂),
   /// ½ sin ρ (sin ρ φ c − h (sin φ e₁ + (1 − cos φ) e₂)).
   Vec3 first_moment() const;
+  /// The normalised mean of the corners (eq. 5.7), the pole for the whole cap.
+  Vec3 vertex_mean() const;
   /// The boundary as a polygon, each arc of the circle by points at most max_step_rad apart in
   /// angle about the pole (for integrating a density by the fan of triangles, eqs. 5.9–5.11).
   void sampled(double max_step_rad, SphericalPolygon& out) const;

@@ -34,7 +34,9 @@ Vec3 SphericalPolygon::fan_centre(const Vec3& inside) const {
   return inside;
 }
 
-Vec3 SphericalPolygon::first_moment() const {
+Vec3 SphericalPolygon::first_moment() const { return polygon_first_moment(vertices); }
+
+Vec3 polygon_first_moment(std::span<const Vec3> vertices) {
   Vec3 sum = Vec3::Zero();
   for (std::size_t k = 0; k < vertices.size(); ++k) {
     const Vec3& a = vertices[k];
@@ -46,7 +48,9 @@ Vec3 SphericalPolygon::first_moment() const {
   return 0.5 * sum;
 }
 
-Vec3 SphericalPolygon::vertex_mean() const {
+Vec3 SphericalPolygon::vertex_mean() const { return polygon_vertex_mean(vertices); }
+
+Vec3 polygon_vertex_mean(std::span<const Vec3> vertices) {
   Vec3 sum = Vec3::Zero();
   for (const Vec3& v : vertices) sum += v;
   return sum.norm() > 0.0 ? Vec3(sum.normalized()) : sum;

@@ -4,6 +4,7 @@
 // clockwise seen from outside the sphere, each edge the shorter great-circle arc between two
 // consecutive vertices; a polygon lies within a closed hemisphere.
 #include <Eigen/Geometry>
+#include <span>
 #include <vector>
 
 #include "voroswarm/geometry/vec2.hpp"
@@ -20,6 +21,11 @@ double geodesic_distance(const Vec3& a, const Vec3& b);
 /// the triangle with its vertices moved by a few ulps, so a tiny triangle keeps its relative
 /// digits and a needle an error of order ε L² (the acos-based L'Huilier form loses them all).
 double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c);
+
+/// ∫ x dA over the convex polygon with these vertices (SphericalPolygon::first_moment).
+Vec3 polygon_first_moment(std::span<const Vec3> vertices);
+/// The normalised mean of these vertices (SphericalPolygon::vertex_mean); zero if they sum to it.
+Vec3 polygon_vertex_mean(std::span<const Vec3> vertices);
 
 struct SphericalPolygon {
   std::vector<Vec3> vertices;  ///< unit vectors, counter-clockwise seen from outside

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <span>
+#include <utility>
 
 #include "voroswarm/geometry/internal/team_traversal.hpp"
 #include "voroswarm/geometry/limited_cell.hpp"
@@ -302,6 +304,42 @@ TEST(SpatialGrid, RefusesNonFinitePointsAndClampsFarQueries) {
   EXPECT_EQ(grid.column_of(Vec2(-1e300, 0)), 0);
   EXPECT_EQ(grid.column_of(Vec2(1e300, 0)), grid.column_of(Vec2(3, 0)));
   EXPECT_EQ(grid.row_of(Vec2(0, std::nan(""))), 0);
+}
+
+// A ring visits exactly the points whose bucket is at that Chebyshev distance (bucket indices
+// from the points' coordinates, computed here), each once; restricted to a block, exactly those
+// of them whose bucket lies in the block; a ring said to enclose the block meets none of it.
+TEST(SpatialGrid, RingsVisitEachPointOfTheirBucketsOnceWithinABlock) {
+  std::mt19937_64 rng(23);
+  const std::vector<Vec2> team = random_team(rng, 400, 40.0);
+  const SpatialGrid grid(team, 3.0);
+  const auto bucket_of = [&](const Vec2& q) { return std::pair{grid.column_of(q), grid.row_of(q)}; };
+  const SpatialGrid::Block block = grid.block_of(Vec2(5, 12), Vec2(22, 30));
+  for (const Vec2& centre : {team[0], team[7], Vec2(0, 0), Vec2(40, 40)}) {
+    const auto [column, row] = bucket_of(centre);
+    for (std::int64_t ring = 0; ring < 16; ++ring) {
+      std::vector<int> seen(team.size(), 0), seen_within(team.size(), 0);
+      auto count_into = [&](std::vector<int>& counts) {
+        return [&](std::span<const std::uint32_t> ids, std::span<const Vec2>) {
+          for (const std::uint32_t id : ids) ++counts[id];
+        };
+      };
+      grid.for_each_bucket_in_ring(column, row, ring, count_into(seen));
+      grid.for_each_bucket_in_ring_within(column, row, ring, block, count_into(seen_within));
+      bool meets_block = false;
+      for (std::size_t i = 0; i < team.size(); ++i) {
+        const auto [c, r] = bucket_of(team[i]);
+        const bool on_ring = std::max(std::abs(c - column), std::abs(r - row)) == ring;
+        const bool in_block = c >= block.column_lo && c <= block.column_hi && r >= block.row_lo && r <= block.row_hi;
+        ASSERT_EQ(seen[i], on_ring ? 1 : 0) << "point " << i << " ring " << ring;
+        ASSERT_EQ(seen_within[i], on_ring && in_block ? 1 : 0) << "point " << i << " ring " << ring;
+        meets_block |= on_ring && in_block;
+      }
+      if (SpatialGrid::ring_encloses(column, row, ring, block)) {
+        EXPECT_FALSE(meets_block) << "ring " << ring;
+      }
+    }
+  }
 }
 
 TEST(ProximityGraph, LimitedDelaunayIsTheDelaunayGraphCutByRange) {
