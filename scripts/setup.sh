@@ -13,7 +13,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libceres-dev libgeographiclib-dev
-  cyclonedds-dev cyclonedds-tools openssl
+  cyclonedds-dev cyclonedds-tools openssl libssl-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest python3-scipy
   clang libclang-rt-14-dev
   chromium

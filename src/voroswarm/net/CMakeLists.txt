@@ -1,6 +1,7 @@
 # The distributed runtime: the only module that knows DDS (Eclipse Cyclone DDS, Debian
 # cyclonedds-dev; idlc from cyclonedds-tools turns msg/*.idl into C types and descriptors).
 find_package(CycloneDDS REQUIRED)
+find_package(OpenSSL REQUIRED)  # SHA-256 for ROS 2's type hashes
 find_program(VOROSWARM_IDLC idlc REQUIRED)
 
 set(idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/msg)
@@ -26,9 +27,12 @@ target_include_directories(voroswarm_net_msgs PUBLIC ${idl_out})
 target_link_libraries(voroswarm_net_msgs PUBLIC CycloneDDS::ddsc)
 
 voroswarm_module(net
-  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp latency_histogram.cpp security.cpp
-  DEPS voroswarm::sim voroswarm_net_msgs CycloneDDS::ddsc
-  TESTS test/net_test.cpp)
+  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp latency_histogram.cpp security.cpp type_hash.cpp
+  DEPS voroswarm::sim voroswarm_net_msgs CycloneDDS::ddsc OpenSSL::Crypto
+  TESTS test/net_test.cpp test/type_hash_test.cpp)
+if(TARGET net_test)
+  target_compile_definitions(net_test PRIVATE VOROSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 # Debian keeps the security plugins beside libddsc in a folder of their own.
 find_file(VOROSWARM_DDS_SECURITY_AUTH libdds_security_auth.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian
           /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH REQUIRED)

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "voroswarm/net/internal/xml_text.hpp"
+#include "voroswarm/net/type_hash.hpp"
 
 namespace voroswarm::net {
 namespace {
@@ -99,12 +100,15 @@ Participant::Participant(const NetworkConfig& config) {
 
 namespace {
 
-// The topic, and on it the endpoint `create` makes (dds_create_writer or dds_create_reader).
+// The topic, and on it the endpoint `create` makes (dds_create_writer or dds_create_reader), with
+// the type hash in its USER_DATA as ROS 2 endpoints carry it.
 template <class Create>
 std::pair<Entity, Entity> endpoint(const Participant& participant, const dds_topic_descriptor_t& type, const std::string& topic,
                                    Reliability reliability, Create create, const char* what) {
   Entity t(checked(dds_create_topic(participant.handle(), &type, topic.c_str(), nullptr, nullptr), "creating topic " + topic));
   dds_qos_t* qos = endpoint_qos(reliability);
+  const std::string user_data = endpoint_user_data(type.m_typename);
+  dds_qset_userdata(qos, user_data.data(), user_data.size());
   const dds_entity_t e = create(participant.handle(), t.handle(), qos, nullptr);
   dds_delete_qos(qos);
   return {std::move(t), Entity(checked(e, std::string("creating ") + what + " on " + topic))};
