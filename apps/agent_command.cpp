@@ -1,5 +1,6 @@
 // `voroswarm agent --id K [SCENARIO]`: one drone's software as its own process, over DDS.
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "apps/commands.hpp"
@@ -29,7 +30,9 @@ void agent_command(AgentCommandOptions& o) {
   const net::AgentNodeResult r = net::run_agent_node(scenario, o.node);
   if (!o.quiet)
     std::cerr << "agent " << o.node.id << ": " << r.ticks << " ticks, " << r.beacons << " beacons, "
-              << (r.ended_by_host ? "the run is over" : interrupt.signal_number() ? "stopped" : "the world fell silent") << "\n";
+              << (r.ended_by_host ? "the run is over" : interrupt.signal_number() ? "stopped" : "the world fell silent")
+              << (r.landed_on_host_loss ? "; landed when the world fell silent" : "")
+              << (r.repeats > 0 ? "; " + std::to_string(r.repeats) + " inputs asked again by a resumed world" : "") << "\n";
   if (interrupt.signal_number()) throw Interrupted("agent " + std::to_string(o.node.id) + " stopped", interrupt.signal_number());
 }
 
@@ -43,6 +46,16 @@ void register_agent(CLI::App& app) {
   c->add_option("--set", o->overrides, "Override a scenario key, as for run (repeatable)");
   c->add_option("--idle-timeout", o->node.idle_timeout_s, "Stop after this long without input; longer than the world's --reply-timeout [s]")->capture_default_str()->check(CLI::PositiveNumber);
   c->add_option("--startup-timeout", o->node.startup_timeout_s, "Stop when the first input has not come after this long [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  const std::map<std::string, net::HostLoss> losses = {{"hold", net::HostLoss::hold}, {"land", net::HostLoss::land}};
+  c->add_option("--on-world-loss", o->node.on_host_loss,
+                "When the world falls silent mid-run: hold (wait, and carry on when it, or a world resumed from its journal, is back) "
+                "or land (answer with a descent from then on)")
+      ->transform(CLI::CheckedTransformer(losses, CLI::ignore_case))
+      ->default_str("hold");
+  c->add_option("--world-loss-after", o->node.host_loss_after_s,
+                "With --on-world-loss land: this long without input is the world's loss; longer than the world's --reply-timeout [s]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   c->add_flag("--quiet,-q", o->quiet, "Print nothing on success");

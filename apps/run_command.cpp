@@ -21,6 +21,7 @@
 #include "voroswarm/report/run_folder.hpp"
 #include "voroswarm/report/run_replay.hpp"
 #include "voroswarm/report/run_output.hpp"
+#include "voroswarm/sim/journaled_crew.hpp"
 #include "voroswarm/sim/run.hpp"
 
 namespace voroswarm::apps {
@@ -39,6 +40,7 @@ struct RunCommandOptions {
   bool quiet = false;
   std::size_t threads = 0;
   bool world = false;  ///< the drones' software elsewhere, over DDS
+  bool resume = false;  ///< the world: replay the journal a world that stopped left in out_dir, then go on
   net::CrewOptions crew;
   NetworkOptions network;
 };
@@ -55,8 +57,10 @@ void report_crew(const net::CrewStats& c, bool quiet) {
             << shown(c.set_point_round_trip.quantile(0.99)) << " ms\n";
 }
 
+constexpr std::string_view kJournal = "world.journal";
+
 // The drones of the simulation, in their own processes: waits until each has shown up.
-std::unique_ptr<net::DdsCrew> remote_crew(sim::Simulation& sim, const RunCommandOptions& o) {
+std::unique_ptr<net::DdsCrew> remote_crew(const sim::Simulation& sim, const RunCommandOptions& o) {
   net::require_distributable(sim.scenario());
   net::CrewOptions crew_options = o.crew;
   crew_options.network = o.network.resolved(net::kWorldEnclave);
@@ -66,9 +70,7 @@ std::unique_ptr<net::DdsCrew> remote_crew(sim::Simulation& sim, const RunCommand
     std::cerr << "world: waiting for " << ids.size() << " drones on DDS domain " << o.network.network.domain_id
               << (o.network.keystore.empty() ? "" : ", with DDS Security") << "\n";
   try {
-    auto crew = std::make_unique<net::DdsCrew>(ids, sim.scenario().time_step_s, crew_options);
-    sim.set_remote_crew(crew.get());
-    return crew;
+    return std::make_unique<net::DdsCrew>(ids, sim.scenario().time_step_s, crew_options);
   } catch (const std::invalid_argument& e) {
     throw scenario::ScenarioError(e.what());
   }
@@ -84,9 +86,28 @@ void run_command(const RunCommandOptions& o) {
   if (o.html && o.no_trajectories) throw scenario::ScenarioError("--html replays trajectories.csv: drop --no-trajectories");
   if (o.html) report::require_replay_viewer();  // before the run, not after
   sim::Simulation sim(scenario);  // a team that cannot be placed fails here, before anything is written
-  const std::unique_ptr<net::DdsCrew> crew = o.world ? remote_crew(sim, o) : nullptr;
+  const std::string yaml = scenario::to_yaml(scenario);
   const std::filesystem::path dir(o.out_dir);
-  report::prepare_run_folder(dir, scenario::to_yaml(scenario), o.overwrite);
+  // Every answer the drones give goes to the journal before the world acts on it, so that a world
+  // started again with --resume rebuilds this one's state and goes on. Resuming, the journal (of
+  // this scenario, else refused) is read before anything in the folder is touched.
+  std::optional<sim::Journal> journal;
+  auto open_journal = [&] {
+    try {
+      journal.emplace(dir / kJournal, yaml, sim.size(), o.resume);
+    } catch (const std::runtime_error& e) {
+      throw scenario::ScenarioError((o.resume ? "--resume: " : "") + std::string(e.what()));
+    }
+  };
+  if (o.resume) open_journal();
+  const std::unique_ptr<net::DdsCrew> crew = o.world ? remote_crew(sim, o) : nullptr;
+  report::prepare_run_folder(dir, yaml, o.overwrite || o.resume, o.resume ? std::span(&kJournal, 1) : std::span<const std::string_view>());
+  std::optional<sim::JournaledCrew> journaled;
+  if (crew) {
+    if (!journal) open_journal();
+    if (o.resume && !o.quiet) std::cerr << "world: resuming: replaying " << journal->read_back().size() << " answer rounds\n";
+    sim.set_remote_crew(&journaled.emplace(*crew, *journal));
+  }
   std::optional<report::OutputFile> trajectories, commands, cells, perception;
   sim::RunOptions options;
   options.threads = o.threads;
@@ -132,6 +153,7 @@ void run_command(const RunCommandOptions& o) {
                           "/ holds the run up to there (summary.json: \"status\": \"interrupted\")",
                       interrupt.signal_number());
   }
+  if (journal) std::filesystem::remove(journal->path());  // complete: nothing to resume
   if (crew) report_crew(crew->stats(), o.quiet);
   if (!o.quiet) {
     const sim::MetricsSample& last = result.metrics.back();
@@ -187,6 +209,10 @@ void register_world(CLI::App& app) {
   c->add_option("--startup-timeout", o->crew.startup_timeout_s, "How long the drones have to show up [s]")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  c->add_flag("--resume", o->resume,
+              "Go on with the run in --out that a world left when it stopped (killed, crashed, interrupted): its journal of the "
+              "drones' answers is replayed, then the drones, still waiting, carry on; the outputs are those of a run that never stopped")
+      ->excludes("--overwrite");
   c->add_option("--pace", o->crew.pace, "Simulated seconds per wall-clock second at most (1: real time); 0: as fast as the drones answer")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

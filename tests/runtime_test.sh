@@ -6,7 +6,8 @@
 #    mission with a hemisphere phase (the neighbours' altitudes travel in the beacons);
 #  - an agent killed mid-run: its drone holds still, the others carry on, it rejoins when
 #    restarted, and the run completes;
-#  - the world killed and started again: the agents wait, and the new run is the simulator's;
+#  - the world killed and resumed from its journal: the agents wait, and the run is the
+#    simulator's as if it had never stopped; drones told to land on losing their world do;
 #  - SIGINT to launch stops every process, the run's files whole and marked interrupted.
 # Usage: runtime_test.sh VOROSWARM
 set -euo pipefail
@@ -68,27 +69,51 @@ final_cvt=$(tail -1 "$tmp/fault/metrics.csv" | cut -d, -f5)
 awk -v e="$final_cvt" 'BEGIN { exit !(e < 10) }' || fail "the team did not reconverge after the rejoin: final cvt_error $final_cvt m"
 left_over "$tag " && fail "agents outlived their world"
 
-# 3. The world restarting: the agents wait for it, and serve the new world afresh (its run starts
-#    over, as the simulated world keeps no checkpoint), which then equals the simulator's.
+# 3. The world killed mid-run and started again with --resume: the agents hold, the new world
+#    replays the journal of their answers and goes on with them, and the run is the simulator's
+#    byte for byte, as if it had never stopped.
 net4=(--loopback --domain 2 --tag "$tag-r" --max-participants 12)
 set4=(--set team.count=4 --set duration=12)
 "$bin" run --out "$tmp/inside4" "${set4[@]}" -q
+# The world's trajectories up to sample `t` (streamed while it runs), in run folder $1.
+wait_for_world() {
+  for _ in $(seq 600); do
+    [ -f "$1/trajectories.csv.partial" ] && grep -q "^$2," "$1/trajectories.csv.partial" && return
+    sleep 0.1
+  done
+  fail "the world in $1 never reached t = $2 s"
+}
 for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net4[@]}" -q & done
 "$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --pace 4 -q 2> /dev/null &
 world=$!
-for _ in $(seq 600); do
-  [ -f "$tmp/restart/trajectories.csv.partial" ] && grep -q "^6.000," "$tmp/restart/trajectories.csv.partial" && break
-  sleep 0.1
-done
+wait_for_world "$tmp/restart" 6.000
 kill -KILL $world
 wait $world 2> /dev/null || true
 sleep 1
 [ "$(pgrep -fc -- "agent .*--tag $tag-r")" -eq 4 ] || fail "the agents did not wait for their world"
-"$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --overwrite --reply-timeout 60 -q || fail "the restarted world failed"
-for f in metrics.csv trajectories.csv; do
-  cmp -s "$tmp/inside4/$f" "$tmp/restart/$f" || fail "the restarted world's $f differs from the simulator's"
+[ -s "$tmp/restart/world.journal" ] || fail "the killed world left no journal"
+"$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --resume --reply-timeout 60 -q || fail "the resumed world failed"
+for f in metrics.csv trajectories.csv final_positions.csv; do
+  cmp -s "$tmp/inside4/$f" "$tmp/restart/$f" || fail "the resumed world's $f differs from the simulator's"
 done
-left_over "$tag-r" && fail "agents outlived the restarted world"
+[ -e "$tmp/restart/world.journal" ] && fail "a complete run kept its journal"
+left_over "$tag-r" && fail "agents outlived the resumed world"
+
+# 3b. The same with drones told to land when their world is lost: the resumed world flies them
+#     down (10 m at 1 m/s in the 14 s left).
+set4=(--set team.count=4 --set duration=20)
+for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net4[@]/$tag-r/$tag-l}" --on-world-loss land --world-loss-after 1 -q & done
+"$bin" world --out "$tmp/landed" "${set4[@]}" "${net4[@]/$tag-r/$tag-l}" --pace 4 -q 2> /dev/null &
+world=$!
+wait_for_world "$tmp/landed" 6.000
+kill -KILL $world
+wait $world 2> /dev/null || true
+sleep 2.5
+"$bin" world --out "$tmp/landed" "${set4[@]}" "${net4[@]/$tag-r/$tag-l}" --resume --reply-timeout 60 -q 2> "$tmp/landed.txt" ||
+  fail "the resumed world of landing drones failed: $(cat "$tmp/landed.txt")"
+high=$(awk -F, 'NR > 1 { z[$2] = $5 } END { n = 0; for (id in z) if (z[id] > 0.05) n++; print n }' "$tmp/landed/trajectories.csv")
+[ "$high" -eq 0 ] || fail "$high drones still in the air at the end after losing their world"
+left_over "$tag-l" && fail "agents outlived the resumed world"
 
 # 4. SIGINT to launch.
 "$bin" launch --out "$tmp/stopped" --set duration=600 --pace 1 --domain 2 --tag "$tag-c" -q &

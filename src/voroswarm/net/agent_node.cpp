@@ -13,6 +13,13 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// What a drone that lost its host asks of its flight stack: straight down at the climb rate,
+// heading held, as the mission's own landing phase does.
+agent::SetPoint descent(const agent::MissionPlan& mission) {
+  return {.phase = agent::MissionPhase::landing, .velocity_W = Vec3(0.0, 0.0, -mission.climb_rate_m_s), .altitude_m = mission.altitude_m,
+          .yaw_W_rad = std::nullopt};
+}
+
 }  // namespace
 
 void require_distributable(const scenario::Scenario& s) {
@@ -32,6 +39,9 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   require_distributable(s);
   if (o.id < 0 || o.id >= s.team.count)
     throw scenario::ScenarioError("--id: expected a drone of the team, 0 to " + std::to_string(s.team.count - 1) + ", got " + std::to_string(o.id));
+  if (o.on_host_loss == HostLoss::land && !(o.host_loss_after_s > 0.0 && o.host_loss_after_s < o.idle_timeout_s))
+    throw scenario::ScenarioError("--world-loss-after: expected more than 0 s and less than --idle-timeout (" + std::to_string(o.idle_timeout_s) +
+                                  " s), got " + std::to_string(o.host_loss_after_s) + " s");
   // Briefed before take-off with the mission's density, as the simulator briefs its drones.
   const agent::AgentConfig config = scenario::agent_config(s);
   const auto briefing = std::make_shared<const density::Density>(s.coverage.field().at(0.0));
@@ -51,20 +61,38 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   bool running = true;
   // A drone that has not measured itself yet (started, or restarted, mid-run) has nothing to say.
   bool measured = false;
+  bool landing = false;  // the host was lost and o.on_host_loss is land: descending, still beaconing
   std::uint64_t last_step = 0;
+  // A host's inputs come in a strict order: at each step the measurement (request none), then the
+  // beacon request, then the set-point request. An input not past the last one taken is a resumed
+  // host asking again; the last answers are kept to give again.
+  auto order = [](std::uint64_t step, Request r) { return step * 4 + static_cast<std::uint64_t>(r) + 1; };
+  std::uint64_t last_order = 0, beacon_order = 0, set_point_order = 0;
+  voroswarm_msgs_msg_dds__Beacon_ last_beacon{};
+  voroswarm_msgs_msg_dds__SetPoint_ last_set_point{};
   auto handle = [&](const void* sample, std::int64_t) {
     const auto& in = *static_cast<const voroswarm_msgs_msg_dds__AgentInput_*>(sample);
     ++result.inputs;
-    if (static_cast<Request>(in.request) == Request::end) {
+    const auto request = static_cast<Request>(in.request);
+    if (request == Request::end) {
       running = false, result.ended_by_host = true;
       return;
     }
     if (in.step < last_step) {  // the host's clock went back: a new world, a new mission
       mind.emplace(o.id, config, agent::DensityBelief{briefing, 0.0});
-      measured = false;
+      measured = landing = false;
+      last_order = beacon_order = set_point_order = 0;
       ++result.restarts;
     }
     last_step = in.step;
+    if (const std::uint64_t k = order(in.step, request); k <= last_order) {
+      ++result.repeats;
+      if (k == beacon_order) beacons.write(&last_beacon);
+      if (k == set_point_order) set_points.write(&last_set_point);
+      return;
+    } else {
+      last_order = k;
+    }
     agent::Agent& agent = *mind;
     // Times as the simulator computes them: step × dt, exactly.
     const double now_s = static_cast<double>(in.step) * s.time_step_s;
@@ -80,20 +108,19 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
       out.pose = in.measurement;
       pose.write(&out);
     }
-    const auto request = static_cast<Request>(in.request);
     if (!measured && (request == Request::beacon || request == Request::set_point)) return;
     switch (request) {
       case Request::beacon: {
-        voroswarm_msgs_msg_dds__Beacon_ out{};
-        to_message(agent.beacon(now_s), in.step, out);
-        beacons.write(&out);
+        to_message(agent.beacon(now_s), in.step, last_beacon);
+        beacons.write(&last_beacon);
+        beacon_order = last_order;
         ++result.beacons;
         break;
       }
       case Request::set_point: {
-        voroswarm_msgs_msg_dds__SetPoint_ out{};
-        to_message(agent.tick(now_s), in.step, now_s, out);
-        set_points.write(&out);
+        to_message(landing ? descent(config.mission) : agent.tick(now_s), in.step, now_s, last_set_point);
+        set_points.write(&last_set_point);
+        set_point_order = last_order;
         ++result.ticks;
         break;
       }
@@ -105,7 +132,10 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   while (running) {
     if (o.stop && o.stop->load()) break;
     if (wake.wait(0.2) && input.take(handle) > 0) last_input = std::chrono::steady_clock::now();
-    if (seconds_since(last_input) > (result.inputs > 0 ? o.idle_timeout_s : o.startup_timeout_s)) break;
+    const double silent_s = seconds_since(last_input);
+    if (o.on_host_loss == HostLoss::land && result.inputs > 0 && !landing && silent_s > o.host_loss_after_s)
+      landing = result.landed_on_host_loss = true;
+    if (silent_s > (result.inputs > 0 ? o.idle_timeout_s : o.startup_timeout_s)) break;
   }
   return result;
 }

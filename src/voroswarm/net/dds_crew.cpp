@@ -112,7 +112,10 @@ void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8
 
 void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {
   if (options_.pace > 0.0) {  // no faster than the pace: the drones live in wall-clock time
-    if (step == 0) started_ = Clock::now();
+    if (!paced_) {  // the first step this crew serves: step 0, or where a resumed world goes on
+      started_ = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(now_s / options_.pace));
+      paced_ = true;
+    }
     std::this_thread::sleep_until(started_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(now_s / options_.pace)));
   }
   for (std::size_t slot = 0; slot < drones_.size(); ++slot)

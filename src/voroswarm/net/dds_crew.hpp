@@ -76,6 +76,7 @@ class DdsCrew final : public sim::RemoteCrew {
   std::vector<std::unique_ptr<Drone>> drones_;
   CrewStats stats_;
   std::chrono::steady_clock::time_point started_;  // wall clock at step 0, for the pace
+  bool paced_ = false;                               // started_ is set
 };
 
 }  // namespace voroswarm::net

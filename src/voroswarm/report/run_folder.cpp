@@ -14,9 +14,9 @@ namespace voroswarm::report {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr std::array<std::string_view, 18> kRunFiles = {
+constexpr std::array<std::string_view, 19> kRunFiles = {
     "scenario.yaml", "metrics.csv", "trajectories.csv", "commands.csv", "cells.csv", "perception.csv", "initial_positions.csv",
-    "final_positions.csv", "metrics.svg", "cells.svg", "commands.svg", "flight.svg", "safety.svg", "perception.svg", "geo.geojson", "run.mcap", "run.html", "summary.json"};
+    "final_positions.csv", "metrics.svg", "cells.svg", "commands.svg", "flight.svg", "safety.svg", "perception.svg", "geo.geojson", "run.mcap", "run.html", "summary.json", "world.journal"};
 
 bool is_run_file(const std::string& name) {
   for (const std::string_view f : kRunFiles)
@@ -50,7 +50,7 @@ std::span<const std::string_view> run_file_names() { return kRunFiles; }
 
 fs::path partial_path(const fs::path& path) { return fs::path(path.string() + ".partial"); }
 
-void prepare_run_folder(const fs::path& dir, const std::string& resolved_yaml, bool overwrite) {
+void prepare_run_folder(const fs::path& dir, const std::string& resolved_yaml, bool overwrite, std::span<const std::string_view> keep) {
   if (fs::exists(dir) && !fs::is_directory(dir)) throw scenario::ScenarioError(dir.string() + ": exists and is not a folder");
   fs::create_directories(dir);
   std::vector<std::string> foreign, ours;
@@ -70,7 +70,8 @@ void prepare_run_folder(const fs::path& dir, const std::string& resolved_yaml, b
       throw scenario::ScenarioError(dir.string() + ": holds a run of another scenario (" + difference +
                                     "); pass --overwrite to replace it, or choose another folder");
   }
-  for (const std::string& name : ours) fs::remove(dir / name);
+  for (const std::string& name : ours)
+    if (std::find(keep.begin(), keep.end(), name) == keep.end()) fs::remove(dir / name);
 }
 
 std::string scenario_difference(const fs::path& dir, const std::string& resolved_yaml) {

@@ -20,9 +20,11 @@ std::filesystem::path partial_path(const std::filesystem::path& path);
 /// Makes dir ready for a run whose resolved scenario is `resolved_yaml` (as scenario::to_yaml
 /// writes it): creates it, or takes it when it is empty or holds an earlier run of the same
 /// scenario, or, with overwrite, an earlier run of any scenario. Removes every file an earlier run
-/// wrote; never touches other files. Throws scenario::ScenarioError naming the folder and what is
-/// in the way otherwise (other files, or a run of another scenario without overwrite).
-void prepare_run_folder(const std::filesystem::path& dir, const std::string& resolved_yaml, bool overwrite);
+/// wrote but those named in `keep` (a world's journal it resumes from); never touches other files.
+/// Throws scenario::ScenarioError naming the folder and what is in the way otherwise (other
+/// files, or a run of another scenario without overwrite).
+void prepare_run_folder(const std::filesystem::path& dir, const std::string& resolved_yaml, bool overwrite,
+                        std::span<const std::string_view> keep = {});
 
 /// Where the run in dir differs from a run of `resolved_yaml` ("line 12: 'a' there, 'b' in this
 /// run", or "it has no scenario.yaml"); empty when it is a run of that scenario.

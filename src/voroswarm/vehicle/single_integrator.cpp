@@ -29,6 +29,10 @@ void SingleIntegrator::set_velocity_reference(const Vec3& v_W) {
 
 void SingleIntegrator::step(double dt_s) {
   state_.p_W += state_.v_W * dt_s;
+  if (state_.p_W.z() < 0.0) {  // the ground: a descent stops on it
+    state_.p_W.z() = 0.0;
+    state_.v_W.z() = 0.0;
+  }
   if (!yaw_target_W_ || !std::isfinite(*yaw_target_W_)) return;
   yaw_W_ = wrap_angle(yaw_W_ + dt_s * heading_pid_.update(*yaw_target_W_, yaw_W_, dt_s));
   state_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_W_, Vec3::UnitZ()));

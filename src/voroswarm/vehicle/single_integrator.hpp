@@ -1,6 +1,7 @@
 #pragma once
 // The kinematic vehicle of thesis eq. (2.2), ṗ = u, with a speed cap: it flies the reference
-// exactly (after saturation), so the state after dt is p + u·dt in closed form. Given a heading
+// exactly (after saturation), so the state after dt is p + u·dt in closed form, but that it stops
+// on the ground z = 0 (a descent ends there; it may start on it). Given a heading
 // reference, it turns about z at the yaw rate of a heading PID (its attitude is yaw alone); given
 // none, it keeps its attitude.
 #include <limits>

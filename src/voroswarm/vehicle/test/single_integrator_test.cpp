@@ -17,6 +17,22 @@ TEST(SingleIntegrator, FliesTheReferenceExactly) {
   EXPECT_EQ(v.state().p_W.z(), 10.0);
 }
 
+// A descent of 1 m/s from 1.05 m over 11 steps of 0.1 s: on the ground after the eleventh, at
+// z = 0 and still, while the horizontal motion goes on (x = 0.5 · 1.1 m).
+TEST(SingleIntegrator, ADescentStopsOnTheGround) {
+  SingleIntegrator v(Vec3(0, 0, 1.05));
+  v.set_velocity_reference(Vec3(0.5, 0.0, -1.0));
+  for (int k = 0; k < 10; ++k) v.step(0.1);
+  EXPECT_NEAR(v.state().p_W.z(), 0.05, 1e-12);
+  v.step(0.1);
+  EXPECT_EQ(v.state().p_W.z(), 0.0);
+  EXPECT_EQ(v.state().v_W.z(), 0.0);
+  EXPECT_NEAR(v.state().p_W.x(), 0.55, 1e-12);
+  v.set_velocity_reference(Vec3(0.0, 0.0, 2.0));  // and climbs off it again
+  v.step(0.5);
+  EXPECT_NEAR(v.state().p_W.z(), 1.0, 1e-12);
+}
+
 TEST(SingleIntegrator, CapsSpeedKeepingDirection) {
   SingleIntegrator v(Vec3::Zero(), 2.0);
   v.set_velocity_reference(Vec3(30, 40, 0));
