@@ -26,5 +26,9 @@ add_test(NAME Viewer.ReplayInHeadlessChromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR
 # restarted, a launch interrupted.
 add_test(NAME Runtime.AgentProcessesOverDds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_test.sh $<TARGET_FILE:voroswarm>)
 
-# DDS Security: the keystore, a secure run equal to the simulator, intruders refused.
-add_test(NAME Runtime.DdsSecurityRefusesIntruders COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh $<TARGET_FILE:voroswarm>)
+# DDS Security: the keystore, a secure run equal to the simulator, intruders refused, messages
+# tampered with in flight (by a preloaded man in the middle) rejected.
+add_library(tamper_shim MODULE tamper_shim.c)
+target_link_libraries(tamper_shim PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME Runtime.DdsSecurityRefusesIntruders
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh $<TARGET_FILE:voroswarm> $<TARGET_FILE:tamper_shim>)

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # DDS Security of the runtime: a swarm keystore made by `voroswarm keys create` (checked with
-# openssl), a secure run equal to the simulator, and three intruders refused: a process
-# without a certificate, one with a certificate but no permission for another drone's topics,
-# and one whose signed permissions were rewritten to grant them.
+# openssl), a secure run equal to the simulator, three intruders refused (a process without a
+# certificate, one with a certificate but no permission for another drone's topics, and one whose
+# signed permissions were rewritten to grant them), and messages tampered with in flight rejected.
 # Each intruder flies drone 0 with a different gain, so that its answers, if taken, would change
-# the run. Usage: security_test.sh VOROSWARM
+# the run. Usage: security_test.sh VOROSWARM TAMPER_SHIM (tests/tamper_shim.c, built)
 set -euo pipefail
 bin=$1
+shim=$2
 tmp=$(mktemp -d)
 tag="security-test-$$"
 cleanup() { pkill -KILL -f -- "--tag $tag" 2> /dev/null || true; rm -rf "$tmp"; }
@@ -67,4 +68,23 @@ for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" -q & done
 "$bin" agent --id 0 "${set4[@]}" --set controller.gain=3 "${net[@]}" -q --idle-timeout 5 > /dev/null 2>&1 &
 "$bin" world --out "$tmp/open" "${set4[@]}" "${net[@]}" -q || fail "the open world failed"
 cmp -s "$tmp/inside/trajectories.csv" "$tmp/open/trajectories.csv" && fail "an open run's intruder changed nothing: the test cannot tell"
+# Messages tampered with in flight: a man in the middle preloaded into the world flips the second
+# half of every 5th datagram it sends to a drone's data port (Cyclone: 7411 + 250 × domain, every
+# other port from there), and the original never leaves. Secure: each is rejected (the crypto
+# plugin authenticates every RTPS message), reliability sends it again, and the run is the
+# simulator's. Open: the drones take or lose corrupted input and the run changes.
+tamper=(env LD_PRELOAD="$shim" ASAN_OPTIONS="${ASAN_OPTIONS:-}:verify_asan_link_order=0" VOROSWARM_TAMPER_EVERY=5
+        VOROSWARM_TAMPER_FROM_PORT=$((7411 + 250 * 1)))
+for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" --keystore "$keys" -q > /dev/null 2>&1 & done
+"${tamper[@]}" VOROSWARM_TAMPER_LOG="$tmp/secure_flips.txt" "$bin" world --out "$tmp/tampered" "${set4[@]}" "${net[@]}" --keystore "$keys" \
+  --startup-timeout 30 --reply-timeout 60 -q 2> "$tmp/tampered.txt" || fail "the secure world under tampering failed: $(cat "$tmp/tampered.txt")"
+[ "$(wc -l < "$tmp/secure_flips.txt")" -ge 20 ] || fail "the man in the middle tampered with too few messages to tell"
+for f in metrics.csv trajectories.csv; do
+  cmp -s "$tmp/inside/$f" "$tmp/tampered/$f" || fail "messages tampered with in flight changed the secure run's $f"
+done
+for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" -q --idle-timeout 10 > /dev/null 2>&1 & done
+"${tamper[@]}" VOROSWARM_TAMPER_LOG="$tmp/open_flips.txt" "$bin" world --out "$tmp/open_tampered" "${set4[@]}" "${net[@]}" --reply-timeout 5 -q \
+  > /dev/null 2>&1 || fail "the open world under tampering failed"
+[ -s "$tmp/open_flips.txt" ] || fail "the man in the middle tampered with nothing in the open run"
+cmp -s "$tmp/inside/trajectories.csv" "$tmp/open_tampered/trajectories.csv" && fail "tampering changed nothing in an open run: the test cannot tell"
 echo "security test passed"
