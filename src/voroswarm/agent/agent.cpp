@@ -116,9 +116,15 @@ void Agent::cover_hemisphere(double now_s) {
   const HemisphereConfig& h = config_.hemisphere;
   neighbours_3d_W_.clear();
   for (const NeighbourReport& b : inbox_.neighbours()) neighbours_3d_W_.emplace_back(b.p_W.x(), b.p_W.y(), b.altitude_m);
-  const coverage::sphere::HemisphereProblem problem{h.centre_W,         h.radius_at(now_s), &h.density,
-                                                    h.subdivisions,     h.centroid,         h.min_elevation_rad,
-                                                    config_.law.gain,   std::min(config_.max_speed_m_s, config_.law.max_speed)};
+  const coverage::sphere::HemisphereProblem problem{.centre_W = h.centre_W,
+                                                    .radius_m = h.radius_at(now_s),
+                                                    .density = &h.density,
+                                                    .subdivisions = h.subdivisions,
+                                                    .method = h.centroid,
+                                                    .min_elevation_rad = h.min_elevation_rad,
+                                                    .sensing_angle_rad = h.sensing_angle_at(now_s),
+                                                    .gain_per_s = config_.law.gain,
+                                                    .max_speed_m_s = std::min(config_.max_speed_m_s, config_.law.max_speed)};
   const Vec3 p_W(view_.p_W.x(), view_.p_W.y(), measurement_.altitude_m);
   hemisphere_command_ = coverage::sphere::hemisphere_step(problem, p_W, neighbours_3d_W_, hemisphere_workspace_);
   cell_.clear();

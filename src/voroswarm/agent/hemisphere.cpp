@@ -1,5 +1,6 @@
 #include "voroswarm/agent/hemisphere.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -31,6 +32,18 @@ void HemisphereConfig::validate() const {
   }
   if (!(min_elevation_rad >= 0.0 && min_elevation_rad < 0.5 * std::numbers::pi))
     throw std::invalid_argument("min_elevation: expected an angle in [0, 1.5708), got " + format_number(min_elevation_rad));
+  if (!(sensing_range_m > 0.0)) throw std::invalid_argument("sensing_range: expected a number > 0, got " + format_number(sensing_range_m));
+  if (std::isfinite(sensing_range_m)) {
+    if (min_elevation_rad > 0.0)
+      throw std::invalid_argument("sensing_range: a cell limited both by a sensing range and by min_elevation (" +
+                                  format_number(min_elevation_rad) + ") is not built; leave one of them out");
+    double smallest_m = radius_m;
+    for (const RadiusChange& c : radius_changes) smallest_m = std::min(smallest_m, c.radius_m);
+    if (!(sensing_range_m < 0.5 * std::numbers::pi * smallest_m))
+      throw std::invalid_argument("sensing_range: expected less than a quarter of the great circle at the smallest radius, " +
+                                  format_number(0.5 * std::numbers::pi * smallest_m) + " m, got " + format_number(sensing_range_m) +
+                                  " (.inf: unlimited)");
+  }
   internal::prefixed("density.", [&] { density.validate(); });
   if (!(subdivisions >= 0 && subdivisions <= 8))
     throw std::invalid_argument("subdivisions: expected an integer from 0 to 8, got " + std::to_string(subdivisions));

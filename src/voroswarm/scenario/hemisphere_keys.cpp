@@ -111,6 +111,10 @@ std::vector<Key> hemisphere_keys() {
   add(number("hemisphere.min_elevation", kAcuteAngle, "rad", "0",
              "the lowest elevation covered: the cells are clipped to the cap above it (0: the whole upper hemisphere)",
              [](Scenario& s) -> auto& { return s.hemisphere.min_elevation_rad; }));
+  add(number("hemisphere.sensing_range", kPositive, "m", ".inf",
+             "how far along the sphere a drone senses: its cell is the part within this distance of it (a spherical cap); "
+             "less than a quarter great circle at every radius, not with min_elevation; .inf: unlimited",
+             [](Scenario& s) -> auto& { return s.hemisphere.sensing_range_m; }));
   add(derived(number("hemisphere.density.uniform", kNonNegative, "", "1 (with gaussians: 0)", "the constant part of φ on the sphere",
                      [](Scenario& s) -> auto& { return s.hemisphere.uniform_weight; }),
               [](Scenario& s) { s.hemisphere.uniform_weight = s.hemisphere.gaussians.empty() ? 1.0 : 0.0; }));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <numbers>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -132,6 +133,23 @@ std::vector<Rule> make_rules() {
            [](const Scenario& s) -> std::optional<std::string> {
              if (!s.hemisphere.enabled() || s.hemisphere.end_s > s.hemisphere.start_s) return std::nullopt;
              return format_number(s.hemisphere.end_s) + " s is not after hemisphere.start = " + format_number(s.hemisphere.start_s) + " s";
+           }},
+      Rule{"hemisphere.sensing_range", "hemisphere.min_elevation", "a sensing range on the hemisphere goes without a minimum elevation",
+           [](const Scenario& s) -> std::optional<std::string> {
+             const HemisphereSetup& h = s.hemisphere;
+             if (!h.enabled() || !std::isfinite(h.sensing_range_m) || !(h.min_elevation_rad > 0.0)) return std::nullopt;
+             return "a cell limited both by a sensing range and by hemisphere.min_elevation = " + format_number(h.min_elevation_rad) +
+                    " rad is not built; leave one of them out";
+           }},
+      Rule{"hemisphere.sensing_range", "hemisphere.radius", "the sensing range is less than a quarter great circle at every radius",
+           [](const Scenario& s) -> std::optional<std::string> {
+             const HemisphereSetup& h = s.hemisphere;
+             double smallest_m = h.radius_m;
+             for (const agent::RadiusChange& c : h.radius_changes) smallest_m = std::min(smallest_m, c.radius_m);
+             if (!h.enabled() || !std::isfinite(h.sensing_range_m) || h.sensing_range_m < 0.5 * std::numbers::pi * smallest_m)
+               return std::nullopt;
+             return format_number(h.sensing_range_m) + " m reaches a quarter great circle (" + format_number(0.5 * std::numbers::pi * smallest_m) +
+                    " m at the smallest radius, " + format_number(smallest_m) + " m); .inf: unlimited";
            }},
       Rule{"team.count", "", "team.count equals the number of team.positions when both are given",
            [](const Scenario& s) -> std::optional<std::string> {

@@ -122,6 +122,7 @@ agent::AgentConfig agent_config(const Scenario& s) {
     a.hemisphere.radius_m = h.radius_m;
     a.hemisphere.radius_changes = h.radius_changes;
     a.hemisphere.min_elevation_rad = h.min_elevation_rad;
+    a.hemisphere.sensing_range_m = h.sensing_range_m;
     a.hemisphere.density.uniform_weight = h.uniform_weight;
     for (const HemisphereGaussian& g : h.gaussians)
       a.hemisphere.density.gaussians.push_back({perception::direction_of({g.azimuth_rad, g.elevation_rad}), g.sigma_rad, g.weight});

@@ -206,6 +206,7 @@ struct HemisphereSetup {
   double radius_m = 15.0;         ///< R [m]
   std::vector<agent::RadiusChange> radius_changes;  ///< in time order (fig. 5.16)
   double min_elevation_rad = 0.0;  ///< the lowest elevation covered [rad]
+  double sensing_range_m = std::numeric_limits<double>::infinity();  ///< along the sphere [m]; ∞: unlimited
   double uniform_weight = 1.0;    ///< the constant part of φ on the sphere
   std::vector<HemisphereGaussian> gaussians;
   coverage::sphere::CentroidMethod centroid = coverage::sphere::CentroidMethod::exact;

@@ -113,6 +113,30 @@ TEST(Agent, OnTheCentroidalParallelItHoldsStillFacingTheObject) {
   EXPECT_LT((inward - expected).norm(), 1e-12 * expected.norm());
 }
 
+// A lone drone with a sensing range of 6 m along the sphere senses a cap of ρ = 6/15 rad before
+// the radius change and 6/10 after. At elevation 0.5 the cap clears the rim: its cell is the
+// whole cap, centred on it, and it holds still (without the range it climbs to the pole). On the
+// sphere of 10 m the cap of 0.6 rad crosses the rim: it rises.
+TEST(Agent, ASensingRangeOnTheSphereLimitsTheCellToACapAboutTheDrone) {
+  AgentConfig c = hemisphere_mission();
+  c.hemisphere.sensing_range_m = 6.0;
+  const double e = 0.5;
+  const Vec3 o(50, 50, 0);
+  const auto on_sphere = [&](double r) { return Vec3(o + r * Vec3(std::cos(e), 0.0, std::sin(e))); };
+  Agent limited(0, c, DensityBelief{density::Density::uniform(), 0.0});
+  Agent unlimited(0, hemisphere_mission(), DensityBelief{density::Density::uniform(), 0.0});
+  for (Agent* a : {&limited, &unlimited}) a->measure(Measurement{30.0, on_sphere(15).head<2>(), on_sphere(15).z()});
+  EXPECT_LT(limited.tick(30.0).velocity_W.norm(), 1e-12);
+  EXPECT_GT(unlimited.tick(30.0).velocity_W.z(), 1.0);
+  limited.measure(Measurement{61.0, on_sphere(10).head<2>(), on_sphere(10).z()});
+  EXPECT_GT(limited.tick(61.0).velocity_W.z(), 0.0);
+  c.hemisphere.min_elevation_rad = 0.1;
+  EXPECT_THROW(Agent(0, c, DensityBelief{density::Density::uniform(), 0.0}), std::invalid_argument);
+  c.hemisphere.min_elevation_rad = 0.0;
+  c.hemisphere.sensing_range_m = 16.0;  // a quarter great circle of the 10 m sphere is 15.7 m
+  EXPECT_THROW(Agent(0, c, DensityBelief{density::Density::uniform(), 0.0}), std::invalid_argument);
+}
+
 TEST(Agent, AfterTheHemisphereItCoversThePlaneAgainAndHoldsItsAltitude) {
   Agent agent(0, hemisphere_mission(), DensityBelief{density::Density::uniform(), 0.0});
   agent.measure(Measurement{85.0, Vec2(50, 60), 14.0});

@@ -1,6 +1,7 @@
 #include "voroswarm/coverage/sphere/hemisphere_step.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace voroswarm::coverage::sphere {
 namespace {
@@ -22,18 +23,23 @@ Vec3 centroid(const HemisphereProblem& problem, const density::sphere::Spherical
   return area_first.norm() > 0.0 ? area_first.normalized() : site;
 }
 
-// The part of the drone's cell that counts, its centroid and mass; false when it is empty.
+// The part of the drone's cell that counts (above the minimum elevation, or within its sensing
+// cap), its centroid and mass; false when it is empty.
 bool part_centroid(const HemisphereProblem& problem, const Vec3& u, HemisphereWorkspace& ws, Vec3& c, double& mass) {
   static const density::sphere::SphericalDensity uniform;
   const density::sphere::SphericalDensity& phi = problem.density ? *problem.density : uniform;
-  if (!(problem.min_elevation_rad > 0.0)) {
+  const bool sensing_cap = problem.sensing_angle_rad < 0.5 * std::numbers::pi;
+  if (!(problem.min_elevation_rad > 0.0) && !sensing_cap) {
     if (ws.cell.polygon.empty()) return false;
     const density::sphere::SphericalMoments m = density::sphere::cell_moments(ws.cell.polygon, u, phi, problem.subdivisions);
     mass = m.mass;
     c = centroid(problem, m, ws.cell.polygon.first_moment(), ws.cell.polygon.vertex_mean(), u);
     return true;
   }
-  geometry::sphere::clip_to_cap(ws.cell.polygon, geometry::sphere::SphericalCap{Vec3::UnitZ(), std::sin(problem.min_elevation_rad)}, ws.part);
+  if (ws.cell.polygon.empty()) return false;
+  const geometry::sphere::SphericalCap cap = sensing_cap ? geometry::sphere::SphericalCap{u, std::cos(problem.sensing_angle_rad)}
+                                                         : geometry::sphere::SphericalCap{Vec3::UnitZ(), std::sin(problem.min_elevation_rad)};
+  geometry::sphere::clip_to_cap(ws.cell.polygon, cap, ws.part);
   if (ws.part.empty()) return false;
   const density::sphere::SphericalMoments m = density::sphere::capped_moments(ws.part, phi, problem.subdivisions);
   mass = m.mass;

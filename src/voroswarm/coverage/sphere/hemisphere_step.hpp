@@ -8,6 +8,7 @@
 //   v = k (R θ t̂ + (R − ‖p − o‖) û),   û = (p − o)/‖p − o‖,  θ = ∠(û, Ĉ),  t̂ the tangent at û
 // towards Ĉ, saturated at the speed cap: Lloyd's step of the plane (eq. 2.8) with the geodesic
 // in place of the chord.
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct HemisphereProblem {
   CentroidMethod method = CentroidMethod::exact;
   /// > 0: the hemisphere above this elevation only, a cap about z (geometry/sphere/spherical_cap) [rad]
   double min_elevation_rad = 0.0;
+  /// < π/2: the drone senses only within this angle of its own direction, and its cell is the part
+  /// within that cap (the sensing range R ρ along the sphere); not with a minimum elevation [rad]
+  double sensing_angle_rad = std::numeric_limits<double>::infinity();
   double gain_per_s = 1.0;                       ///< k [1/s]
   double max_speed_m_s = 8.0;                    ///< the cap on ‖v‖ [m/s]
 };

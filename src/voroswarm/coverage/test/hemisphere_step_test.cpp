@@ -158,5 +158,63 @@ TEST(HemisphereStep, AGaussianPullsTheTargetToItsCentroidOverTheHemisphere) {
   EXPECT_LT(geometry::sphere::geodesic_distance(capped.target_W, brute_force_centroid(phi, 0.3)), 2e-4);
 }
 
+// A lone drone whose sensing cap lies above the rim senses the whole cap: its centroid is the
+// drone's own direction, and it holds still (as a lone planar agent with a limited range does).
+// Lower, the rim cuts the cap and the drone rises; the cap's mass is 2π(1 − cos ρ).
+TEST(HemisphereStep, ALoneDroneSensingACapAboveTheRimHoldsStill) {
+  HemisphereProblem problem{Vec3(5, 5, 0), 12.0};
+  problem.sensing_angle_rad = 0.4;
+  HemisphereWorkspace ws;
+  for (const double e : {0.4, 0.9, kPi / 2}) {
+    const HemisphereCommand c = hemisphere_step(problem, at(problem.centre_W, 12.0, e, 1.1), {}, ws);
+    EXPECT_LT(c.velocity_W.norm(), 1e-12) << e;
+    EXPECT_NEAR(c.mass, 2 * kPi * (1 - std::cos(0.4)), 1e-13);
+  }
+  const Vec3 low = at(problem.centre_W, 12.0, 0.2, 1.1);
+  const HemisphereCommand rising = hemisphere_step(problem, low, {}, ws);
+  EXPECT_GT(rising.velocity_W.z(), 0.0);
+  EXPECT_LT(rising.mass, 2 * kPi * (1 - std::cos(0.4)));
+}
+
+// The centroid of each drone's part of its cell within its sensing cap, against a grid over the
+// hemisphere that gives each point to the nearest drone when within ρ of it.
+TEST(HemisphereStep, EachDronesCellWithinItsSensingCapAsAGridFindsIt) {
+  const std::vector<Vec3> team = {at(Vec3::Zero(), 1, 1.2, 0.3), at(Vec3::Zero(), 1, 0.5, 0.1), at(Vec3::Zero(), 1, 0.3, 1.9),
+                                  at(Vec3::Zero(), 1, 0.7, 3.5), at(Vec3::Zero(), 1, 0.15, 4.6), at(Vec3::Zero(), 1, 0.9, 5.5)};
+  const double rho = 0.55;
+  std::vector<Vec3> first(team.size(), Vec3::Zero());
+  std::vector<double> mass(team.size(), 0.0);
+  const int n = 1200;  // cells of the (elevation, azimuth) grid, weighted by cos e
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 2 * n; ++j) {
+      const double e = (i + 0.5) * (kPi / 2) / n, az = (j + 0.5) * kPi / n;
+      const Vec3 q = at(Vec3::Zero(), 1, e, az);
+      std::size_t best = 0;
+      for (std::size_t k = 1; k < team.size(); ++k)
+        if (q.dot(team[k]) > q.dot(team[best])) best = k;
+      if (q.dot(team[best]) < std::cos(rho)) continue;
+      const double w = std::cos(e) * (kPi / 2 / n) * (kPi / n);
+      first[best] += w * q, mass[best] += w;
+    }
+  HemisphereProblem problem{Vec3::Zero(), 1.0};
+  problem.sensing_angle_rad = rho;
+  HemisphereWorkspace ws;
+  for (std::size_t k = 0; k < team.size(); ++k) {
+    std::vector<Vec3> others = team;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+    const HemisphereCommand c = hemisphere_step(problem, team[k], others, ws);
+    EXPECT_NEAR(c.mass, mass[k], 2e-4) << "drone " << k;
+    EXPECT_LT(geometry::sphere::geodesic_distance(c.target_W, first[k].normalized()), 1e-4) << "drone " << k;
+  }
+  // A cap that holds the drone's whole cell changes nothing.
+  problem.sensing_angle_rad = 1.5;
+  HemisphereProblem unlimited{Vec3::Zero(), 1.0};
+  std::vector<Vec3> others(team.begin() + 1, team.end());
+  const HemisphereCommand wide = hemisphere_step(problem, team[0], others, ws);
+  const HemisphereCommand whole = hemisphere_step(unlimited, team[0], others, ws);
+  EXPECT_LT((wide.velocity_W - whole.velocity_W).norm(), 1e-12);
+  EXPECT_NEAR(wide.mass, whole.mass, 1e-13);
+}
+
 }  // namespace
 }  // namespace voroswarm::coverage::sphere

@@ -81,8 +81,10 @@ double CappedPolygon::area() const {
   if (whole_cap) return kTwoPi * (1.0 - h);
   if (empty()) return 0.0;
   // The fan from the chord polygon's area centroid, which a convex polygon contains (its corners'
-  // mean may vanish: four points on a great circle).
-  const Vec3 inside = polygon_first_moment(corners).normalized();
+  // mean may vanish: four points on a great circle); two corners have no chord polygon, and
+  // their triangles from any apex cancel.
+  const Vec3 chords = polygon_first_moment(corners);
+  const Vec3 inside = chords.norm() > 0.0 ? Vec3(chords.normalized()) : cap.pole;
   double a = 0.0;
   for (std::size_t k = 0; k < corners.size(); ++k) {
     const Vec3 &u = corners[k], &w = corners[(k + 1) % corners.size()];

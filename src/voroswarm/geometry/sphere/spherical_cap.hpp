@@ -26,7 +26,11 @@ struct CappedPolygon {
   std::vector<std::uint8_t> along_cap;
   bool whole_cap = false;  ///< the cap lies within the polygon: the part is the cap itself
 
-  bool empty() const { return !whole_cap && corners.size() < 3; }
+  /// No area: not the whole cap, and fewer than three corners, or two joined by great circles
+  /// only (two corners and an arc of the circle bound the segment a side cuts off the cap).
+  bool empty() const {
+    return !whole_cap && (corners.size() < 2 || (corners.size() == 2 && !along_cap[0] && !along_cap[1]));
+  }
   /// Area [sr], exact to rounding.
   double area() const;
   /// ∫ x dA = ½ ∮ x × dx over the boundary: ½ θ n̂ along a great circle, and along the cap's

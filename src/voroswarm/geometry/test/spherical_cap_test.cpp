@@ -56,7 +56,7 @@ TEST(SphericalCap, RandomCellsAgreeWithTheFinelySampledBoundary) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> g;
   auto direction = [&] { return Vec3(g(rng), g(rng), g(rng)).normalized(); };
-  int checked = 0, whole = 0, empty = 0;
+  int checked = 0, segments = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const Vec3 site = direction();
     std::vector<Vec3> neighbours;
@@ -68,7 +68,7 @@ TEST(SphericalCap, RandomCellsAgreeWithTheFinelySampledBoundary) {
     const SphericalCap cap{(site + 0.5 * direction()).normalized(), std::uniform_real_distribution<double>(0.0, 0.95)(rng)};
     CappedPolygon part;
     clip_to_cap(cell.polygon, cap, part);
-    whole += part.whole_cap, empty += part.empty();
+    segments += part.corners.size() == 2;
     SphericalPolygon fine;
     part.sampled(2e-4, fine);
     const double a = part.area();
@@ -84,7 +84,7 @@ TEST(SphericalCap, RandomCellsAgreeWithTheFinelySampledBoundary) {
     ++checked;
   }
   EXPECT_GT(checked, 100);
-  EXPECT_GT(whole + empty, 0);
+  EXPECT_GT(segments, 0);  // a side dipping into the cap between two corners (whole and empty parts: the tests above and below)
 }
 
 Vec3 direction(double elevation, double azimuth) {
@@ -111,6 +111,25 @@ TEST(SphericalCap, CornersOnTheCircleLeaveAndReturnAlongIt) {
   EXPECT_LT(part.area(), diamond.area_around(diamond.vertex_mean()));
   EXPECT_NEAR(part.area(), fine.area_around(fine.first_moment().normalized()), 1e-9);
   EXPECT_LT((part.first_moment() - fine.first_moment()).norm(), 1e-9);
+}
+
+// A cap centred on the hemisphere's rim: the rim cuts it in half, along one side between two
+// corners when no corner of the hemisphere's polygon falls in the cap. Area π (1 − cos ρ); first
+// moment ½ π sin² ρ ĉ (half the whole cap's, by the reflection in the rim's plane) plus
+// ∫ z dA = ∫₀^ρ sin² t dt ∫₀^π sin φ dφ = ρ − sin ρ cos ρ along ẑ.
+TEST(SphericalCap, ACapCutByOneSideIsTheSegmentBetweenTwoCorners) {
+  for (const double rho : {0.05, 0.3, 1.2}) {
+    const Vec3 c(std::cos(0.7), std::sin(0.7), 0.0);
+    CappedPolygon part;
+    clip_to_cap(SphericalPolygon::hemisphere(Vec3::UnitZ()), SphericalCap{c, std::cos(rho)}, part);
+    if (rho < 0.5) {
+      EXPECT_EQ(part.corners.size(), 2u) << rho;
+    }
+    EXPECT_FALSE(part.empty());
+    EXPECT_NEAR(part.area(), kPi * (1 - std::cos(rho)), 1e-13) << rho;
+    const Vec3 expected = 0.5 * kPi * std::pow(std::sin(rho), 2) * c + (rho - std::sin(rho) * std::cos(rho)) * Vec3::UnitZ();
+    EXPECT_LT((part.first_moment() - expected).norm(), 1e-13) << rho;
+  }
 }
 
 TEST(SphericalCap, AHeightOutsideZeroToOneIsRefused) {
