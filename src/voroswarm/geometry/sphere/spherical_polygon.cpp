@@ -80,7 +80,9 @@ void clip(SphericalPolygon& polygon, const Vec3& normal, std::vector<Vec3>& scra
   // sites), would otherwise leave spikes of edges without a direction.
   const double merge_sq = 1e4 * tolerance * tolerance;
   auto keep = [&](const Vec3& v) {
-    if (!scratch.empty() && (v - scratch.back()).squaredNorm() <= merge_sq) return;
+    // One with the last point kept: where the boundary left, it comes back (it touched the
+    // plane), and nothing is to be bridged.
+    if (!scratch.empty() && (v - scratch.back()).squaredNorm() <= merge_sq) return void(left = false);
     if (left && !scratch.empty()) bridge(scratch.back(), v);
     left = false;
     scratch.push_back(v);

@@ -199,6 +199,52 @@ TEST(SphereTeamCells, TheGridsCellsAreTheBruteForcesCells) {
 namespace voroswarm::geometry::sphere {
 namespace {
 
+// Nineteen sites on a great circle, three of them within 0.09 rad of each other, and two off
+// it (a robustness run's input): the cell of the middle one of the three is a thin lune whose
+// corners, the circle's poles, lie within rounding of the bisectors of the sites on the circle;
+// one of those bisectors only touches the cell there, and a clip that bridged from where the
+// boundary "left" to where it came back at the same corner kept a vertex far outside. The grid's
+// cells against the convex hull.
+TEST(SphereTeamCells, ABisectorThatOnlyTouchesALunesCornersLeavesItWhole) {
+  const std::vector<Vec3> sites = {
+      {-0.31398113194013938, 0.58744554495657753, -0.74587102135440186},
+      {-0.55036595532134436, -0.51214296612051358, 0.65939889101855986},
+      {-0.48331620505190054, 0.54271040781169444, -0.68692856920286383},
+      {-0.18914163971371911, 0.60683814786625545, -0.77199281241515361},
+      {-0.50301492059163722, 0.53592584613031014, -0.67805565930216993},
+      {0.42414281103290552, 0.55642635716286681, -0.71448763803411375},
+      {0.68322014139824261, 0.44682148371856401, -0.57754722757130983},
+      {-0.99736130516076316, 0.049961343120820234, -0.052671540338049383},
+      {0.98192598343393078, 0.11140800564262046, -0.15300202396060586},
+      {0.99231508607984964, -0.08156799079182879, 0.093045326677511961},
+      {0.90556947423452361, -0.26655954396996417, 0.32998475245552389},
+      {-0.62087340910811228, -0.48028886521983838, 0.61954726680723138},
+      {-0.99749457887527515, 0.048812480423041871, -0.051204559068384004},
+      {0.18914163971371928, -0.60683814786625545, 0.7719928124151535},
+      {-0.12354742714693484, -0.61156434191767395, 0.78148902035804391},
+      {-0.19042061852111597, 0.60669250353895898, -0.77179284409203097},
+      {-0.99928303826111509, 0.028354584655808868, -0.02508838322075374},
+      {0.43112125645335508, -0.55899439476749124, 0.70827941439279918},
+      {-0.98192598343393078, -0.11140800564262052, 0.15300202396060592},
+      {-0.99231508607984964, 0.081567990791828707, -0.093045326677511878},
+      {0.74735008061276698, -0.14202681069387488, -0.64907337185576874}};
+  std::vector<SphericalCell> cells;
+  build_sphere_cells(sites, nullptr, cells);
+  const std::vector<std::vector<Vec3>> expected = hull_voronoi_vertices(sites);
+  double area = 0.0;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    area += cells[i].area();
+    for (const Vec3& c : expected[i]) {
+      double nearest = 10.0;
+      for (const Vec3& v : cells[i].polygon.vertices) nearest = std::min(nearest, (v - c).norm());
+      EXPECT_LT(nearest, 1e-9) << "site " << i << " misses a Voronoi vertex";
+    }
+    for (const Vec3& v : cells[i].polygon.vertices)
+      for (const Vec3& q : sites) EXPECT_GE((v - q).norm(), (v - sites[i]).norm() - 1e-9) << "site " << i;
+  }
+  EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-10);
+}
+
 std::vector<Vec3> platonic_vertices(bool icosahedron) {
   std::vector<Vec3> out;
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
