@@ -9,4 +9,5 @@ uint64 step
 Beacon[] beacons                     # heard since the last input, in the order they arrived (before the measurement)
 bool has_measurement
 geometry_msgs/Pose measurement       # the drone's own state estimate: GNSS x, y, altimeter z [m], attitude body FLU to world ENU
+Obstacle[] obstacles                 # with a measurement: the obstacles its sensors report now (kept until the next report)
 uint8 request

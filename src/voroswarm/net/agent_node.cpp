@@ -28,7 +28,6 @@ void require_distributable(const scenario::Scenario& s) {
                                   "run this scenario with `voroswarm run`");
   };
   if (s.perception.enabled) refuse("perception.enabled", "perception (camera images)");
-  if (!s.obstacles.empty()) refuse("obstacles", "sensing obstacles");
   if (!s.coverage.targets.empty()) refuse("density.targets", "the ground station's density updates");
   for (const scenario::TeamEvent& e : s.events)
     if (e.kind == scenario::TeamEvent::Kind::join) refuse("events", "a drone joining mid-run");
@@ -70,6 +69,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   std::uint64_t last_order = 0, beacon_order = 0, set_point_order = 0;
   voroswarm_msgs_msg_dds__Beacon_ last_beacon{};
   voroswarm_msgs_msg_dds__SetPoint_ last_set_point{};
+  std::vector<agent::Obstacle> seen;  // the obstacles of the last measurement
   auto handle = [&](const void* sample, std::int64_t) {
     const auto& in = *static_cast<const voroswarm_msgs_msg_dds__AgentInput_*>(sample);
     ++result.inputs;
@@ -102,6 +102,12 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
     }
     if (in.has_measurement) {
       agent.measure(from_message(in.measurement, now_s));
+      seen.clear();
+      for (std::uint32_t k = 0; k < in.obstacles._length; ++k) {
+        const voroswarm_msgs_msg_dds__Obstacle_& ob = in.obstacles._buffer[k];
+        seen.push_back({.center_W = Vec2(ob.center.x, ob.center.y), .radius_m = ob.radius});
+      }
+      agent.see_obstacles(seen);
       measured = true;
       geometry_msgs_msg_dds__PoseStamped_ out{};
       stamp(out.header, now_s);

@@ -41,7 +41,7 @@ struct AgentNodeResult {
 };
 
 /// Throws ScenarioError naming the key of what the distributed runtime does not carry yet:
-/// perception, obstacles, the ground station's updates (targets), drones joining mid-run.
+/// perception, the ground station's updates (targets), drones joining mid-run.
 void require_distributable(const scenario::Scenario& scenario);
 
 /// Runs drone `id` of the scenario, briefed as the simulator briefs it, until its host ends the

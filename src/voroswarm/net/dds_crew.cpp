@@ -29,6 +29,7 @@ struct DdsCrew::Drone {
   std::vector<voroswarm_msgs_msg_dds__Beacon_> heard;
   bool measured = false;
   agent::Measurement measurement;
+  std::vector<voroswarm_msgs_msg_dds__Obstacle_> obstacles;  // reported with the measurement
   bool responsive = true;
   bool late = false;  // it answered an earlier request after its time
   std::int64_t asked_ns = 0;  // when the last input went out
@@ -86,6 +87,12 @@ void DdsCrew::measure(std::size_t slot, const agent::Measurement& m) {
   drones_[slot]->measured = true;
 }
 
+void DdsCrew::see_obstacles(std::size_t slot, std::span<const agent::Obstacle> obstacles) {
+  std::vector<voroswarm_msgs_msg_dds__Obstacle_>& out = drones_[slot]->obstacles;
+  out.clear();
+  for (const agent::Obstacle& o : obstacles) out.push_back({.center = {o.center_W.x(), o.center_W.y(), 0.0}, .radius = o.radius_m});
+}
+
 void DdsCrew::receive(std::size_t slot, const agent::Beacon& beacon) {
   voroswarm_msgs_msg_dds__Beacon_ b{};
   // Sent at a step of the world's clock: its index carries the stamp exactly.
@@ -103,11 +110,17 @@ void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8
   in.beacons._release = false;
   in.has_measurement = d.measured;
   if (d.measured) to_message(d.measurement, in.measurement);
+  if (d.measured) {
+    in.obstacles._buffer = d.obstacles.data();
+    in.obstacles._length = in.obstacles._maximum = static_cast<std::uint32_t>(d.obstacles.size());
+  }
+  in.obstacles._release = false;
   in.request = request;
   d.asked_ns = wall_clock_ns();
   d.input.write(&in);
   d.heard.clear();
   d.measured = false;
+  d.obstacles.clear();
 }
 
 void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {

@@ -174,6 +174,10 @@ void JournaledCrew::measure(std::size_t slot, const agent::Measurement& measurem
   if (!replaying()) live_.measure(slot, measurement);
 }
 
+void JournaledCrew::see_obstacles(std::size_t slot, std::span<const agent::Obstacle> obstacles) {
+  if (!replaying()) live_.see_obstacles(slot, obstacles);
+}
+
 void JournaledCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {
   if (!replaying()) live_.sensed(step, now_s, in_mission);
 }

@@ -17,6 +17,9 @@ class RemoteCrew {
   virtual ~RemoteCrew() = default;
   /// Slot's drone measured itself at this step (from several threads, never two for one slot).
   virtual void measure(std::size_t slot, const agent::Measurement& measurement) = 0;
+  /// With obstacles in the world: the ones slot's sensors report with that measurement (the same
+  /// threads; the span lives until the call returns).
+  virtual void see_obstacles(std::size_t slot, std::span<const agent::Obstacle> obstacles) = 0;
   /// Every measurement of the step is in: what each drone measured and heard since its last
   /// input goes to it now, before anything it hears later.
   virtual void sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) = 0;

@@ -264,7 +264,8 @@ void Simulation::see_obstacles(std::size_t i) {
   seen.clear();
   for (const agent::Obstacle& o : scenario_.obstacles)
     if ((o.center_W - p_true_W_[i]).norm() - o.radius_m <= scenario_.coverage.range_m) seen.push_back(o);
-  agents_[i].see_obstacles(seen);
+  if (crew_) crew_->see_obstacles(i, seen);
+  else agents_[i].see_obstacles(seen);
 }
 
 void Simulation::broadcast(double now_s) {

@@ -173,12 +173,13 @@ noise: {position: 0.5}
 controller: {max_speed: 3}
 )";
 
-TEST(DistributedRun, DronesOverDdsFlyTheSimulatorsRunBitForBit) {
-  const scenario::Scenario s = scenario::parse_scenario(kTeam, "team.yaml");
+// The scenario flown by drones that answer over DDS from threads of their own, against the
+// simulator with the drones inside it: the same vehicle states, bit for bit.
+void expect_the_simulators_run_over_dds(const scenario::Scenario& s, const std::string& name) {
   sim::Simulation inside(s);
   while (!inside.finished()) inside.step();
 
-  const NetworkConfig network = loopback("run");
+  const NetworkConfig network = loopback(name);
   std::atomic<bool> stop{false};
   std::vector<std::thread> drones;
   std::vector<AgentNodeResult> results(5);
@@ -198,7 +199,7 @@ TEST(DistributedRun, DronesOverDdsFlyTheSimulatorsRunBitForBit) {
     while (!outside.finished()) outside.step();
     EXPECT_EQ(crew.stats().missed, 0u);
     for (std::size_t i = 0; i < 5; ++i) {
-      EXPECT_TRUE(outside.vehicle_state(i).p_W == inside.vehicle_state(i).p_W) << i;  // bit for bit
+      EXPECT_TRUE(outside.vehicle_state(i).p_W == inside.vehicle_state(i).p_W) << name << ": drone " << i;  // bit for bit
       EXPECT_GT((outside.vehicle_state(i).p_W.head<2>() - outside.start_positions_W()[i]).norm(), 0.5) << "drone " << i << " never moved";
     }
   }  // the crew ends the run
@@ -209,13 +210,33 @@ TEST(DistributedRun, DronesOverDdsFlyTheSimulatorsRunBitForBit) {
   }
 }
 
+TEST(DistributedRun, DronesOverDdsFlyTheSimulatorsRunBitForBit) {
+  expect_the_simulators_run_over_dds(scenario::parse_scenario(kTeam, "team.yaml"), "run");
+}
+
+// Two obstacles in the drones' way, which their safety filters keep clear of: what each drone's
+// sensors report travels with its measurement, and the run is still the simulator's. Without
+// the reports the filters would not know the obstacles, and the drones would fly another run.
+TEST(DistributedRun, ObstaclesReportedOverDdsAreTheSimulatorsToo) {
+  const scenario::Scenario s = scenario::parse_scenario(
+      std::string(kTeam) + "obstacles: [{center: [33, 33], radius: 3}, {center: [24, 40], radius: 2}]\nsafety: {enabled: true}\n", "team.yaml");
+  expect_the_simulators_run_over_dds(s, "obstacles");
+  scenario::Scenario blind = s;
+  blind.obstacles.clear();
+  sim::Simulation with(s), without(blind);
+  while (!with.finished()) with.step(), without.step();
+  bool differs = false;
+  for (std::size_t i = 0; i < 5; ++i) differs |= with.vehicle_state(i).p_W != without.vehicle_state(i).p_W;
+  EXPECT_TRUE(differs) << "the obstacles change nothing: the test cannot tell";
+}
+
 TEST(DistributedRun, WhatTheRuntimeCannotCarryIsRefusedByKey) {
-  scenario::Scenario s = scenario::parse_scenario(std::string(kTeam) + "obstacles: [{center: [30, 30], radius: 2}]\n", "team.yaml");
+  scenario::Scenario s = scenario::parse_scenario(std::string(kTeam) + "events: [{t: 3, join: [20, 20]}]\n", "team.yaml");
   try {
     require_distributable(s);
-    FAIL() << "obstacles accepted";
+    FAIL() << "a join accepted";
   } catch (const scenario::ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("team.yaml:10: obstacles: sensing obstacles does not reach drones"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("team.yaml:10: events: a drone joining mid-run does not reach drones"), std::string::npos) << e.what();
   }
 }
 
