@@ -28,7 +28,6 @@ void require_distributable(const scenario::Scenario& s) {
                                   "run this scenario with `voroswarm run`");
   };
   if (s.perception.enabled) refuse("perception.enabled", "perception (camera images)");
-  if (!s.coverage.targets.empty()) refuse("density.targets", "the ground station's density updates");
   for (const scenario::TeamEvent& e : s.events)
     if (e.kind == scenario::TeamEvent::Kind::join) refuse("events", "a drone joining mid-run");
 }
@@ -99,6 +98,14 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
     for (std::uint32_t k = 0; k < in.beacons._length; ++k) {
       const voroswarm_msgs_msg_dds__Beacon_& b = in.beacons._buffer[k];
       agent.receive(from_message(b, static_cast<double>(b.step) * s.time_step_s));
+    }
+    for (std::uint32_t k = 0; k < in.density_updates._length; ++k) {
+      const voroswarm_msgs_msg_dds__DensityUpdate_& u = in.density_updates._buffer[k];
+      try {
+        agent.update_belief(agent::DensityBelief{from_message(u), u.stamp});
+      } catch (const std::invalid_argument&) {  // not a density: the belief stands
+        ++result.bad_updates;
+      }
     }
     if (in.has_measurement) {
       agent.measure(from_message(in.measurement, now_s));

@@ -35,13 +35,14 @@ struct AgentNodeOptions {
 struct AgentNodeResult {
   std::uint64_t inputs = 0, ticks = 0, beacons = 0;
   std::uint64_t restarts = 0;  ///< hosts that started over (their clock went back): each met with a fresh briefing
+  std::uint64_t bad_updates = 0;  ///< density updates that were no density (a component not a Gaussian), ignored
   std::uint64_t repeats = 0;   ///< inputs asked again by a resumed host: what was taken not taken twice, answers given again
   bool landed_on_host_loss = false;  ///< with HostLoss::land: the host fell silent and the drone went down
   bool ended_by_host = false;  ///< the host said the run is over (else: idle or stopped)
 };
 
 /// Throws ScenarioError naming the key of what the distributed runtime does not carry yet:
-/// perception, the ground station's updates (targets), drones joining mid-run.
+/// perception, drones joining mid-run.
 void require_distributable(const scenario::Scenario& scenario);
 
 /// Runs drone `id` of the scenario, briefed as the simulator briefs it, until its host ends the

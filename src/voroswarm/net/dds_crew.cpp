@@ -30,6 +30,9 @@ struct DdsCrew::Drone {
   bool measured = false;
   agent::Measurement measurement;
   std::vector<voroswarm_msgs_msg_dds__Obstacle_> obstacles;  // reported with the measurement
+  // The ground station's updates heard since the last input, and their components.
+  std::vector<voroswarm_msgs_msg_dds__DensityUpdate_> updates;
+  std::vector<std::vector<voroswarm_msgs_msg_dds__Gaussian_>> update_gaussians;
   bool responsive = true;
   bool late = false;  // it answered an earlier request after its time
   std::int64_t asked_ns = 0;  // when the last input went out
@@ -93,6 +96,14 @@ void DdsCrew::see_obstacles(std::size_t slot, std::span<const agent::Obstacle> o
   for (const agent::Obstacle& o : obstacles) out.push_back({.center = {o.center_W.x(), o.center_W.y(), 0.0}, .radius = o.radius_m});
 }
 
+void DdsCrew::update_belief(std::size_t slot, const agent::DensityBelief& belief) {
+  Drone& d = *drones_[slot];
+  const std::size_t k = d.updates.size();
+  d.updates.push_back({});
+  d.update_gaussians.resize(k + 1);
+  to_message(belief.density(), belief.stamp_s, d.updates[k], d.update_gaussians[k]);
+}
+
 void DdsCrew::receive(std::size_t slot, const agent::Beacon& beacon) {
   voroswarm_msgs_msg_dds__Beacon_ b{};
   // Sent at a step of the world's clock: its index carries the stamp exactly.
@@ -115,12 +126,22 @@ void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8
     in.obstacles._length = in.obstacles._maximum = static_cast<std::uint32_t>(d.obstacles.size());
   }
   in.obstacles._release = false;
+  for (std::size_t k = 0; k < d.updates.size(); ++k) {  // the components' storage is final now
+    d.updates[k].gaussians._buffer = d.update_gaussians[k].data();
+    d.updates[k].gaussians._length = d.updates[k].gaussians._maximum = static_cast<std::uint32_t>(d.update_gaussians[k].size());
+    d.updates[k].gaussians._release = false;
+  }
+  in.density_updates._buffer = d.updates.data();
+  in.density_updates._length = in.density_updates._maximum = static_cast<std::uint32_t>(d.updates.size());
+  in.density_updates._release = false;
   in.request = request;
   d.asked_ns = wall_clock_ns();
   d.input.write(&in);
   d.heard.clear();
   d.measured = false;
   d.obstacles.clear();
+  d.updates.clear();
+  d.update_gaussians.clear();
 }
 
 void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {

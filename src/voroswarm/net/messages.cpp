@@ -79,6 +79,34 @@ agent::SetPoint from_message(const voroswarm_msgs_msg_dds__SetPoint_& in) {
   return sp;
 }
 
+void to_message(const density::Density& phi, double stamp_s, voroswarm_msgs_msg_dds__DensityUpdate_& out,
+                std::vector<voroswarm_msgs_msg_dds__Gaussian_>& components) {
+  out.stamp = stamp_s;
+  out.uniform_weight = phi.uniform_weight;
+  components.clear();
+  for (const density::Gaussian& g : phi.gaussians) {
+    const Eigen::Matrix2d& c = g.covariance();
+    components.push_back({.mean = {g.mean_W().x(), g.mean_W().y(), 0.0},
+                          .covariance_xx = c(0, 0),
+                          .covariance_xy = c(0, 1),
+                          .covariance_yx = c(1, 0),
+                          .covariance_yy = c(1, 1),
+                          .weight = g.weight()});
+  }
+}
+
+density::Density from_message(const voroswarm_msgs_msg_dds__DensityUpdate_& in) {
+  density::Density phi;
+  phi.uniform_weight = in.uniform_weight;
+  for (std::uint32_t k = 0; k < in.gaussians._length; ++k) {
+    const voroswarm_msgs_msg_dds__Gaussian_& g = in.gaussians._buffer[k];
+    Eigen::Matrix2d c;
+    c << g.covariance_xx, g.covariance_xy, g.covariance_yx, g.covariance_yy;
+    phi.gaussians.push_back(density::Gaussian::with_covariance(Vec2(g.mean.x, g.mean.y), c, g.weight));
+  }
+  return phi;
+}
+
 std::string topic(agent::AgentId id, const char* name) { return "rt/uav" + std::to_string(id) + "/" + name; }
 
 }  // namespace voroswarm::net

@@ -5,6 +5,7 @@
 // computes bit for bit what it computes in the simulator.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "voroswarm/agent/agent.hpp"
 #include "voroswarm/net/msg/idl_types.hpp"
@@ -31,6 +32,15 @@ agent::Measurement from_message(const geometry_msgs_msg_dds__Pose_& in, double t
 
 void to_message(const agent::SetPoint& sp, std::uint64_t step, double t_s, voroswarm_msgs_msg_dds__SetPoint_& out);
 agent::SetPoint from_message(const voroswarm_msgs_msg_dds__SetPoint_& in);
+
+/// A density as of stamp_s into `out`, its components into `components`, which `out.gaussians`
+/// does not point to yet (the caller sets it once the storage is final).
+void to_message(const density::Density& phi, double stamp_s, voroswarm_msgs_msg_dds__DensityUpdate_& out,
+                std::vector<voroswarm_msgs_msg_dds__Gaussian_>& components);
+/// The density of an update, each component built from the same mean, covariance and weight as
+/// the one sent: the same values bit for bit. Throws std::invalid_argument for a component that is
+/// not a Gaussian.
+density::Density from_message(const voroswarm_msgs_msg_dds__DensityUpdate_& in);
 
 /// ROS 2 topic names of drone `id`'s endpoints: "rt/uav<id>/<name>".
 std::string topic(agent::AgentId id, const char* name);

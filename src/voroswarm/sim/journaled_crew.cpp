@@ -178,6 +178,10 @@ void JournaledCrew::see_obstacles(std::size_t slot, std::span<const agent::Obsta
   if (!replaying()) live_.see_obstacles(slot, obstacles);
 }
 
+void JournaledCrew::update_belief(std::size_t slot, const agent::DensityBelief& belief) {
+  if (!replaying()) live_.update_belief(slot, belief);
+}
+
 void JournaledCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {
   if (!replaying()) live_.sensed(step, now_s, in_mission);
 }

@@ -23,6 +23,8 @@ class RemoteCrew {
   /// Every measurement of the step is in: what each drone measured and heard since its last
   /// input goes to it now, before anything it hears later.
   virtual void sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) = 0;
+  /// Slot's drone heard the ground station's density update (from this thread, in order).
+  virtual void update_belief(std::size_t slot, const agent::DensityBelief& belief) = 0;
   /// Slot's drone heard a beacon (from several threads, never two for one slot).
   virtual void receive(std::size_t slot, const agent::Beacon& beacon) = 0;
   /// The beacons of the drones in the mission, by slot; empty for one that did not answer.

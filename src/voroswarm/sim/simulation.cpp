@@ -224,7 +224,8 @@ void Simulation::join(const Vec2& at_W, double now_s) {
 void Simulation::uplink(double now_s) {
   if (on_tick(step_, uplink_period_)) uplink_->send(now_s, operator_field_.at(now_s));
   uplink_->deliver(now_s, ids_, p_true_W_, in_mission_, [this](std::size_t slot, const agent::DensityBelief& belief) {
-    agents_[slot].update_belief(belief);
+    if (crew_) crew_->update_belief(slot, belief);
+    else agents_[slot].update_belief(belief);
     if (uplink_listener_) uplink_listener_(ids_[slot], belief.stamp_s);
   });
 }

@@ -97,6 +97,27 @@ TEST(Messages, CarryEveryValueBitForBit) {
   EXPECT_EQ(from_message(s).phase, agent::MissionPhase::hemisphere);
 }
 
+// A density update: the components rebuilt from what was sent evaluate to the same bits as the
+// originals (an isotropic one and one with a covariance), and one that is no Gaussian is refused.
+TEST(Messages, ADensityUpdateCarriesItsComponentsBitForBit) {
+  density::Density phi;
+  phi.uniform_weight = 0.125;
+  phi.gaussians = {density::Gaussian::isotropic(Vec2(1.0 / 3.0, 7.0), 4.1, 2.5),
+                   density::Gaussian::with_covariance(Vec2(-5, 2), (Eigen::Matrix2d() << 30, 5, 5, 20.0 / 3.0).finished(), 0.7)};
+  voroswarm_msgs_msg_dds__DensityUpdate_ m{};
+  std::vector<voroswarm_msgs_msg_dds__Gaussian_> components;
+  to_message(phi, 12.5, m, components);
+  m.gaussians._buffer = components.data();
+  m.gaussians._length = m.gaussians._maximum = static_cast<std::uint32_t>(components.size());
+  const density::Density back = from_message(m);
+  EXPECT_EQ(m.stamp, 12.5);
+  EXPECT_EQ(back.uniform_weight, 0.125);
+  ASSERT_EQ(back.gaussians.size(), 2u);
+  for (const Vec2& q : {Vec2(0, 0), Vec2(3.3, 6.1), Vec2(-4, 1.5)}) EXPECT_TRUE(same_bits(back(q), phi(q))) << q.transpose();
+  components[1].covariance_xx = -1.0;
+  EXPECT_THROW(from_message(m), std::invalid_argument);
+}
+
 TEST(Messages, HeaderStampsCarryIntoTheNextSecond) {
   std_msgs_msg_dds__Header_ h{};
   stamp(h, 12.9999999999);
@@ -228,6 +249,21 @@ TEST(DistributedRun, ObstaclesReportedOverDdsAreTheSimulatorsToo) {
   bool differs = false;
   for (std::size_t i = 0; i < 5; ++i) differs |= with.vehicle_state(i).p_W != without.vehicle_state(i).p_W;
   EXPECT_TRUE(differs) << "the obstacles change nothing: the test cannot tell";
+}
+
+// A target moving across the field, its density sent by the ground station at 2 Hz with latency
+// and loss: the updates travel to each drone in its input, and the run is the simulator's.
+TEST(DistributedRun, TheGroundStationsUpdatesOverDdsAreTheSimulatorsToo) {
+  std::string yaml = kTeam;
+  const std::string density = "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}";
+  yaml.replace(yaml.find(density), density.size(),
+               "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}], targets: [{line: [[10, 50], [50, 10]], speed: 4, "
+               "covariance: [[30, 5], [5, 20]], weight: 2}]}\nuplink: {rate: 2, latency: 0.1, loss: 0.2}");
+  const scenario::Scenario s = scenario::parse_scenario(yaml, "team.yaml");
+  expect_the_simulators_run_over_dds(s, "uplink");
+  sim::Simulation inside(s);
+  while (!inside.finished()) inside.step();
+  EXPECT_GT(inside.uplink_delivered(), 20u);
 }
 
 TEST(DistributedRun, WhatTheRuntimeCannotCarryIsRefusedByKey) {
