@@ -429,7 +429,9 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   result.initial_W.assign(sim.true_positions_W().begin(), sim.true_positions_W().end());
   const bool keep_tracks = sim.size() <= options.track_limit;
   const bool keep_flight = keep_tracks && scenario.vehicle.model == scenario::VehicleModel::quadrotor;
-  const bool keep_safety = keep_tracks && (scenario.safety.enabled || scenario.clusters.enabled());
+  // A filter's barriers and a cluster's virtual agent live in the drones' minds: not recorded when
+  // those run elsewhere.
+  const bool keep_safety = keep_tracks && (scenario.safety.enabled || scenario.clusters.enabled()) && !sim.minds_elsewhere();
   if (options.trajectories_csv)
     *options.trajectories_csv << (scenario.vehicle.model == scenario::VehicleModel::quadrotor
                                       ? "t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,f1,f2,f3,f4\n"
@@ -462,7 +464,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
       }
       if (keep_flight) result.flight_t_s.push_back(sim.time_s()), result.flight.push_back(flight_states(sim));
       if (keep_safety) result.safety_t_s.push_back(sim.time_s()), result.safety.push_back(safety_samples(sim));
-      if (keep_tracks && scenario.clusters.enabled()) {
+      if (keep_tracks && scenario.clusters.enabled() && !sim.minds_elsewhere()) {
         const std::vector<Vec2> psi = virtual_agents(sim);
         const std::size_t samples = result.command_t_s.size();  // this one included
         result.virtual_tracks_W.resize(std::max(result.virtual_tracks_W.size(), psi.size()));

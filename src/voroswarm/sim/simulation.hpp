@@ -93,6 +93,9 @@ class Simulation {
   /// A drone whose answer does not come flies on hold (zero velocity) and sends no beacon. The
   /// crew must outlive the simulation's steps; nullptr: the agents here again.
   void set_remote_crew(RemoteCrew* crew) { crew_ = crew; }
+  /// The drones' software runs elsewhere: what is inside it (a filter's barriers, a cluster's
+  /// view) is not here to record.
+  bool minds_elsewhere() const { return crew_ != nullptr; }
   /// The set-point slot's vehicle flies on, from its agent's last tick (here or elsewhere).
   const agent::SetPoint& set_point(std::size_t slot) const { return set_points_[slot]; }
 
