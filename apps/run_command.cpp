@@ -64,8 +64,7 @@ std::unique_ptr<net::DdsCrew> remote_crew(const sim::Simulation& sim, const RunC
   net::require_distributable(sim.scenario());
   net::CrewOptions crew_options = o.crew;
   crew_options.network = o.network.resolved(net::kWorldEnclave);
-  std::vector<agent::AgentId> ids;
-  for (std::size_t i = 0; i < sim.size(); ++i) ids.push_back(sim.agent(i).id());
+  const std::vector<agent::AgentId> ids = net::drone_ids(sim.scenario());  // the team, and those that join
   if (!o.quiet)
     std::cerr << "world: waiting for " << ids.size() << " drones on DDS domain " << o.network.network.domain_id
               << (o.network.keystore.empty() ? "" : ", with DDS Security") << "\n";
@@ -94,7 +93,7 @@ void run_command(const RunCommandOptions& o) {
   std::optional<sim::Journal> journal;
   auto open_journal = [&] {
     try {
-      journal.emplace(dir / kJournal, yaml, sim.size(), o.resume);
+      journal.emplace(dir / kJournal, yaml, net::drone_ids(scenario).size(), o.resume);
     } catch (const std::runtime_error& e) {
       throw scenario::ScenarioError((o.resume ? "--resume: " : "") + std::string(e.what()));
     }

@@ -22,29 +22,48 @@ agent::SetPoint descent(const agent::MissionPlan& mission) {
 
 }  // namespace
 
+std::vector<agent::AgentId> drone_ids(const scenario::Scenario& s) {
+  std::vector<agent::AgentId> ids;
+  for (agent::AgentId id = 0; id < s.team.count; ++id) ids.push_back(id);
+  for (const scenario::TeamEvent& e : s.events)  // ids after the team's, as the simulation gives them
+    if (e.kind == scenario::TeamEvent::Kind::join) ids.push_back(static_cast<agent::AgentId>(ids.size()));
+  return ids;
+}
+
 void require_distributable(const scenario::Scenario& s) {
   auto refuse = [&](const char* key, const char* what) {
     throw scenario::ScenarioError(scenario::blame(s, key, {key}) + what + " does not reach drones in their own processes yet; " +
                                   "run this scenario with `voroswarm run`");
   };
   if (s.perception.enabled) refuse("perception.enabled", "perception (camera images)");
-  for (const scenario::TeamEvent& e : s.events)
-    if (e.kind == scenario::TeamEvent::Kind::join) refuse("events", "a drone joining mid-run");
 }
 
 AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptions& o) {
   scenario::validate(s);
   require_distributable(s);
-  if (o.id < 0 || o.id >= s.team.count)
-    throw scenario::ScenarioError("--id: expected a drone of the team, 0 to " + std::to_string(s.team.count - 1) + ", got " + std::to_string(o.id));
+  const std::vector<agent::AgentId> ids = drone_ids(s);
+  if (o.id < 0 || o.id >= static_cast<agent::AgentId>(ids.size()))
+    throw scenario::ScenarioError("--id: expected a drone of the team, 0 to " + std::to_string(s.team.count - 1) +
+                                  (ids.size() > static_cast<std::size_t>(s.team.count)
+                                       ? ", or one that joins (events), to " + std::to_string(ids.size() - 1)
+                                       : std::string()) +
+                                  ", got " + std::to_string(o.id));
   if (o.on_host_loss == HostLoss::land && !(o.host_loss_after_s > 0.0 && o.host_loss_after_s < o.idle_timeout_s))
     throw scenario::ScenarioError("--world-loss-after: expected more than 0 s and less than --idle-timeout (" + std::to_string(o.idle_timeout_s) +
                                   " s), got " + std::to_string(o.host_loss_after_s) + " s");
-  // Briefed before take-off with the mission's density, as the simulator briefs its drones.
+  // Briefed as the simulator briefs its drones: the team before take-off with the mission's
+  // density; a drone that joins when it joins (its first input), with the density of then.
   const agent::AgentConfig config = scenario::agent_config(s);
-  const auto briefing = std::make_shared<const density::Density>(s.coverage.field().at(0.0));
+  const density::TimeVaryingDensity field = s.coverage.field();
+  const auto briefing = std::make_shared<const density::Density>(field.at(0.0));
+  const bool joins = o.id >= s.team.count;
   std::optional<agent::Agent> mind;
-  mind.emplace(o.id, config, agent::DensityBelief{briefing, 0.0});
+  auto brief = [&](double now_s) {
+    if (!joins) return void(mind.emplace(o.id, config, agent::DensityBelief{briefing, 0.0}));
+    const auto now = field.is_static() ? briefing : std::make_shared<const density::Density>(field.at(now_s));
+    mind.emplace(o.id, config, agent::DensityBelief{now, now_s});
+  };
+  if (!joins) brief(0.0);
   const Participant participant(o.network);
   const Reader input(participant, voroswarm_msgs_msg_dds__AgentInput__desc, topic(o.id, "input"));
   const Writer beacons(participant, voroswarm_msgs_msg_dds__Beacon__desc, topic(o.id, "beacon"));
@@ -77,11 +96,13 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
       running = false, result.ended_by_host = true;
       return;
     }
-    if (in.step < last_step) {  // the host's clock went back: a new world, a new mission
-      mind.emplace(o.id, config, agent::DensityBelief{briefing, 0.0});
+    // Times as the simulator computes them: step × dt, exactly.
+    const double now_s = static_cast<double>(in.step) * s.time_step_s;
+    if (in.step < last_step || !mind) {  // the host's clock went back (a new world, a new mission), or the drone joins
+      if (in.step < last_step) ++result.restarts;
+      brief(now_s);
       measured = landing = false;
       last_order = beacon_order = set_point_order = 0;
-      ++result.restarts;
     }
     last_step = in.step;
     if (const std::uint64_t k = order(in.step, request); k <= last_order) {
@@ -93,8 +114,6 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
       last_order = k;
     }
     agent::Agent& agent = *mind;
-    // Times as the simulator computes them: step × dt, exactly.
-    const double now_s = static_cast<double>(in.step) * s.time_step_s;
     for (std::uint32_t k = 0; k < in.beacons._length; ++k) {
       const voroswarm_msgs_msg_dds__Beacon_& b = in.beacons._buffer[k];
       agent.receive(from_message(b, static_cast<double>(b.step) * s.time_step_s));

@@ -6,6 +6,7 @@
 // geometry_msgs/PoseStamped on rt/uav<id>/pose for ROS 2 tools.
 #include <atomic>
 #include <cstdint>
+#include <vector>
 
 #include "voroswarm/net/dds.hpp"
 #include "voroswarm/scenario/scenario.hpp"
@@ -41,8 +42,12 @@ struct AgentNodeResult {
   bool ended_by_host = false;  ///< the host said the run is over (else: idle or stopped)
 };
 
+/// The ids of the scenario's drones in the simulation's slot order: the team's, then those that
+/// join mid-run (events), each of which runs as its own process from the start.
+std::vector<agent::AgentId> drone_ids(const scenario::Scenario& scenario);
+
 /// Throws ScenarioError naming the key of what the distributed runtime does not carry yet:
-/// perception, drones joining mid-run.
+/// perception.
 void require_distributable(const scenario::Scenario& scenario);
 
 /// Runs drone `id` of the scenario, briefed as the simulator briefs it, until its host ends the

@@ -203,8 +203,9 @@ void expect_the_simulators_run_over_dds(const scenario::Scenario& s, const std::
   const NetworkConfig network = loopback(name);
   std::atomic<bool> stop{false};
   std::vector<std::thread> drones;
-  std::vector<AgentNodeResult> results(5);
-  for (int id = 0; id < 5; ++id)
+  const std::vector<agent::AgentId> ids = drone_ids(s);
+  std::vector<AgentNodeResult> results(ids.size());
+  for (const agent::AgentId id : ids)
     drones.emplace_back([&, id] {
       AgentNodeOptions o;
       o.id = id, o.network = network, o.stop = &stop, o.idle_timeout_s = 20.0;
@@ -212,22 +213,24 @@ void expect_the_simulators_run_over_dds(const scenario::Scenario& s, const std::
     });
   {
     sim::Simulation outside(s);
-    std::vector<agent::AgentId> ids = {0, 1, 2, 3, 4};
     CrewOptions o;
     o.network = network, o.startup_timeout_s = 20.0;
     DdsCrew crew(ids, s.time_step_s, o);
     outside.set_remote_crew(&crew);
     while (!outside.finished()) outside.step();
     EXPECT_EQ(crew.stats().missed, 0u);
-    for (std::size_t i = 0; i < 5; ++i) {
+    ASSERT_EQ(outside.size(), ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
       EXPECT_TRUE(outside.vehicle_state(i).p_W == inside.vehicle_state(i).p_W) << name << ": drone " << i;  // bit for bit
       EXPECT_GT((outside.vehicle_state(i).p_W.head<2>() - outside.start_positions_W()[i]).norm(), 0.5) << "drone " << i << " never moved";
     }
   }  // the crew ends the run
   for (std::thread& t : drones) t.join();
-  for (const AgentNodeResult& r : results) {
-    EXPECT_TRUE(r.ended_by_host);
-    EXPECT_EQ(r.ticks, 60u);  // 6 s at 10 Hz
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    EXPECT_TRUE(results[i].ended_by_host);
+    if (s.events.empty()) {
+      EXPECT_EQ(results[i].ticks, 60u);  // 6 s at 10 Hz
+    }
   }
 }
 
@@ -266,13 +269,32 @@ TEST(DistributedRun, TheGroundStationsUpdatesOverDdsAreTheSimulatorsToo) {
   EXPECT_GT(inside.uplink_delivered(), 20u);
 }
 
+// Two drones join mid-run, one while a target moves (its briefing the density of then), and a
+// drone fails: the joiners' processes, waiting from the start, are met when they join, and the
+// run is the simulator's.
+TEST(DistributedRun, DronesThatJoinMidRunOverDdsAreTheSimulatorsToo) {
+  std::string yaml = kTeam;
+  const std::string density = "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}";
+  yaml.replace(yaml.find(density), density.size(),
+               "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}], targets: [{circle: {center: [30, 30], radius: 10}, speed: 3, "
+               "sigma: 6, weight: 2}]}");
+  const scenario::Scenario s =
+      scenario::parse_scenario(yaml + "events: [{t: 1.5, join: [20, 20]}, {t: 3, fail: 1}, {t: 3.2, join: [45, 15]}]\n", "team.yaml");
+  EXPECT_EQ(drone_ids(s), (std::vector<agent::AgentId>{0, 1, 2, 3, 4, 5, 6}));
+  expect_the_simulators_run_over_dds(s, "join");
+}
+
 TEST(DistributedRun, WhatTheRuntimeCannotCarryIsRefusedByKey) {
-  scenario::Scenario s = scenario::parse_scenario(std::string(kTeam) + "events: [{t: 3, join: [20, 20]}]\n", "team.yaml");
+  std::string yaml = kTeam;
+  const std::string density = "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}";
+  yaml.replace(yaml.find(density), density.size(), "density: {targets: [{at: [30, 30], sigma: 3, detectable: true}]}");
+  scenario::Scenario s = scenario::parse_scenario(yaml + "perception: {enabled: true}\n", "team.yaml");
   try {
     require_distributable(s);
-    FAIL() << "a join accepted";
+    FAIL() << "perception accepted";
   } catch (const scenario::ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("team.yaml:10: events: a drone joining mid-run does not reach drones"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("team.yaml:10: perception.enabled: perception (camera images) does not reach drones"), std::string::npos)
+        << e.what();
   }
 }
 
