@@ -22,6 +22,15 @@ fail() { echo "runtime_test: $*" >&2; exit 1; }
 left_over() {
   for _ in $(seq 50); do pgrep -f -- "--tag $1" > /dev/null || return 1; sleep 0.1; done
 }
+# Until the world in run folder $1 has written the sample at t = $2 s of its trajectories
+# (streamed while it runs), whatever the pace of the machine and the build.
+wait_for_world() {
+  for _ in $(seq 600); do
+    [ -f "$1/trajectories.csv.partial" ] && grep -q "^$2," "$1/trajectories.csv.partial" && return
+    sleep 0.1
+  done
+  fail "the world in $1 never reached t = $2 s"
+}
 
 # 1. The same answer as the simulator.
 set12=(--set team.count=12 --set duration=20 --set radio.loss=0.3)
@@ -44,18 +53,9 @@ net=(--loopback --domain 2 --tag "$tag" --max-participants 20)  # a domain of it
 for id in $(seq 0 11); do "$bin" agent --id "$id" "${set12[@]}" "${net[@]}" -q & done
 "$bin" world --out "$tmp/fault" "${set12[@]}" "${net[@]}" --pace 5 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
 world=$!
-# Up to the sample `t` of the world's trajectories (streamed while it runs), whatever the pace of
-# the machine and the build.
-wait_for_sample() {
-  for _ in $(seq 600); do
-    [ -f "$tmp/fault/trajectories.csv.partial" ] && grep -q "^$1," "$tmp/fault/trajectories.csv.partial" && return
-    sleep 0.1
-  done
-  fail "the world never reached t = $1 s"
-}
-wait_for_sample 4.000
+wait_for_world "$tmp/fault" 4.000
 pkill -KILL -f -- "agent --id 3 .*--tag $tag" || fail "no agent 3 to kill"
-wait_for_sample 9.000
+wait_for_world "$tmp/fault" 9.000
 "$bin" agent --id 3 "${set12[@]}" "${net[@]}" -q &
 wait $world || fail "the world failed after an agent was killed: $(cat "$tmp/world.txt")"
 grep -q '"status": "complete"' "$tmp/fault/summary.json" || fail "the run with a killed agent did not complete"
@@ -75,20 +75,18 @@ left_over "$tag " && fail "agents outlived their world"
 net4=(--loopback --domain 2 --tag "$tag-r" --max-participants 12)
 set4=(--set team.count=4 --set duration=12)
 "$bin" run --out "$tmp/inside4" "${set4[@]}" -q
-# The world's trajectories up to sample `t` (streamed while it runs), in run folder $1.
-wait_for_world() {
-  for _ in $(seq 600); do
-    [ -f "$1/trajectories.csv.partial" ] && grep -q "^$2," "$1/trajectories.csv.partial" && return
-    sleep 0.1
-  done
-  fail "the world in $1 never reached t = $2 s"
+# A world of the options after $1 in run folder $1, killed once it has written t = 6 s.
+world_killed_at_6s() {
+  local out=$1
+  shift
+  "$bin" world --out "$out" "$@" --pace 4 -q 2> /dev/null &
+  local world=$!
+  wait_for_world "$out" 6.000
+  kill -KILL $world
+  wait $world 2> /dev/null || true
 }
 for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net4[@]}" -q & done
-"$bin" world --out "$tmp/restart" "${set4[@]}" "${net4[@]}" --pace 4 -q 2> /dev/null &
-world=$!
-wait_for_world "$tmp/restart" 6.000
-kill -KILL $world
-wait $world 2> /dev/null || true
+world_killed_at_6s "$tmp/restart" "${set4[@]}" "${net4[@]}"
 sleep 1
 [ "$(pgrep -fc -- "agent .*--tag $tag-r")" -eq 4 ] || fail "the agents did not wait for their world"
 [ -s "$tmp/restart/world.journal" ] || fail "the killed world left no journal"
@@ -103,11 +101,7 @@ left_over "$tag-r" && fail "agents outlived the resumed world"
 #     down (10 m at 1 m/s in the 14 s left).
 set4=(--set team.count=4 --set duration=20)
 for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net4[@]/$tag-r/$tag-l}" --on-world-loss land --world-loss-after 1 -q & done
-"$bin" world --out "$tmp/landed" "${set4[@]}" "${net4[@]/$tag-r/$tag-l}" --pace 4 -q 2> /dev/null &
-world=$!
-wait_for_world "$tmp/landed" 6.000
-kill -KILL $world
-wait $world 2> /dev/null || true
+world_killed_at_6s "$tmp/landed" "${set4[@]}" "${net4[@]/$tag-r/$tag-l}"
 sleep 2.5
 "$bin" world --out "$tmp/landed" "${set4[@]}" "${net4[@]/$tag-r/$tag-l}" --resume --reply-timeout 60 -q 2> "$tmp/landed.txt" ||
   fail "the resumed world of landing drones failed: $(cat "$tmp/landed.txt")"

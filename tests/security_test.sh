@@ -83,7 +83,8 @@ for f in metrics.csv trajectories.csv; do
   cmp -s "$tmp/inside/$f" "$tmp/tampered/$f" || fail "messages tampered with in flight changed the secure run's $f"
 done
 for id in 0 1 2 3; do "$bin" agent --id "$id" "${set4[@]}" "${net[@]}" -q --idle-timeout 10 > /dev/null 2>&1 & done
-"${tamper[@]}" VOROSWARM_TAMPER_LOG="$tmp/open_flips.txt" "$bin" world --out "$tmp/open_tampered" "${set4[@]}" "${net[@]}" --reply-timeout 5 -q \
+# (A drone that lost a request to the tampering does not answer: waited for briefly.)
+"${tamper[@]}" VOROSWARM_TAMPER_LOG="$tmp/open_flips.txt" "$bin" world --out "$tmp/open_tampered" "${set4[@]}" "${net[@]}" --reply-timeout 0.3 -q \
   > /dev/null 2>&1 || fail "the open world under tampering failed"
 [ -s "$tmp/open_flips.txt" ] || fail "the man in the middle tampered with nothing in the open run"
 cmp -s "$tmp/inside/trajectories.csv" "$tmp/open_tampered/trajectories.csv" && fail "tampering changed nothing in an open run: the test cannot tell"

@@ -194,6 +194,14 @@ noise: {position: 0.5}
 controller: {max_speed: 3}
 )";
 
+// kTeam with its density line replaced by `density` (the YAML of that key and any after it).
+scenario::Scenario team_with_density(const std::string& density, const std::string& more = "") {
+  std::string yaml = kTeam;
+  const std::string line = "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}";
+  yaml.replace(yaml.find(line), line.size(), density);
+  return scenario::parse_scenario(yaml + more, "team.yaml");
+}
+
 // The scenario flown by drones that answer over DDS from threads of their own, against the
 // simulator with the drones inside it: the same vehicle states, bit for bit.
 void expect_the_simulators_run_over_dds(const scenario::Scenario& s, const std::string& name) {
@@ -257,12 +265,9 @@ TEST(DistributedRun, ObstaclesReportedOverDdsAreTheSimulatorsToo) {
 // A target moving across the field, its density sent by the ground station at 2 Hz with latency
 // and loss: the updates travel to each drone in its input, and the run is the simulator's.
 TEST(DistributedRun, TheGroundStationsUpdatesOverDdsAreTheSimulatorsToo) {
-  std::string yaml = kTeam;
-  const std::string density = "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}";
-  yaml.replace(yaml.find(density), density.size(),
-               "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}], targets: [{line: [[10, 50], [50, 10]], speed: 4, "
-               "covariance: [[30, 5], [5, 20]], weight: 2}]}\nuplink: {rate: 2, latency: 0.1, loss: 0.2}");
-  const scenario::Scenario s = scenario::parse_scenario(yaml, "team.yaml");
+  const scenario::Scenario s = team_with_density(
+      "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}], targets: [{line: [[10, 50], [50, 10]], speed: 4, "
+      "covariance: [[30, 5], [5, 20]], weight: 2}]}\nuplink: {rate: 2, latency: 0.1, loss: 0.2}");
   expect_the_simulators_run_over_dds(s, "uplink");
   sim::Simulation inside(s);
   while (!inside.finished()) inside.step();
@@ -273,22 +278,17 @@ TEST(DistributedRun, TheGroundStationsUpdatesOverDdsAreTheSimulatorsToo) {
 // drone fails: the joiners' processes, waiting from the start, are met when they join, and the
 // run is the simulator's.
 TEST(DistributedRun, DronesThatJoinMidRunOverDdsAreTheSimulatorsToo) {
-  std::string yaml = kTeam;
-  const std::string density = "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}";
-  yaml.replace(yaml.find(density), density.size(),
-               "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}], targets: [{circle: {center: [30, 30], radius: 10}, speed: 3, "
-               "sigma: 6, weight: 2}]}");
-  const scenario::Scenario s =
-      scenario::parse_scenario(yaml + "events: [{t: 1.5, join: [20, 20]}, {t: 3, fail: 1}, {t: 3.2, join: [45, 15]}]\n", "team.yaml");
+  const scenario::Scenario s = team_with_density(
+      "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}], targets: [{circle: {center: [30, 30], radius: 10}, speed: 3, "
+      "sigma: 6, weight: 2}]}",
+      "events: [{t: 1.5, join: [20, 20]}, {t: 3, fail: 1}, {t: 3.2, join: [45, 15]}]\n");
   EXPECT_EQ(drone_ids(s), (std::vector<agent::AgentId>{0, 1, 2, 3, 4, 5, 6}));
   expect_the_simulators_run_over_dds(s, "join");
 }
 
 TEST(DistributedRun, WhatTheRuntimeCannotCarryIsRefusedByKey) {
-  std::string yaml = kTeam;
-  const std::string density = "density: {gaussians: [{mean: [40, 40], sigma: 8, weight: 1}]}";
-  yaml.replace(yaml.find(density), density.size(), "density: {targets: [{at: [30, 30], sigma: 3, detectable: true}]}");
-  scenario::Scenario s = scenario::parse_scenario(yaml + "perception: {enabled: true}\n", "team.yaml");
+  const scenario::Scenario s =
+      team_with_density("density: {targets: [{at: [30, 30], sigma: 3, detectable: true}]}", "perception: {enabled: true}\n");
   try {
     require_distributable(s);
     FAIL() << "perception accepted";
