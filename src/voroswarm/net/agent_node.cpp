@@ -20,6 +20,33 @@ agent::SetPoint descent(const agent::MissionPlan& mission) {
           .yaw_W_rad = std::nullopt};
 }
 
+// What an input carries, into the drone's software, in the simulator's order: the beacons heard,
+// the ground station's updates (one that is no density counted and passed over), and the
+// measurement with the obstacles its sensors report.
+void take_input(const voroswarm_msgs_msg_dds__AgentInput_& in, double now_s, double time_step_s, agent::Agent& agent,
+                std::vector<agent::Obstacle>& seen, AgentNodeResult& result) {
+  for (std::uint32_t k = 0; k < in.beacons._length; ++k) {
+    const voroswarm_msgs_msg_dds__Beacon_& b = in.beacons._buffer[k];
+    agent.receive(from_message(b, static_cast<double>(b.step) * time_step_s));
+  }
+  for (std::uint32_t k = 0; k < in.density_updates._length; ++k) {
+    const voroswarm_msgs_msg_dds__DensityUpdate_& u = in.density_updates._buffer[k];
+    try {
+      agent.update_belief(agent::DensityBelief{from_message(u), u.stamp});
+    } catch (const std::invalid_argument&) {  // not a density: the belief stands
+      ++result.bad_updates;
+    }
+  }
+  if (!in.has_measurement) return;
+  agent.measure(from_message(in.measurement, now_s));
+  seen.clear();
+  for (std::uint32_t k = 0; k < in.obstacles._length; ++k) {
+    const voroswarm_msgs_msg_dds__Obstacle_& ob = in.obstacles._buffer[k];
+    seen.push_back({.center_W = Vec2(ob.center.x, ob.center.y), .radius_m = ob.radius});
+  }
+  agent.see_obstacles(seen);
+}
+
 }  // namespace
 
 std::vector<agent::AgentId> drone_ids(const scenario::Scenario& s) {
@@ -91,6 +118,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   auto handle = [&](const void* sample, std::int64_t) {
     const auto& in = *static_cast<const voroswarm_msgs_msg_dds__AgentInput_*>(sample);
     ++result.inputs;
+    if (in.request > static_cast<std::uint8_t>(Request::end)) return void(++result.bad_inputs);  // no request of ours
     const auto request = static_cast<Request>(in.request);
     if (request == Request::end) {
       running = false, result.ended_by_host = true;
@@ -105,35 +133,17 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
       last_order = beacon_order = set_point_order = 0;
     }
     last_step = in.step;
-    if (const std::uint64_t k = order(in.step, request); k <= last_order) {
+    const std::uint64_t at = order(in.step, request);
+    if (at <= last_order) {
       ++result.repeats;
-      if (k == beacon_order) beacons.write(&last_beacon);
-      if (k == set_point_order) set_points.write(&last_set_point);
+      if (at == beacon_order) beacons.write(&last_beacon);
+      if (at == set_point_order) set_points.write(&last_set_point);
       return;
-    } else {
-      last_order = k;
     }
+    last_order = at;
     agent::Agent& agent = *mind;
-    for (std::uint32_t k = 0; k < in.beacons._length; ++k) {
-      const voroswarm_msgs_msg_dds__Beacon_& b = in.beacons._buffer[k];
-      agent.receive(from_message(b, static_cast<double>(b.step) * s.time_step_s));
-    }
-    for (std::uint32_t k = 0; k < in.density_updates._length; ++k) {
-      const voroswarm_msgs_msg_dds__DensityUpdate_& u = in.density_updates._buffer[k];
-      try {
-        agent.update_belief(agent::DensityBelief{from_message(u), u.stamp});
-      } catch (const std::invalid_argument&) {  // not a density: the belief stands
-        ++result.bad_updates;
-      }
-    }
+    take_input(in, now_s, s.time_step_s, agent, seen, result);
     if (in.has_measurement) {
-      agent.measure(from_message(in.measurement, now_s));
-      seen.clear();
-      for (std::uint32_t k = 0; k < in.obstacles._length; ++k) {
-        const voroswarm_msgs_msg_dds__Obstacle_& ob = in.obstacles._buffer[k];
-        seen.push_back({.center_W = Vec2(ob.center.x, ob.center.y), .radius_m = ob.radius});
-      }
-      agent.see_obstacles(seen);
       measured = true;
       geometry_msgs_msg_dds__PoseStamped_ out{};
       stamp(out.header, now_s);

@@ -37,6 +37,7 @@ struct AgentNodeResult {
   std::uint64_t inputs = 0, ticks = 0, beacons = 0;
   std::uint64_t restarts = 0;  ///< hosts that started over (their clock went back): each met with a fresh briefing
   std::uint64_t bad_updates = 0;  ///< density updates that were no density (a component not a Gaussian), ignored
+  std::uint64_t bad_inputs = 0;   ///< inputs with a request the runtime does not know, ignored
   std::uint64_t repeats = 0;   ///< inputs asked again by a resumed host: what was taken not taken twice, answers given again
   bool landed_on_host_loss = false;  ///< with HostLoss::land: the host fell silent and the drone went down
   bool ended_by_host = false;  ///< the host said the run is over (else: idle or stopped)
