@@ -43,6 +43,7 @@ void register_view(CLI::App& app);
 void register_world(CLI::App& app);
 void register_agent(CLI::App& app);
 void register_launch(CLI::App& app);
+void register_px4_bridge(CLI::App& app);
 
 
 }  // namespace voroswarm::apps

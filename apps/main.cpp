@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   voroswarm::apps::register_world(app);
   voroswarm::apps::register_agent(app);
   voroswarm::apps::register_launch(app);
+  voroswarm::apps::register_px4_bridge(app);
   // A first word that is no command would otherwise read as "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

@@ -8,7 +8,8 @@ set(idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/msg)
 set(idl_out ${CMAKE_CURRENT_BINARY_DIR}/msg)
 set(idl_types builtin_interfaces/msg/Time std_msgs/msg/Header geometry_msgs/msg/Point geometry_msgs/msg/Vector3
               geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
-              voroswarm_msgs/msg/Beacon voroswarm_msgs/msg/Obstacle voroswarm_msgs/msg/Gaussian voroswarm_msgs/msg/DensityUpdate voroswarm_msgs/msg/AgentInput voroswarm_msgs/msg/SetPoint)
+              voroswarm_msgs/msg/Beacon voroswarm_msgs/msg/Obstacle voroswarm_msgs/msg/Gaussian voroswarm_msgs/msg/DensityUpdate voroswarm_msgs/msg/AgentInput voroswarm_msgs/msg/SetPoint
+              px4_msgs/msg/TrajectorySetpoint px4_msgs/msg/OffboardControlMode)
 file(GLOB_RECURSE idl_files CONFIGURE_DEPENDS ${idl_dir}/*.idl)
 set(idl_sources)
 foreach(type ${idl_types})
@@ -27,9 +28,9 @@ target_include_directories(voroswarm_net_msgs PUBLIC ${idl_out})
 target_link_libraries(voroswarm_net_msgs PUBLIC CycloneDDS::ddsc)
 
 voroswarm_module(net
-  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp latency_histogram.cpp security.cpp type_hash.cpp
+  SOURCES dds.cpp messages.cpp agent_node.cpp dds_crew.cpp latency_histogram.cpp security.cpp type_hash.cpp px4_bridge.cpp
   DEPS voroswarm::sim voroswarm_net_msgs CycloneDDS::ddsc OpenSSL::Crypto
-  TESTS test/net_test.cpp test/type_hash_test.cpp)
+  TESTS test/net_test.cpp test/type_hash_test.cpp test/px4_bridge_test.cpp)
 if(TARGET net_test)
   target_compile_definitions(net_test PRIVATE VOROSWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -11,11 +11,12 @@ namespace {
 
 using enum FieldTypeId;
 
-FieldDescription f64(const char* name) { return {.name = name, .type_id = float64, .nested_type_name = {}}; }
-FieldDescription of(const char* name, FieldTypeId id) { return {.name = name, .type_id = id, .nested_type_name = {}}; }
+FieldDescription f64(const char* name) { return {.name = name, .type_id = float64, .nested_type_name = {}, .capacity = 0}; }
+FieldDescription of(const char* name, FieldTypeId id) { return {.name = name, .type_id = id, .nested_type_name = {}, .capacity = 0}; }
 FieldDescription nest(const char* name, const char* type, FieldTypeId id = nested) {
-  return {.name = name, .type_id = id, .nested_type_name = type};
+  return {.name = name, .type_id = id, .nested_type_name = type, .capacity = 0};
 }
+FieldDescription f32x3(const char* name) { return {.name = name, .type_id = float32_array, .nested_type_name = {}, .capacity = 3}; }
 
 const TypeDescription& find(std::string_view type_name, std::span<const TypeDescription> known) {
   const auto it = std::find_if(known.begin(), known.end(), [&](const TypeDescription& t) { return t.type_name == type_name; });
@@ -30,7 +31,8 @@ void append_json(std::string& out, const TypeDescription& type) {
     const FieldDescription& f = type.fields[k];
     if (k > 0) out += ", ";
     out += "{\"name\": \"" + f.name + "\", \"type\": {\"type_id\": " + std::to_string(static_cast<int>(f.type_id)) +
-           ", \"capacity\": 0, \"string_capacity\": 0, \"nested_type_name\": \"" + f.nested_type_name + "\"}}";
+           ", \"capacity\": " + std::to_string(f.capacity) +
+           ", \"string_capacity\": 0, \"nested_type_name\": \"" + f.nested_type_name + "\"}}";
   }
   out += "]}";
 }
@@ -62,6 +64,12 @@ std::span<const TypeDescription> message_descriptions() {
         nest("beacons", "voroswarm_msgs/msg/Beacon", nested_unbounded_sequence), of("has_measurement", boolean),
         nest("measurement", "geometry_msgs/msg/Pose"), nest("obstacles", "voroswarm_msgs/msg/Obstacle", nested_unbounded_sequence),
         nest("density_updates", "voroswarm_msgs/msg/DensityUpdate", nested_unbounded_sequence), of("request", uint8)}},
+      {"px4_msgs/msg/TrajectorySetpoint",
+       {of("timestamp", uint64), f32x3("position"), f32x3("velocity"), f32x3("acceleration"), f32x3("jerk"), of("yaw", float32),
+        of("yawspeed", float32)}},
+      {"px4_msgs/msg/OffboardControlMode",
+       {of("timestamp", uint64), of("position", boolean), of("velocity", boolean), of("acceleration", boolean), of("attitude", boolean),
+        of("body_rate", boolean), of("thrust_and_torque", boolean), of("direct_actuator", boolean)}},
       {"voroswarm_msgs/msg/SetPoint",
        {nest("header", "std_msgs/msg/Header"), of("step", uint64), of("phase", uint8), nest("velocity", "geometry_msgs/msg/Vector3"),
         f64("altitude"), of("hold_heading", boolean), f64("yaw")}},

@@ -19,9 +19,11 @@ enum class FieldTypeId : std::uint8_t {
   int32 = 6,
   uint32 = 7,
   uint64 = 9,
+  float32 = 10,
   float64 = 11,
   boolean = 15,
   string = 17,
+  float32_array = 58,               ///< float32[3]
   nested_unbounded_sequence = 145,  ///< Beacon[]
 };
 
@@ -29,6 +31,7 @@ struct FieldDescription {
   std::string name;
   FieldTypeId type_id = FieldTypeId::float64;
   std::string nested_type_name;  ///< "geometry_msgs/msg/Point" for a nested kind, else empty
+  std::uint64_t capacity = 0;    ///< a fixed array's size
 };
 
 struct TypeDescription {

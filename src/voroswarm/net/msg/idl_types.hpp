@@ -6,3 +6,5 @@
 #include "voroswarm_msgs/msg/AgentInput.h"
 #include "voroswarm_msgs/msg/Beacon.h"
 #include "voroswarm_msgs/msg/SetPoint.h"
+#include "px4_msgs/msg/OffboardControlMode.h"
+#include "px4_msgs/msg/TrajectorySetpoint.h"

@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -18,7 +17,7 @@
 namespace voroswarm::net {
 namespace {
 
-// rosidl_generator_type_description's hashes (ROS 2 Jazzy), as its generated C code lists them.
+// rosidl_generator_type_description's hashes (ROS 2 Jazzy), as the C code it generates lists them.
 TEST(TypeHash, EqualsTheHashesRos2GeneratesForTheStandardMessages) {
   const std::pair<const char*, const char*> published[] = {
       {"builtin_interfaces/msg/Time", "RIHS01_b106235e25a4c5ed35098aa0a61a3ee9c9b18d197f398b0e4206cea9acf9c197"},
@@ -28,6 +27,9 @@ TEST(TypeHash, EqualsTheHashesRos2GeneratesForTheStandardMessages) {
       {"geometry_msgs/msg/Quaternion", "RIHS01_8a765f66778c8ff7c8ab94afcc590a2ed5325a1d9a076ffff38fbce36f458684"},
       {"geometry_msgs/msg/Pose", "RIHS01_d501954e9476cea2996984e812054b68026ae0bfae789d9a10b23daf35cc90fa"},
       {"geometry_msgs/msg/PoseStamped", "RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8"},
+      // px4_msgs as PX4 v1.15 and later define them, fixed-size arrays included
+      {"px4_msgs/msg/TrajectorySetpoint", "RIHS01_9a7deb0cb7db5e52b441169a284b90188c4efdf06b302d55cb1db33ca0358c1a"},
+      {"px4_msgs/msg/OffboardControlMode", "RIHS01_e87463f252f320d2f197d1feadd643b8645e5ef53a2b158dccfdf11372e00f9f"},
   };
   for (const auto& [type, hash] : published) EXPECT_EQ(type_hash(type), hash) << type;
 }
@@ -64,36 +66,58 @@ std::vector<FieldDescription> fields_of_msg(const std::string& package, const st
     const bool sequence = type.ends_with("[]");
     if (sequence) type.resize(type.size() - 2);
     if (const auto b = basic.find(type); b != basic.end()) {
-      fields.push_back({.name = name, .type_id = b->second, .nested_type_name = {}});
+      fields.push_back({.name = name, .type_id = b->second, .nested_type_name = {}, .capacity = 0});
       continue;
     }
     const std::size_t slash = type.find('/');
     const std::string nested = slash == std::string::npos ? package + "/msg/" + type : type.substr(0, slash) + "/msg/" + type.substr(slash + 1);
-    fields.push_back({.name = name, .type_id = sequence ? FieldTypeId::nested_unbounded_sequence : FieldTypeId::nested, .nested_type_name = nested});
+    fields.push_back({.name = name,
+                      .type_id = sequence ? FieldTypeId::nested_unbounded_sequence : FieldTypeId::nested,
+                      .nested_type_name = nested,
+                      .capacity = 0});
   }
   return fields;
 }
 
-// An IDL struct's members, in the same terms.
+// "pkg::msg::dds_::Name_" as "pkg/msg/Name", or empty for a name not of that form.
+std::string nested_of_idl(const std::string& type) {
+  const std::size_t at = type.find("::msg::dds_::");
+  if (at == std::string::npos || type.back() != '_') return {};
+  return type.substr(0, at) + "/msg/" + type.substr(at + 13, type.size() - at - 14);
+}
+
+// An IDL struct's members, in the same terms: lines "  type name;", "  sequence<type> name;" and
+// "  float name[3];" (no std::regex: GCC 12 warns inside it at -O2 with the sanitizers).
 std::vector<FieldDescription> fields_of_idl(const std::string& text) {
-  const std::map<std::string, FieldTypeId> basic = {{"double", FieldTypeId::float64}, {"uint64", FieldTypeId::uint64},
-                                                    {"int32", FieldTypeId::int32},    {"uint32", FieldTypeId::uint32},
-                                                    {"uint8", FieldTypeId::uint8},    {"boolean", FieldTypeId::boolean},
-                                                    {"string", FieldTypeId::string}};
-  const std::regex member(R"(^\s+(sequence<)?([A-Za-z0-9_:]+)>?\s+([a-z_0-9]+);)");
-  const std::regex nested_name(R"(([a-z_]+)::msg::dds_::([A-Za-z0-9]+)_)");
+  const std::map<std::string, FieldTypeId> basic = {{"double", FieldTypeId::float64}, {"float", FieldTypeId::float32},
+                                                    {"uint64", FieldTypeId::uint64},  {"int32", FieldTypeId::int32},
+                                                    {"uint32", FieldTypeId::uint32},  {"uint8", FieldTypeId::uint8},
+                                                    {"boolean", FieldTypeId::boolean}, {"string", FieldTypeId::string}};
   std::vector<FieldDescription> fields;
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
-    std::smatch m, n;
-    if (!std::regex_search(line, m, member)) continue;
-    const std::string type = m[2];
-    if (const auto b = basic.find(type); b != basic.end()) {
-      fields.push_back({.name = m[3], .type_id = b->second, .nested_type_name = {}});
+    if (line.size() < 3 || line[0] != ' ' || line.back() != ';') continue;  // members are indented, and end with ';'
+    std::istringstream words(line.substr(0, line.size() - 1));
+    std::string type, name;
+    if (!(words >> type >> name)) continue;
+    const bool sequence = type.starts_with("sequence<");
+    if (sequence) type = type.substr(9, type.size() - 10);
+    std::uint64_t capacity = 0;
+    if (const std::size_t bracket = name.find('['); bracket != std::string::npos) {
+      capacity = std::stoull(name.substr(bracket + 1));
+      name.resize(bracket);
+    }
+    if (capacity > 0) {  // float v[3]: the only fixed array used
+      EXPECT_EQ(type, "float") << line;
+      fields.push_back({.name = name, .type_id = FieldTypeId::float32_array, .nested_type_name = {}, .capacity = capacity});
+    } else if (const auto b = basic.find(type); b != basic.end()) {
+      fields.push_back({.name = name, .type_id = b->second, .nested_type_name = {}, .capacity = 0});
     } else {
-      EXPECT_TRUE(std::regex_match(type, n, nested_name)) << line;
-      fields.push_back({.name = m[3], .type_id = m[1].matched ? FieldTypeId::nested_unbounded_sequence : FieldTypeId::nested,
-                        .nested_type_name = std::string(n[1]) + "/msg/" + std::string(n[2])});
+      EXPECT_FALSE(nested_of_idl(type).empty()) << line;
+      fields.push_back({.name = name,
+                        .type_id = sequence ? FieldTypeId::nested_unbounded_sequence : FieldTypeId::nested,
+                        .nested_type_name = nested_of_idl(type),
+                        .capacity = 0});
     }
   }
   return fields;
@@ -105,6 +129,7 @@ void expect_same(const std::vector<FieldDescription>& a, const std::vector<Field
     EXPECT_EQ(a[k].name, b[k].name) << where;
     EXPECT_EQ(a[k].type_id, b[k].type_id) << where << ": " << a[k].name;
     EXPECT_EQ(a[k].nested_type_name, b[k].nested_type_name) << where << ": " << a[k].name;
+    EXPECT_EQ(a[k].capacity, b[k].capacity) << where << ": " << a[k].name;
   }
 }
 
