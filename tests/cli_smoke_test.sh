@@ -38,7 +38,7 @@ set +e
 status=$?
 set -e
 [ "$status" -eq 2 ] || fail "an unknown command exited $status, expected 2"
-grep -q "unknown command 'frob' (expected one of: eval, run, sweep, keys, hemisphere, view, world, agent, launch)" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
+grep -q "unknown command 'frob' (expected one of: eval, run, sweep, keys, hemisphere, view, world, agent, launch, px4-bridge)" "$tmp/err.txt" || fail "unexpected message: $(cat "$tmp/err.txt")"
 
 # --- run -------------------------------------------------------------------------------------
 "$bin" run --out "$tmp/run" --set duration=5 -q || fail "default run failed"
