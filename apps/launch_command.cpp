@@ -72,7 +72,6 @@ void launch(LaunchOptions& o) {
   const bool builtin = o.scenario_path.empty();
   const scenario::Scenario scenario = builtin ? scenario::parse_scenario(kDefaultRunScenarioYaml, "(built-in default scenario)", o.overrides)
                                               : scenario::load_scenario(o.scenario_path, o.overrides);
-  net::require_distributable(scenario);  // refused here, before any process starts
   const int drones = static_cast<int>(net::drone_ids(scenario).size());  // the team, and those that join mid-run
   net::NetworkConfig& n = o.network.network;
   n.loopback = true;

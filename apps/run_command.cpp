@@ -61,7 +61,6 @@ constexpr std::string_view kJournal = "world.journal";
 
 // The drones of the simulation, in their own processes: waits until each has shown up.
 std::unique_ptr<net::DdsCrew> remote_crew(const sim::Simulation& sim, const RunCommandOptions& o) {
-  net::require_distributable(sim.scenario());
   net::CrewOptions crew_options = o.crew;
   crew_options.network = o.network.resolved(net::kWorldEnclave);
   const std::vector<agent::AgentId> ids = net::drone_ids(sim.scenario());  // the team, and those that join
@@ -117,7 +116,7 @@ void run_command(const RunCommandOptions& o) {
   open(!o.no_trajectories, trajectories, "trajectories.csv", options.trajectories_csv);
   open(o.commands, commands, "commands.csv", options.commands_csv);
   open(o.cells, cells, "cells.csv", options.cells_csv);
-  open(scenario.perception.enabled, perception, "perception.csv", options.perception_csv);
+  open(scenario.perception.enabled && !o.world, perception, "perception.csv", options.perception_csv);  // the trackers' estimates stay in the drones
   const InterruptGuard interrupt;
   options.stop = &interrupt.stop_requested();
   const sim::RunResult result = [&] {

@@ -11,4 +11,5 @@ bool has_measurement
 geometry_msgs/Pose measurement       # the drone's own state estimate: GNSS x, y, altimeter z [m], attitude body FLU to world ENU
 Obstacle[] obstacles                 # with a measurement: the obstacles its sensors report now (kept until the next report)
 DensityUpdate[] density_updates      # the ground station's updates heard since the last input, in order (the last one holds)
+Detection[] detections               # with perception and a measurement: the boxes found in the image taken with it
 uint8 request

@@ -8,7 +8,7 @@ set(idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/msg)
 set(idl_out ${CMAKE_CURRENT_BINARY_DIR}/msg)
 set(idl_types builtin_interfaces/msg/Time std_msgs/msg/Header geometry_msgs/msg/Point geometry_msgs/msg/Vector3
               geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose geometry_msgs/msg/PoseStamped
-              voroswarm_msgs/msg/Beacon voroswarm_msgs/msg/Obstacle voroswarm_msgs/msg/Gaussian voroswarm_msgs/msg/DensityUpdate voroswarm_msgs/msg/AgentInput voroswarm_msgs/msg/SetPoint
+              voroswarm_msgs/msg/Beacon voroswarm_msgs/msg/Obstacle voroswarm_msgs/msg/Gaussian voroswarm_msgs/msg/DensityUpdate voroswarm_msgs/msg/Detection voroswarm_msgs/msg/AgentInput voroswarm_msgs/msg/SetPoint
               px4_msgs/msg/TrajectorySetpoint px4_msgs/msg/OffboardControlMode)
 file(GLOB_RECURSE idl_files CONFIGURE_DEPENDS ${idl_dir}/*.idl)
 set(idl_sources)

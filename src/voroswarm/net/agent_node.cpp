@@ -22,9 +22,9 @@ agent::SetPoint descent(const agent::MissionPlan& mission) {
 
 // What an input carries, into the drone's software, in the simulator's order: the beacons heard,
 // the ground station's updates (one that is no density counted and passed over), and the
-// measurement with the obstacles its sensors report.
+// measurement with the obstacles its sensors report and the boxes its camera's detector found.
 void take_input(const voroswarm_msgs_msg_dds__AgentInput_& in, double now_s, double time_step_s, agent::Agent& agent,
-                std::vector<agent::Obstacle>& seen, AgentNodeResult& result) {
+                std::vector<agent::Obstacle>& seen, std::vector<perception::Detection>& boxes, AgentNodeResult& result) {
   for (std::uint32_t k = 0; k < in.beacons._length; ++k) {
     const voroswarm_msgs_msg_dds__Beacon_& b = in.beacons._buffer[k];
     agent.receive(from_message(b, static_cast<double>(b.step) * time_step_s));
@@ -45,6 +45,12 @@ void take_input(const voroswarm_msgs_msg_dds__AgentInput_& in, double now_s, dou
     seen.push_back({.center_W = Vec2(ob.center.x, ob.center.y), .radius_m = ob.radius});
   }
   agent.see_obstacles(seen);
+  boxes.clear();
+  for (std::uint32_t k = 0; k < in.detections._length; ++k) {
+    const voroswarm_msgs_msg_dds__Detection_& d = in.detections._buffer[k];
+    boxes.push_back({.centre_px = Vec2(d.center_u, d.center_v), .size_px = Vec2(d.width, d.height), .score = d.score, .t_s = d.stamp});
+  }
+  agent.see(boxes);  // with perception, every image: the tracker counts those without a box too
 }
 
 }  // namespace
@@ -57,17 +63,8 @@ std::vector<agent::AgentId> drone_ids(const scenario::Scenario& s) {
   return ids;
 }
 
-void require_distributable(const scenario::Scenario& s) {
-  auto refuse = [&](const char* key, const char* what) {
-    throw scenario::ScenarioError(scenario::blame(s, key, {key}) + what + " does not reach drones in their own processes yet; " +
-                                  "run this scenario with `voroswarm run`");
-  };
-  if (s.perception.enabled) refuse("perception.enabled", "perception (camera images)");
-}
-
 AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptions& o) {
   scenario::validate(s);
-  require_distributable(s);
   const std::vector<agent::AgentId> ids = drone_ids(s);
   if (o.id < 0 || o.id >= static_cast<agent::AgentId>(ids.size()))
     throw scenario::ScenarioError("--id: expected a drone of the team, 0 to " + std::to_string(s.team.count - 1) +
@@ -114,7 +111,8 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   std::uint64_t last_order = 0, beacon_order = 0, set_point_order = 0;
   voroswarm_msgs_msg_dds__Beacon_ last_beacon{};
   voroswarm_msgs_msg_dds__SetPoint_ last_set_point{};
-  std::vector<agent::Obstacle> seen;  // the obstacles of the last measurement
+  std::vector<agent::Obstacle> seen;         // the obstacles of the last measurement
+  std::vector<perception::Detection> boxes;  // and the boxes in its image
   auto handle = [&](const void* sample, std::int64_t) {
     const auto& in = *static_cast<const voroswarm_msgs_msg_dds__AgentInput_*>(sample);
     ++result.inputs;
@@ -142,7 +140,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
     }
     last_order = at;
     agent::Agent& agent = *mind;
-    take_input(in, now_s, s.time_step_s, agent, seen, result);
+    take_input(in, now_s, s.time_step_s, agent, seen, boxes, result);
     if (in.has_measurement) {
       measured = true;
       geometry_msgs_msg_dds__PoseStamped_ out{};

@@ -47,9 +47,6 @@ struct AgentNodeResult {
 /// join mid-run (events), each of which runs as its own process from the start.
 std::vector<agent::AgentId> drone_ids(const scenario::Scenario& scenario);
 
-/// Throws ScenarioError naming the key of what the distributed runtime does not carry yet:
-/// perception.
-void require_distributable(const scenario::Scenario& scenario);
 
 /// Runs drone `id` of the scenario, briefed as the simulator briefs it, until its host ends the
 /// run, falls silent for idle_timeout_s, or `stop` is set. A host that restarts (its steps start

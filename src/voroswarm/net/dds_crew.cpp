@@ -29,7 +29,8 @@ struct DdsCrew::Drone {
   std::vector<voroswarm_msgs_msg_dds__Beacon_> heard;
   bool measured = false;
   agent::Measurement measurement;
-  std::vector<voroswarm_msgs_msg_dds__Obstacle_> obstacles;  // reported with the measurement
+  std::vector<voroswarm_msgs_msg_dds__Obstacle_> obstacles;    // reported with the measurement
+  std::vector<voroswarm_msgs_msg_dds__Detection_> detections;  // found in the image taken with it
   // The ground station's updates heard since the last input, and their components.
   std::vector<voroswarm_msgs_msg_dds__DensityUpdate_> updates;
   std::vector<std::vector<voroswarm_msgs_msg_dds__Gaussian_>> update_gaussians;
@@ -96,6 +97,13 @@ void DdsCrew::see_obstacles(std::size_t slot, std::span<const agent::Obstacle> o
   for (const agent::Obstacle& o : obstacles) out.push_back({.center = {o.center_W.x(), o.center_W.y(), 0.0}, .radius = o.radius_m});
 }
 
+void DdsCrew::see(std::size_t slot, std::span<const perception::Detection> detections) {
+  std::vector<voroswarm_msgs_msg_dds__Detection_>& out = drones_[slot]->detections;
+  out.clear();
+  for (const perception::Detection& d : detections)
+    out.push_back({.center_u = d.centre_px.x(), .center_v = d.centre_px.y(), .width = d.size_px.x(), .height = d.size_px.y(), .score = d.score, .stamp = d.t_s});
+}
+
 void DdsCrew::update_belief(std::size_t slot, const agent::DensityBelief& belief) {
   Drone& d = *drones_[slot];
   const std::size_t k = d.updates.size();
@@ -124,8 +132,10 @@ void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8
   if (d.measured) {
     in.obstacles._buffer = d.obstacles.data();
     in.obstacles._length = in.obstacles._maximum = static_cast<std::uint32_t>(d.obstacles.size());
+    in.detections._buffer = d.detections.data();
+    in.detections._length = in.detections._maximum = static_cast<std::uint32_t>(d.detections.size());
   }
-  in.obstacles._release = false;
+  in.obstacles._release = in.detections._release = false;
   for (std::size_t k = 0; k < d.updates.size(); ++k) {  // the components' storage is final now
     d.updates[k].gaussians._buffer = d.update_gaussians[k].data();
     d.updates[k].gaussians._length = d.updates[k].gaussians._maximum = static_cast<std::uint32_t>(d.update_gaussians[k].size());
@@ -140,6 +150,7 @@ void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8
   d.heard.clear();
   d.measured = false;
   d.obstacles.clear();
+  d.detections.clear();
   d.updates.clear();
   d.update_gaussians.clear();
 }

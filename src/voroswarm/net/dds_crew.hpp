@@ -53,6 +53,7 @@ class DdsCrew final : public sim::RemoteCrew {
   void measure(std::size_t slot, const agent::Measurement& measurement) override;
   void see_obstacles(std::size_t slot, std::span<const agent::Obstacle> obstacles) override;
   void update_belief(std::size_t slot, const agent::DensityBelief& belief) override;
+  void see(std::size_t slot, std::span<const perception::Detection> detections) override;
   void sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) override;
   void receive(std::size_t slot, const agent::Beacon& beacon) override;
   void beacons(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission,

@@ -182,6 +182,10 @@ void JournaledCrew::update_belief(std::size_t slot, const agent::DensityBelief& 
   if (!replaying()) live_.update_belief(slot, belief);
 }
 
+void JournaledCrew::see(std::size_t slot, std::span<const perception::Detection> detections) {
+  if (!replaying()) live_.see(slot, detections);
+}
+
 void JournaledCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {
   if (!replaying()) live_.sensed(step, now_s, in_mission);
 }

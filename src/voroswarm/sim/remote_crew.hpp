@@ -23,6 +23,9 @@ class RemoteCrew {
   /// Every measurement of the step is in: what each drone measured and heard since its last
   /// input goes to it now, before anything it hears later.
   virtual void sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) = 0;
+  /// With perception: the boxes slot's detector found in the image taken with that measurement
+  /// (the same threads; the span lives until the call returns).
+  virtual void see(std::size_t slot, std::span<const perception::Detection> detections) = 0;
   /// Slot's drone heard the ground station's density update (from this thread, in order).
   virtual void update_belief(std::size_t slot, const agent::DensityBelief& belief) = 0;
   /// Slot's drone heard a beacon (from several threads, never two for one slot).

@@ -253,7 +253,8 @@ void Simulation::sense(double now_s) {
       if (!scenario_.obstacles.empty()) see_obstacles(i);
       if (detector_) {
         detector_->detect(truth, targets_now_W_, now_s, detection_noise_[i], boxes_[i]);
-        agents_[i].see(boxes_[i]);
+        if (crew_) crew_->see(i, boxes_[i]);
+        else agents_[i].see(boxes_[i]);
       }
     }
   });

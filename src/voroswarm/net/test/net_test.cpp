@@ -286,16 +286,19 @@ TEST(DistributedRun, DronesThatJoinMidRunOverDdsAreTheSimulatorsToo) {
   expect_the_simulators_run_over_dds(s, "join");
 }
 
-TEST(DistributedRun, WhatTheRuntimeCannotCarryIsRefusedByKey) {
-  const scenario::Scenario s =
-      team_with_density("density: {targets: [{at: [30, 30], sigma: 3, detectable: true}]}", "perception: {enabled: true}\n");
-  try {
-    require_distributable(s);
-    FAIL() << "perception accepted";
-  } catch (const scenario::ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("team.yaml:10: perception.enabled: perception (camera images) does not reach drones"), std::string::npos)
-        << e.what();
+// Cameras that see a target: each drone's boxes travel with its measurement, its sightings in its
+// beacons, and the triangulated estimates, hence the run, are the simulator's.
+TEST(DistributedRun, PerceptionOverDdsIsTheSimulatorsToo) {
+  const scenario::Scenario s = team_with_density("density: {uniform: 0.2, targets: [{at: [30, 30], sigma: 4, weight: 3, detectable: true}]}",
+                                                 "perception: {enabled: true}\n");
+  expect_the_simulators_run_over_dds(s, "perception");
+  sim::Simulation inside(s);
+  std::size_t sighted = 0;
+  while (!inside.finished()) {
+    inside.step();
+    for (std::size_t i = 0; i < inside.size(); ++i) sighted += inside.agent(i).tracker().sighting().has_value();
   }
+  EXPECT_GT(sighted, 20u) << "no drone saw the target: the test cannot tell";
 }
 
 }  // namespace

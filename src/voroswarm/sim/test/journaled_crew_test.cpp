@@ -39,6 +39,7 @@ class AgentsCrew final : public RemoteCrew {
   void measure(std::size_t slot, const agent::Measurement& m) override { agents_[slot].measure(m); }
   void see_obstacles(std::size_t slot, std::span<const agent::Obstacle> o) override { agents_[slot].see_obstacles(o); }
   void update_belief(std::size_t slot, const agent::DensityBelief& b) override { agents_[slot].update_belief(b); }
+  void see(std::size_t slot, std::span<const perception::Detection> d) override { agents_[slot].see(d); }
   void sensed(std::int64_t, double, std::span<const std::uint8_t>) override {}
   void receive(std::size_t slot, const agent::Beacon& b) override { agents_[slot].receive(b); }
   void beacons(std::int64_t, double now_s, std::span<const std::uint8_t> in, std::vector<std::optional<agent::Beacon>>& out) override {
