@@ -163,7 +163,7 @@ void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8
     }
     std::this_thread::sleep_until(started_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(now_s / options_.pace)));
   }
-  for (std::size_t slot = 0; slot < std::min(drones_.size(), in_mission.size()); ++slot)  // the drones that joined so far
+  for (std::size_t slot = 0; slot < joined(in_mission); ++slot)
     if (in_mission[slot] && drones_[slot]->measured) send(slot, step, now_s, static_cast<std::uint8_t>(Request::none));
 }
 
@@ -189,7 +189,7 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
   const Clock::time_point deadline = after(options_.reply_timeout_s), brief = after(options_.rejoin_wait_s);
   while (true) {
     bool waiting_responsive = false, waiting_any = false;
-    for (std::size_t slot = 0; slot < std::min(drones_.size(), asked.size()); ++slot) {
+    for (std::size_t slot = 0; slot < joined(asked); ++slot) {
       if (!asked[slot] || take(*drones_[slot])) continue;
       waiting_any = true;
       waiting_responsive |= drones_[slot]->responsive;
@@ -198,7 +198,7 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
     if (!waiting_any || left <= 0.0) break;
     replies_.wait(left);
   }
-  for (std::size_t slot = 0; slot < std::min(drones_.size(), asked.size()); ++slot) {
+  for (std::size_t slot = 0; slot < joined(asked); ++slot) {
     if (!asked[slot]) continue;
     Drone& d = *drones_[slot];
     const bool answered = want == Want::beacon ? d.beacon_answer.has_value() : d.set_point_answer.has_value();
@@ -213,7 +213,7 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
 }
 
 void DdsCrew::ask(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission, Want want) {
-  for (std::size_t slot = 0; slot < std::min(drones_.size(), in_mission.size()); ++slot) {
+  for (std::size_t slot = 0; slot < joined(in_mission); ++slot) {
     if (!in_mission[slot]) continue;
     drones_[slot]->beacon_answer.reset(), drones_[slot]->set_point_answer.reset();
     send(slot, step, now_s, static_cast<std::uint8_t>(want == Want::beacon ? Request::beacon : Request::set_point));
@@ -225,7 +225,7 @@ void DdsCrew::beacons(std::int64_t step, double now_s, std::span<const std::uint
                       std::vector<std::optional<agent::Beacon>>& out) {
   ask(step, now_s, in_mission, Want::beacon);
   out.assign(drones_.size(), std::nullopt);
-  for (std::size_t slot = 0; slot < std::min(drones_.size(), in_mission.size()); ++slot)
+  for (std::size_t slot = 0; slot < joined(in_mission); ++slot)
     if (in_mission[slot] && drones_[slot]->beacon_answer) {
       out[slot] = *drones_[slot]->beacon_answer;
       out[slot]->sent_s = now_s;
@@ -236,7 +236,7 @@ void DdsCrew::tick(std::int64_t step, double now_s, std::span<const std::uint8_t
                    std::vector<std::optional<agent::SetPoint>>& out) {
   ask(step, now_s, in_mission, Want::set_point);
   out.assign(drones_.size(), std::nullopt);
-  for (std::size_t slot = 0; slot < std::min(drones_.size(), in_mission.size()); ++slot)
+  for (std::size_t slot = 0; slot < joined(in_mission); ++slot)
     if (in_mission[slot]) out[slot] = drones_[slot]->set_point_answer;
 }
 

@@ -6,6 +6,7 @@
 // every drone answers. A drone that does not answer in time is flown on hold (zero velocity) and
 // sends no beacon; it is waited for only briefly from then on, and is back when it answers again
 // (a restarted process rejoins with a fresh mind).
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -67,6 +68,9 @@ class DdsCrew final : public sim::RemoteCrew {
   struct Drone;
   enum class Want { beacon, set_point };
   void send(std::size_t slot, std::int64_t step, double now_s, std::uint8_t request);
+  /// The slots served: the drones that joined so far (the simulation's slots, of which `by_slot`
+  /// has one each), not those still to join.
+  std::size_t joined(std::span<const std::uint8_t> by_slot) const { return std::min(drones_.size(), by_slot.size()); }
   /// Asks the drones in the mission for `want` at `step` and collects the answers.
   void ask(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission, Want want);
   /// Waits for the answers to `want` at `step` from the slots asked; marks those that missed.

@@ -79,13 +79,6 @@ std::vector<FieldDescription> fields_of_msg(const std::string& package, const st
   return fields;
 }
 
-// "pkg::msg::dds_::Name_" as "pkg/msg/Name", or empty for a name not of that form.
-std::string nested_of_idl(const std::string& type) {
-  const std::size_t at = type.find("::msg::dds_::");
-  if (at == std::string::npos || type.back() != '_') return {};
-  return type.substr(0, at) + "/msg/" + type.substr(at + 13, type.size() - at - 14);
-}
-
 // An IDL struct's members, in the same terms: lines "  type name;", "  sequence<type> name;" and
 // "  float name[3];" (no std::regex: GCC 12 warns inside it at -O2 with the sanitizers).
 std::vector<FieldDescription> fields_of_idl(const std::string& text) {
@@ -113,10 +106,9 @@ std::vector<FieldDescription> fields_of_idl(const std::string& text) {
     } else if (const auto b = basic.find(type); b != basic.end()) {
       fields.push_back({.name = name, .type_id = b->second, .nested_type_name = {}, .capacity = 0});
     } else {
-      EXPECT_FALSE(nested_of_idl(type).empty()) << line;
       fields.push_back({.name = name,
                         .type_id = sequence ? FieldTypeId::nested_unbounded_sequence : FieldTypeId::nested,
-                        .nested_type_name = nested_of_idl(type),
+                        .nested_type_name = ros_type_name(type),  // itself tested on literal names above
                         .capacity = 0});
     }
   }
