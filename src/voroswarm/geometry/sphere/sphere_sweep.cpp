@@ -4,7 +4,6 @@
 #include <bit>
 #include <cmath>
 #include <numbers>
-#include <queue>
 
 namespace voroswarm::geometry::sphere {
 namespace {
@@ -69,21 +68,76 @@ Vec3 circumcentre_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 struct Arc {
   std::int32_t site, prev, next;
-  std::uint32_t stamp = 0;  // events of an older stamp are stale
+  std::int32_t slot = -1;  // its circle event's place in the queue, or none
   bool alive = true;
 };
 
 struct Event {
   double time;
   std::int32_t arc;
-  std::uint32_t stamp;
-  bool operator>(const Event& o) const { return time > o.time || (time == o.time && arc > o.arc); }
+  bool operator<(const Event& o) const { return time < o.time || (time == o.time && arc < o.arc); }
+};
+
+// The pending circle events, at most one per arc, in a binary heap whose arcs know their place:
+// an arc's event is moved when its neighbours change and removed when it dies, so the queue holds
+// the beach line's events only (about √n arcs for spread sites) and stays in cache, where a queue
+// of every event ever computed would hold O(n) stale ones.
+class EventQueue {
+ public:
+  explicit EventQueue(std::vector<Arc>& arcs) : arcs_(arcs) {}
+  bool empty() const { return heap_.empty(); }
+  const Event& top() const { return heap_.front(); }
+
+  void schedule(std::int32_t arc, double time) {
+    std::int32_t k = arcs_[arc].slot;
+    if (k < 0) {
+      k = static_cast<std::int32_t>(heap_.size());
+      heap_.push_back({time, arc});
+      up(k);
+    } else if (time < heap_[k].time) {
+      heap_[k].time = time, up(k);
+    } else {
+      heap_[k].time = time, down(k);
+    }
+  }
+
+  void cancel(std::int32_t arc) {
+    const std::int32_t k = arcs_[arc].slot;
+    if (k < 0) return;
+    arcs_[arc].slot = -1;
+    const Event last = heap_.back();
+    heap_.pop_back();
+    if (k == static_cast<std::int32_t>(heap_.size())) return;
+    heap_[k] = last;
+    up(k), down(arcs_[last.arc].slot);
+  }
+
+ private:
+  void place(std::int32_t k, const Event& e) { heap_[k] = e, arcs_[e.arc].slot = k; }
+  void up(std::int32_t k) {
+    const Event e = heap_[k];
+    for (; k > 0 && e < heap_[(k - 1) / 2]; k = (k - 1) / 2) place(k, heap_[(k - 1) / 2]);
+    place(k, e);
+  }
+  void down(std::int32_t k) {
+    const Event e = heap_[k];
+    const auto n = static_cast<std::int32_t>(heap_.size());
+    for (std::int32_t c; (c = 2 * k + 1) < n; k = c) {
+      if (c + 1 < n && heap_[c + 1] < heap_[c]) ++c;
+      if (!(heap_[c] < e)) break;
+      place(k, heap_[c]);
+    }
+    place(k, e);
+  }
+
+  std::vector<Arc>& arcs_;
+  std::vector<Event> heap_;
 };
 
 class Sweep {
  public:
   Sweep(const std::vector<SweepSite>& sites, const Eigen::Matrix3d& turn, std::vector<std::array<std::int32_t, 3>>& triangles)
-      : sites_(sites), turn_(turn), out_(triangles) {
+      : sites_(sites), turn_(turn), out_(triangles), events_(arcs_) {
     arcs_.reserve(2 * sites_.size());
   }
 
@@ -94,8 +148,8 @@ class Sweep {
         site_event(static_cast<std::int32_t>(next_site++));
       } else {
         const Event e = events_.top();
-        events_.pop();
-        if (arcs_[e.arc].alive && arcs_[e.arc].stamp == e.stamp) circle_event(e);
+        events_.cancel(e.arc);
+        circle_event(e);
       }
     }
   }
@@ -188,14 +242,13 @@ class Sweep {
   // circumcentre v around which the three sites stand clockwise seen from outside, when the sweep
   // is as far past v as they are from it (θ_v + r, beyond π on the second pass).
   void check(std::int32_t b) {
-    Arc& arc = arcs_[b];
-    ++arc.stamp;
+    const Arc& arc = arcs_[b];
     const std::int32_t sa = arcs_[arc.prev].site, sb = arc.site, sc = arcs_[arc.next].site;
-    if (sa == sb || sb == sc || sa == sc) return;
+    if (sa == sb || sb == sc || sa == sc) return events_.cancel(b);
     const Vec3 &pa = sites_[sa].p, &pb = sites_[sb].p, &pc = sites_[sc].p;
     Vec3 v = circumcentre_normal(pa, pc, pb);
     const double norm = v.norm();
-    if (!(norm > 0.0)) return;
+    if (!(norm > 0.0)) return events_.cancel(b);
     v /= norm;
     // The radius to the farthest of the three: the sites' rounding off the sphere makes the three
     // differ by ε over the circle's size, and this one keeps the event no earlier than any of the
@@ -206,7 +259,7 @@ class Sweep {
     // A consecutive triple's event lies ahead of the sweep (on every input the robustness run
     // passes, none is computed more than 2·10⁻⁹ before it); one computed before it (a site on a
     // breakpoint, co-circular sites, a cluster's rounding) is the present.
-    events_.push(Event{std::max(time, now_), b, arc.stamp});
+    events_.schedule(b, std::max(time, now_));
   }
 
   const std::vector<SweepSite>& sites_;
@@ -214,7 +267,7 @@ class Sweep {
   std::vector<std::array<std::int32_t, 3>>& out_;
   std::vector<Arc> arcs_;
   std::vector<std::int32_t> hints_;
-  std::priority_queue<Event, std::vector<Event>, std::greater<Event>> events_;
+  EventQueue events_;
   std::size_t alive_ = 0;
   double now_ = 0.0;
   const SweepSite* sweep_ = nullptr;  // the site the sweep stands at
