@@ -34,6 +34,18 @@ Eigen::Matrix3d sweep_frame() {
 // The polar angle from the sweep frame's north pole of a unit vector in that frame.
 double polar_angle(const Vec3& turned) { return std::atan2(std::sqrt(turned.x() * turned.x() + turned.y() * turned.y()), turned.z()); }
 
+// θ_v + d(v, p), the polar angle of v (turned: v in the sweep's frame) and v's distance to p, in
+// one atan2: the argument of (cos θ_v + i sin θ_v)(cos d + i sin d). Both are in [0, π], so the
+// sum is in [0, 2π]: an argument below zero is the sum past π, and one below π/2 with either part
+// past π/2 a sum at 2π rounded past it.
+double polar_angle_plus_distance(const Vec3& turned, const Vec3& v, const Vec3& p) {
+  const double sin_v = std::sqrt(turned.x() * turned.x() + turned.y() * turned.y()), cos_v = turned.z();
+  const double sin_d = v.cross(p).norm(), cos_d = v.dot(p);
+  const double sum = std::atan2(sin_v * cos_d + cos_v * sin_d, cos_v * cos_d - sin_v * sin_d);
+  if (sum < 0.0) return sum + kTwoPi;
+  return sum < 0.5 * std::numbers::pi && (cos_v < 0.0 || cos_d < 0.0) ? sum + kTwoPi : sum;
+}
+
 SweepSite sweep_site(const Vec3& given, const Eigen::Matrix3d& turn, std::int32_t index) {
   const Vec3 p = turn * given;
   const double sin_t = std::sqrt(p.x() * p.x() + p.y() * p.y());
@@ -45,7 +57,7 @@ SweepSite sweep_site(const Vec3& given, const Eigen::Matrix3d& turn, std::int32_
 // angle θ with cot θ = (sin θ_s − sin θ_p cos(λ − λ_p)) / (cos θ_p − cos θ_s), the arc in front
 // being the one farthest from the pole. With d_p = cos θ_p − cos θ_s the two arcs meet where
 // A cos λ + B sin λ = C, (A, B) = d_a b_xy − d_b a_xy, C = (d_a − d_b) sin θ_s, and a gives way to
-// b where their difference rises through zero: λ = atan2(B, A) − atan2(√(A² + B² − C²), C). The
+// b where their difference rises through zero: λ = arg(A + iB) − arg(C + i√(A² + B² − C²)). The
 // discriminant is d_a d_b |a − b|² exactly, and every difference is taken on the sites as given
 // (then turned), so two close sites keep their digits where acos(C / √(A² + B²)) would lose half.
 double breakpoint(const SweepSite& a, const SweepSite& b, const SweepSite& s, const Eigen::Matrix3d& turn) {
@@ -53,7 +65,9 @@ double breakpoint(const SweepSite& a, const SweepSite& b, const SweepSite& s, co
   const double da = std::max(0.0, turn.row(2).dot(a.p - s.p)), db = std::max(0.0, da + ab_turned.z());
   const double A = da * ab_turned.x() - ab_turned.z() * a.turned.x(), B = da * ab_turned.y() - ab_turned.z() * a.turned.y();
   if (A == 0.0 && B == 0.0) return a.lon;  // both on the sweep circle at once
-  return wrapped(std::atan2(B, A) - std::atan2(std::sqrt(da * db) * ab.norm(), -ab_turned.z() * s.sin_t));
+  const double C = -ab_turned.z() * s.sin_t, D = std::sqrt(da * db) * ab.norm();
+  if (C == 0.0 && D == 0.0) return wrapped(std::atan2(B, A));
+  return wrapped(std::atan2(B * C - A * D, A * C + B * D));  // arg((A + iB)(C − iD)), one atan2
 }
 
 // (b − a) × (c − a), the same for each rotation of (a, b, c), taken at the corner opposite the
@@ -254,8 +268,7 @@ class Sweep {
     // differ by ε over the circle's size, and this one keeps the event no earlier than any of the
     // three sites' own site events (the triangle inequality), so none is judged past.
     const double ra = (v - pa).squaredNorm(), rb = (v - pb).squaredNorm(), rc = (v - pc).squaredNorm();
-    const double r = geodesic_distance(v, ra >= rb && ra >= rc ? pa : rb >= rc ? pb : pc);
-    const double time = polar_angle(turn_ * v) + r;
+    const double time = polar_angle_plus_distance(turn_ * v, v, ra >= rb && ra >= rc ? pa : rb >= rc ? pb : pc);
     // A consecutive triple's event lies ahead of the sweep (on every input the robustness run
     // passes, none is computed more than 2·10⁻⁹ before it); one computed before it (a site on a
     // breakpoint, co-circular sites, a cluster's rounding) is the present.
