@@ -70,14 +70,50 @@ double breakpoint(const SweepSite& a, const SweepSite& b, const SweepSite& s, co
   return wrapped(std::atan2(B * C - A * D, A * C + B * D));  // arg((A + iB)(C − iD)), one atan2
 }
 
+// The sites are taken as directions. A site is a rounding δ off the unit sphere, so a difference
+// b − a tilts out of the bisector of the directions by δ/|b − a|: nothing against far sites, but
+// the whole offset of a vertex near sites 10⁻⁸ apart.
+
+// â − b̂, the normal of the great circle bisecting the directions of a and b, from their
+// difference: (a − b)/|a| − b (|a| − |b|)/(|a||b|), with |a| − |b| = (a − b)·(a + b)/(|a| + |b|).
+Vec3 bisector_normal(const Vec3& a, const Vec3& b) {
+  const double na = a.norm(), nb = b.norm();
+  const Vec3 d = a - b;
+  return d / na - b * (d.dot(a + b) / (na * nb * (na + nb)));
+}
+
 // (b − a) × (c − a), the same for each rotation of (a, b, c), taken at the corner opposite the
 // longest side: its two differences are then the short sides, which keep their digits, where
-// two long, nearly parallel ones (a site and a close pair) would cancel.
-Vec3 circumcentre_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
+// two long, nearly parallel ones (a site and a close pair) would cancel. With a side shorter
+// than 10⁻⁴ (`close`), each difference is the bisector normal of the directions.
+Vec3 circumcentre_normal(const Vec3& a, const Vec3& b, const Vec3& c, double ab, double bc, double ca, bool close) {
+  const auto diff = [close](const Vec3& x, const Vec3& y) { return close ? bisector_normal(x, y) : Vec3(x - y); };
+  if (ab >= bc && ab >= ca) return diff(a, c).cross(diff(b, c));
+  if (bc >= ca) return diff(b, a).cross(diff(c, a));
+  return diff(c, b).cross(diff(a, b));
+}
+
+// Sides (squared) below which the plane formula loses a vertex's digits to the sites' rounding.
+constexpr double kCloseSites = 1e-8;
+
+// The circumcentre of three sites, on the side of the sphere from which they stand
+// counter-clockwise (zero when they are collinear). Where all three are close (the centre about
+// as close), it is solved in the plane tangent at c, x = n + t: the bisector of a and b is
+// t·(a − b) = (|a − n|² − |b − n|²) / 2, whose terms are differences and chords, exact to second
+// order in the sites' rounding.
+Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
-  if (ab >= bc && ab >= ca) return (a - c).cross(b - c);
-  if (bc >= ca) return (b - a).cross(c - a);
-  return (c - b).cross(a - b);
+  if (std::max({ab, bc, ca}) >= kCloseSites)
+    return circumcentre_normal(a, b, c, ab, bc, ca, std::min({ab, bc, ca}) < kCloseSites).normalized();
+  const Vec3 n = c.normalized(), e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  const Vec3 da = a - n, db = b - n, dc = c - n;
+  const Vec3 row1 = da - db, row2 = db - dc;  // (a − b) and (b − c) in the plane's axes below
+  const double m11 = e1.dot(row1), m12 = e2.dot(row1), m21 = e1.dot(row2), m22 = e2.dot(row2);
+  const double r1 = 0.5 * (da.squaredNorm() - db.squaredNorm()), r2 = 0.5 * (db.squaredNorm() - dc.squaredNorm());
+  const double det = m11 * m22 - m12 * m21;  // n · ((b − a) × (c − a)): the orientation seen from n
+  if (det == 0.0) return Vec3::Zero();
+  const Vec3 v = (n + ((r1 * m22 - r2 * m12) / det) * e1 + ((m11 * r2 - m21 * r1) / det) * e2).normalized();
+  return det > 0.0 ? v : Vec3(-v);
 }
 
 struct Arc {
@@ -260,10 +296,8 @@ class Sweep {
     const std::int32_t sa = arcs_[arc.prev].site, sb = arc.site, sc = arcs_[arc.next].site;
     if (sa == sb || sb == sc || sa == sc) return events_.cancel(b);
     const Vec3 &pa = sites_[sa].p, &pb = sites_[sb].p, &pc = sites_[sc].p;
-    Vec3 v = circumcentre_normal(pa, pc, pb);
-    const double norm = v.norm();
-    if (!(norm > 0.0)) return events_.cancel(b);
-    v /= norm;
+    const Vec3 v = circumcentre(pa, pc, pb);
+    if (!(v.squaredNorm() > 0.0)) return events_.cancel(b);
     // The radius to the farthest of the three: the sites' rounding off the sphere makes the three
     // differ by ε over the circle's size, and this one keeps the event no earlier than any of the
     // three sites' own site events (the triangle inequality), so none is judged past.
@@ -337,15 +371,20 @@ void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<co
   polygon.vertices.clear();
   for (std::size_t j = 0; j < order.size(); ++j) {
     const Vec3 &u = corners[order[j]].centre, &w = corners[order[(j + 1) % order.size()]].centre;
-    const Vec3 n = (site - sites[static_cast<std::size_t>(corners[order[j]].to)]).normalized();
+    const Vec3 n = bisector_normal(site, sites[static_cast<std::size_t>(corners[order[j]].to)]).normalized();
     double turn = std::atan2(n.dot(u.cross(w)), u.dot(w));
     if (turn < 0.0) turn = turn < -0.5 ? turn + kTwoPi : 0.0;  // only a rounding of 0 goes backwards
     if ((u - w).norm() <= 1e-12 && turn <= 1.0) continue;
     polygon.vertices.push_back(u);
     const int pieces = static_cast<int>(std::ceil(turn / (0.5 * std::numbers::pi)));
+    if (pieces < 2) continue;
+    // The points along it on the great circle through u and w, as the neighbour on the other
+    // side puts its own (u × w is exact to the sign between the two); about the bisector's
+    // normal where u and w are nearly antipodal or farther apart.
+    const Vec3 axis = (turn < 0.9 * std::numbers::pi ? u.cross(w) : Vec3(n - n.dot(u) * u)).normalized();
     for (int k = 1; k < pieces; ++k) {
       const double a = turn * k / pieces;
-      polygon.vertices.push_back((std::cos(a) * u + std::sin(a) * n.cross(u)).normalized());
+      polygon.vertices.push_back((std::cos(a) * u + std::sin(a) * axis.cross(u)).normalized());
     }
   }
 }
@@ -388,7 +427,7 @@ void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>&
   std::vector<std::uint32_t> filled(start.begin(), start.end() - 1);
   for (const auto& t : triangles) {
     const Vec3 &a = sites[static_cast<std::size_t>(t[0])], &b = sites[static_cast<std::size_t>(t[1])], &c = sites[static_cast<std::size_t>(t[2])];
-    const Vec3 centre = circumcentre_normal(a, b, c).normalized();
+    const Vec3 centre = circumcentre(a, b, c);
     for (int k = 0; k < 3; ++k)
       corners[filled[static_cast<std::size_t>(t[k])]++] = Corner{t[(k + 1) % 3], t[(k + 2) % 3], centre};
   }

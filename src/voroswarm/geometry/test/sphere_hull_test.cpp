@@ -289,7 +289,9 @@ TEST(SphereSweep, TrianglesAreTheConvexHullsFacets) {
 
 // The sweep's cells are the clipped cells: the same area, first moment and vertices, for random
 // sites, one hemisphere, the co-circular cube and icosahedron, sites on one great circle, a
-// near-duplicate pair, and one to four sites.
+// near-duplicate pair, and one to four sites. The two take the bisector of p and q differently
+// (the sweep of the directions, the clip of the vectors: normal p − q), a tilt of up to ε over
+// |p − q| between them, which a cell's perimeter (up to 2π) turns into area.
 TEST(SphereSweep, CellsAreTheClippedCells) {
   std::vector<Vec3> near_pair = random_sites(40, 11);
   near_pair.push_back((near_pair[0] + Vec3(1e-7, 0, 0)).normalized());
@@ -303,12 +305,16 @@ TEST(SphereSweep, CellsAreTheClippedCells) {
     std::vector<SphericalCell> swept, clipped;
     sweep_sphere_cells(sites, swept);
     build_sphere_cells(sites, nullptr, clipped);
+    double closest = 2.0;
+    for (std::size_t i = 0; i < sites.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) closest = std::min(closest, (sites[i] - sites[j]).norm());
+    const double tolerance = 1e-12 + 2.0 * std::numbers::pi * std::numeric_limits<double>::epsilon() / closest;
     double area = 0.0;
     for (std::size_t i = 0; i < sites.size(); ++i) {
       ASSERT_EQ(swept[i].whole_sphere, clipped[i].whole_sphere) << sites.size() << " site " << i;
       area += swept[i].area();
-      EXPECT_NEAR(swept[i].area(), clipped[i].area(), 1e-12) << sites.size() << " site " << i;
-      EXPECT_LT((swept[i].polygon.first_moment() - clipped[i].polygon.first_moment()).norm(), 1e-12) << sites.size() << " site " << i;
+      EXPECT_NEAR(swept[i].area(), clipped[i].area(), tolerance) << sites.size() << " site " << i;
+      EXPECT_LT((swept[i].polygon.first_moment() - clipped[i].polygon.first_moment()).norm(), tolerance) << sites.size() << " site " << i;
       for (const Vec3& v : clipped[i].polygon.vertices) {  // a lune's edge middles excepted: they may sit elsewhere on the edge
         const double own = (v - sites[i]).norm();
         int equidistant = 0;
@@ -344,8 +350,11 @@ namespace {
 
 // Clusters of 150 sites 10⁻⁶ … 10⁻³ across, about three points: the sweep's triangles are still
 // 2n − 4 with circles that hold no other site (beyond the rounding of the circles' centres),
-// and its cells tile the sphere as the clipped cells do. The sites' rounding off the sphere makes
-// breakpoints and event times disagree by ε over a cluster's size here.
+// and its cells tile the sphere, with the clipped cells' areas. The sites' rounding off the sphere
+// makes breakpoints and event times disagree by ε over a cluster's size here. The sweep takes the
+// sites as directions, the clipped cells' bisectors the vectors as given (normal p − q), which
+// tilts a bisector by up to ε over the sites' spacing: a cell reaching from the cluster across
+// the sphere (its perimeter up to 2π) may differ in area by that much.
 TEST(SphereSweep, TightClustersKeepTheirTriangles) {
   std::mt19937_64 rng(77);
   std::normal_distribution<double> g;
@@ -371,11 +380,12 @@ TEST(SphereSweep, TightClustersKeepTheirTriangles) {
     sweep_sphere_cells(sites, swept);
     build_sphere_cells(sites, nullptr, clipped);
     double area = 0.0;
+    const double tilt = 2.0 * std::numbers::pi * std::numeric_limits<double>::epsilon() / spread;
     for (std::size_t i = 0; i < sites.size(); ++i) {
       area += swept[i].area();
-      EXPECT_NEAR(swept[i].area(), clipped[i].area(), 1e-12) << spread << " site " << i;
+      EXPECT_NEAR(swept[i].area(), clipped[i].area(), 1e-12 + tilt) << spread << " site " << i;
     }
-    EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-10) << spread;
+    EXPECT_NEAR(area, 4.0 * std::numbers::pi, 1e-12) << spread;
   }
 }
 
