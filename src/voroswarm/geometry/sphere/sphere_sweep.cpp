@@ -10,18 +10,28 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double wrapped(double a) {  // to [0, 2π)
-  while (a < 0.0) a += kTwoPi;
-  while (a >= kTwoPi) a -= kTwoPi;
+// Longitudes are pseudo-angles: the sweep only compares them and buckets them, so a monotone
+// stand-in for atan2(y, x) does, one unit per quadrant counter-clockwise from +x, in [0, 4).
+constexpr double kFullTurn = 4.0;
+
+double wrapped(double a) {  // to [0, 4)
+  while (a < 0.0) a += kFullTurn;
+  while (a >= kFullTurn) a -= kFullTurn;
   return a;
 }
 
+double pseudo_longitude(double x, double y) {
+  if (x == 0.0 && y == 0.0) return 0.0;
+  if (y >= 0.0) return x >= 0.0 ? y / (x + y) : 1.0 - x / (y - x);
+  return wrapped(x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y));
+}
+
 // A site as given (the difference of two close sites is exact there, and turning them would round
-// it) and in the sweep's frame, with its polar angle from the north pole and its longitude [rad].
+// it), with its polar angle from the sweep frame's north pole [rad] and its pseudo-longitude.
 struct SweepSite {
-  Vec3 p, turned;
-  double theta, lon, sin_t;  // sin_t = |turned_xy|
-  std::int32_t index;        // into the caller's sites
+  Vec3 p;
+  double theta, lon;
+  std::int32_t index;  // into the caller's sites
 };
 
 // A fixed rotation by generic Euler angles: symmetric inputs (a site at a pole, rings of latitude,
@@ -48,11 +58,10 @@ double polar_angle_plus_distance(const Vec3& turned, const Vec3& v, const Vec3& 
 
 SweepSite sweep_site(const Vec3& given, const Eigen::Matrix3d& turn, std::int32_t index) {
   const Vec3 p = turn * given;
-  const double sin_t = std::sqrt(p.x() * p.x() + p.y() * p.y());
-  return {given, p, polar_angle(p), sin_t > 0.0 ? wrapped(std::atan2(p.y(), p.x())) : 0.0, sin_t, index};
+  return {given, polar_angle(p), pseudo_longitude(p.x(), p.y()), index};
 }
 
-// The longitude of the breakpoint where a's arc (to the west) meets b's (to the east) with the
+// The pseudo-longitude of the breakpoint where a's arc (to the west) meets b's (to the east) with the
 // sweep at the polar angle of site s. Along a meridian the beach point of site p lies at the polar
 // angle θ with cot θ = (sin θ_s − sin θ_p cos(λ − λ_p)) / (cos θ_p − cos θ_s), the arc in front
 // being the one farthest from the pole. With d_p = cos θ_p − cos θ_s the two arcs meet where
@@ -60,14 +69,15 @@ SweepSite sweep_site(const Vec3& given, const Eigen::Matrix3d& turn, std::int32_
 // b where their difference rises through zero: λ = arg(A + iB) − arg(C + i√(A² + B² − C²)). The
 // discriminant is d_a d_b |a − b|² exactly, and every difference is taken on the sites as given
 // (then turned), so two close sites keep their digits where acos(C / √(A² + B²)) would lose half.
-double breakpoint(const SweepSite& a, const SweepSite& b, const SweepSite& s, const Eigen::Matrix3d& turn) {
+double breakpoint(const SweepSite& a, const SweepSite& b, const SweepSite& s, double sin_s, const Eigen::Matrix3d& turn) {
   const Vec3 ab = b.p - a.p, ab_turned = turn * ab;
   const double da = std::max(0.0, turn.row(2).dot(a.p - s.p)), db = std::max(0.0, da + ab_turned.z());
-  const double A = da * ab_turned.x() - ab_turned.z() * a.turned.x(), B = da * ab_turned.y() - ab_turned.z() * a.turned.y();
+  const double ax = turn.row(0).dot(a.p), ay = turn.row(1).dot(a.p);
+  const double A = da * ab_turned.x() - ab_turned.z() * ax, B = da * ab_turned.y() - ab_turned.z() * ay;
   if (A == 0.0 && B == 0.0) return a.lon;  // both on the sweep circle at once
-  const double C = -ab_turned.z() * s.sin_t, D = std::sqrt(da * db) * ab.norm();
-  if (C == 0.0 && D == 0.0) return wrapped(std::atan2(B, A));
-  return wrapped(std::atan2(B * C - A * D, A * C + B * D));  // arg((A + iB)(C − iD)), one atan2
+  const double C = -ab_turned.z() * sin_s, D = std::sqrt(da * db) * ab.norm();
+  if (C == 0.0 && D == 0.0) return pseudo_longitude(A, B);
+  return pseudo_longitude(A * C + B * D, B * C - A * D);  // arg((A + iB)(C − iD))
 }
 
 // The sites are taken as directions. A site is a rounding δ off the unit sphere, so a difference
@@ -212,10 +222,10 @@ class Sweep {
   }
 
   std::size_t sector(double lon) const {
-    return std::min(hints_.size() - 1, static_cast<std::size_t>(lon * (static_cast<double>(hints_.size()) / kTwoPi)));
+    return std::min(hints_.size() - 1, static_cast<std::size_t>(lon * (static_cast<double>(hints_.size()) / kFullTurn)));
   }
 
-  double left_breakpoint(std::int32_t arc) const { return breakpoint(sites_[arcs_[arcs_[arc].prev].site], sites_[arcs_[arc].site], *sweep_, turn_); }
+  double left_breakpoint(std::int32_t arc) const { return breakpoint(sites_[arcs_[arcs_[arc].prev].site], sites_[arcs_[arc].site], *sweep_, sweep_sin_, turn_); }
 
   // The arc in front at longitude lon: from the sector's hint (or the arc that took a dead one's
   // place), along the beach line the shorter way. Each breakpoint passed is compared with lon as
@@ -228,7 +238,7 @@ class Sweep {
     const std::int32_t start = a;
     const double west = left_breakpoint(a), east = left_breakpoint(arcs_[a].next);
     if (wrapped(lon - east) <= wrapped(west - lon)) {  // eastward, to the first east end past lon
-      const double ahead = wrapped(lon - west);        // (the arc before the start ends at 2π)
+      const double ahead = wrapped(lon - west);        // (the arc before the start ends a full turn on)
       for (double end = east; wrapped(end - west) < ahead && arcs_[a].next != start;) a = arcs_[a].next, end = left_breakpoint(arcs_[a].next);
     } else {  // westward, to the first west end past lon
       const double behind = wrapped(east - lon);
@@ -253,7 +263,8 @@ class Sweep {
 
   void site_event(std::int32_t s) {
     const SweepSite& site = sites_[s];
-    now_ = std::max(now_, site.theta), sweep_ = &site;
+    const Vec3 turned = turn_ * site.p;
+    now_ = std::max(now_, site.theta), sweep_ = &site, sweep_sin_ = std::sqrt(turned.x() * turned.x() + turned.y() * turned.y());
     if (arcs_.empty()) {
       hints_.assign(64, new_arc(s, 0, 0));
       return;
@@ -318,6 +329,7 @@ class Sweep {
   std::size_t alive_ = 0;
   double now_ = 0.0;
   const SweepSite* sweep_ = nullptr;  // the site the sweep stands at
+  double sweep_sin_ = 0.0;             // |its turned xy|: the sine of its polar angle
 };
 
 // The sites in the sweep's frame, by polar angle, without those coinciding with an earlier one.
