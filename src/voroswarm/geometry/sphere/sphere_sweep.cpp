@@ -126,6 +126,9 @@ Vec3 circumcentre(const Vec3& a, const Vec3& b, const Vec3& c) {
   return det > 0.0 ? v : Vec3(-v);
 }
 
+// What a lazy event's bound keeps clear of the rounding of its circumcentre [rad].
+constexpr double kBoundMargin = 1e-6;
+
 struct Arc {
   std::int32_t site, prev, next;
   std::int32_t slot = -1;  // its circle event's place in the queue, or none
@@ -135,6 +138,7 @@ struct Arc {
 struct Event {
   double time;
   std::int32_t arc;
+  bool exact;  // or a lower bound of the time, the event to be computed when it comes up
   bool operator<(const Event& o) const { return time < o.time || (time == o.time && arc < o.arc); }
 };
 
@@ -148,16 +152,16 @@ class EventQueue {
   bool empty() const { return heap_.empty(); }
   const Event& top() const { return heap_.front(); }
 
-  void schedule(std::int32_t arc, double time) {
+  void schedule(std::int32_t arc, double time, bool exact) {
     std::int32_t k = arcs_[arc].slot;
     if (k < 0) {
       k = static_cast<std::int32_t>(heap_.size());
-      heap_.push_back({time, arc});
+      heap_.push_back({time, arc, exact});
       up(k);
-    } else if (time < heap_[k].time) {
-      heap_[k].time = time, up(k);
     } else {
-      heap_[k].time = time, down(k);
+      const bool sooner = time < heap_[k].time;
+      heap_[k].time = time, heap_[k].exact = exact;
+      sooner ? up(k) : down(k);
     }
   }
 
@@ -208,6 +212,10 @@ class Sweep {
         site_event(static_cast<std::int32_t>(next_site++));
       } else {
         const Event e = events_.top();
+        if (!e.exact) {
+          check(e.arc, false);
+          continue;
+        }
         events_.cancel(e.arc);
         circle_event(e);
       }
@@ -302,13 +310,21 @@ class Sweep {
   // The circle event of the arc b between its neighbours, where their breakpoints meet: at the
   // circumcentre v around which the three sites stand clockwise seen from outside, when the sweep
   // is as far past v as they are from it (θ_v + r, beyond π on the second pass).
-  void check(std::int32_t b) {
+  //
+  // Most triples stand the other way about their near centre −v (their breakpoints part), and
+  // the event is far ahead: θ_v + r = 2π − θ_{−v} − r_near, where θ_{−v} ≤ θ_a + r_near ≤ now +
+  // r_near (the circle's sites have been swept) and r_near = 2 asin(|v + a| / 2) ≤ π |v + a| / 2.
+  // Such an event (`lazy`) waits with that bound, and its time is computed only if the arc lives
+  // until the bound comes up.
+  void check(std::int32_t b, bool lazy = true) {
     const Arc& arc = arcs_[b];
     const std::int32_t sa = arcs_[arc.prev].site, sb = arc.site, sc = arcs_[arc.next].site;
     if (sa == sb || sb == sc || sa == sc) return events_.cancel(b);
     const Vec3 &pa = sites_[sa].p, &pb = sites_[sb].p, &pc = sites_[sc].p;
     const Vec3 v = circumcentre(pa, pc, pb);
     if (!(v.squaredNorm() > 0.0)) return events_.cancel(b);
+    const double bound = kTwoPi - now_ - std::numbers::pi * (v + pa).norm() - kBoundMargin;
+    if (lazy && bound > now_ + kBoundMargin) return events_.schedule(b, bound, false);
     // The radius to the farthest of the three: the sites' rounding off the sphere makes the three
     // differ by ε over the circle's size, and this one keeps the event no earlier than any of the
     // three sites' own site events (the triangle inequality), so none is judged past.
@@ -317,7 +333,7 @@ class Sweep {
     // A consecutive triple's event lies ahead of the sweep (on every input the robustness run
     // passes, none is computed more than 2·10⁻⁹ before it); one computed before it (a site on a
     // breakpoint, co-circular sites, a cluster's rounding) is the present.
-    events_.schedule(b, std::max(time, now_));
+    events_.schedule(b, std::max(time, now_), true);
   }
 
   const std::vector<SweepSite>& sites_;
