@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 namespace voroswarm::geometry::sphere {
@@ -198,10 +199,12 @@ class EventQueue {
   std::vector<Event> heap_;
 };
 
+// The triangles' corners are the sites' indices as given, or their positions in the sorted sites
+// (`sorted_order`).
 class Sweep {
  public:
-  Sweep(const std::vector<SweepSite>& sites, const Eigen::Matrix3d& turn, std::vector<std::array<std::int32_t, 3>>& triangles)
-      : sites_(sites), turn_(turn), out_(triangles), events_(arcs_) {
+  Sweep(const std::vector<SweepSite>& sites, const Eigen::Matrix3d& turn, std::vector<std::array<std::int32_t, 3>>& triangles, bool sorted_order)
+      : sites_(sites), turn_(turn), out_(triangles), sorted_order_(sorted_order), events_(arcs_) {
     arcs_.reserve(2 * sites_.size());
   }
 
@@ -300,7 +303,8 @@ class Sweep {
     Arc& gone = arcs_[e.arc];
     const std::int32_t west = gone.prev, east = gone.next;
     // The beach line runs west to east, so its three sites stand clockwise around the vertex.
-    out_.push_back({sites_[arcs_[west].site].index, sites_[arcs_[east].site].index, sites_[gone.site].index});
+    const std::int32_t a = arcs_[west].site, b = arcs_[east].site, c = gone.site;
+    out_.push_back(sorted_order_ ? std::array{a, b, c} : std::array{sites_[a].index, sites_[b].index, sites_[c].index});
     gone.alive = false;  // its `next` stays: a hint to it leads on to the arc that took its place
     --alive_;
     arcs_[west].next = east, arcs_[east].prev = west;
@@ -339,6 +343,7 @@ class Sweep {
   const std::vector<SweepSite>& sites_;
   const Eigen::Matrix3d& turn_;
   std::vector<std::array<std::int32_t, 3>>& out_;
+  bool sorted_order_;
   std::vector<Arc> arcs_;
   std::vector<std::int32_t> hints_;
   EventQueue events_;
@@ -370,7 +375,7 @@ std::vector<SweepSite> sorted_sites(std::span<const Vec3> sites, const Eigen::Ma
 // Its triangles make a site's corners: each a circumcentre, a vertex of the site's cell.
 struct Corner {
   std::int32_t from, to;  // the triangle (i, from, to), counter-clockwise
-  Vec3 centre;
+  std::int32_t triangle;  // whose circumcentre it is
 };
 
 // The corners in order around the site, following the triangles' shared sides; false where the
@@ -394,12 +399,14 @@ bool fan_order(std::span<const Corner> corners, std::vector<std::uint32_t>& orde
 // bisector of the site and the corner's `to` neighbour, counter-clockwise about n = p_i − p_to, and
 // one longer than 90° gets points along it, so that each piece is the shorter arc. Centres a
 // rounding apart are one.
-void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<const Corner> corners, std::span<const std::uint32_t> order,
-                     SphericalPolygon& polygon) {
+void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<const Corner> corners, std::span<const Vec3> centres,
+                     std::span<const std::uint32_t> order, SphericalPolygon& polygon) {
   polygon.vertices.clear();
+  polygon.vertices.reserve(order.size() + 2);
   for (std::size_t j = 0; j < order.size(); ++j) {
-    const Vec3 &u = corners[order[j]].centre, &w = corners[order[(j + 1) % order.size()]].centre;
-    const Vec3 n = bisector_normal(site, sites[static_cast<std::size_t>(corners[order[j]].to)]).normalized();
+    const Vec3 &u = centres[corners[order[j]].triangle], &w = centres[corners[order[(j + 1) % order.size()]].triangle];
+    const Vec3& q = sites[static_cast<std::size_t>(corners[order[j]].to)];
+    const Vec3 n = ((site - q).squaredNorm() < kCloseSites ? bisector_normal(site, q) : Vec3(site - q)).normalized();
     double turn = std::atan2(n.dot(u.cross(w)), u.dot(w));
     if (turn < 0.0) turn = turn < -0.5 ? turn + kTwoPi : 0.0;  // only a rounding of 0 goes backwards
     if ((u - w).norm() <= 1e-12 && turn <= 1.0) continue;
@@ -432,8 +439,8 @@ bool convex(const SphericalPolygon& polygon) {
 }  // namespace
 
 void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>& cells) {
-  cells.assign(sites.size(), SphericalCell{});
-  for (std::size_t i = 0; i < sites.size(); ++i) cells[i].site = sites[i];
+  cells.resize(sites.size());  // each keeps its vertices' storage from an earlier call
+  for (std::size_t i = 0; i < sites.size(); ++i) cells[i].site = sites[i], cells[i].whole_sphere = false, cells[i].polygon.vertices.clear();
   const Eigen::Matrix3d turn = sweep_frame();
   const std::vector<SweepSite> distinct = sorted_sites(sites, turn);
   if (distinct.size() == 1) cells[static_cast<std::size_t>(distinct[0].index)].whole_sphere = true;
@@ -443,41 +450,46 @@ void sweep_sphere_cells(std::span<const Vec3> sites, std::vector<SphericalCell>&
     cells[b].polygon = SphericalPolygon::hemisphere(sites[b] - sites[a]);
   }
   if (distinct.size() < 3) return;
-  std::vector<std::array<std::int32_t, 3>> triangles;
+  std::vector<std::array<std::int32_t, 3>> triangles;  // of positions in `distinct`
   triangles.reserve(2 * distinct.size());
-  Sweep(distinct, turn, triangles).run();
+  Sweep(distinct, turn, triangles, true).run();
+  // Everything below in sweep order, where a site's triangles lie near each other in memory.
+  const std::size_t m = distinct.size();
+  std::vector<Vec3> points(m);
+  for (std::size_t k = 0; k < m; ++k) points[k] = distinct[k].p;
   // The corners of each site's cell, grouped by site.
-  std::vector<std::uint32_t> start(sites.size() + 1, 0);
+  std::vector<std::uint32_t> start(m + 1, 0);
   for (const auto& t : triangles)
     for (const std::int32_t v : t) ++start[static_cast<std::size_t>(v) + 1];
-  for (std::size_t i = 0; i < sites.size(); ++i) start[i + 1] += start[i];
-  std::vector<Corner> corners(start.back());
+  for (std::size_t k = 0; k < m; ++k) start[k + 1] += start[k];
+  const auto corners = std::make_unique_for_overwrite<Corner[]>(start.back());
   std::vector<std::uint32_t> filled(start.begin(), start.end() - 1);
-  for (const auto& t : triangles) {
-    const Vec3 &a = sites[static_cast<std::size_t>(t[0])], &b = sites[static_cast<std::size_t>(t[1])], &c = sites[static_cast<std::size_t>(t[2])];
-    const Vec3 centre = circumcentre(a, b, c);
-    for (int k = 0; k < 3; ++k)
-      corners[filled[static_cast<std::size_t>(t[k])]++] = Corner{t[(k + 1) % 3], t[(k + 2) % 3], centre};
+  std::vector<Vec3> centres(triangles.size());
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    const auto& t = triangles[k];
+    centres[k] = circumcentre(points[static_cast<std::size_t>(t[0])], points[static_cast<std::size_t>(t[1])], points[static_cast<std::size_t>(t[2])]);
+    for (int j = 0; j < 3; ++j)
+      corners[filled[static_cast<std::size_t>(t[j])]++] = Corner{t[(j + 1) % 3], t[(j + 2) % 3], static_cast<std::int32_t>(k)};
   }
   std::vector<std::uint32_t> order;
   std::vector<Vec3> neighbours, scratch, fan_polygon;
-  for (const SweepSite& s : distinct) {
-    const auto i = static_cast<std::size_t>(s.index);
-    const std::span<const Corner> around(corners.data() + start[i], start[i + 1] - start[i]);
+  for (std::size_t k = 0; k < m; ++k) {
+    SphericalCell& cell = cells[static_cast<std::size_t>(distinct[k].index)];
+    const std::span<const Corner> around(corners.get() + start[k], start[k + 1] - start[k]);
     if (around.empty()) continue;
     const bool fan = fan_order(around, order);
-    if (fan) polygon_through(sites[i], sites, around, order, cells[i].polygon);
-    if (fan && convex(cells[i].polygon)) continue;
+    if (fan) polygon_through(points[k], points, around, centres, order, cell.polygon);
+    if (fan && convex(cell.polygon)) continue;
     // The cell bounded by the bisectors of its Delaunay neighbours, clipped: where the fan is no
     // simple cycle, and where it is not convex if the clipped cell has the fan's area (around a
     // site a rounding from another, the fan is right and the clip is not).
-    const double fan_area = fan ? cells[i].polygon.area_around(sites[i]) : 0.0;
-    fan_polygon.swap(cells[i].polygon.vertices);
+    const double fan_area = fan ? cell.polygon.area_around(points[k]) : 0.0;
+    fan_polygon.swap(cell.polygon.vertices);
     neighbours.clear();
-    for (const Corner& c : around) neighbours.push_back(sites[static_cast<std::size_t>(c.from)]);
-    voronoi_cell(sites[i], neighbours, nullptr, cells[i], scratch);
-    if (fan && !(std::abs(cells[i].area() - fan_area) <= 1e-12 * (1.0 + fan_area)))
-      cells[i].polygon.vertices.swap(fan_polygon), cells[i].whole_sphere = false;
+    for (const Corner& c : around) neighbours.push_back(points[static_cast<std::size_t>(c.from)]);
+    voronoi_cell(points[k], neighbours, nullptr, cell, scratch);
+    if (fan && !(std::abs(cell.area() - fan_area) <= 1e-12 * (1.0 + fan_area)))
+      cell.polygon.vertices.swap(fan_polygon), cell.whole_sphere = false;
   }
 }
 
@@ -487,7 +499,7 @@ void sweep_delaunay(std::span<const Vec3> sites, std::vector<std::array<std::int
   const std::vector<SweepSite> s = sorted_sites(sites, turn);
   if (s.size() < 3) return;
   triangles.reserve(2 * s.size());
-  Sweep(s, turn, triangles).run();
+  Sweep(s, turn, triangles, false).run();
 }
 
 }  // namespace voroswarm::geometry::sphere
