@@ -406,8 +406,13 @@ void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<co
   for (std::size_t j = 0; j < order.size(); ++j) {
     const Vec3 &u = centres[corners[order[j]].triangle], &w = centres[corners[order[(j + 1) % order.size()]].triangle];
     const Vec3& q = sites[static_cast<std::size_t>(corners[order[j]].to)];
-    const Vec3 n = ((site - q).squaredNorm() < kCloseSites ? bisector_normal(site, q) : Vec3(site - q)).normalized();
-    double turn = std::atan2(n.dot(u.cross(w)), u.dot(w));
+    const Vec3 n = (site - q).squaredNorm() < kCloseSites ? bisector_normal(site, q) : Vec3(site - q);
+    const double sin_turn = n.dot(u.cross(w)), cos_turn = u.dot(w);  // times |n|
+    if (cos_turn > 0.0 && sin_turn >= 0.0) {  // the usual side, shorter than 90°
+      if ((u - w).squaredNorm() > 1e-24) polygon.vertices.push_back(u);
+      continue;
+    }
+    double turn = std::atan2(sin_turn, cos_turn * n.norm());
     if (turn < 0.0) turn = turn < -0.5 ? turn + kTwoPi : 0.0;  // only a rounding of 0 goes backwards
     if ((u - w).norm() <= 1e-12 && turn <= 1.0) continue;
     polygon.vertices.push_back(u);
@@ -416,7 +421,8 @@ void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<co
     // The points along it on the great circle through u and w, as the neighbour on the other
     // side puts its own (u × w is exact to the sign between the two); about the bisector's
     // normal where u and w are nearly antipodal or farther apart.
-    const Vec3 axis = (turn < 0.9 * std::numbers::pi ? u.cross(w) : Vec3(n - n.dot(u) * u)).normalized();
+    const Vec3 unit_n = n.normalized();
+    const Vec3 axis = (turn < 0.9 * std::numbers::pi ? u.cross(w) : Vec3(unit_n - unit_n.dot(u) * u)).normalized();
     for (int k = 1; k < pieces; ++k) {
       const double a = turn * k / pieces;
       polygon.vertices.push_back((std::cos(a) * u + std::sin(a) * axis.cross(u)).normalized());
@@ -431,7 +437,8 @@ bool convex(const SphericalPolygon& polygon) {
   const std::vector<Vec3>& v = polygon.vertices;
   for (std::size_t k = 0; k < v.size(); ++k) {
     const Vec3 side = v[k].cross(v[(k + 1) % v.size()]);
-    if (v[(k + 2) % v.size()].dot(side) < -1e-12 * side.norm()) return false;
+    const double left = v[(k + 2) % v.size()].dot(side);
+    if (left < 0.0 && left * left > 1e-24 * side.squaredNorm()) return false;
   }
   return true;
 }
