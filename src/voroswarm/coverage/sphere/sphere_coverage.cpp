@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "voroswarm/geometry/sphere/sphere_sweep.hpp"
 #include "voroswarm/geometry/sphere/sphere_team_cells.hpp"
 
 namespace voroswarm::coverage::sphere {
@@ -19,13 +20,14 @@ density::sphere::SphericalMoments whole_sphere_moments(const Vec3& site, const S
   return m;
 }
 
-// The moments of the part of a site's cell that counts (within the cap, if any), and
-// the normalised mean of that part's vertices (eq. 5.7; the site where it has none).
+// The moments of the part of a site's cell that counts (within the cap, if any), and for the
+// vertex-mean method the normalised mean of that part's vertices (eq. 5.7; the site where it has
+// none).
 density::sphere::SphericalMoments cell_part_moments(const Vec3& site, const geometry::sphere::SphericalCell& cell,
                                                     const SphereCoverageProblem& problem, geometry::sphere::CappedPolygon& part,
                                                     Vec3& mean_vertex) {
   if (!problem.cap) {
-    if (!cell.polygon.empty()) mean_vertex = cell.polygon.vertex_mean();
+    if (problem.method == CentroidMethod::vertex_mean && !cell.polygon.empty()) mean_vertex = cell.polygon.vertex_mean();
     return cell.whole_sphere ? whole_sphere_moments(site, problem)
                              : density::sphere::cell_moments(cell.polygon, site, *problem.density, problem.subdivisions);
   }
@@ -34,7 +36,7 @@ density::sphere::SphericalMoments cell_part_moments(const Vec3& site, const geom
   } else {
     geometry::sphere::clip_to_cap(cell.polygon, *problem.cap, part);
   }
-  if (!part.empty()) mean_vertex = part.vertex_mean();
+  if (problem.method == CentroidMethod::vertex_mean && !part.empty()) mean_vertex = part.vertex_mean();
   return density::sphere::capped_moments(part, *problem.density, problem.subdivisions);
 }
 
@@ -45,7 +47,9 @@ void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem,
   out.moments.assign(n, {});
   out.centroids.resize(n);
   out.H = 0.0, out.cvt_error = 0.0;
-  geometry::sphere::build_sphere_cells(sites, problem.domain, out.cells);
+  // The whole sphere's diagram by the sweep; within a domain, each cell clipped from it.
+  if (problem.domain == nullptr) geometry::sphere::sweep_sphere_cells(sites, out.cells);
+  else geometry::sphere::build_sphere_cells(sites, problem.domain, out.cells);
   geometry::sphere::CappedPolygon part;
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 mean_vertex = sites[i];

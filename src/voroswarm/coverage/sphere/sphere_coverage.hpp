@@ -40,7 +40,8 @@ struct SphereCoverage {
   double cvt_error = 0.0;       ///< Σ ‖p_i − Ĉ_i‖ [R at R = 1]
 };
 
-/// Every site's cell (geometry::sphere::build_sphere_cells), its moments, centroid and the metrics.
+/// Every site's cell (geometry::sphere::sweep_sphere_cells on the whole sphere, else
+/// build_sphere_cells within the domain), its moments, centroid and the metrics.
 void evaluate(std::span<const Vec3> sites, const SphereCoverageProblem& problem, SphereCoverage& out);
 
 /// One Lloyd step: each site moved along its great circle towards its centroid by the fraction
