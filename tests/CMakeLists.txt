@@ -5,12 +5,13 @@ target_compile_definitions(architecture_test PRIVATE VOROSWARM_SOURCE_DIR="${PRO
 voroswarm_warnings(architecture_test)
 gtest_discover_tests(architecture_test DISCOVERY_TIMEOUT 60)
 
-# The spherical team cells over seeded random and degenerate site sets (the full run:
-# sphere_robustness --inputs 100000).
+# The spherical team cells and the sweep's cells over seeded random and degenerate site sets (the
+# full runs: sphere_robustness --inputs 100000 [--construction sweep]).
 add_executable(sphere_robustness sphere_robustness.cpp)
 target_link_libraries(sphere_robustness PRIVATE voroswarm::geometry)
 voroswarm_warnings(sphere_robustness)
 add_test(NAME SphereCells.SeededRobustnessRun COMMAND sphere_robustness --inputs 2000)
+add_test(NAME SphereSweep.SeededRobustnessRun COMMAND sphere_robustness --inputs 2000 --construction sweep)
 
 # The example scenarios' outputs, byte for byte against recorded hashes.
 add_test(NAME ExampleOutputs.SameBytesAsRecorded
