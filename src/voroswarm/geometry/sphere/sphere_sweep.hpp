@@ -4,11 +4,13 @@
 // (the sweep plane's second pass), the beach line is a closed curve of arcs around the pole, one
 // per site that shaped it, and the diagram changes only at site events (an arc appears) and
 // circle events (an arc shrinks to a point: a Voronoi vertex, the circumcentre of three sites, and
-// a Delaunay triangle). The sites are sorted once; the events wait in a binary heap; an arc is
-// found by walking the beach line from a hint kept per sector of longitude. O(n log n) for spread
-// sites (the sort and the heap). Predicates in doubles, every difference taken on the sites as
-// given; only the sweep's angles are in a frame turned by a fixed rotation, so that symmetric
-// inputs (grids, rings through the poles) meet no pole and no exact tie of latitude.
+// a Delaunay triangle). The sites are sorted once; each arc's pending event waits in a binary
+// heap that holds the beach line's events only; an arc is found by walking the beach line from a
+// hint kept per sector of longitude. O(n log n) for spread sites (the sort and the heap).
+// Predicates in doubles, every difference taken on the sites as given and the sites taken as
+// directions (close sites' circumcentres in a tangent plane); only the sweep's angles are in a
+// frame turned by a fixed rotation, so that symmetric inputs (grids, rings through the poles)
+// meet no pole and no exact tie of latitude.
 #include <array>
 #include <cstdint>
 #include <span>
