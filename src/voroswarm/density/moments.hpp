@@ -38,8 +38,8 @@ CellMoments uniform_moments(const geometry::Cell& cell, double weight = 1.0);
 CellMoments gaussian_moments(const geometry::Cell& cell, const Gaussian& gaussian, bool with_polar = true);
 /// The whole density: uniform part plus every Gaussian. Gaussians that are smooth across the cell
 /// (cells small against σ) share one Taylor expansion with proven bounds on its error (truncation
-/// below 1e-12, rounding below 1e-11, relative; internal/taylor_moments.hpp); the rest take the
-/// exact kernel.
+/// below 8e-11, rounding below 1e-11, relative: within 1e-10; internal/taylor_moments.hpp); the
+/// rest take the exact kernel.
 CellMoments cell_moments(const geometry::Cell& cell, const Density& density, bool with_polar = true);
 
 struct DensityAndArea {

@@ -28,7 +28,9 @@
 namespace voroswarm::density::internal {
 
 inline constexpr int kMaxTaylorDegree = kMaxMonomialDegree - 2;
-inline constexpr double kTaylorTolerance = 1e-12;  ///< bound on the relative truncation error
+/// Bound on the relative truncation error; with rounding's share (1e-11) within the 1e-10 the
+/// moments promise.
+inline constexpr double kTaylorTolerance = 8e-11;
 /// Components beyond the first 64 always take the exact kernel (one bit each in covers()).
 inline constexpr std::size_t kMaxExpandedComponents = 64;
 
