@@ -51,7 +51,9 @@ left_over "$tag-h" && fail "launch left processes behind"
 # 2. An agent killed and restarted.
 net=(--loopback --domain 2 --tag "$tag" --max-participants 20)  # a domain of its own: ports apart from the other DDS tests
 for id in $(seq 0 11); do "$bin" agent --id "$id" "${set12[@]}" "${net[@]}" -q & done
-"$bin" world --out "$tmp/fault" "${set12[@]}" "${net[@]}" --pace 5 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
+# At twice real time: the restarted agent has 5 s to start and be discovered before the run ends,
+# on a loaded machine too (at 5× the run could end first).
+"$bin" world --out "$tmp/fault" "${set12[@]}" "${net[@]}" --pace 2 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
 world=$!
 wait_for_world "$tmp/fault" 4.000
 pkill -KILL -f -- "agent --id 3 .*--tag $tag" || fail "no agent 3 to kill"

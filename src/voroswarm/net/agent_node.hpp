@@ -47,7 +47,6 @@ struct AgentNodeResult {
 /// join mid-run (events), each of which runs as its own process from the start.
 std::vector<agent::AgentId> drone_ids(const scenario::Scenario& scenario);
 
-
 /// Runs drone `id` of the scenario, briefed as the simulator briefs it, until its host ends the
 /// run, falls silent for idle_timeout_s, or `stop` is set. A host that restarts (its steps start
 /// over, e.g. a world process started again) gets the drone anew, briefed as before take-off. A

@@ -408,13 +408,14 @@ void polygon_through(const Vec3& site, std::span<const Vec3> sites, std::span<co
     const Vec3& q = sites[static_cast<std::size_t>(corners[order[j]].to)];
     const Vec3 n = (site - q).squaredNorm() < kCloseSites ? bisector_normal(site, q) : Vec3(site - q);
     const double sin_turn = n.dot(u.cross(w)), cos_turn = u.dot(w);  // times |n|
+    const bool one_centre = (u - w).squaredNorm() <= 1e-24;
     if (cos_turn > 0.0 && sin_turn >= 0.0) {  // the usual side, shorter than 90°
-      if ((u - w).squaredNorm() > 1e-24) polygon.vertices.push_back(u);
+      if (!one_centre) polygon.vertices.push_back(u);
       continue;
     }
     double turn = std::atan2(sin_turn, cos_turn * n.norm());
     if (turn < 0.0) turn = turn < -0.5 ? turn + kTwoPi : 0.0;  // only a rounding of 0 goes backwards
-    if ((u - w).norm() <= 1e-12 && turn <= 1.0) continue;
+    if (one_centre && turn <= 1.0) continue;
     polygon.vertices.push_back(u);
     const int pieces = static_cast<int>(std::ceil(turn / (0.5 * std::numbers::pi)));
     if (pieces < 2) continue;
