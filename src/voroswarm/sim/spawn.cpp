@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "voroswarm/geometry/hilbert_curve.hpp"
 #include "voroswarm/sim/random.hpp"
 
 namespace voroswarm::sim {
@@ -111,7 +112,14 @@ std::vector<Vec2> initial_positions(const scenario::Scenario& s) {
     grid.add(q);
     placed.push_back(q);
   }
-  return placed;
+  // A large team is numbered along a Hilbert curve: drones that hear each other get nearby
+  // numbers, so that its state, far larger than a cache, is read in memory order as the radio and
+  // the observer go through it in space. A small one fits in cache and keeps its draw order.
+  if (placed.size() < kHilbertNumberedTeam) return placed;
+  std::vector<Vec2> numbered(placed.size());
+  const std::vector<std::uint32_t> order = geometry::hilbert_order(placed);
+  for (std::size_t k = 0; k < order.size(); ++k) numbered[k] = placed[order[k]];
+  return numbered;
 }
 
 }  // namespace voroswarm::sim

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
+#include "voroswarm/geometry/hilbert_curve.hpp"
+
 namespace voroswarm::sim {
 namespace {
 
@@ -63,6 +68,25 @@ TEST(Spawn, RefusesWhatCannotBeDone) {
   EXPECT_EQ(error_of("{positions: [[1, 1], [3, 2], [1, 1]]}"), "s.yaml:2: team.positions: [2] = (1, 1) coincides with [0]");
   EXPECT_EQ(error_of("{count: 3, spawn: {radius: 0, min_separation: 0}}"),
             "s.yaml:2: team.spawn.radius: 0 puts every drone on one point; give a radius > 0");
+}
+
+// The same draws, numbered along the curve once the team is large: neighbours in number are then
+// neighbours in space. The smaller team keeps its draw order, whose consecutive drones lie as far
+// apart as any two.
+TEST(Spawn, ALargeTeamIsNumberedAlongAHilbertCurve) {
+  const std::string team = "{count: " + std::to_string(kHilbertNumberedTeam) + ", spawn: {radius: 20, min_separation: 0.5}}";
+  const std::string smaller = "{count: " + std::to_string(kHilbertNumberedTeam - 1) + ", spawn: {radius: 20, min_separation: 0.5}}";
+  const std::vector<Vec2> large = initial_positions(square_scenario(team)), drawn = initial_positions(square_scenario(smaller));
+  for (const Vec2& q : drawn) EXPECT_NE(std::find(large.begin(), large.end(), q), large.end());
+  const std::vector<std::uint32_t> order = geometry::hilbert_order(large);
+  for (std::uint32_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
+  auto mean_step = [](const std::vector<Vec2>& p) {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < p.size(); ++k) sum += (p[k] - p[k - 1]).norm();
+    return sum / static_cast<double>(p.size() - 1);
+  };
+  EXPECT_GT(mean_step(drawn), 15.0);  // 0.905 R for two uniform points in a disk of radius R
+  EXPECT_LT(mean_step(large), 2.0);   // about the spacing, 0.56 m, and a few longer jumps
 }
 
 // A disk far larger than Q still places the team quickly, uniformly over Q.
