@@ -100,6 +100,9 @@ class Agent {
  public:
   /// Validates the configuration; throws std::invalid_argument naming the field.
   Agent(AgentId id, AgentConfig config, DensityBelief belief);
+  /// The same with a configuration shared by many agents (a team briefed alike): one copy in
+  /// memory, and in cache, for all of them.
+  Agent(AgentId id, std::shared_ptr<const AgentConfig> config, DensityBelief belief);
 
   AgentId id() const { return view_.self_id; }
 
@@ -129,7 +132,7 @@ class Agent {
   /// The beacon to send at now_s: the last position estimate and the last commanded velocity.
   Beacon beacon(double now_s) const;
 
-  const AgentConfig& config() const { return config_; }
+  const AgentConfig& config() const { return *config_; }
   const DensityBelief& belief() const { return belief_; }
   const Measurement& measurement() const { return measurement_; }
   const coverage::LocalView& view() const { return view_; }
@@ -163,14 +166,13 @@ class Agent {
   /// With perception: the camera on the estimate, or without one turning to search.
   std::optional<double> perception_heading() const;
 
-  AgentConfig config_;
+  std::shared_ptr<const AgentConfig> config_;  // never null
   double relevance_m_ = std::numeric_limits<double>::infinity();
   DensityBelief belief_;
   Inbox inbox_;
   Measurement measurement_;
   bool measured_ = false;
   coverage::LocalView view_;
-  geometry::CellWorkspace workspace_;
   geometry::Cell cell_;
   SafetyFilter safety_;
   SafetyOutcome safety_outcome_;      // the filter's answer the command took

@@ -93,8 +93,8 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   scenario::validate(s);
   check_memory(s);
   if (!transport_) transport_ = std::make_unique<Radio>(s.radio, s.seed);
-  config_ = scenario::agent_config(s);
-  mission_ = config_.mission;
+  config_ = std::make_shared<const agent::AgentConfig>(scenario::agent_config(s));
+  mission_ = config_->mission;
   field_ = s.coverage.field();
   operator_field_ = s.perception.enabled ? field_.without_detectable() : field_;
   if (s.perception.enabled) detector_.emplace(s.perception);
@@ -113,9 +113,9 @@ Simulation::Simulation(const scenario::Scenario& scenario, std::unique_ptr<Simul
   runaway_margin_m_ = std::max(100.0, (s.coverage.domain.box_hi() - s.coverage.domain.box_lo()).norm());
   ceiling_m_ = s.vehicle.altitude_m + runaway_margin_m_;
   if (s.hemisphere.enabled()) {  // room above the top of the largest hemisphere
-    double radius_m = config_.hemisphere.radius_m;
-    for (const agent::RadiusChange& c : config_.hemisphere.radius_changes) radius_m = std::max(radius_m, c.radius_m);
-    ceiling_m_ = std::max(ceiling_m_, config_.hemisphere.centre_W.z() + radius_m + runaway_margin_m_);
+    double radius_m = config_->hemisphere.radius_m;
+    for (const agent::RadiusChange& c : config_->hemisphere.radius_changes) radius_m = std::max(radius_m, c.radius_m);
+    ceiling_m_ = std::max(ceiling_m_, config_->hemisphere.centre_W.z() + radius_m + runaway_margin_m_);
   }
   const std::size_t n = p_true_W_.size();
   const auto joins = static_cast<std::size_t>(

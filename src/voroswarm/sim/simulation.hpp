@@ -130,7 +130,7 @@ class Simulation {
   const SimulatedTransport& transport() const { return *transport_; }
   const agent::MissionPlan& mission() const { return mission_; }
   /// What every drone was briefed with before take-off (joined ones too).
-  const agent::AgentConfig& agent_config() const { return config_; }
+  const agent::AgentConfig& agent_config() const { return *config_; }
   /// The vehicles that crashed so far, in the order found.
   std::span<const Crash> crashes() const { return crashes_; }
 
@@ -173,7 +173,7 @@ class Simulation {
   std::vector<std::optional<agent::Beacon>> beacons_;  // broadcast() with a crew
   std::vector<std::optional<agent::SetPoint>> answers_;  // control() with a crew
   parallel::ThreadPool* pool_ = nullptr;
-  agent::AgentConfig config_;  // every drone's briefing, joined ones' too
+  std::shared_ptr<const agent::AgentConfig> config_;  // every drone's briefing, joined ones' too, shared
   std::shared_ptr<const density::Density> briefing_;  // the density a drone is briefed with, when static
   std::optional<vehicle::QuadrotorConfig> flight_;
   density::TimeVaryingDensity field_;
