@@ -16,6 +16,11 @@ class LatestBySender {
   /// Replaces the sender's held message when at least as new; a sender not held waits for the
   /// next refresh(). Allocates only while the buffers grow to their working size.
   void receive(const Message& message) {
+    if (latest_.empty() || unsorted_) {  // nobody held: every sender is new (the first round)
+      latest_.push_back(message);
+      unsorted_ = true;
+      return;
+    }
     Message* held = held_slot(message.sender_id);
     if (held == nullptr)
       fresh_.push_back(message);
@@ -26,13 +31,16 @@ class LatestBySender {
   /// Takes in the senders heard for the first time since the last call and forgets senders last
   /// heard before oldest_sent_s.
   void refresh(double oldest_sent_s) {
+    if (unsorted_) keep_newest_sorted(latest_);
+    unsorted_ = false;
     if (!fresh_.empty()) merge_fresh();
     std::erase_if(latest_, [&](const Message& m) { return m.sent_s < oldest_sent_s; });
+    hints_.reserve(latest_.size());  // about one arrival per sender held: grown once, not doubled
     arrivals_ = 0;
   }
 
   /// The newest message of each sender held since the last refresh().
-  std::span<const Message> latest() const { return latest_; }
+  std::span<const Message> latest() const { return unsorted_ ? std::span<const Message>() : std::span<const Message>(latest_); }
 
  private:
   using Id = decltype(Message::sender_id);
@@ -62,15 +70,22 @@ class LatestBySender {
     for (std::size_t byte = 0; byte < hints_.size() * sizeof(std::uint32_t); byte += 64) __builtin_prefetch(hints + byte, 1);
   }
 
-  // In place, so that a link costs the two buffers' entries and no third: fresh_ sorted, cut to
-  // each sender's newest and merged into latest_ from the back.
-  void merge_fresh() {
-    std::sort(fresh_.begin(), fresh_.end(), [](const Message& a, const Message& b) {
+  // Sorted by sender and cut to each sender's newest message.
+  static void keep_newest_sorted(std::vector<Message>& messages) {
+    std::sort(messages.begin(), messages.end(), [](const Message& a, const Message& b) {
       return a.sender_id != b.sender_id ? a.sender_id < b.sender_id : a.sent_s < b.sent_s;
     });
     std::size_t kept = 0;
-    for (std::size_t k = 0; k < fresh_.size(); ++k)
-      if (k + 1 == fresh_.size() || fresh_[k + 1].sender_id != fresh_[k].sender_id) fresh_[kept++] = fresh_[k];
+    for (std::size_t k = 0; k < messages.size(); ++k)
+      if (k + 1 == messages.size() || messages[k + 1].sender_id != messages[k].sender_id) messages[kept++] = messages[k];
+    messages.resize(kept);
+  }
+
+  // In place, so that a link costs the two buffers' entries and no third: fresh_ cut to each
+  // sender's newest and merged into latest_ from the back.
+  void merge_fresh() {
+    keep_newest_sorted(fresh_);
+    std::size_t kept = fresh_.size();
     std::size_t out = latest_.size() + kept, from_latest = latest_.size();
     latest_.resize(out);
     while (kept > 0) {
@@ -82,7 +97,10 @@ class LatestBySender {
     fresh_.clear();
   }
 
+  // While nobody is held, arrivals go straight into latest_ (unsorted_ until the next refresh):
+  // a team's first round then fills one buffer per drone, not two.
   std::vector<Message> latest_, fresh_;
+  bool unsorted_ = false;
   std::vector<std::uint32_t> hints_;  // per arrival since the last refresh: the slot it took the last time
   std::size_t arrivals_ = 0;
 };

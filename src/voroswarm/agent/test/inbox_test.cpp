@@ -25,6 +25,25 @@ TEST(Inbox, KeepsTheNewestBeaconPerSenderAndForgetsStaleOnes) {
   EXPECT_TRUE(inbox.neighbours().empty());
 }
 
+// A sender heard for the first time is held from the next refresh, whether or not anyone is
+// held yet.
+TEST(Inbox, ANewSenderIsHeldFromTheNextRefresh) {
+  Inbox inbox;
+  inbox.receive(Beacon{.sender_id = 5, .sent_s = 1.0, .p_W = Vec2(1, 0)});
+  inbox.receive(Beacon{.sender_id = 3, .sent_s = 1.0, .p_W = Vec2(2, 0)});
+  inbox.receive(Beacon{.sender_id = 5, .sent_s = 1.1, .p_W = Vec2(3, 0)});
+  EXPECT_TRUE(inbox.neighbours().empty());
+  inbox.refresh(0.0);
+  ASSERT_EQ(inbox.neighbours().size(), 2u);
+  EXPECT_EQ(inbox.neighbours()[0].p_W, Vec2(2, 0));
+  EXPECT_EQ(inbox.neighbours()[1].p_W, Vec2(3, 0));
+  inbox.receive(Beacon{.sender_id = 4, .sent_s = 1.2, .p_W = Vec2(4, 0)});
+  EXPECT_EQ(inbox.neighbours().size(), 2u);
+  inbox.refresh(0.0);
+  ASSERT_EQ(inbox.neighbours().size(), 3u);
+  EXPECT_EQ(inbox.neighbours()[1].sender_id, 4);
+}
+
 // Against a map of each sender's newest beacon: arrivals in any order, repeats, late and early
 // beacons, senders appearing and timing out over many refreshes.
 TEST(Inbox, HoldsWhatAMapOfEachSendersNewestBeaconHolds) {
