@@ -259,7 +259,8 @@ std::vector<Key> make_keys() {
       number("sensing.range", kPositive, "m", ".inf",
              "r: each agent's cell is V_i ∩ B(p_i, r) (eq. 4.23); .inf for plain Voronoi cells",
              [](Scenario& s) -> auto& { return s.coverage.range_m; }),
-      derived(integer<std::int32_t>("team.count", 1, kMaxAgents, "7 (with positions: their number)", "number of drones",
+      derived(integer<std::int32_t>("team.count", 1, kMaxAgents, "7 (with positions: their number)",
+                                    "number of drones; a spawned team of 1000 or more is numbered along a Hilbert curve through its start points, so that nearby drones have nearby ids",
                                     [](Scenario& s) -> auto& { return s.team.count; }),
               [](Scenario& s) {
                 if (!s.team.positions_W.empty()) s.team.count = static_cast<std::int32_t>(s.team.positions_W.size());
