@@ -4,14 +4,14 @@
 #include <memory>
 #include <optional>
 
+#include "voroswarm/net/internal/steady_clock.hpp"
 #include "voroswarm/net/messages.hpp"
 
 namespace voroswarm::net {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+using internal::Clock;
+using internal::seconds_since;
 
 // What a drone that lost its host asks of its flight stack: straight down at the climb rate,
 // heading held, as the mission's own landing phase does.
@@ -40,16 +40,10 @@ void take_input(const voroswarm_msgs_msg_dds__AgentInput_& in, double now_s, dou
   if (!in.has_measurement) return;
   agent.measure(from_message(in.measurement, now_s));
   seen.clear();
-  for (std::uint32_t k = 0; k < in.obstacles._length; ++k) {
-    const voroswarm_msgs_msg_dds__Obstacle_& ob = in.obstacles._buffer[k];
-    seen.push_back({.center_W = Vec2(ob.center.x, ob.center.y), .radius_m = ob.radius});
-  }
+  for (std::uint32_t k = 0; k < in.obstacles._length; ++k) seen.push_back(from_message(in.obstacles._buffer[k]));
   agent.see_obstacles(seen);
   boxes.clear();
-  for (std::uint32_t k = 0; k < in.detections._length; ++k) {
-    const voroswarm_msgs_msg_dds__Detection_& d = in.detections._buffer[k];
-    boxes.push_back({.centre_px = Vec2(d.center_u, d.center_v), .size_px = Vec2(d.width, d.height), .score = d.score, .t_s = d.stamp});
-  }
+  for (std::uint32_t k = 0; k < in.detections._length; ++k) boxes.push_back(from_message(in.detections._buffer[k]));
   agent.see(boxes);  // with perception, every image: the tracker counts those without a box too
 }
 
@@ -98,7 +92,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   wake.attach(input);
 
   AgentNodeResult result;
-  auto last_input = std::chrono::steady_clock::now();
+  auto last_input = Clock::now();
   bool running = true;
   // A drone that has not measured itself yet (started, or restarted, mid-run) has nothing to say.
   bool measured = false;
@@ -171,7 +165,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
   };
   while (running) {
     if (o.stop && o.stop->load()) break;
-    if (wake.wait(0.2) && input.take(handle) > 0) last_input = std::chrono::steady_clock::now();
+    if (wake.wait(0.2) && input.take(handle) > 0) last_input = Clock::now();
     const double silent_s = seconds_since(last_input);
     if (o.on_host_loss == HostLoss::land && result.inputs > 0 && !landing && silent_s > o.host_loss_after_s)
       landing = result.landed_on_host_loss = true;

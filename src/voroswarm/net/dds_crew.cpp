@@ -6,18 +6,16 @@
 #include <stdexcept>
 #include <thread>
 
+#include "voroswarm/net/internal/steady_clock.hpp"
 #include "voroswarm/net/messages.hpp"
 
 namespace voroswarm::net {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_until(Clock::time_point t) { return std::chrono::duration<double>(t - Clock::now()).count(); }
-
-Clock::time_point after(double seconds) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
+using internal::Clock;
+using internal::seconds;
+using internal::seconds_from_now;
+using internal::seconds_until;
 
 }  // namespace
 
@@ -64,7 +62,7 @@ DdsCrew::DdsCrew(std::span<const agent::AgentId> ids, double time_step_s, const 
     replies_.attach(drones_.back()->beacon);
     replies_.attach(drones_.back()->set_point);
   }
-  const Clock::time_point deadline = after(options_.startup_timeout_s);
+  const Clock::time_point deadline = seconds_from_now(options_.startup_timeout_s);
   while (true) {
     std::string missing;
     for (const auto& d : drones_)
@@ -94,14 +92,15 @@ void DdsCrew::measure(std::size_t slot, const agent::Measurement& m) {
 void DdsCrew::see_obstacles(std::size_t slot, std::span<const agent::Obstacle> obstacles) {
   std::vector<voroswarm_msgs_msg_dds__Obstacle_>& out = drones_[slot]->obstacles;
   out.clear();
-  for (const agent::Obstacle& o : obstacles) out.push_back({.center = {o.center_W.x(), o.center_W.y(), 0.0}, .radius = o.radius_m});
+  out.resize(obstacles.size());
+  for (std::size_t k = 0; k < obstacles.size(); ++k) to_message(obstacles[k], out[k]);
 }
 
 void DdsCrew::see(std::size_t slot, std::span<const perception::Detection> detections) {
   std::vector<voroswarm_msgs_msg_dds__Detection_>& out = drones_[slot]->detections;
   out.clear();
-  for (const perception::Detection& d : detections)
-    out.push_back({.center_u = d.centre_px.x(), .center_v = d.centre_px.y(), .width = d.size_px.x(), .height = d.size_px.y(), .score = d.score, .stamp = d.t_s});
+  out.resize(detections.size());
+  for (std::size_t k = 0; k < detections.size(); ++k) to_message(detections[k], out[k]);
 }
 
 void DdsCrew::update_belief(std::size_t slot, const agent::DensityBelief& belief) {
@@ -158,10 +157,10 @@ void DdsCrew::send(std::size_t slot, std::int64_t step, double now_s, std::uint8
 void DdsCrew::sensed(std::int64_t step, double now_s, std::span<const std::uint8_t> in_mission) {
   if (options_.pace > 0.0) {  // no faster than the pace: the drones live in wall-clock time
     if (!paced_) {  // the first step this crew serves: step 0, or where a resumed world goes on
-      started_ = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(now_s / options_.pace));
+      started_ = Clock::now() - seconds(now_s / options_.pace);
       paced_ = true;
     }
-    std::this_thread::sleep_until(started_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(now_s / options_.pace)));
+    std::this_thread::sleep_until(started_ + seconds(now_s / options_.pace));
   }
   for (std::size_t slot = 0; slot < joined(in_mission); ++slot)
     if (in_mission[slot] && drones_[slot]->measured) send(slot, step, now_s, static_cast<std::uint8_t>(Request::none));
@@ -186,7 +185,7 @@ void DdsCrew::collect(std::int64_t step, Want want, std::span<const std::uint8_t
     });
     return want == Want::beacon ? d.beacon_answer.has_value() : d.set_point_answer.has_value();
   };
-  const Clock::time_point deadline = after(options_.reply_timeout_s), brief = after(options_.rejoin_wait_s);
+  const Clock::time_point deadline = seconds_from_now(options_.reply_timeout_s), brief = seconds_from_now(options_.rejoin_wait_s);
   while (true) {
     bool waiting_responsive = false, waiting_any = false;
     for (std::size_t slot = 0; slot < joined(asked); ++slot) {

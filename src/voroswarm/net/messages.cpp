@@ -79,6 +79,25 @@ agent::SetPoint from_message(const voroswarm_msgs_msg_dds__SetPoint_& in) {
   return sp;
 }
 
+void to_message(const agent::Obstacle& obstacle, voroswarm_msgs_msg_dds__Obstacle_& out) {
+  out.center = {obstacle.center_W.x(), obstacle.center_W.y(), 0.0};
+  out.radius = obstacle.radius_m;
+}
+
+agent::Obstacle from_message(const voroswarm_msgs_msg_dds__Obstacle_& in) {
+  return {.center_W = Vec2(in.center.x, in.center.y), .radius_m = in.radius};
+}
+
+void to_message(const perception::Detection& d, voroswarm_msgs_msg_dds__Detection_& out) {
+  out.center_u = d.centre_px.x(), out.center_v = d.centre_px.y();
+  out.width = d.size_px.x(), out.height = d.size_px.y();
+  out.score = d.score, out.stamp = d.t_s;
+}
+
+perception::Detection from_message(const voroswarm_msgs_msg_dds__Detection_& in) {
+  return {.centre_px = Vec2(in.center_u, in.center_v), .size_px = Vec2(in.width, in.height), .score = in.score, .t_s = in.stamp};
+}
+
 void to_message(const density::Density& phi, double stamp_s, voroswarm_msgs_msg_dds__DensityUpdate_& out,
                 std::vector<voroswarm_msgs_msg_dds__Gaussian_>& components) {
   out.stamp = stamp_s;

@@ -33,6 +33,14 @@ agent::Measurement from_message(const geometry_msgs_msg_dds__Pose_& in, double t
 void to_message(const agent::SetPoint& sp, std::uint64_t step, double t_s, voroswarm_msgs_msg_dds__SetPoint_& out);
 agent::SetPoint from_message(const voroswarm_msgs_msg_dds__SetPoint_& in);
 
+/// An obstacle the drone's sensors report (a disk on the ground plane: the message's z is 0).
+void to_message(const agent::Obstacle& obstacle, voroswarm_msgs_msg_dds__Obstacle_& out);
+agent::Obstacle from_message(const voroswarm_msgs_msg_dds__Obstacle_& in);
+
+/// A box the camera's detector found.
+void to_message(const perception::Detection& detection, voroswarm_msgs_msg_dds__Detection_& out);
+perception::Detection from_message(const voroswarm_msgs_msg_dds__Detection_& in);
+
 /// A density as of stamp_s into `out`, its components into `components`, which `out.gaussians`
 /// does not point to yet (the caller sets it once the storage is final).
 void to_message(const density::Density& phi, double stamp_s, voroswarm_msgs_msg_dds__DensityUpdate_& out,

@@ -8,14 +8,14 @@
 #include <optional>
 #include <stdexcept>
 
+#include "voroswarm/net/internal/steady_clock.hpp"
 #include "voroswarm/net/messages.hpp"
 
 namespace voroswarm::net {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using internal::Clock;
+using internal::seconds_since;
 
 std::uint64_t now_us() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count());

@@ -95,6 +95,22 @@ TEST(Messages, CarryEveryValueBitForBit) {
   sp.phase = agent::MissionPhase::hemisphere;
   to_message(sp, 10, 1.0, s);
   EXPECT_EQ(from_message(s).phase, agent::MissionPhase::hemisphere);
+
+  const agent::Obstacle obstacle{.center_W = Vec2(1.0 / 3.0, -7.5), .radius_m = std::nextafter(2.0, 3.0)};
+  voroswarm_msgs_msg_dds__Obstacle_ o{};
+  to_message(obstacle, o);
+  EXPECT_EQ(o.center.z, 0.0);
+  EXPECT_EQ(from_message(o).center_W, obstacle.center_W);
+  EXPECT_TRUE(same_bits(from_message(o).radius_m, obstacle.radius_m));
+
+  const perception::Detection box{.centre_px = Vec2(320.25, 1.0 / 7.0), .size_px = Vec2(12.0, 0.1), .score = 0.9, .t_s = 4.2};
+  voroswarm_msgs_msg_dds__Detection_ d{};
+  to_message(box, d);
+  const perception::Detection box_back = from_message(d);
+  EXPECT_EQ(box_back.centre_px, box.centre_px);
+  EXPECT_EQ(box_back.size_px, box.size_px);
+  EXPECT_EQ(box_back.score, 0.9);
+  EXPECT_EQ(box_back.t_s, 4.2);
 }
 
 // A density update: the components rebuilt from what was sent evaluate to the same bits as the
