@@ -116,7 +116,7 @@ void run_command(const RunCommandOptions& o) {
   open(!o.no_trajectories, trajectories, "trajectories.csv", options.trajectories_csv);
   open(o.commands, commands, "commands.csv", options.commands_csv);
   open(o.cells, cells, "cells.csv", options.cells_csv);
-  open(scenario.perception.enabled && !o.world, perception, "perception.csv", options.perception_csv);  // the trackers' estimates stay in the drones
+  open(sim::records_perception(sim), perception, "perception.csv", options.perception_csv);
   const InterruptGuard interrupt;
   options.stop = &interrupt.stop_requested();
   const sim::RunResult result = [&] {

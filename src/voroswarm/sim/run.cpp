@@ -415,7 +415,7 @@ RunResult run_simulation(Simulation& sim, const RunOptions& options) {
   FormationRecorder formation_recorder;
   CommandRecorder command_recorder;
   PerceptionRecorder perception_recorder;
-  const bool perceiving = scenario.perception.enabled && !sim.minds_elsewhere();  // the trackers live in the drones' software
+  const bool perceiving = records_perception(sim);
   // The pool lives for this run; the simulation forgets it on the way out, however that is.
   std::optional<parallel::ThreadPool> pool;
   if (parallel::thread_count(options.threads) > 1 && sim.size() > 1) pool.emplace(options.threads);

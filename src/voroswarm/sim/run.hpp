@@ -162,4 +162,8 @@ RunResult run_scenario(const scenario::Scenario& scenario, const RunOptions& opt
 /// Runs a simulation already built (and so already validated) from its current step to its end.
 RunResult run_simulation(Simulation& sim, const RunOptions& options = {});
 
+/// Whether run_simulation() writes RunOptions::perception_csv rows: with perception, and where
+/// the drones' trackers run in this process (not with their minds elsewhere).
+inline bool records_perception(const Simulation& sim) { return sim.scenario().perception.enabled && !sim.minds_elsewhere(); }
+
 }  // namespace voroswarm::sim
