@@ -36,7 +36,6 @@ void run_filter(benchmark::State& state, bool in_cluster) {
     for (std::size_t j = 0; j < k; ++j) {
       const double r = radius(rng), a = angle(rng);
       views[c].neighbours.push_back({static_cast<std::int32_t>(j + 1), Vec2(r * std::cos(a), r * std::sin(a))});
-      views[c].neighbour_velocities_W.push_back(Vec2::Zero());
       views[c].neighbour_stamps_s.push_back(-0.05);
     }
     const double a = angle(rng);

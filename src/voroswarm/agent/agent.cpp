@@ -67,11 +67,9 @@ void Agent::update_view(double now_s) {
   view_.t_s = measurement_.t_s;
   const std::span<const NeighbourReport> heard = inbox_.neighbours();
   view_.neighbours.resize(heard.size());
-  view_.neighbour_velocities_W.resize(heard.size());
   view_.neighbour_stamps_s.resize(heard.size());
   for (std::size_t k = 0; k < heard.size(); ++k) {
     view_.neighbours[k] = geometry::NeighbourPosition{heard[k].sender_id, heard[k].p_W};
-    view_.neighbour_velocities_W[k] = heard[k].v_W;
     view_.neighbour_stamps_s[k] = heard[k].sent_s;
   }
 }
@@ -198,7 +196,6 @@ void Agent::advance_virtual_agent(double now_s) {
     virtual_view_.p_W = *cluster_.psi_W;
     virtual_view_.t_s = now_s;
     virtual_view_.neighbours.assign(cluster_.other_psis_W.begin(), cluster_.other_psis_W.end());
-    virtual_view_.neighbour_velocities_W.assign(cluster_.other_psis_W.size(), Vec2::Zero());
     virtual_view_.neighbour_stamps_s.assign(cluster_.other_psis_W.size(), now_s);
     const coverage::CoverageProblem problem{&config_->domain, &covered_density(), f.radius_m, config_->law};
     const coverage::CoverageCommand moved = coverage::agent_step(problem, virtual_view_, cell_scratch(), cell_);

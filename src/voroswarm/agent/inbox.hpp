@@ -2,9 +2,10 @@
 // What one agent has heard: the newest report of each neighbour, sorted by sender id, and, from
 // cluster mates and other clusters, the newest news of a virtual agent each sender carried.
 // Beacons may arrive in any order and at any time: a known sender's newer beacon replaces its
-// record as it arrives, a new sender is taken in at the next refresh (each control tick). The news and the neighbours' sightings of the target are kept apart, only from senders
-// that carry any, so that a drone outside any cluster and without perception holds 48 bytes a
-// neighbour, not the whole beacon.
+// record as it arrives, a new sender is taken in at the next refresh (each control tick). The
+// news and the neighbours' sightings of the target are kept apart, only from senders that carry
+// any, so that a drone outside any cluster and without perception holds 32 bytes a neighbour,
+// not the whole beacon.
 #include <cmath>
 #include <span>
 
@@ -14,17 +15,16 @@
 
 namespace voroswarm::agent {
 
-/// What a drone keeps of a neighbour's beacon: who, where (and how high), how fast it means to
-/// fly, and when.
+/// What a drone keeps of a neighbour's beacon: who, where (and how high), and when. Half a cache
+/// line: a round's arrivals write, and each tick reads, every neighbour's record.
 struct NeighbourReport {
   AgentId sender_id = 0;
-  /// [m]; a float, in the padding after the id (2 µm at 30 m), so that a record stays 48 bytes.
+  /// [m]; a float, in the padding after the id (2 µm at 30 m), so that a record stays 32 bytes.
   float altitude_m = 0.0f;
-  double sent_s = 0.0;      ///< [s]; before the vectors, whose 16-byte alignment would pad it to 64
+  double sent_s = 0.0;      ///< [s]; before the position, whose 16-byte alignment would pad it to 48
   Vec2 p_W = Vec2::Zero();  ///< [m]
-  Vec2 v_W = Vec2::Zero();  ///< [m/s]
 };
-static_assert(sizeof(NeighbourReport) == 48);
+static_assert(sizeof(NeighbourReport) == 32);
 
 /// A beacon's news of its sender's virtual agent (thesis 4.2.5).
 struct VirtualAgentNews {
@@ -44,7 +44,7 @@ struct SharedSighting {
 class Inbox {
  public:
   void receive(const Beacon& b) {
-    reports_.receive(NeighbourReport{b.sender_id, static_cast<float>(b.altitude_m), b.sent_s, b.p_W, b.v_W});
+    reports_.receive(NeighbourReport{b.sender_id, static_cast<float>(b.altitude_m), b.sent_s, b.p_W});
     if (std::isfinite(b.psi_stamp_s)) news_.receive(VirtualAgentNews{b.sender_id, b.sent_s, b.psi_W, b.psi_stamp_s});
     if (keeps_sightings_ && std::isfinite(b.seen_s))
       sightings_.receive(SharedSighting{b.sender_id, b.sent_s,

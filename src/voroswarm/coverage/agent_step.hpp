@@ -11,13 +11,12 @@
 namespace voroswarm::coverage {
 
 /// Everything agent i knows at a tick: its own position estimate and the neighbours it heard,
-/// each with the velocity it announced and the time it said so (parallel arrays).
+/// each with the time it said what is known of it (parallel arrays).
 struct LocalView {
   std::int32_t self_id = 0;                    ///< the agent's own id
   Vec2 p_W = Vec2::Zero();                     ///< own position estimate, world frame [m]
   double t_s = 0.0;                            ///< time of that estimate [s]
   std::vector<geometry::NeighbourPosition> neighbours;   ///< last known neighbour positions, world frame [m]
-  std::vector<Vec2> neighbour_velocities_W;    ///< the velocity each announced [m/s]
   std::vector<double> neighbour_stamps_s;      ///< when each sent what is known of it [s]
 };
 

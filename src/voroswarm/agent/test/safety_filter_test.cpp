@@ -14,7 +14,6 @@ coverage::LocalView view_with(const Vec2& p_W, std::vector<Vec2> neighbours_W, d
   v.p_W = p_W;
   for (std::size_t j = 0; j < neighbours_W.size(); ++j) {
     v.neighbours.push_back({static_cast<std::int32_t>(j + 1), neighbours_W[j]});
-    v.neighbour_velocities_W.push_back(Vec2::Zero());
     v.neighbour_stamps_s.push_back(stamp_s);
   }
   return v;
