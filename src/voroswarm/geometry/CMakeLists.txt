@@ -5,7 +5,7 @@ voroswarm_module(geometry
   DEPS voroswarm::parallel Eigen3::Eigen
   TESTS test/convex_polygon_test.cpp test/limited_cell_test.cpp test/small_sort_test.cpp test/team_cells_test.cpp
         test/voronoi_crosscheck_test.cpp test/spherical_polygon_test.cpp test/spherical_cap_test.cpp
-        test/hilbert_curve_test.cpp
+        test/hilbert_curve_test.cpp test/number_text_test.cpp
   TEST_DEPS Boost::boost)
 
 # Spherical cells against an independent construction: the 3-D convex hull of the sites (CGAL).

@@ -1,6 +1,5 @@
 #include "voroswarm/sim/run.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -16,13 +15,6 @@
 
 namespace voroswarm::sim {
 namespace {
-
-// Fixed decimals keep trajectory files compact; 0.1 mm and 0.1 mm/s are below any noise here.
-void append_fixed(std::string& line, double v, int decimals) {
-  char buffer[48];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals).ptr;
-  line.append(buffer, end);
-}
 
 // Each agent's rows, formatted by row(i, text) chunk by chunk on the pool into `pieces` (kept from
 // call to call) and written in agent order: the same bytes for any thread count.
@@ -40,6 +32,7 @@ void write_rows(std::ostream& out, std::size_t agents, parallel::ThreadPool* poo
   for (const std::string& text : pieces) out << text;
 }
 
+// Fixed decimals keep trajectory files compact; 0.1 mm and 0.1 mm/s are below any noise here.
 void write_trajectory_rows(std::ostream& out, const Simulation& sim, parallel::ThreadPool* pool, std::vector<std::string>& pieces) {
   const bool with_attitude = sim.scenario().vehicle.model == scenario::VehicleModel::quadrotor;
   write_rows(out, sim.size(), pool, pieces, [&](std::size_t i, std::string& line) {
@@ -47,7 +40,7 @@ void write_trajectory_rows(std::ostream& out, const Simulation& sim, parallel::T
     const vehicle::VehicleState& s = sim.vehicle_state(i);
     append_fixed(line, sim.time_s(), 3);
     line += ',';
-    line += std::to_string(sim.agent(i).id());
+    append_fixed(line, sim.agent(i).id(), 0);
     for (int k = 0; k < 3; ++k) line += ',', append_fixed(line, s.p_W[k], 4);
     for (int k = 0; k < 3; ++k) line += ',', append_fixed(line, s.v_W[k], 4);
     if (with_attitude) {
