@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "voroswarm/density/internal/gauss_kronrod.hpp"
 #include "voroswarm/density/internal/gaussian_moments.hpp"
@@ -78,23 +79,53 @@ struct Legendre {
 
 // ∫_0^{τ_end} e^{−τ} / ((h² + s²) s) dτ with s = √(lo² + 2τ), lo > 2: the far-form edge integral
 // after factoring out e^{−(h² + lo²)/2}. Smooth (nearest singularity at τ <= −2), so fixed
-// Gauss–Legendre panels graded along the exponential give full precision; e^{−40} ends it.
+// Gauss–Legendre panels graded along the exponential give full precision; e^{−40} ends it. The
+// panels are fixed, so e^{−τ} at the nodes of every whole panel is tabled once: only the panel
+// that τ_end cuts evaluates exponentials.
+constexpr double kTailPanels[] = {0.0, 0.5, 1.5, 3.0, 5.0, 8.0, 12.0, 18.0, 26.0, 40.0};
+constexpr std::size_t kTailPanelCount = std::size(kTailPanels) - 1;
+using TailRule = Legendre<10>;
+
+struct TailNodes {
+  double centre, half;
+  std::array<double, 5> below, above;          // c ∓ half·x_j
+  std::array<double, 5> exp_below, exp_above;  // e^{−τ} there
+};
+
+TailNodes tail_nodes(double a, double b) {
+  TailNodes n;
+  n.centre = 0.5 * (a + b), n.half = 0.5 * (b - a);
+  for (std::size_t j = 0; j < n.below.size(); ++j) {
+    n.below[j] = n.centre - n.half * TailRule::x()[j];
+    n.above[j] = n.centre + n.half * TailRule::x()[j];
+    n.exp_below[j] = std::exp(-n.below[j]);
+    n.exp_above[j] = std::exp(-n.above[j]);
+  }
+  return n;
+}
+
+const auto kWholeTailPanels = [] {
+  static_assert(std::tuple_size_v<std::remove_cvref_t<decltype(TailRule::x())>> == 5);
+  std::array<TailNodes, kTailPanelCount> t;
+  for (std::size_t p = 0; p < t.size(); ++p) t[p] = tail_nodes(kTailPanels[p], kTailPanels[p + 1]);
+  return t;
+}();
+
 double far_edge_tail(double h_sq, double lo, double hi) {
-  const auto& x = Legendre<10>::x();
-  const auto& w = Legendre<10>::w();
-  constexpr double kPanels[] = {0.0, 0.5, 1.5, 3.0, 5.0, 8.0, 12.0, 18.0, 26.0, 40.0};
+  const auto& w = TailRule::w();
   const double tau_end = 0.5 * (hi - lo) * (hi + lo);
-  auto f = [&](double tau) {
+  auto f = [&](double tau, double exp_minus_tau) {
     const double s_sq = lo * lo + 2.0 * tau;
-    return std::exp(-tau) / ((h_sq + s_sq) * std::sqrt(s_sq));
+    return exp_minus_tau / ((h_sq + s_sq) * std::sqrt(s_sq));
   };
   double sum = 0.0;
-  for (std::size_t p = 0; p + 1 < std::size(kPanels) && kPanels[p] < tau_end; ++p) {
-    const double a = kPanels[p], b = std::min(kPanels[p + 1], tau_end);
-    const double c = 0.5 * (a + b), half = 0.5 * (b - a);
+  for (std::size_t p = 0; p < kTailPanelCount && kTailPanels[p] < tau_end; ++p) {
+    const bool whole = kTailPanels[p + 1] <= tau_end;
+    const TailNodes cut = whole ? TailNodes{} : tail_nodes(kTailPanels[p], tau_end);
+    const TailNodes& n = whole ? kWholeTailPanels[p] : cut;
     double panel = 0.0;
-    for (std::size_t j = 0; j < x.size(); ++j) panel += w[j] * (f(c - half * x[j]) + f(c + half * x[j]));
-    sum += half * panel;
+    for (std::size_t j = 0; j < w.size(); ++j) panel += w[j] * (f(n.below[j], n.exp_below[j]) + f(n.above[j], n.exp_above[j]));
+    sum += n.half * panel;
   }
   return sum;
 }
