@@ -4,6 +4,7 @@
 // agent sends the agent's beacon and hands it what the transport delivers.
 #include <cstdint>
 #include <functional>
+#include <span>
 
 #include "voroswarm/agent/beacon.hpp"
 
@@ -16,15 +17,16 @@ struct TransportStats {
 
 class Transport {
  public:
-  /// Called once per beacon that reaches a receiver.
-  using Receiver = std::function<void(AgentId receiver_id, const Beacon& beacon)>;
+  /// Called with beacons that reach one receiver, in the order they fell due: a receiver's
+  /// beacons of one delivery may come in one call or in several.
+  using Receiver = std::function<void(AgentId receiver_id, std::span<const Beacon* const> beacons)>;
 
   virtual ~Transport() = default;
 
   /// Takes the beacon its sender wants sent now (at beacon.sent_s).
   virtual void send(const Beacon& beacon) = 0;
 
-  /// Hands every beacon due by now_s to receive(), in the order they fell due.
+  /// Hands every beacon due by now_s to receive(), each receiver's in the order they fell due.
   virtual void deliver(double now_s, const Receiver& receive) = 0;
 
   virtual TransportStats stats() const = 0;

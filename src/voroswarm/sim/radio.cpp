@@ -114,13 +114,15 @@ void Radio::deliver(double now_s, const Receiver& receive) {
     };
     std::atomic<std::uint64_t> delivered{0};
     constexpr std::size_t kReceiversPerChunk = 256;
-    if (scratch_.size() < parallel::workers_of(pool_)) scratch_.resize(parallel::workers_of(pool_));
+    if (scratch_.size() < parallel::workers_of(pool_)) scratch_.resize(parallel::workers_of(pool_)), heard_.resize(scratch_.size());
     parallel::for_each_chunk(pool_, round.ids.size(), kReceiversPerChunk, [&](std::size_t from, std::size_t to, std::size_t worker) {
       std::uint64_t handed = 0;
       for (std::size_t position = from; position < to; ++position) {
         const std::uint32_t r = receiver_at(position);
         if (!round.alive[r]) continue;
         const agent::AgentId receiver = round.ids[r];
+        std::vector<const agent::Beacon*>& heard = heard_[worker];
+        heard.clear();
         for_each_in_range(round, r, scratch_[worker], [&](std::uint32_t sender) {
           for (std::int32_t k = first_from_[sender]; k >= 0; k = next_from_[static_cast<std::size_t>(k)]) {
             const agent::Beacon& beacon = in_flight_[static_cast<std::size_t>(k)].beacon;
@@ -129,10 +131,12 @@ void Radio::deliver(double now_s, const Receiver& receive) {
                 uniform_from_keys(seed_, RandomPurpose::radio_loss, static_cast<std::uint64_t>(beacon.sender_id),
                                   static_cast<std::uint64_t>(receiver), number) < config_.loss)
               continue;
-            receive(receiver, beacon);
-            ++handed;
+            heard.push_back(&beacon);
           }
         });
+        if (heard.empty()) continue;
+        receive(receiver, heard);
+        handed += heard.size();
       }
       delivered.fetch_add(handed, std::memory_order_relaxed);
     });

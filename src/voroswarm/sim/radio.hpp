@@ -82,6 +82,7 @@ class Radio final : public SimulatedTransport {
   internal::Fifo<InFlight> in_flight_;     // due times grow with push order: latency is constant
   std::vector<std::int32_t> first_from_, next_from_;  // deliver(): the due beacons of each sender slot
   std::vector<std::vector<std::uint32_t>> scratch_;    // deliver(): per worker, the senders in range
+  std::vector<std::vector<const agent::Beacon*>> heard_;  // deliver(): per worker, one receiver's beacons
   parallel::ThreadPool* pool_ = nullptr;
 };
 

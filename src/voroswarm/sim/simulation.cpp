@@ -74,8 +74,20 @@ void check_memory(const scenario::Scenario& s) {
 
 double estimated_view_bytes(const scenario::Scenario& s) { return view_bytes(s, relevance_of(s)); }
 
+namespace {
+// The usual answer, without a test per value: a NaN or an infinity anywhere makes the sum
+// non-finite (a finite sum that overflows only sends the state to the full check).
+bool plainly_sound(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m, double ceiling_m) {
+  const double sum = s.p_W.sum() + s.v_W.sum() + s.q_WB.coeffs().sum() + s.rotor_thrust_N.sum();
+  const Vec2 p = s.p_W.head<2>();
+  return std::isfinite(sum) && (lo - p).maxCoeff() <= margin_m && (p - hi).maxCoeff() <= margin_m && s.p_W.z() <= ceiling_m &&
+         s.p_W.z() >= -margin_m;
+}
+}  // namespace
+
 std::optional<std::string> divergence(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m,
                                       double ceiling_m) {
+  if (plainly_sound(s, lo, hi, margin_m, ceiling_m)) return std::nullopt;
   if (!s.p_W.allFinite()) return "position is not finite";
   if (!s.v_W.allFinite()) return "velocity is not finite";
   if (!s.q_WB.coeffs().allFinite()) return "attitude is not finite";
@@ -358,13 +370,17 @@ void Simulation::think() {
   if (control_tick) sense(now_s);
   if (control_tick && crew_) crew_->sensed(step_, now_s, in_mission_);
   if (on_tick(step_, beacon_period_)) broadcast(now_s);
-  transport_->deliver(now_s, [this](agent::AgentId receiver, const agent::Beacon& beacon) {
+  transport_->deliver(now_s, [this](agent::AgentId receiver, std::span<const agent::Beacon* const> beacons) {
     const auto id = static_cast<std::size_t>(receiver);
     if (id >= slot_of_id_.size() || slot_of_id_[id] < 0) return;
     const auto slot = static_cast<std::size_t>(slot_of_id_[id]);
     if (!in_mission_[slot]) return;
-    if (crew_) crew_->receive(slot, beacon);
-    else agents_[slot].receive(beacon);
+    if (crew_) {
+      for (const agent::Beacon* beacon : beacons) crew_->receive(slot, *beacon);
+      return;
+    }
+    agent::Agent& agent = agents_[slot];
+    for (const agent::Beacon* beacon : beacons) agent.receive(*beacon);
   });
   if (uplink_) uplink(now_s);
   if (control_tick) control(now_s);

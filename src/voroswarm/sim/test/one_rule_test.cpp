@@ -35,9 +35,9 @@ class RecordingTransport final : public SimulatedTransport {
     radio_.send(beacon);
   }
   void deliver(double now_s, const Receiver& receive) override {
-    radio_.deliver(now_s, [&](agent::AgentId receiver, const agent::Beacon& beacon) {
-      delivered.push_back(Delivery{receiver, beacon});
-      receive(receiver, beacon);
+    radio_.deliver(now_s, [&](agent::AgentId receiver, std::span<const agent::Beacon* const> beacons) {
+      for (const agent::Beacon* beacon : beacons) delivered.push_back(Delivery{receiver, *beacon});
+      receive(receiver, beacons);
     });
   }
   agent::TransportStats stats() const override { return radio_.stats(); }

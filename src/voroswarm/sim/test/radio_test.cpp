@@ -28,7 +28,9 @@ struct Net {
     deliver(radio, t);
   }
   void deliver(Radio& radio, double t) {
-    radio.deliver(t, [&](agent::AgentId receiver, const agent::Beacon& b) { inboxes[receiver].receive(b); });
+    radio.deliver(t, [&](agent::AgentId receiver, std::span<const agent::Beacon* const> beacons) {
+      for (const agent::Beacon* b : beacons) inboxes[receiver].receive(*b);
+    });
   }
   /// Indices of the antennas agent i has heard, in increasing order.
   std::vector<std::size_t> heard(std::size_t i, double oldest) {
