@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "voroswarm/agent/internal/prefetch.hpp"
 #include "voroswarm/agent/internal/prefixed.hpp"
 #include "voroswarm/geometry/angle.hpp"
 #include "voroswarm/geometry/number_text.hpp"
@@ -62,6 +63,8 @@ void Agent::see(std::span<const perception::Detection> detections) {
 }
 
 void Agent::update_view(double now_s) {
+  internal::prefetch_lines<internal::Access::write>(std::span(view_.neighbours));  // about the size it will take
+  internal::prefetch_lines<internal::Access::write>(std::span(view_.neighbour_stamps_s));
   inbox_.refresh(now_s - config_->neighbour_timeout_s);
   view_.p_W = measurement_.p_W;
   view_.t_s = measurement_.t_s;

@@ -8,6 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "voroswarm/agent/internal/prefetch.hpp"
+
 namespace voroswarm::agent::internal {
 
 template <class Message>
@@ -31,6 +33,7 @@ class LatestBySender {
   /// Takes in the senders heard for the first time since the last call and forgets senders last
   /// heard before oldest_sent_s.
   void refresh(double oldest_sent_s) {
+    prefetch_lines<Access::read>(std::span(latest_));  // every held message is read for the timeouts
     if (unsorted_) keep_newest_sorted(latest_);
     unsorted_ = false;
     if (!fresh_.empty()) merge_fresh();
@@ -64,10 +67,8 @@ class LatestBySender {
   // A round's arrivals touch every held message in an order of their own: asked for all at once,
   // the cache lines come in together instead of one miss after another.
   void prefetch_held() const {
-    const char* const held = reinterpret_cast<const char*>(latest_.data());
-    for (std::size_t byte = 0; byte < latest_.size() * sizeof(Message); byte += 64) __builtin_prefetch(held + byte, 1);
-    const char* const hints = reinterpret_cast<const char*>(hints_.data());
-    for (std::size_t byte = 0; byte < hints_.size() * sizeof(std::uint32_t); byte += 64) __builtin_prefetch(hints + byte, 1);
+    prefetch_lines<Access::write>(std::span(latest_));
+    prefetch_lines<Access::write>(std::span(hints_));
   }
 
   // Sorted by sender and cut to each sender's newest message.
