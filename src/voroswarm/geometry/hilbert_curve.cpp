@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <utility>
 
 namespace voroswarm::geometry {
@@ -24,9 +23,7 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, int bits) {
 }
 
 std::vector<std::uint32_t> hilbert_order(std::span<const Vec2> points_W) {
-  std::vector<std::uint32_t> order(points_W.size());
-  std::iota(order.begin(), order.end(), 0u);
-  if (points_W.empty()) return order;
+  if (points_W.empty()) return {};
   constexpr int kBits = 16;
   constexpr double kLastCell = (1 << kBits) - 1;
   Vec2 lo = points_W[0], hi = points_W[0];
@@ -39,6 +36,7 @@ std::vector<std::uint32_t> hilbert_order(std::span<const Vec2> points_W) {
     keyed[k] = {hilbert_index(cell(d.x(), scale.x()), cell(d.y(), scale.y()), kBits), k};
   }
   std::sort(keyed.begin(), keyed.end());  // by key, then by index
+  std::vector<std::uint32_t> order(keyed.size());
   for (std::size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
   return order;
 }

@@ -18,11 +18,6 @@ class LatestBySender {
   /// Replaces the sender's held message when at least as new; a sender not held waits for the
   /// next refresh(). Allocates only while the buffers grow to their working size.
   void receive(const Message& message) {
-    if (latest_.empty() || unsorted_) {  // nobody held: every sender is new (the first round)
-      latest_.push_back(message);
-      unsorted_ = true;
-      return;
-    }
     Message* held = held_slot(message.sender_id);
     if (held == nullptr)
       fresh_.push_back(message);
@@ -34,16 +29,18 @@ class LatestBySender {
   /// heard before oldest_sent_s.
   void refresh(double oldest_sent_s) {
     prefetch_lines<Access::read>(std::span(latest_));  // every held message is read for the timeouts
-    if (unsorted_) keep_newest_sorted(latest_);
-    unsorted_ = false;
-    if (!fresh_.empty()) merge_fresh();
+    if (latest_.empty()) {  // nobody held (a first round): the new senders' buffer becomes the held one
+      latest_.swap(fresh_);
+      keep_newest_sorted(latest_);
+    } else if (!fresh_.empty()) {
+      merge_fresh();
+    }
     std::erase_if(latest_, [&](const Message& m) { return m.sent_s < oldest_sent_s; });
-    hints_.reserve(latest_.size());  // about one arrival per sender held: grown once, not doubled
     arrivals_ = 0;
   }
 
   /// The newest message of each sender held since the last refresh().
-  std::span<const Message> latest() const { return unsorted_ ? std::span<const Message>() : std::span<const Message>(latest_); }
+  std::span<const Message> latest() const { return latest_; }
 
  private:
   using Id = decltype(Message::sender_id);
@@ -98,10 +95,9 @@ class LatestBySender {
     fresh_.clear();
   }
 
-  // While nobody is held, arrivals go straight into latest_ (unsorted_ until the next refresh):
-  // a team's first round then fills one buffer per drone, not two.
+  // fresh_ collects the senders not held; when nobody is held it is swapped in whole, so that a
+  // team's first round leaves one buffer per drone, not two.
   std::vector<Message> latest_, fresh_;
-  bool unsorted_ = false;
   std::vector<std::uint32_t> hints_;  // per arrival since the last refresh: the slot it took the last time
   std::size_t arrivals_ = 0;
 };
