@@ -51,6 +51,9 @@ void Radio::place_antennas(std::span<const agent::AgentId> ids, std::span<const 
   // Points in ring k lie at least (k − 1)·bucket away, so rings up to ceil(range / bucket) hold
   // every point strictly closer than the range.
   r.rings = static_cast<std::int64_t>(std::ceil(config_.range_m / r.grid.bucket_size()));
+  double steps_m = 0.0;
+  for (std::size_t k = 1; k < r.p_true_W.size(); ++k) steps_m += (r.p_true_W[k] - r.p_true_W[k - 1]).norm();
+  r.in_slot_order = steps_m <= config_.range_m * static_cast<double>(r.p_true_W.size());
 }
 
 void Radio::send(const agent::Beacon& beacon) {
@@ -105,10 +108,13 @@ void Radio::deliver(double now_s, const Receiver& receive) {
       first = static_cast<std::int32_t>(k);
     }
     // Receivers are independent (each writes its own inbox): shared out in chunks, with the
-    // deliveries counted per chunk. Taken in the grid's bucket order where there is one, so that
-    // consecutive receivers hear mostly the same senders and their beacons stay in cache.
-    const std::span<const std::uint32_t> bucket_order =
-        std::isfinite(config_.range_m) ? round.grid.indices_in_bucket_order() : std::span<const std::uint32_t>();
+    // deliveries counted per chunk. Taken so that consecutive receivers hear mostly the same
+    // senders and their beacons stay in cache: in slot order where consecutive slots are mostly
+    // within range of each other (a team numbered along a curve, whose agents then also lie in
+    // memory in the order they are visited), else in the grid's bucket order.
+    const std::span<const std::uint32_t> bucket_order = std::isfinite(config_.range_m) && !round.in_slot_order
+                                                            ? round.grid.indices_in_bucket_order()
+                                                            : std::span<const std::uint32_t>();
     auto receiver_at = [&](std::size_t position) {
       return bucket_order.empty() ? static_cast<std::uint32_t>(position) : bucket_order[position];
     };

@@ -55,6 +55,7 @@ class Radio final : public SimulatedTransport {
     std::vector<std::uint8_t> alive;
     geometry::SpatialGrid grid;  // of p_true_W, for a finite range
     std::int64_t rings = 0;
+    bool in_slot_order = false;  // deliver() visits receivers in slot order: consecutive slots are near
   };
   // One beacon on its way to everyone who will hear it: memory grows with the beacons sent, not
   // with the links.

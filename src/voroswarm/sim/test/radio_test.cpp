@@ -71,6 +71,41 @@ TEST(Radio, BruteForceAgreesOnARandomTeam) {
   }
 }
 
+// Consecutive slots within range of each other (a lattice row by row) are visited in slot order,
+// a scrambled team in the grid's order: each drone hears the same, lost links included.
+TEST(Radio, ReceiversHearTheSameInEitherVisitingOrder) {
+  std::vector<Vec2> lattice;
+  for (int row = 0; row < 20; ++row)
+    for (int column = 0; column < 20; ++column) lattice.emplace_back(2.0 * column, 2.0 * row);
+  std::vector<std::size_t> scrambled(lattice.size());
+  for (std::size_t k = 0; k < scrambled.size(); ++k) scrambled[k] = (k * 151) % lattice.size();  // 151 is prime to 400
+  Net in_rows(lattice), shuffled({});
+  for (std::size_t k = 0; k < lattice.size(); ++k) in_rows.ids[k] = static_cast<agent::AgentId>(k);
+  for (const std::size_t k : scrambled) shuffled.p.push_back(lattice[k]), shuffled.ids.push_back(in_rows.ids[k]);
+  shuffled.alive.assign(lattice.size(), 1);
+  const scenario::RadioConfig config{.range_m = 5.0, .loss = 0.3};
+  Radio radio_a(config, 4), radio_b(config, 4);
+  in_rows.send_all(radio_a, 0.0);
+  shuffled.send_all(radio_b, 0.0);
+  auto heard_ids = [](Net& net, std::size_t i) {
+    std::vector<agent::AgentId> ids;
+    for (const std::size_t j : net.heard(i, 0)) ids.push_back(net.ids[j]);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  std::size_t links = 0;
+  for (std::size_t k = 0; k < scrambled.size(); ++k) {
+    const std::vector<agent::AgentId> a = heard_ids(in_rows, scrambled[k]), b = heard_ids(shuffled, k);
+    EXPECT_EQ(a, b) << "agent " << shuffled.ids[k];
+    links += a.size();
+  }
+  EXPECT_EQ(radio_a.stats().delivered, links);
+  std::size_t in_range = 0;  // the links without loss
+  for (const Vec2& p : lattice)
+    for (const Vec2& q : lattice) in_range += p != q && (p - q).norm() < 5.0;
+  EXPECT_NEAR(static_cast<double>(links), 0.7 * static_cast<double>(in_range), 0.05 * static_cast<double>(in_range));
+}
+
 TEST(Radio, LossDropsTheConfiguredFractionOfLinks) {
   std::vector<Vec2> p;
   for (int k = 0; k < 40; ++k) p.emplace_back(k, 0);
