@@ -118,15 +118,15 @@ double far_edge_tail(double h_sq, double lo, double hi) {
     const double s_sq = lo * lo + 2.0 * tau;
     return exp_minus_tau / ((h_sq + s_sq) * std::sqrt(s_sq));
   };
+  auto panel = [&](const TailNodes& n) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < w.size(); ++j) sum += w[j] * (f(n.below[j], n.exp_below[j]) + f(n.above[j], n.exp_above[j]));
+    return n.half * sum;
+  };
   double sum = 0.0;
-  for (std::size_t p = 0; p < kTailPanelCount && kTailPanels[p] < tau_end; ++p) {
-    const bool whole = kTailPanels[p + 1] <= tau_end;
-    const TailNodes cut = whole ? TailNodes{} : tail_nodes(kTailPanels[p], tau_end);
-    const TailNodes& n = whole ? kWholeTailPanels[p] : cut;
-    double panel = 0.0;
-    for (std::size_t j = 0; j < w.size(); ++j) panel += w[j] * (f(n.below[j], n.exp_below[j]) + f(n.above[j], n.exp_above[j]));
-    sum += n.half * panel;
-  }
+  std::size_t p = 0;
+  for (; p < kTailPanelCount && kTailPanels[p + 1] <= tau_end; ++p) sum += panel(kWholeTailPanels[p]);
+  if (p < kTailPanelCount && kTailPanels[p] < tau_end) sum += panel(tail_nodes(kTailPanels[p], tau_end));  // the one τ_end cuts
   return sum;
 }
 

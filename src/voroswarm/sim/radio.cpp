@@ -83,7 +83,8 @@ void Radio::for_each_in_range(const Round& round, std::uint32_t at, std::vector<
     if (scratch.size() < count + ids.size()) scratch.resize(2 * (count + ids.size()));
     for (std::size_t k = 0; k < ids.size(); ++k) {
       scratch[count] = ids[k];
-      count += static_cast<std::size_t>(((points_W[k] - p).squaredNorm() < range_sq) & (round.alive[ids[k]] != 0) & (ids[k] != at));
+      const int in_range = (points_W[k] - p).squaredNorm() < range_sq, alive = round.alive[ids[k]] != 0, other = ids[k] != at;
+      count += static_cast<std::size_t>(in_range & alive & other);
     }
   });
   for (std::size_t k = 0; k < count; ++k) hear(scratch[k]);
@@ -120,7 +121,10 @@ void Radio::deliver(double now_s, const Receiver& receive) {
     };
     std::atomic<std::uint64_t> delivered{0};
     constexpr std::size_t kReceiversPerChunk = 256;
-    if (scratch_.size() < parallel::workers_of(pool_)) scratch_.resize(parallel::workers_of(pool_)), heard_.resize(scratch_.size());
+    if (scratch_.size() < parallel::workers_of(pool_)) {
+      scratch_.resize(parallel::workers_of(pool_));
+      heard_.resize(scratch_.size());
+    }
     parallel::for_each_chunk(pool_, round.ids.size(), kReceiversPerChunk, [&](std::size_t from, std::size_t to, std::size_t worker) {
       std::uint64_t handed = 0;
       for (std::size_t position = from; position < to; ++position) {

@@ -1,5 +1,6 @@
 #include "voroswarm/sim/run.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -40,7 +41,8 @@ void write_trajectory_rows(std::ostream& out, const Simulation& sim, parallel::T
     const vehicle::VehicleState& s = sim.vehicle_state(i);
     append_fixed(line, sim.time_s(), 3);
     line += ',';
-    append_fixed(line, sim.agent(i).id(), 0);
+    char id[16];
+    line.append(id, std::to_chars(id, id + sizeof id, sim.agent(i).id()).ptr);
     for (int k = 0; k < 3; ++k) line += ',', append_fixed(line, s.p_W[k], 4);
     for (int k = 0; k < 3; ++k) line += ',', append_fixed(line, s.v_W[k], 4);
     if (with_attitude) {
