@@ -225,7 +225,10 @@ void ClipPolygon::write_cell(const Vec2& c, double r, Cell& cell) const {
   cell.center_W = c;
   cell.radius_m = r;
   if (empty()) return;
-  if (std::isfinite(r)) {
+  // Every vertex within the disk (the usual limited cell: farthest_sq_ is measured from c): the
+  // intersection is the polygon itself, whose consecutive vertices are already apart.
+  const bool inside_disk = c == centre_W_ && farthest_sq_ <= r * r;
+  if (std::isfinite(r) && !inside_disk) {
     emit_intersection_with_disk(c, r, cell);
   } else {
     cell.vertices_W.assign(vertices_.begin(), vertices_.begin() + static_cast<std::ptrdiff_t>(size_));
