@@ -87,17 +87,18 @@ constexpr std::size_t kTailPanelCount = std::size(kTailPanels) - 1;
 using TailRule = Legendre<10>;
 
 struct TailNodes {
-  double centre, half;
-  std::array<double, 5> below, above;          // c ∓ half·x_j
+  double half;
+  std::array<double, 5> below, above;          // the panel's centre ∓ half·x_j
   std::array<double, 5> exp_below, exp_above;  // e^{−τ} there
 };
 
 TailNodes tail_nodes(double a, double b) {
   TailNodes n;
-  n.centre = 0.5 * (a + b), n.half = 0.5 * (b - a);
+  const double centre = 0.5 * (a + b);
+  n.half = 0.5 * (b - a);
   for (std::size_t j = 0; j < n.below.size(); ++j) {
-    n.below[j] = n.centre - n.half * TailRule::x()[j];
-    n.above[j] = n.centre + n.half * TailRule::x()[j];
+    n.below[j] = centre - n.half * TailRule::x()[j];
+    n.above[j] = centre + n.half * TailRule::x()[j];
     n.exp_below[j] = std::exp(-n.below[j]);
     n.exp_above[j] = std::exp(-n.above[j]);
   }

@@ -74,24 +74,16 @@ void check_memory(const scenario::Scenario& s) {
 
 double estimated_view_bytes(const scenario::Scenario& s) { return view_bytes(s, relevance_of(s)); }
 
-namespace {
-// The usual answer, without a test per value: a NaN or an infinity anywhere makes the sum
-// non-finite (a finite sum that overflows only sends the state to the full check).
-bool plainly_sound(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m, double ceiling_m) {
-  const double sum = s.p_W.sum() + s.v_W.sum() + s.q_WB.coeffs().sum() + s.rotor_thrust_N.sum();
-  const Vec2 p = s.p_W.head<2>();
-  return std::isfinite(sum) && (lo - p).maxCoeff() <= margin_m && (p - hi).maxCoeff() <= margin_m && s.p_W.z() <= ceiling_m &&
-         s.p_W.z() >= -margin_m;
-}
-}  // namespace
-
 std::optional<std::string> divergence(const vehicle::VehicleState& s, const Vec2& lo, const Vec2& hi, double margin_m,
                                       double ceiling_m) {
-  if (plainly_sound(s, lo, hi, margin_m, ceiling_m)) return std::nullopt;
-  if (!s.p_W.allFinite()) return "position is not finite";
-  if (!s.v_W.allFinite()) return "velocity is not finite";
-  if (!s.q_WB.coeffs().allFinite()) return "attitude is not finite";
-  if (!s.rotor_thrust_N.allFinite()) return "rotor thrust is not finite";
+  // One sum first, the usual answer without a test per value: a NaN or an infinity anywhere makes
+  // it non-finite (a finite state whose sum overflows only asks the parts in vain).
+  if (!std::isfinite(s.p_W.sum() + s.v_W.sum() + s.q_WB.coeffs().sum() + s.rotor_thrust_N.sum())) {
+    if (!s.p_W.allFinite()) return "position is not finite";
+    if (!s.v_W.allFinite()) return "velocity is not finite";
+    if (!s.q_WB.coeffs().allFinite()) return "attitude is not finite";
+    if (!s.rotor_thrust_N.allFinite()) return "rotor thrust is not finite";
+  }
   const double outside = (lo - s.p_W.head<2>()).cwiseMax(s.p_W.head<2>() - hi).maxCoeff();
   if (outside > margin_m || s.p_W.z() > ceiling_m || s.p_W.z() < -margin_m)
     return "ran away to (" + format_number(s.p_W.x()) + ", " + format_number(s.p_W.y()) + ", " + format_number(s.p_W.z()) +

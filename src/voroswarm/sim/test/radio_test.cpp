@@ -83,16 +83,38 @@ TEST(Radio, ReceiversHearTheSameInEitherVisitingOrder) {
   for (std::size_t k = 0; k < lattice.size(); ++k) in_rows.ids[k] = static_cast<agent::AgentId>(k);
   for (const std::size_t k : scrambled) shuffled.p.push_back(lattice[k]), shuffled.ids.push_back(in_rows.ids[k]);
   shuffled.alive.assign(lattice.size(), 1);
-  const scenario::RadioConfig config{.range_m = 5.0, .loss = 0.3};
-  Radio radio_a(config, 4), radio_b(config, 4);
-  in_rows.send_all(radio_a, 0.0);
-  shuffled.send_all(radio_b, 0.0);
+  // The premise: consecutive slots 3.8 m apart on average in rows (within the 5 m range), far
+  // apart scrambled.
+  auto mean_step = [](const std::vector<Vec2>& p) {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < p.size(); ++k) sum += (p[k] - p[k - 1]).norm();
+    return sum / static_cast<double>(p.size());
+  };
+  ASSERT_LT(mean_step(in_rows.p), 5.0);
+  ASSERT_GT(mean_step(shuffled.p), 5.0);
   auto heard_ids = [](Net& net, std::size_t i) {
     std::vector<agent::AgentId> ids;
     for (const std::size_t j : net.heard(i, 0)) ids.push_back(net.ids[j]);
     std::sort(ids.begin(), ids.end());
     return ids;
   };
+  // Without loss both orders reach exactly the drones strictly within range.
+  Radio lossless_a(scenario::RadioConfig{.range_m = 5.0}, 4), lossless_b(scenario::RadioConfig{.range_m = 5.0}, 4);
+  in_rows.send_all(lossless_a, 0.0);
+  shuffled.send_all(lossless_b, 0.0);
+  for (std::size_t k = 0; k < scrambled.size(); ++k) {
+    std::vector<agent::AgentId> expected;
+    for (std::size_t j = 0; j < lattice.size(); ++j)
+      if (j != scrambled[k] && (lattice[j] - lattice[scrambled[k]]).norm() < 5.0) expected.push_back(in_rows.ids[j]);
+    EXPECT_EQ(heard_ids(in_rows, scrambled[k]), expected) << "in rows, agent " << shuffled.ids[k];
+    EXPECT_EQ(heard_ids(shuffled, k), expected) << "scrambled, agent " << shuffled.ids[k];
+  }
+  const scenario::RadioConfig config{.range_m = 5.0, .loss = 0.3};
+  Radio radio_a(config, 4), radio_b(config, 4);
+  in_rows.inboxes.clear();
+  shuffled.inboxes.clear();
+  in_rows.send_all(radio_a, 1.0);
+  shuffled.send_all(radio_b, 1.0);
   std::size_t links = 0;
   for (std::size_t k = 0; k < scrambled.size(); ++k) {
     const std::vector<agent::AgentId> a = heard_ids(in_rows, scrambled[k]), b = heard_ids(shuffled, k);
