@@ -50,15 +50,16 @@ left_over "$tag-h" && fail "launch left processes behind"
 
 # 2. An agent killed and restarted.
 net=(--loopback --domain 2 --tag "$tag" --max-participants 20)  # a domain of its own: ports apart from the other DDS tests
-for id in $(seq 0 11); do "$bin" agent --id "$id" "${set12[@]}" "${net[@]}" -q & done
-# At twice real time: the restarted agent has 5 s to start and be discovered before the run ends,
-# on a loaded machine too (at 5× the run could end first).
-"$bin" world --out "$tmp/fault" "${set12[@]}" "${net[@]}" --pace 2 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
+fault=("${set12[@]}" --set duration=40)
+for id in $(seq 0 11); do "$bin" agent --id "$id" "${fault[@]}" "${net[@]}" -q & done
+# At twice real time: the restarted agent has 15 s to start and be discovered before the run ends,
+# on a loaded machine and under a sanitizer too.
+"$bin" world --out "$tmp/fault" "${fault[@]}" "${net[@]}" --pace 2 --reply-timeout 0.5 > /dev/null 2> "$tmp/world.txt" &
 world=$!
 wait_for_world "$tmp/fault" 4.000
 pkill -KILL -f -- "agent --id 3 .*--tag $tag" || fail "no agent 3 to kill"
 wait_for_world "$tmp/fault" 9.000
-"$bin" agent --id 3 "${set12[@]}" "${net[@]}" -q &
+"$bin" agent --id 3 "${fault[@]}" "${net[@]}" -q &
 wait $world || fail "the world failed after an agent was killed: $(cat "$tmp/world.txt")"
 grep -q '"status": "complete"' "$tmp/fault/summary.json" || fail "the run with a killed agent did not complete"
 grep -Eq "unanswered in time .* [1-9][0-9]* rejoins" "$tmp/world.txt" || fail "no miss and rejoin reported: $(cat "$tmp/world.txt")"

@@ -166,6 +166,16 @@ CellWorkspace::Buffers& worker_buffers(TeamCellsWorkspace& workspace, std::size_
   return workspace.workers[worker - 1].buffers();
 }
 
+// Which worker meets which cell is chance, and each grows its scratch to the largest it met: after
+// a shared-out pass every worker gets the room the largest needed, so that passes over the same
+// team allocate nothing from the second on.
+void share_room(TeamCellsWorkspace& workspace, std::size_t workers) {
+  if (workers < 2) return;
+  CellWorkspace::Buffers& first = workspace.cell.buffers();
+  for (std::size_t w = 1; w < workers; ++w) first.make_room_like(worker_buffers(workspace, w));
+  for (std::size_t w = 1; w < workers; ++w) worker_buffers(workspace, w).make_room_like(first);
+}
+
 // Every agent's cell, shared out over the pool's threads in chunks of the grid's bucket order.
 template <class CellFor, class Done, class Upcoming>
 void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,
@@ -183,6 +193,7 @@ void team_cells(const ConvexPolygon& domain, std::span<const Vec2> positions_W, 
   parallel::for_each_chunk(pool, positions_W.size(), kAgentsPerChunk, [&](std::size_t from, std::size_t to, std::size_t worker) {
     cells_in_range(domain, workspace.grid, range_m, from, to, worker_buffers(workspace, worker), cell_for, done, upcoming);
   });
+  share_room(workspace, workers);
 }
 
 }  // namespace
@@ -226,6 +237,7 @@ void limit_to_range(const ConvexPolygon& domain, std::span<const Cell> unlimited
       polygon.write_cell(p, range_m, limited[i]);
     }
   });
+  share_room(workspace, workers);
 }
 
 void for_each_team_cell(const ConvexPolygon& domain, std::span<const Vec2> positions_W, double range_m,

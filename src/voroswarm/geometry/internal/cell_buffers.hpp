@@ -15,6 +15,16 @@ struct alignas(64) CellWorkspace::Buffers {
   std::vector<std::pair<double, std::uint32_t>> by_distance;  ///< build_cell's neighbours, nearest first
   std::vector<std::uint64_t> candidate_keys;                  ///< the team builder's candidates
   Cell cell;                                                   ///< the team builder's one-at-a-time cell
+
+  /// Every buffer with at least the room of other's: threads that share out a team, each given the
+  /// room the largest of theirs needed, then meet any cell of it again without allocating.
+  void make_room_like(const Buffers& other) {
+    polygon.make_room_like(other.polygon);
+    by_distance.reserve(other.by_distance.capacity());
+    candidate_keys.reserve(other.candidate_keys.capacity());
+    cell.vertices_W.reserve(other.cell.vertices_W.capacity());
+    cell.labels.reserve(other.cell.labels.capacity());
+  }
 };
 
 }  // namespace voroswarm::geometry

@@ -26,10 +26,10 @@ std::size_t close_loop(const Vec2* vertices, std::size_t count, double tol_sq) {
 
 }  // namespace
 
-void ClipPolygon::grow(std::size_t capacity) {
-  for (auto* v : {&vertices_, &next_vertices_}) v->resize(2 * capacity);
-  for (auto* l : {&labels_, &next_labels_}) l->resize(2 * capacity);
-  values_.resize(2 * capacity);
+void ClipPolygon::resize_buffers(std::size_t size) {
+  for (auto* v : {&vertices_, &next_vertices_}) v->resize(size);
+  for (auto* l : {&labels_, &next_labels_}) l->resize(size);
+  values_.resize(size);
 }
 
 void ClipPolygon::load(const Cell& unlimited, double length_tolerance_m) {

@@ -47,15 +47,19 @@ class ClipPolygon {
   void write_cell(const Vec2& c, double r, Cell& cell) const;
 
   bool empty() const { return size_ < 3; }
+  /// Room for as many vertices as `other` has room for, at least.
+  void make_room_like(const ClipPolygon& other) {
+    if (vertices_.size() < other.vertices_.size()) resize_buffers(other.vertices_.size());
+  }
   /// The polygon's vertices, counter-clockwise.
   std::span<const Vec2> vertices() const { return {vertices_.data(), size_}; }
 
  private:
   // Every buffer holds at least `capacity` entries afterwards.
   void reserve(std::size_t capacity) {
-    if (vertices_.size() < capacity) grow(capacity);
+    if (vertices_.size() < capacity) resize_buffers(2 * capacity);
   }
-  void grow(std::size_t capacity);
+  void resize_buffers(std::size_t size);
   // The point where edge k → k + 1 crosses the clipping line (values_ set).
   Vec2 crossing(std::size_t k) const;
   // Write the clipped polygon into next_* and return its vertex count (before close_loop).

@@ -56,9 +56,9 @@ namespace voroswarm::sim {
 namespace {
 
 // The pool's path allocates nothing of its own: handing out chunks, and the team's cells and the
-// observer's sample shared out over two threads, once their buffers have grown (the same 729
-// positions again; which worker takes which chunk is chance, so thirty rounds first, after which
-// each worker has met every chunk but with odds below 1e-9).
+// observer's sample shared out over two threads, once their buffers have grown on a first pass
+// over the same 729 positions (which worker takes which chunk is chance; after a pass each worker
+// has the room the largest cell needed).
 TEST(SteadyState, ThePoolsPathAllocatesNothing) {
   parallel::ThreadPool pool(2);
   std::vector<double> out(10'000);
@@ -81,16 +81,10 @@ TEST(SteadyState, ThePoolsPathAllocatesNothing) {
   coverage::CoverageObserver observer(square, density, 12.0);
   geometry::TeamCellsWorkspace workspace;
   std::vector<geometry::Cell> cells;
-  // Which worker takes which chunk is left to chance, and each worker's scratch grows to the
-  // largest cell it has met: warm up until ten rounds in a row allocate nothing.
-  for (int k = 0, quiet = 0; k < 1000 && quiet < 10; ++k) {
-    before = voroswarm::testing::g_allocations.load();
-    observer.evaluate(team, &pool);
-    geometry::build_team_cells(square, team, 12.0, workspace, cells, &pool);
-    quiet = voroswarm::testing::g_allocations.load() == before ? quiet + 1 : 0;
-  }
+  observer.evaluate(team, &pool);
+  geometry::build_team_cells(square, team, 12.0, workspace, cells, &pool);
   before = voroswarm::testing::g_allocations.load();
-  for (int k = 0; k < 20; ++k) {
+  for (int k = 0; k < 200; ++k) {
     observer.evaluate(team, &pool);
     geometry::build_team_cells(square, team, 12.0, workspace, cells, &pool);
   }
