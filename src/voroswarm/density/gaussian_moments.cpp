@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <type_traits>
 
@@ -187,9 +188,10 @@ inline RadialTerms radial_terms(double z, bool far, double shift) {
 // Terms of a short edge, all from one set of Gauss–Legendre nodes in s: the flux of the near form
 // h ψ(z), ψ(z) = (1 − e^{−z/2})/z (entire), or of the far form −h e^{−z/2}/z (z >= 1 there), with
 // z = h² + s², and ∫g ds, ∫s g ds. "Short" means p = len · max(1, ρ_max) <= 1: every integrand then
-// varies by at most e-fold along the edge and is analytic well beyond it, so 5 nodes (p <= 0.3)
-// or 7 nodes are exact to rounding (Gauss–Legendre error for e^{cx}, |c| <= p/2: below 1e-17)
-// and, unlike a difference of Owen's T values, keep every digit of the tiny flux of a tiny edge.
+// varies by at most e-fold along the edge, so 5 nodes (p <= 0.3) or 7 nodes are exact to rounding
+// (Gauss–Legendre error for e^{cx}, |c| <= p/2: below 1e-17) where it is also analytic well
+// beyond the edge (see add_segment for the far form's poles), and, unlike a difference of Owen's
+// T values, keep every digit of the tiny flux of a tiny edge.
 template <int N>
 void short_edge(double h, double sa, double sb, bool far, double shift, double& m0, double& e0, double& e1) {
   const auto& x = Legendre<N>::x();
@@ -223,10 +225,16 @@ void add_segment(const Vec2& a, const Vec2& b, bool far, double shift, Vec6& acc
   const Vec2 n(t.y(), -t.x());  // outward for a counter-clockwise boundary
   const double h = a.dot(n), sa = a.dot(t), sb = sa + len;
   const double p = len * std::max(1.0, std::sqrt(h * h + std::max(sa * sa, sb * sb)));
+  // The far form's flux −h e^{−z/2}/z has poles at s = ±i|h|, as near the edge as the centre is
+  // (distance d >= 1): Gauss–Legendre also needs the edge short against d, len <= 0.08 d for 5
+  // nodes and <= 0.25 d for 7 (measured within 4e-16 of the flux; at d ≈ 1, p alone let 5 nodes
+  // err by 1e-11 and 7 by 1e-9). The near form's ψ is entire.
+  const double foot = sa > 0.0 ? sa : (sb < 0.0 ? sb : 0.0);
+  const double d_sq = far ? h * h + foot * foot : std::numeric_limits<double>::infinity();
   double m0, e0, e1;  // flux, ∫ g ds, ∫ s g ds
-  if (p <= 0.3) {
+  if (p <= 0.3 && len * len <= 0.0064 * d_sq) {
     short_edge<5>(h, sa, sb, far, shift, m0, e0, e1);
-  } else if (p <= 1.0) {
+  } else if (p <= 1.0 && len * len <= 0.0625 * d_sq) {
     short_edge<7>(h, sa, sb, far, shift, m0, e0, e1);
   } else {
     m0 = far ? far_edge_m0(h, sa, sb, shift) : near_edge_m0(h, sa, sb);

@@ -158,6 +158,28 @@ TEST(GaussianMoments, MixtureIsTheSumOfItsParts) {
   expect_moments_near(cell_moments(cell, d), ref, diameter(cell), 1e-10, "mixture");
 }
 
+// Just past the far form's threshold (the centre one σ to 1.6 σ from the boundary), where its
+// flux has poles about one unit from the edges: a Voronoi hexagon of 0.6 σ reach, the Gaussian
+// placed all round it. Short edges are then integrated at nodes fit for their distance to those
+// poles; the mass keeps every digit the brute force has.
+TEST(GaussianMoments, JustBeyondTheFarFormsThresholdKeepsItsDigits) {
+  const double sigma = 45.0;
+  geometry::Cell cell;
+  cell.radius_m = geometry::kUnlimitedRange;
+  cell.vertices_W = {{17.4, 9.2}, {-15.9, 12.1}, {-18.5, 7.1}, {-14.4, -9.9}, {13.6, -4.6}, {15.9, 0.2}};
+  cell.labels.assign(cell.vertices_W.size(), geometry::kDomainEdge);
+  for (const Vec2& v : cell.vertices_W) cell.center_W += v / static_cast<double>(cell.vertices_W.size());
+  for (const double distance_sigmas : {1.26, 1.4, 1.6})
+    for (int k = 0; k < 24; ++k) {
+      const double angle = 2.0 * kPi * k / 24;
+      const Vec2 mu = cell.center_W + distance_sigmas * sigma * Vec2(std::cos(angle), std::sin(angle));
+      const Gaussian g = Gaussian::isotropic(mu, sigma, 1.0);
+      const double reference = testing::integrate_over(cell, [&](const Vec2& q) { return g(q); });
+      EXPECT_NEAR(gaussian_moments(cell, g).mass, reference, 5e-12 * reference)
+          << "centre " << distance_sigmas << " σ from the cell's centre at " << angle << " rad";
+    }
+}
+
 TEST(GaussianMoments, WholePlaneLimitIsTheNormalisingConstant) {
   // A disk of radius 40σ around the mean holds all of 2πσ² w to double precision.
   const geometry::Cell disk = make_cell({{-100, -100}, {100, -100}, {100, 100}, {-100, 100}}, {{0, 0}}, 40.0, 1.0);
