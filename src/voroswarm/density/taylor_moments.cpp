@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -183,13 +184,42 @@ struct Expansion {
   double l, s;
   double centre_sq;  // |u_c|²
   double rho;        // R / σ_min
+  Vec2 b;            // Σ⁻¹(c − μ)
 };
 
 Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
   const Vec2 u_c = g.cholesky_inverse() * (c - g.mean_W());
   const double reach_u = reach_m / g.sigma_min();
   const double l = u_c.norm() * reach_u, s = 0.5 * reach_u * reach_u;
-  return {g.log_weight() - 0.5 * u_c.squaredNorm(), l + s, l, s, u_c.squaredNorm(), reach_u};
+  return {g.log_weight() - 0.5 * u_c.squaredNorm(), l + s, l, s, u_c.squaredNorm(), reach_u, g.precision() * (c - g.mean_W())};
+}
+
+// log of a lower bound on the component's mean over the cell. Pointwise it is at least
+// a_k e^{−ℓ−s}; on average, by Jensen's inequality (exp is convex), at least e^{mean of log φ_k}:
+//   mean Q = −bᵀδ̄ − ½ tr(Σ⁻¹ S),   δ̄ = ∫δ / A,  S = ∫δδᵀ / A,
+// which spares the factor e^{−ℓ} of the pointwise bound on a cell on a component's flank.
+double log_mean_floor(const Expansion& e, const Gaussian& g, const CellSpread* spread) {
+  const double pointwise = e.log_scale - e.spread;
+  if (spread == nullptr) return pointwise;
+  const Eigen::Matrix2d& P = g.precision();
+  const double mean_q = -e.b.dot(spread->mean) -
+                        0.5 * (P(0, 0) * spread->second(0, 0) + 2.0 * P(0, 1) * spread->second(0, 1) + P(1, 1) * spread->second(1, 1));
+  return std::max(pointwise, e.log_scale + mean_q);  // the larger of two lower bounds; NaN-safe
+}
+
+// δ̄ and S about o from the cell's monomial moments up to degree 2, or nothing when the area is
+// not a usable divisor (a degenerate cell).
+std::optional<CellSpread> spread_about(const geometry::Cell& cell, const Vec2& o_W) {
+  MonomialTable M;
+  monomial_moments(cell, o_W, 2, M);
+  const double area = M[0];
+  if (!(area > 0.0) || !std::isfinite(area)) return std::nullopt;
+  CellSpread spread;
+  spread.mean = Vec2(M[monomial_index(1, 0)], M[monomial_index(1, 1)]) / area;
+  spread.second << M[monomial_index(2, 0)], M[monomial_index(2, 1)], M[monomial_index(2, 1)], M[monomial_index(2, 2)];
+  spread.second /= area;
+  if (!spread.mean.allFinite() || !spread.second.allFinite()) return std::nullopt;
+  return spread;
 }
 
 // The expansion's origin: for a polygon the centre of its bounding box when that is nearer every
@@ -251,8 +281,11 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
     polar_factor = std::max(1.0, 2.0 * std::numbers::pi * reach_o * reach_o / area_.mass);
     if (!(polar_factor < kMaxReachSqPerArea * 2.0 * std::numbers::pi)) return;
   }
+  // The mass's budget may rest on the mixture's mean over the cell; the polar moment's, weighted
+  // by |δ|², keeps the pointwise floor.
+  const std::optional<CellSpread> spread = with_polar ? std::nullopt : spread_about(cell, origin_W);
   MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, zeroed up to degree_ by expand()
-  expand(origin_W, reach_o, density, polar_factor, fan_ratio, coefficients);
+  expand(origin_W, reach_o, density, polar_factor, spread ? &*spread : nullptr, fan_ratio, coefficients);
   if (degree_ < 0) return;
 
   MonomialTable M;
@@ -278,7 +311,7 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
 
 template <class FanRatio>
 void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,
-                           FanRatio& fan_ratio, MonomialTable& coefficients) {
+                           const CellSpread* spread, FanRatio& fan_ratio, MonomialTable& coefficients) {
   const std::size_t count = std::min(density.gaussians.size(), kMaxExpandedComponents);
   // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
   double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
@@ -289,7 +322,7 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     if (g.weight() == 0.0) continue;
     const Expansion e = expansion_about(c, reach_m, g);
     if (k < count) expansions[k] = e;
-    log_floor = std::max(log_floor, e.log_scale - e.spread);
+    log_floor = std::max(log_floor, log_mean_floor(e, g, spread));
   }
   if (log_floor < kMinLogMass) return;
   const double log_budget = log_floor + log_tolerance_share(density.gaussians.size()) -
@@ -315,10 +348,9 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
       if (h >= 0 && (d < 0 || h < d)) d = h;
     }
     if (d < 0) continue;
-    const Vec2 b = g.precision() * (c - g.mean_W());
     if (d > degree_)  // the table holds degrees <= degree_ so far: zero the ones this one adds
       zero_degrees(degree_, d, coefficients);
-    kAddExpQuadratic[static_cast<std::size_t>(d)](b, g.precision(), scale, coefficients);
+    kAddExpQuadratic[static_cast<std::size_t>(d)](e.b, g.precision(), scale, coefficients);
     degree_ = std::max(degree_, d);
     covered_ |= std::uint64_t{1} << k;
   }

@@ -10,11 +10,14 @@
 // Error bound (majorant series). On the cell |δ| <= R, so |bᵀδ| <= ℓ = |u_c| R / σ_min and
 // ½ δᵀΣ⁻¹δ <= s = ½ (R / σ_min)². The degree-m part of exp(Q) is then at most f_m, the t^m
 // coefficient of exp(ℓ t + s t²), so truncating after degree d errs by at most τ_d = Σ_{m>d} f_m
-// pointwise, while every component is at least a_k e^{−ℓ−s} there. A component is expanded to the
-// lowest d_k with a_k τ_{d_k} <= tol / K · e^{L*} (K components, L* = the largest log lower bound),
-// so the mass is within tol of exact relative to the whole mixture; the first moment within R·tol
+// pointwise, while every component is at least a_k e^{−ℓ−s} there, and on average over the cell at
+// least e^{mean of its log} (Jensen's inequality; from the cell's moments up to degree 2, which
+// spares the factor e^{−ℓ} on a component's flank). A component is expanded to the lowest d_k with
+// a_k τ_{d_k} <= tol / K · e^{L*} (K components, L* = the largest log lower bound of a component's
+// mean), so the mass is within tol of exact relative to the whole mixture; the first moment within R·tol
 // (centroid error below tol of the cell's reach) and the polar moment, whose lower bound is
-// A²/2π for area A, within tol after the factor 2πR²/A. For isotropic and axis-aligned components
+// A²/2π for area A times the pointwise floor (the mean does not bound a |δ|²-weighted integral),
+// within tol after the factor 2πR²/A. For isotropic and axis-aligned components
 // a second bound (Cramér's inequality on the Hermite coefficients, taylor_moments.cpp) does not
 // grow with |u_c|; the lower of the two degrees is taken. Rounding is bounded beside it, with its
 // own share kRoundingTolerance = 1e-11. Components that need more than kMaxTaylorDegree (cells
@@ -33,6 +36,13 @@ inline constexpr int kMaxTaylorDegree = kMaxMonomialDegree - 2;
 inline constexpr double kTaylorTolerance = 8e-11;
 /// Components beyond the first 64 always take the exact kernel (one bit each in covers()).
 inline constexpr std::size_t kMaxExpandedComponents = 64;
+
+/// The cell's offset and spread about the expansion origin o: δ̄ = ∫(q − o) / A and
+/// S = ∫(q − o)(q − o)ᵀ / A.
+struct CellSpread {
+  Vec2 mean = Vec2::Zero();
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+};
 
 class TaylorMixture {
  public:
@@ -60,8 +70,9 @@ class TaylorMixture {
   // Chooses each component's degree and adds its scaled Taylor polynomial to coefficients.
   // fan_ratio() gives max(1, the fan's total |area| / A), computed on first call.
   template <class FanRatio>
-  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, FanRatio& fan_ratio,
-              MonomialTable& coefficients);
+  // spread: the cell's about c, for the mean floor of the mass's budget (nullptr: pointwise only).
+  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, const CellSpread* spread,
+              FanRatio& fan_ratio, MonomialTable& coefficients);
 
   std::uint64_t covered_ = 0;
   int degree_ = -1;

@@ -206,6 +206,34 @@ TEST(TaylorMoments, ErrorBoundHoldsAsTheCellGrows) {
   EXPECT_GT(used, 10);
 }
 
+// Cells on one component's flank, where it falls e-fold and more across the cell: the mass's
+// budget rests on the component's mean over the cell (Jensen's inequality), e^{ℓ} above its least
+// value there. Within that budget of the exact kernel, which agrees with brute force to 1e-15 here.
+TEST(TaylorMoments, CellsOnAFlankStayWithinTheirBudget) {
+  const Density d{0.0, {Gaussian::isotropic({0, 0}, 1.0, 1.0)}};
+  int compared = 0;
+  for (const double distance : {1.0, 2.0, 3.0})
+    for (const double reach : {0.3, 0.6, 0.9})
+      for (int k = 0; k < 8; ++k) {
+        const double angle = 2 * kPi * k / 8;
+        const Vec2 c = distance * Vec2(std::cos(angle), std::sin(angle));
+        std::vector<Vec2> team = {c};
+        for (int j = 0; j < 6; ++j) {
+          const double a = 2 * kPi * (j + 0.15 * (j % 3)) / 6 + 0.3 * k;
+          team.push_back(c + 1.9 * reach * Vec2(std::cos(a), std::sin(a)));
+        }
+        const geometry::Cell cell = cell_of(square(50.0), team, geometry::kUnlimitedRange);
+        const double r = internal::cell_reach(cell);
+        if (internal::TaylorMixture(cell, r, d, false).degree() < 0) continue;
+        const CellMoments got = cell_moments(cell, d, false);
+        const CellMoments ref = internal::gaussian_moments(cell, r, d.gaussians[0], false);
+        EXPECT_LE(std::abs(got.mass - ref.mass), (internal::kTaylorTolerance + 1e-12) * ref.mass) << distance << " " << reach;
+        EXPECT_LE((got.centroid_W() - ref.centroid_W()).norm(), (internal::kTaylorTolerance + 1e-12) * r) << distance << " " << reach;
+        ++compared;
+      }
+  EXPECT_EQ(compared, 72);
+}
+
 // Cells up to about one σ in reach, from a component's mean to far in its tails (where another
 // component near the cell carries the mass, as in a coverage map), for an isotropic and an
 // axis-aligned Gaussian: the expansion (Cramér's bound on the Hermite coefficients) takes both,
