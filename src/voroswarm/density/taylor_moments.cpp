@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <type_traits>
 #include <utility>
 
@@ -94,37 +95,71 @@ int lowest_hermite_degree(double rho, double budget_ratio, double magnitude_limi
 // contiguous multiply-add per row, which the compiler vectorises.
 constexpr int row_start(int i) { return i * (kMaxTaylorDegree + 1) - i * (i - 1) / 2; }
 
-// Sets the entries of total degree in (from, to] to zero.
-void zero_degrees(int from, int to, MonomialTable& rows) {
-  for (int i = 0; i <= to; ++i) {
-    const int first = std::max(0, from + 1 - i);
-    std::fill(rows.begin() + row_start(i) + first, rows.begin() + row_start(i) + (to - i) + 1, 0.0);
+// Sets the entries of total degree <= to to zero.
+void zero_up_to_degree(int to, MonomialTable& rows) {
+  for (int i = 0; i <= to; ++i) std::fill(rows.begin() + row_start(i), rows.begin() + row_start(i) + (to - i) + 1, 0.0);
+}
+
+// Taylor coefficients of exp(−bᵀδ − ½ δᵀPδ) up to total degree D. From ∂f = (∂Q) f:
+//   (i + 1) t_{i+1,j} = −b_x t_ij − P_xx t_{i−1,j} − P_xy t_{i,j−1},
+//   (j + 1) t_{0,j+1} = −b_y t_0j − P_yy t_{0,j−1}.
+// With P diagonal (isotropic or axis-aligned Σ) the exponential separates, t_ij = α_i β_j, each
+// factor from the one-variable recurrence (separable_factors), and the table takes their outer
+// product (add_outer_product).
+
+// One component's term of the expansion: a_k × exp(Q) to degree d.
+struct Term {
+  const Gaussian* gaussian;
+  Vec2 b;
+  double scale;
+  int degree;
+  bool separable() const { return gaussian->precision()(0, 1) == 0.0; }
+};
+
+using Factor = std::array<double, kMaxTaylorDegree + 1>;
+
+// α (scaled by a_k) and β of separable terms, `Count` at once to degree `to`: each recurrence is a
+// chain of dependent multiplies, so several in one loop keep the pipeline full.
+// The state is carried in locals, not read back from the arrays, so that each step waits on its
+// multiplies alone.
+template <std::size_t Count>
+void separable_factors(const std::array<const Term*, Count>& terms, int to, std::array<Factor, Count>& alpha,
+                       std::array<Factor, Count>& beta) {
+  std::array<double, Count> minus_bx, minus_by, pxx, pyy, a, a_before, b, b_before;
+  for (std::size_t c = 0; c < Count; ++c) {
+    minus_bx[c] = -terms[c]->b.x();
+    minus_by[c] = -terms[c]->b.y();
+    pxx[c] = terms[c]->gaussian->precision()(0, 0);
+    pyy[c] = terms[c]->gaussian->precision()(1, 1);
+    alpha[c][0] = a[c] = terms[c]->scale;
+    beta[c][0] = b[c] = 1.0;
+    a_before[c] = b_before[c] = 0.0;  // P·0 = 0: the first step is −b f_0 alone
+  }
+  for (int n = 0; n < to; ++n) {
+    for (std::size_t c = 0; c < Count; ++c) {
+      const double a_next = (minus_bx[c] * a[c] - pxx[c] * a_before[c]) * kReciprocal[n + 1];
+      const double b_next = (minus_by[c] * b[c] - pyy[c] * b_before[c]) * kReciprocal[n + 1];
+      alpha[c][n + 1] = a_next;
+      beta[c][n + 1] = b_next;
+      a_before[c] = a[c], a[c] = a_next;
+      b_before[c] = b[c], b[c] = b_next;
+    }
   }
 }
 
-// Adds scale × (Taylor coefficients of exp(−bᵀδ − ½ δᵀPδ) up to total degree D) to the rows. From
-// ∂f = (∂Q) f:  (i + 1) t_{i+1,j} = −b_x t_ij − P_xx t_{i−1,j} − P_xy t_{i,j−1},
-//               (j + 1) t_{0,j+1} = −b_y t_0j − P_yy t_{0,j−1}.
-// With P diagonal (isotropic or axis-aligned Σ) the exponential separates, t_ij = α_i β_j, each
-// factor from the one-variable recurrence. D is a template parameter so the loops unroll.
+// Adds α_i β_j for i + j <= D to the rows. D is a template parameter so the loops unroll.
 template <int D>
-void add_exp_quadratic(const Vec2& b, const Eigen::Matrix2d& P, double scale, MonomialTable& rows) {
-  if (P(0, 1) == 0.0) {
-    std::array<double, D + 1> alpha, beta;
-    alpha[0] = scale;
-    beta[0] = 1.0;
-    VOROSWARM_UNROLL(16)
-    for (int n = 0; n < D; ++n) {
-      alpha[n + 1] = (-b.x() * alpha[n] - (n >= 1 ? P(0, 0) * alpha[n - 1] : 0.0)) * kReciprocal[n + 1];
-      beta[n + 1] = (-b.y() * beta[n] - (n >= 1 ? P(1, 1) * beta[n - 1] : 0.0)) * kReciprocal[n + 1];
-    }
-    for (int i = 0; i <= D; ++i) {
-      double* row = rows.data() + row_start(i);
-      const double a = alpha[i];
-      for (int j = 0; j <= D - i; ++j) row[j] += a * beta[j];
-    }
-    return;
+void add_outer_product(const Factor& alpha, const Factor& beta, MonomialTable& rows) {
+  for (int i = 0; i <= D; ++i) {
+    double* row = rows.data() + row_start(i);
+    const double a = alpha[i];
+    for (int j = 0; j <= D - i; ++j) row[j] += a * beta[j];
   }
+}
+
+// Adds the coefficients of a term with a full Σ⁻¹ (the two-variable recurrence) to the rows.
+template <int D>
+void add_correlated(const Vec2& b, const Eigen::Matrix2d& P, double scale, MonomialTable& rows) {
   MonomialTable t;
   t[0] = scale;
   VOROSWARM_UNROLL(16)
@@ -168,14 +203,43 @@ void contract(bool with_polar, const MonomialTable& rows, const MonomialTable& M
 // Each kernel for the runtime degree d <= kMaxTaylorDegree, fully unrolled for its degree: a jump
 // through a table rather than a chain of tests.
 template <int... Ds>
-constexpr auto add_exp_quadratic_table(std::integer_sequence<int, Ds...>) {
-  return std::array{&add_exp_quadratic<Ds>...};
+constexpr auto add_outer_product_table(std::integer_sequence<int, Ds...>) {
+  return std::array{&add_outer_product<Ds>...};
+}
+template <int... Ds>
+constexpr auto add_correlated_table(std::integer_sequence<int, Ds...>) {
+  return std::array{&add_correlated<Ds>...};
 }
 template <int... Ds>
 constexpr auto contract_table(std::integer_sequence<int, Ds...>) {
   return std::array{&contract<Ds>...};
 }
-constexpr auto kAddExpQuadratic = add_exp_quadratic_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+constexpr auto kAddOuterProduct = add_outer_product_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+constexpr auto kAddCorrelated = add_correlated_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+
+// Adds every term's coefficients to the rows, in the terms' order; separable ones two at a time.
+void add_terms(std::span<const Term> terms, MonomialTable& rows) {
+  std::array<Factor, 2> alpha, beta;
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    const Term& t = terms[k];
+    const auto d = static_cast<std::size_t>(t.degree);
+    if (!t.separable()) {
+      kAddCorrelated[d](t.b, t.gaussian->precision(), t.scale, rows);
+      continue;
+    }
+    if (k + 1 < terms.size() && terms[k + 1].separable()) {
+      const Term& u = terms[k + 1];
+      separable_factors<2>({&t, &u}, std::max(t.degree, u.degree), alpha, beta);
+      kAddOuterProduct[d](alpha[0], beta[0], rows);
+      kAddOuterProduct[static_cast<std::size_t>(u.degree)](alpha[1], beta[1], rows);
+      ++k;
+      continue;
+    }
+    std::array<Factor, 1> one_alpha, one_beta;
+    separable_factors<1>({&t}, t.degree, one_alpha, one_beta);
+    kAddOuterProduct[d](one_alpha[0], one_beta[0], rows);
+  }
+}
 constexpr auto kContract = contract_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
 
 struct Expansion {
@@ -328,6 +392,8 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
   const double log_budget = log_floor + log_tolerance_share(density.gaussians.size()) -
                             (polar_factor == 1.0 ? 0.0 : std::log(polar_factor));
   const double budget = std::exp(log_budget);  // >= e^{−660}: no underflow
+  std::array<Term, kMaxExpandedComponents> terms;
+  std::size_t expanded = 0;
 
   for (std::size_t k = 0; k < count; ++k) {
     const Gaussian& g = density.gaussians[k];
@@ -348,12 +414,13 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
       if (h >= 0 && (d < 0 || h < d)) d = h;
     }
     if (d < 0) continue;
-    if (d > degree_)  // the table holds degrees <= degree_ so far: zero the ones this one adds
-      zero_degrees(degree_, d, coefficients);
-    kAddExpQuadratic[static_cast<std::size_t>(d)](e.b, g.precision(), scale, coefficients);
+    terms[expanded++] = Term{&g, e.b, scale, d};
     degree_ = std::max(degree_, d);
     covered_ |= std::uint64_t{1} << k;
   }
+  if (degree_ < 0) return;
+  zero_up_to_degree(degree_, coefficients);
+  add_terms({terms.data(), expanded}, coefficients);
 }
 
 }  // namespace voroswarm::density::internal
