@@ -261,28 +261,31 @@ Expansion expansion_about(const Vec2& c, double reach_m, const Gaussian& g) {
 // log of a lower bound on the component's mean over the cell. Pointwise it is at least
 // a_k e^{−ℓ−s}; on average, by Jensen's inequality (exp is convex), at least e^{mean of log φ_k}:
 //   mean Q = −bᵀδ̄ − ½ tr(Σ⁻¹ S),   δ̄ = ∫δ / A,  S = ∫δδᵀ / A,
-// which spares the factor e^{−ℓ} of the pointwise bound on a cell on a component's flank.
-double log_mean_floor(const Expansion& e, const Gaussian& g, const CellSpread* spread) {
-  const double pointwise = e.log_scale - e.spread;
-  if (spread == nullptr) return pointwise;
+// which spares the factor e^{−ℓ} of the pointwise bound on a cell on a component's flank. As
+// |bᵀδ̄| <= ℓ, it is at most log a_k + ℓ.
+double log_mean_floor(const Expansion& e, const Gaussian& g, const CellSpread& spread) {
   const Eigen::Matrix2d& P = g.precision();
-  const double mean_q = -e.b.dot(spread->mean) -
-                        0.5 * (P(0, 0) * spread->second(0, 0) + 2.0 * P(0, 1) * spread->second(0, 1) + P(1, 1) * spread->second(1, 1));
-  return std::max(pointwise, e.log_scale + mean_q);  // the larger of two lower bounds; NaN-safe
+  const double mean_q = -e.b.dot(spread.mean) -
+                        0.5 * (P(0, 0) * spread.second(0, 0) + 2.0 * P(0, 1) * spread.second(0, 1) + P(1, 1) * spread.second(1, 1));
+  return e.log_scale + mean_q;
 }
 
-// δ̄ and S about o from the cell's monomial moments up to degree 2, or nothing when the area is
-// not a usable divisor (a degenerate cell).
-std::optional<CellSpread> spread_about(const geometry::Cell& cell, const Vec2& o_W) {
+// The mean floor is worth the cell's moments only where it can raise the pointwise one by more
+// than this [nats].
+constexpr double kMeanFloorWorthwhile = 0.25;
+
+// δ̄ and S about o from the cell's monomial moments up to degree 2; area 0 when the area is not a
+// usable divisor (a degenerate cell).
+CellSpread spread_about(const geometry::Cell& cell, const Vec2& o_W) {
   MonomialTable M;
   monomial_moments(cell, o_W, 2, M);
-  const double area = M[0];
-  if (!(area > 0.0) || !std::isfinite(area)) return std::nullopt;
   CellSpread spread;
+  const double area = M[0];
+  if (!(area > 0.0) || !std::isfinite(area)) return spread;
   spread.mean = Vec2(M[monomial_index(1, 0)], M[monomial_index(1, 1)]) / area;
   spread.second << M[monomial_index(2, 0)], M[monomial_index(2, 1)], M[monomial_index(2, 1)], M[monomial_index(2, 2)];
   spread.second /= area;
-  if (!spread.mean.allFinite() || !spread.second.allFinite()) return std::nullopt;
+  if (spread.mean.allFinite() && spread.second.allFinite()) spread.area = area;
   return spread;
 }
 
@@ -347,9 +350,12 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
   }
   // The mass's budget may rest on the mixture's mean over the cell; the polar moment's, weighted
   // by |δ|², keeps the pointwise floor.
-  const std::optional<CellSpread> spread = with_polar ? std::nullopt : spread_about(cell, origin_W);
+  auto mean_spread = [&cell, origin_W, with_polar, spread = std::optional<CellSpread>()]() mutable -> const CellSpread* {
+    if (!with_polar && !spread) spread = spread_about(cell, origin_W);
+    return spread && spread->area > 0.0 ? &*spread : nullptr;
+  };
   MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, zeroed up to degree_ by expand()
-  expand(origin_W, reach_o, density, polar_factor, spread ? &*spread : nullptr, fan_ratio, coefficients);
+  expand(origin_W, reach_o, density, polar_factor, mean_spread, fan_ratio, coefficients);
   if (degree_ < 0) return;
 
   MonomialTable M;
@@ -373,21 +379,28 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
   }
 }
 
-template <class FanRatio>
+template <class MeanSpread, class FanRatio>
 void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density, double polar_factor,
-                           const CellSpread* spread, FanRatio& fan_ratio, MonomialTable& coefficients) {
+                           MeanSpread& mean_spread, FanRatio& fan_ratio, MonomialTable& coefficients) {
   const std::size_t count = std::min(density.gaussians.size(), kMaxExpandedComponents);
-  // Lower bound of the mixture on the cell: e^{L*} with L* the largest log lower bound.
+  // Lower bound of the mixture's mean on the cell: e^{L*} with L* the largest log lower bound.
   double log_floor = density.uniform_weight > 0.0 ? std::log(density.uniform_weight)
                                                   : -std::numeric_limits<double>::infinity();
+  double log_ceiling = -std::numeric_limits<double>::infinity();  // no component's mean floor exceeds it
   std::array<Expansion, kMaxExpandedComponents> expansions;
   for (std::size_t k = 0; k < density.gaussians.size(); ++k) {
     const Gaussian& g = density.gaussians[k];
     if (g.weight() == 0.0) continue;
     const Expansion e = expansion_about(c, reach_m, g);
     if (k < count) expansions[k] = e;
-    log_floor = std::max(log_floor, log_mean_floor(e, g, spread));
+    log_floor = std::max(log_floor, e.log_scale - e.spread);
+    log_ceiling = std::max(log_ceiling, e.log_scale + e.l);
   }
+  if (log_ceiling - log_floor > kMeanFloorWorthwhile)
+    if (const CellSpread* spread = mean_spread())
+      for (std::size_t k = 0; k < count; ++k)
+        if (density.gaussians[k].weight() != 0.0)  // the larger of two lower bounds; NaN-safe
+          log_floor = std::max(log_floor, log_mean_floor(expansions[k], density.gaussians[k], *spread));
   if (log_floor < kMinLogMass) return;
   const double log_budget = log_floor + log_tolerance_share(density.gaussians.size()) -
                             (polar_factor == 1.0 ? 0.0 : std::log(polar_factor));

@@ -37,9 +37,10 @@ inline constexpr double kTaylorTolerance = 8e-11;
 /// Components beyond the first 64 always take the exact kernel (one bit each in covers()).
 inline constexpr std::size_t kMaxExpandedComponents = 64;
 
-/// The cell's offset and spread about the expansion origin o: δ̄ = ∫(q − o) / A and
-/// S = ∫(q − o)(q − o)ᵀ / A.
+/// The cell's area A and its offset and spread about the expansion origin o: δ̄ = ∫(q − o) / A and
+/// S = ∫(q − o)(q − o)ᵀ / A (A = 0: not known).
 struct CellSpread {
+  double area = 0.0;
   Vec2 mean = Vec2::Zero();
   Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
 };
@@ -68,10 +69,11 @@ class TaylorMixture {
 
  private:
   // Chooses each component's degree and adds its scaled Taylor polynomial to coefficients.
-  // fan_ratio() gives max(1, the fan's total |area| / A), computed on first call.
-  template <class FanRatio>
-  // spread: the cell's about c, for the mean floor of the mass's budget (nullptr: pointwise only).
-  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, const CellSpread* spread,
+  // fan_ratio() gives max(1, the fan's total |area| / A), and mean_spread() the cell's spread about
+  // c for the mean floor of the mass's budget (nullptr: the pointwise floor alone), each computed
+  // on first call.
+  template <class MeanSpread, class FanRatio>
+  void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, MeanSpread& mean_spread,
               FanRatio& fan_ratio, MonomialTable& coefficients);
 
   std::uint64_t covered_ = 0;
