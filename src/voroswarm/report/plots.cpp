@@ -32,10 +32,17 @@ struct MapFrame {
   double scale = 1.0, x0 = 0.0, y1 = 0.0, left = 60.0, top = 34.0;
   double X(double x) const { return left + (x - x0) * scale; }
   double Y(double y) const { return top + (y1 - y) * scale; }
+  // "x y" in pixels to two decimals (the text printf's %.2f writes, without its cost: a large
+  // team's picture holds millions of them).
+  void append_point(std::string& out, const Vec2& p) const {
+    append_fixed(out, X(p.x()), 2);
+    out += ' ';
+    append_fixed(out, Y(p.y()), 2);
+  }
   std::string point(const Vec2& p) const {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.2f %.2f", X(p.x()), Y(p.y()));
-    return b;
+    std::string out;
+    append_point(out, p);
+    return out;
   }
 };
 
@@ -97,26 +104,35 @@ HeatMap density_heat_map(const density::Density& phi, const Vec2& lo, const Vec2
   return map;
 }
 
-std::string cell_path(const geometry::Cell& cell, const MapFrame& f) {
-  char b[128];
+// Appends the cell's outline element, without its closing "/>".
+void append_cell_path(std::string& out, const geometry::Cell& cell, const MapFrame& f) {
   if (cell.full_disk) {
-    std::snprintf(b, sizeof b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"", f.X(cell.center_W.x()), f.Y(cell.center_W.y()),
-                  cell.radius_m * f.scale);
-    return b;
+    out += "<circle cx=\"";
+    append_fixed(out, f.X(cell.center_W.x()), 2);
+    out += "\" cy=\"";
+    append_fixed(out, f.Y(cell.center_W.y()), 2);
+    out += "\" r=\"";
+    append_fixed(out, cell.radius_m * f.scale, 2);
+    out += '"';
+    return;
   }
-  std::string d = "<path d=\"M" + f.point(cell.vertices_W[0]);
+  out += "<path d=\"M";
+  f.append_point(out, cell.vertices_W[0]);
   for (std::size_t k = 0; k < cell.piece_count(); ++k) {
-    const Vec2& end = cell.piece_end(k);
     if (cell.is_arc(k)) {
       // The world's counter-clockwise arc is counter-clockwise on screen too: SVG sweep-flag 0.
-      const double sweep = geometry::arc_sweep(cell, k), r = cell.radius_m * f.scale;
-      std::snprintf(b, sizeof b, " A%.2f %.2f 0 %d 0 ", r, r, sweep > std::numbers::pi ? 1 : 0);
-      d += b + f.point(end);
+      const double r = cell.radius_m * f.scale;
+      out += " A";
+      append_fixed(out, r, 2);
+      out += ' ';
+      append_fixed(out, r, 2);
+      out += geometry::arc_sweep(cell, k) > std::numbers::pi ? " 0 1 0 " : " 0 0 0 ";
     } else {
-      d += " L" + f.point(end);
+      out += " L";
     }
+    f.append_point(out, cell.piece_end(k));
   }
-  return d + " Z\"";
+  out += " Z\"";
 }
 
 }  // namespace
@@ -266,10 +282,16 @@ std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& 
   std::vector<geometry::Cell> cells;
   geometry::build_team_cells(q, sites, range_m, cells);
   const char* cell_opacity = map.flat ? "0.18" : "0.12";
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    if (!cells[i].empty())
-      doc.add(cell_path(cells[i], f) + " fill=\"" + palette_color(site_color[i]) + "\" fill-opacity=\"" + cell_opacity + "\" stroke=\"" +
-              palette_color(site_color[i]) + "\" stroke-width=\"1.2\"/>");
+  std::string element;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].empty()) continue;
+    element.clear();
+    append_cell_path(element, cells[i], f);
+    const std::string& color = palette_color(site_color[i]);
+    element.append(" fill=\"").append(color).append("\" fill-opacity=\"").append(cell_opacity);
+    element.append("\" stroke=\"").append(color).append("\" stroke-width=\"1.2\"/>");
+    doc.add(element);
+  }
   const double dot =
       std::clamp(2.5 * std::sqrt(64.0 / static_cast<double>(std::max<std::size_t>(1, result.final_W.size()))), 0.8, 4.0);
   for (std::size_t c = 0; clustered && c < result.virtual_tracks_W.size(); ++c) {
@@ -286,10 +308,16 @@ std::string cells_svg(const scenario::Scenario& scenario, const sim::RunResult& 
     doc.add(b);
   }
   for (std::size_t i = 0; i < result.tracks_W.size(); ++i) {
-    std::string d;
-    for (std::size_t k : thinned_indices(result.tracks_W[i].size(), 600))
-      d += (d.empty() ? "M" : " L") + f.point(result.tracks_W[i][k]);
-    if (!d.empty()) doc.add("<path d=\"" + d + "\" fill=\"none\" stroke=\"" + color_of_drone(i) + "\" stroke-width=\"1\"/>");
+    const std::vector<std::size_t> samples = thinned_indices(result.tracks_W[i].size(), 600);
+    if (!samples.empty()) {
+      element = "<path d=\"";
+      for (std::size_t k : samples) {
+        element += k == samples.front() ? "M" : " L";
+        f.append_point(element, result.tracks_W[i][k]);
+      }
+      element.append("\" fill=\"none\" stroke=\"").append(color_of_drone(i)).append("\" stroke-width=\"1\"/>");
+      doc.add(element);
+    }
     std::snprintf(b, sizeof b, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\" fill=\"none\" stroke=\"%s\"/>",
                   f.X(result.initial_W[i].x()), f.Y(result.initial_W[i].y()), dot, color_of_drone(i).c_str());
     doc.add(b);
