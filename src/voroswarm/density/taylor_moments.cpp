@@ -118,10 +118,9 @@ struct Term {
 
 using Factor = std::array<double, kMaxTaylorDegree + 1>;
 
-// α (scaled by a_k) and β of separable terms, `Count` at once to degree `to`: each recurrence is a
-// chain of dependent multiplies, so several in one loop keep the pipeline full.
-// The state is carried in locals, not read back from the arrays, so that each step waits on its
-// multiplies alone.
+// α (scaled by a_k) and β of `Count` separable terms to degree `to`. Each recurrence is a chain of
+// dependent multiplies: several in one loop keep the pipeline full, and the state is carried in
+// locals, not read back from the arrays, so that each step waits on its multiplies alone.
 template <std::size_t Count>
 void separable_factors(const std::array<const Term*, Count>& terms, int to, std::array<Factor, Count>& alpha,
                        std::array<Factor, Count>& beta) {
