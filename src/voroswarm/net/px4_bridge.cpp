@@ -17,8 +17,12 @@ namespace {
 using internal::Clock;
 using internal::seconds_since;
 
-std::uint64_t now_us() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count());
+// Unix time [µs], as ROS 2 nodes stamp PX4's messages: PX4's uXRCE-DDS client takes off the offset
+// it measured against the agent's clock, which is the agent's epoch time, and clamps the result
+// to its own present.
+std::uint64_t unix_time_us() {
+  using namespace std::chrono;
+  return static_cast<std::uint64_t>(duration_cast<microseconds>(system_clock::now().time_since_epoch()).count());
 }
 
 }  // namespace
@@ -79,7 +83,7 @@ Px4BridgeResult run_px4_bridge(const Px4BridgeOptions& o) {
   std::optional<agent::SetPoint> latest;
   auto taken = Clock::now(), sent = Clock::now();
   auto send = [&] {
-    const std::uint64_t t = now_us();
+    const std::uint64_t t = unix_time_us();
     const px4_msgs_msg_dds__OffboardControlMode_ m = px4_velocity_control(t);
     const px4_msgs_msg_dds__TrajectorySetpoint_ s = px4_trajectory_setpoint(*latest, t);
     mode.write(&m);

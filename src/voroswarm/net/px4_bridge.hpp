@@ -6,6 +6,8 @@
 // pair is sent again at a steady rate while the drone's set-points keep coming, as PX4 needs at
 // 2 Hz or more to stay in offboard mode; when they stop, so does the bridge, and PX4's own
 // offboard-loss failsafe takes over. Arming and the switch to offboard mode stay with the pilot.
+// Messages are stamped with the Unix time in µs, as ROS 2 nodes stamp them (PX4 maps the agent's
+// epoch clock to its own), so the bridge's machine and the uXRCE-DDS agent's share a clock.
 #include <atomic>
 #include <cstdint>
 #include <string>

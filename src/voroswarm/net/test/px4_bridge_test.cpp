@@ -73,12 +73,19 @@ TEST(Px4Bridge, ADronesSetPointsReachPx4WhileTheyCome) {
     trajectory.take([&](const void* s, std::int64_t) { last = *static_cast<const px4_msgs_msg_dds__TrajectorySetpoint_*>(s), ++trajectories; });
     mode.take([&](const void* s, std::int64_t) { modes += static_cast<const px4_msgs_msg_dds__OffboardControlMode_*>(s)->velocity ? 1 : 0; });
   };
+  auto unix_time_us = [] {
+    using namespace std::chrono;
+    return static_cast<std::uint64_t>(duration_cast<microseconds>(system_clock::now().time_since_epoch()).count());
+  };
+  const std::uint64_t before_us = unix_time_us();
   voroswarm_msgs_msg_dds__SetPoint_ m{};
   to_message(agent::SetPoint{.phase = agent::MissionPhase::coverage, .velocity_W = Vec3(1, 2, 0), .altitude_m = 10, .yaw_W_rad = kPi},
              7, 0.7, m);
   drone.write(&m);
   std::this_thread::sleep_for(std::chrono::milliseconds(250));  // within the set-point's timeout: sent again at 20 Hz
   drain();
+  EXPECT_GE(last.timestamp, before_us);  // Unix time, as PX4's uXRCE-DDS client expects
+  EXPECT_LE(last.timestamp, unix_time_us());
   EXPECT_EQ(last.velocity[0], 2.0f);
   EXPECT_EQ(last.velocity[1], 1.0f);
   EXPECT_NEAR(last.yaw, -kPi / 2, 1e-6);
