@@ -110,6 +110,15 @@ const SetPoint& Agent::tick(double now_s) {
   return set_point_;
 }
 
+const SetPoint& Agent::land() {
+  set_point_.phase = MissionPhase::landing;
+  set_point_.velocity_W = Vec3(0.0, 0.0, vertical_velocity(MissionPhase::landing));
+  set_point_.yaw_W_rad.reset();
+  command_ = coverage::CoverageCommand{};
+  command_.target_W = view_.p_W;
+  return set_point_;
+}
+
 namespace {
 // The cell's scratch buffers, one set per thread rather than per agent: they hold nothing from
 // one tick to the next, and a simulated team's ticks on one thread then share buffers that stay

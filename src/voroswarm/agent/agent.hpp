@@ -128,6 +128,9 @@ class Agent {
   /// One control tick at now_s: neighbours not heard for neighbour_timeout_s are forgotten, then
   /// the pipeline runs on what the agent holds. Never throws; allocates only while its buffers grow.
   const SetPoint& tick(double now_s);
+  /// In place of a tick, whatever the mission's phase (a drone that has lost its host): straight
+  /// down at the climb rate, the heading held, as the mission's own landing phase flies.
+  const SetPoint& land();
 
   /// The beacon to send at now_s: the last position estimate and the last commanded velocity.
   Beacon beacon(double now_s) const;

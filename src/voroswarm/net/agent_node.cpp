@@ -13,13 +13,6 @@ namespace {
 using internal::Clock;
 using internal::seconds_since;
 
-// What a drone that lost its host asks of its flight stack: straight down at the climb rate,
-// heading held, as the mission's own landing phase does.
-agent::SetPoint descent(const agent::MissionPlan& mission) {
-  return {.phase = agent::MissionPhase::landing, .velocity_W = Vec3(0.0, 0.0, -mission.climb_rate_m_s), .altitude_m = mission.altitude_m,
-          .yaw_W_rad = std::nullopt};
-}
-
 // What an input carries, into the drone's software, in the simulator's order: the beacons heard,
 // the ground station's updates (one that is no density counted and passed over), and the
 // measurement with the obstacles its sensors report and the boxes its camera's detector found.
@@ -152,7 +145,7 @@ AgentNodeResult run_agent_node(const scenario::Scenario& s, const AgentNodeOptio
         break;
       }
       case Request::set_point: {
-        to_message(landing ? descent(config.mission) : agent.tick(now_s), in.step, now_s, last_set_point);
+        to_message(landing ? agent.land() : agent.tick(now_s), in.step, now_s, last_set_point);
         set_points.write(&last_set_point);
         set_point_order = last_order;
         ++result.ticks;

@@ -97,6 +97,25 @@ TEST(Agent, ClimbsHoldsTheAltitudeAndLandsByThePlan) {
   EXPECT_EQ(land.velocity_W, Vec3(0, 0, -2));
 }
 
+// Told to land mid-coverage (its host lost): straight down at the climb rate, the heading held,
+// the mission's altitude kept in the set-point, whatever the plan says of now.
+TEST(Agent, LandsWhenToldWhateverThePlanSays) {
+  AgentConfig c = square_mission();
+  c.mission = MissionPlan::for_duration(40.0, 8.0, 2.0, true);
+  c.heading = HeadingConfig{HeadingMode::face_point, Vec2(5, 7), 0.5};
+  Agent agent = make_agent(c);
+  agent.measure(Measurement{7.0, Vec2(2, 3), 8.0});
+  ASSERT_EQ(agent.tick(7.0).phase, MissionPhase::coverage);
+  ASSERT_TRUE(agent.set_point().yaw_W_rad.has_value());
+  ASSERT_NE(agent.beacon(7.0).v_W, Vec2::Zero());  // covering: on its way
+  const SetPoint land = agent.land();
+  EXPECT_EQ(land.phase, MissionPhase::landing);
+  EXPECT_EQ(land.velocity_W, Vec3(0, 0, -2));
+  EXPECT_EQ(land.altitude_m, 8.0);
+  EXPECT_FALSE(land.yaw_W_rad.has_value());
+  EXPECT_EQ(agent.beacon(7.1).v_W, Vec2::Zero());  // its neighbours hear it hold its place
+}
+
 TEST(Agent, FacesThePointItIsToldUnlessItIsTooClose) {
   AgentConfig c = square_mission();
   c.heading = HeadingConfig{HeadingMode::face_point, Vec2(5, 7), 2.0};
