@@ -107,13 +107,16 @@ void zero_up_to_degree(int to, MonomialTable& rows) {
 // factor from the one-variable recurrence (separable_factors), and the table takes their outer
 // product (add_outer_product).
 
+// Isotropic or axis-aligned: exp(Q) separates, and the Hermite bound applies.
+bool separable(const Gaussian& g) { return g.precision()(0, 1) == 0.0; }
+
 // One component's term of the expansion: a_k × exp(Q) to degree d.
 struct Term {
   const Gaussian* gaussian;
   Vec2 b;
   double scale;
   int degree;
-  bool separable() const { return gaussian->precision()(0, 1) == 0.0; }
+  bool separable() const { return internal::separable(*gaussian); }
 };
 
 using Factor = std::array<double, kMaxTaylorDegree + 1>;
@@ -215,6 +218,7 @@ constexpr auto contract_table(std::integer_sequence<int, Ds...>) {
 }
 constexpr auto kAddOuterProduct = add_outer_product_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
 constexpr auto kAddCorrelated = add_correlated_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
+constexpr auto kContract = contract_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
 
 // Adds every term's coefficients to the rows, in the terms' order; separable ones two at a time.
 void add_terms(std::span<const Term> terms, MonomialTable& rows) {
@@ -239,7 +243,6 @@ void add_terms(std::span<const Term> terms, MonomialTable& rows) {
     kAddOuterProduct[d](one_alpha[0], one_beta[0], rows);
   }
 }
-constexpr auto kContract = contract_table(std::make_integer_sequence<int, kMaxTaylorDegree + 1>());
 
 struct Expansion {
   double log_scale;  // log a_k = log w_k − |u_c|²/2
@@ -273,18 +276,18 @@ double log_mean_floor(const Expansion& e, const Gaussian& g, const CellSpread& s
 // than this [nats].
 constexpr double kMeanFloorWorthwhile = 0.25;
 
-// δ̄ and S about o from the cell's monomial moments up to degree 2; area 0 when the area is not a
-// usable divisor (a degenerate cell).
-CellSpread spread_about(const geometry::Cell& cell, const Vec2& o_W) {
+// δ̄ and S about o from the cell's monomial moments up to degree 2, or nothing when the area is
+// not a usable divisor (a degenerate cell).
+std::optional<CellSpread> spread_about(const geometry::Cell& cell, const Vec2& o_W) {
   MonomialTable M;
   monomial_moments(cell, o_W, 2, M);
-  CellSpread spread;
   const double area = M[0];
-  if (!(area > 0.0) || !std::isfinite(area)) return spread;
+  if (!(area > 0.0) || !std::isfinite(area)) return std::nullopt;
+  CellSpread spread;
   spread.mean = Vec2(M[monomial_index(1, 0)], M[monomial_index(1, 1)]) / area;
   spread.second << M[monomial_index(2, 0)], M[monomial_index(2, 1)], M[monomial_index(2, 1)], M[monomial_index(2, 2)];
   spread.second /= area;
-  if (spread.mean.allFinite() && spread.second.allFinite()) spread.area = area;
+  if (!spread.mean.allFinite() || !spread.second.allFinite()) return std::nullopt;
   return spread;
 }
 
@@ -349,9 +352,8 @@ TaylorMixture::TaylorMixture(const geometry::Cell& cell, double reach_m, const D
   }
   // The mass's budget may rest on the mixture's mean over the cell; the polar moment's, weighted
   // by |δ|², keeps the pointwise floor.
-  auto mean_spread = [&cell, origin_W, with_polar, spread = std::optional<CellSpread>()]() mutable -> const CellSpread* {
-    if (!with_polar && !spread) spread = spread_about(cell, origin_W);
-    return spread && spread->area > 0.0 ? &*spread : nullptr;
+  auto mean_spread = [&cell, origin_W, with_polar]() -> std::optional<CellSpread> {
+    return with_polar ? std::nullopt : spread_about(cell, origin_W);
   };
   MonomialTable coefficients;  // Σ_k a_k × Taylor polynomial of component k, zeroed up to degree_ by expand()
   expand(origin_W, reach_o, density, polar_factor, mean_spread, fan_ratio, coefficients);
@@ -396,7 +398,7 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     log_ceiling = std::max(log_ceiling, e.log_scale + e.l);
   }
   if (log_ceiling - log_floor > kMeanFloorWorthwhile)
-    if (const CellSpread* spread = mean_spread())
+    if (const std::optional<CellSpread> spread = mean_spread())
       for (std::size_t k = 0; k < count; ++k)
         if (density.gaussians[k].weight() != 0.0)  // the larger of two lower bounds; NaN-safe
           log_floor = std::max(log_floor, log_mean_floor(expansions[k], density.gaussians[k], *spread));
@@ -417,7 +419,7 @@ void TaylorMixture::expand(const Vec2& c, double reach_m, const Density& density
     }
     const double scale = std::exp(e.log_scale);  // not negligible, so log a_k > log_budget − 2
     int d = e.spread <= kMaxLogSpread ? lowest_degree(e.l, e.s, scale, budget) : -1;
-    if ((d < 0 || d > kMajorantIsLow) && g.precision()(0, 1) == 0.0) {  // separable: the Hermite bound applies
+    if ((d < 0 || d > kMajorantIsLow) && separable(g)) {
       const double log_unit = e.log_scale + 0.25 * e.centre_sq + kLogHermiteFactor;  // log w K² e^{−|u_c|²/4}
       const double budget_ratio = std::exp(log_budget - log_unit);
       const double magnitude_limit = budget_ratio * (kRoundingTolerance / kTaylorTolerance) /

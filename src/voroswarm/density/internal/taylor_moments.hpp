@@ -37,10 +37,9 @@ inline constexpr double kTaylorTolerance = 8e-11;
 /// Components beyond the first 64 always take the exact kernel (one bit each in covers()).
 inline constexpr std::size_t kMaxExpandedComponents = 64;
 
-/// The cell's area A and its offset and spread about the expansion origin o: δ̄ = ∫(q − o) / A and
-/// S = ∫(q − o)(q − o)ᵀ / A (A = 0: not known).
+/// The cell's offset and spread about the expansion origin o, for area A: δ̄ = ∫(q − o) / A and
+/// S = ∫(q − o)(q − o)ᵀ / A.
 struct CellSpread {
-  double area = 0.0;
   Vec2 mean = Vec2::Zero();
   Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
 };
@@ -69,9 +68,9 @@ class TaylorMixture {
 
  private:
   // Chooses each component's degree and adds its scaled Taylor polynomial to coefficients.
-  // fan_ratio() gives max(1, the fan's total |area| / A), and mean_spread() the cell's spread about
-  // c for the mean floor of the mass's budget (nullptr: the pointwise floor alone), each computed
-  // on first call.
+  // fan_ratio() gives max(1, the fan's total |area| / A), computed on first call; mean_spread() the
+  // cell's spread about c for the mean floor of the mass's budget (nothing: the pointwise floor
+  // alone), asked for only where that floor can matter.
   template <class MeanSpread, class FanRatio>
   void expand(const Vec2& c, double reach_m, const Density& density, double polar_factor, MeanSpread& mean_spread,
               FanRatio& fan_ratio, MonomialTable& coefficients);

@@ -83,12 +83,12 @@ TEST(Radio, ReceiversHearTheSameInEitherVisitingOrder) {
   for (std::size_t k = 0; k < lattice.size(); ++k) in_rows.ids[k] = static_cast<agent::AgentId>(k);
   for (const std::size_t k : scrambled) shuffled.p.push_back(lattice[k]), shuffled.ids.push_back(in_rows.ids[k]);
   shuffled.alive.assign(lattice.size(), 1);
-  // The premise: consecutive slots 3.8 m apart on average in rows (within the 5 m range), far
+  // The premise: consecutive slots 3.7 m apart on average in rows (within the 5 m range), far
   // apart scrambled.
   auto mean_step = [](const std::vector<Vec2>& p) {
     double sum = 0.0;
     for (std::size_t k = 1; k < p.size(); ++k) sum += (p[k] - p[k - 1]).norm();
-    return sum / static_cast<double>(p.size());
+    return sum / static_cast<double>(p.size() - 1);
   };
   ASSERT_LT(mean_step(in_rows.p), 5.0);
   ASSERT_GT(mean_step(shuffled.p), 5.0);
